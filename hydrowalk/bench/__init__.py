@@ -1,0 +1,1 @@
+"""Benchmarks: performance and capability, written to JSON (not tests)."""

@@ -1,0 +1,32 @@
+"""What a block factory receives when the diagram builder makes its system."""
+
+import dataclasses
+from typing import Any
+
+from pydrake.geometry import Meshcat, SceneGraph
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.systems.framework import DiagramBuilder
+
+from hydrowalk.environment import Environment
+from hydrowalk.model.plant import CharacterModel
+
+
+@dataclasses.dataclass
+class BuildContext:
+    """Read-only handles for block factories: ``factory(config, ctx) -> System``.
+
+    Factories may read the plant (finalized) to precompute arrays and may create
+    their own plant contexts, but must not connect ports themselves: the builder
+    wires ports by name. ``slot`` is the block's key in the diagram file, used as
+    the system's name and in error messages as ``source: blocks.<slot>``.
+    """
+
+    builder: DiagramBuilder
+    plant: MultibodyPlant
+    scene_graph: SceneGraph
+    model: CharacterModel
+    environment: Environment
+    scenario: Any
+    meshcat: Meshcat | None
+    slot: str
+    source: str

@@ -1,0 +1,168 @@
+"""Build a Drake Diagram from a Scenario: plant, ground, pool, blocks, wiring, views.
+
+Wiring is by port name. The namespace of outputs holds the plant's ``state``,
+``body_poses``, ``body_spatial_velocities`` and ``contact_results``, the targets'
+``target``, and every block output. Each block input is connected to the one
+output of the same name; a block lists inputs it can do without in its
+``optional_inputs`` attribute. Block outputs named ``applied_generalized_force``
+and ``applied_spatial_force`` drive the plant inputs of those names.
+"""
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+from pydrake.geometry import Box as DrakeBox
+from pydrake.geometry import Meshcat, MeshcatVisualizer, MeshcatVisualizerParams, Role
+from pydrake.math import RigidTransform
+from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, MultibodyPlant, MultibodyPlantConfig
+from pydrake.systems.framework import Diagram, DiagramBuilder, InputPort, OutputPort, PortDataType, System
+
+from hydrowalk.build_context import BuildContext
+from hydrowalk.environment import Environment
+from hydrowalk.errors import ConfigError
+from hydrowalk.model.character import CharacterSpec, load_character
+from hydrowalk.model.plant import CharacterModel, add_character, add_ground, exclude_self_collisions
+from hydrowalk.registry import REGISTRY
+from hydrowalk.scenario import Scenario
+from hydrowalk.targets import TargetSource
+from hydrowalk.telemetry import Telemetry
+
+PLANT_OUTPUTS = ("state", "body_poses", "body_spatial_velocities", "contact_results")
+PLANT_INPUTS = ("applied_generalized_force", "applied_spatial_force")
+
+
+@dataclasses.dataclass
+class BuiltDiagram:
+    diagram: Diagram
+    plant: MultibodyPlant
+    model: CharacterModel
+    telemetry: Telemetry
+    blocks: dict[str, System]
+    meshcat: Meshcat | None
+    scenario: Scenario
+    environment: Environment
+
+
+def make_plant_config(scenario: Scenario) -> MultibodyPlantConfig:
+    p = scenario.plant
+    return MultibodyPlantConfig(
+        time_step=p.time_step,
+        contact_model=p.contact_model,
+        discrete_contact_approximation=p.discrete_contact_approximation,
+        penetration_allowance=p.penetration_allowance,
+        stiction_tolerance=p.stiction_tolerance,
+        # The controller reads contacts of the current step, not the previous one.
+        use_sampled_output_ports=False,
+    )
+
+
+def add_scene(plant: MultibodyPlant, environment: Environment) -> None:
+    """Floor (collision half-space plus a drawn slab) and, if enabled, pool walls."""
+    ground = environment.ground
+    add_ground(plant, ground.friction)
+    sx, sy = ground.size
+    plant.RegisterVisualGeometry(
+        plant.world_body(), RigidTransform([sx / 2 - 5.0, 0.0, -0.025]), DrakeBox(sx, sy, 0.05), "floor", np.asarray(ground.color, float)
+    )
+    pool = environment.pool
+    if not pool.enabled:
+        return
+    x0, x1 = pool.x_range
+    t, h, w = pool.wall_thickness, pool.wall_height, pool.width
+    friction = CoulombFriction(ground.friction, ground.friction)
+    walls = {
+        "pool_wall_left": (RigidTransform([(x0 + x1) / 2, w / 2 + t / 2, h / 2]), DrakeBox(x1 - x0 + 2 * t, t, h)),
+        "pool_wall_right": (RigidTransform([(x0 + x1) / 2, -w / 2 - t / 2, h / 2]), DrakeBox(x1 - x0 + 2 * t, t, h)),
+        "pool_wall_back": (RigidTransform([x0 - t / 2, 0.0, h / 2]), DrakeBox(t, w, h)),
+        "pool_wall_front": (RigidTransform([x1 + t / 2, 0.0, h / 2]), DrakeBox(t, w, h)),
+    }
+    for name, (X, box) in walls.items():
+        plant.RegisterCollisionGeometry(plant.world_body(), X, box, name, friction)
+        plant.RegisterVisualGeometry(plant.world_body(), X, box, name + "_visual", np.array([0.82, 0.85, 0.88, 1.0]))
+
+
+def _outputs(system: System) -> dict[str, OutputPort]:
+    return {system.get_output_port(i).get_name(): system.get_output_port(i) for i in range(system.num_output_ports())}
+
+
+def _inputs(system: System) -> dict[str, InputPort]:
+    return {system.get_input_port(i).get_name(): system.get_input_port(i) for i in range(system.num_input_ports())}
+
+
+def build_diagram(
+    scenario: Scenario,
+    environment: Environment,
+    meshcat: Meshcat | None = None,
+    character: CharacterSpec | None = None,
+) -> BuiltDiagram:
+    source = getattr(scenario, "source", "scenario")
+    builder = DiagramBuilder()
+    plant, scene_graph = AddMultibodyPlant(make_plant_config(scenario), builder)
+    plant.set_name("plant")
+    scene_graph.set_name("scene_graph")
+    model = add_character(plant, character or load_character(), scene_graph)
+    add_scene(plant, environment)
+    plant.Finalize()
+    exclude_self_collisions(scene_graph, model)
+    if model.joints[model.spec.joints[0].name].position_start() != 7:
+        raise RuntimeError("the character must be the first model instance with DOFs")
+
+    providers: dict[str, tuple[str, OutputPort]] = {
+        "state": ("plant", plant.get_state_output_port()),
+        "body_poses": ("plant", plant.get_body_poses_output_port()),
+        "body_spatial_velocities": ("plant", plant.get_body_spatial_velocities_output_port()),
+        "contact_results": ("plant", plant.get_contact_results_output_port()),
+    }
+    targets = builder.AddSystem(TargetSource(scenario.target))
+    providers["target"] = ("targets", targets.get_output_port())
+
+    blocks: dict[str, System] = {}
+    for slot, config in scenario.blocks.items():
+        block_type = REGISTRY.for_config(config)
+        ctx = BuildContext(builder, plant, scene_graph, model, environment, scenario, meshcat, slot, source)
+        system = block_type.factory(config, ctx)
+        system.set_name(slot)
+        builder.AddSystem(system)
+        blocks[slot] = system
+        for name, port in _outputs(system).items():
+            if name in providers:
+                raise ConfigError(
+                    f"{source}: blocks.{slot}: output '{name}' is also produced by '{providers[name][0]}'; two blocks cannot feed the same signal"
+                )
+            providers[name] = (slot, port)
+
+    sizes = {n: p.size() for n, (_, p) in providers.items() if p.get_data_type() == PortDataType.kVectorValued}
+    telemetry = builder.AddSystem(Telemetry(plant, model, scenario.fall.check_period, scenario.fall.pelvis_height, sizes))
+
+    for slot, system in [*blocks.items(), ("telemetry", telemetry)]:
+        optional = getattr(system, "optional_inputs", frozenset())
+        for name, port in _inputs(system).items():
+            if name in providers:
+                builder.Connect(providers[name][1], port)
+            elif name not in optional:
+                raise ConfigError(
+                    f"{source}: blocks.{slot}: input '{name}' has no block producing it; outputs available: {', '.join(sorted(providers))}"
+                )
+    for name in PLANT_INPUTS:
+        if name in providers:
+            port = plant.get_applied_generalized_force_input_port() if name == "applied_generalized_force" else plant.get_applied_spatial_force_input_port()
+            builder.Connect(providers[name][1], port)
+
+    if meshcat is not None:
+        params = MeshcatVisualizerParams(publish_period=1 / 32.0, role=Role.kIllustration, prefix="scene")
+        MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat, params)
+        _add_water_visual(builder, meshcat, environment, blocks)
+
+    diagram = builder.Build()
+    diagram.set_name(scenario.name or Path(source).stem)
+    return BuiltDiagram(diagram, plant, model, telemetry, blocks, meshcat, scenario, environment)
+
+
+def _add_water_visual(builder: DiagramBuilder, meshcat: Meshcat, environment: Environment, blocks: dict[str, System]) -> None:
+    try:
+        from hydrowalk.viz.water import add_water_visual
+    except ImportError:
+        return
+    liquid = next((s for s in blocks.values() if "applied_spatial_force" in _outputs(s) and "immersed_volume" in _outputs(s)), None)
+    add_water_visual(builder, meshcat, environment, liquid)

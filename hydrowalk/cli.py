@@ -1,0 +1,203 @@
+"""The ``hydrowalk`` command line."""
+
+import argparse
+import json
+import math
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from hydrowalk.errors import ConfigError
+
+EXIT_OK, EXIT_ERROR, EXIT_BAD_INPUT, EXIT_FELL = 0, 1, 2, 3
+
+
+def _finite(name: str, low: float = -math.inf, high: float = math.inf):
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name}: {text!r} is not a number") from None
+        if math.isnan(value) or math.isinf(value) or not low <= value <= high:
+            raise argparse.ArgumentTypeError(f"{name}: {text} must be a finite number in [{low}, {high}]")
+        return value
+
+    return parse
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # one line, exit 2
+        print(f"hydrowalk: error: {message} (see 'hydrowalk {self.prog.split()[-1]} --help')", file=sys.stderr)
+        raise SystemExit(EXIT_BAD_INPUT)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="hydrowalk", description="Walking through water on Drake: run, inspect and benchmark diagrams.")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    run = sub.add_parser("run", help="simulate a diagram file and write metrics, plots and replays")
+    run.add_argument("diagram", help="diagram file (diagrams/*.yaml) or its name, e.g. paper")
+    run.add_argument("--environment", help="environment file or name (default: the diagram's)")
+    run.add_argument("--duration", type=_finite("--duration", 0.0, 1e5), help="simulated time [s]")
+    run.add_argument("--speed", type=_finite("--speed", -3.0, 3.0), help="target sagittal speed [m/s]")
+    run.add_argument("--coronal-speed", type=_finite("--coronal-speed", -3.0, 3.0), help="target coronal speed, +left [m/s]")
+    run.add_argument("--water-height", type=_finite("--water-height", 0.0, 3.0), help="constant water height above the floor [m] (replaces a profile)")
+    run.add_argument("--density", type=_finite("--density", 0.0, 1e5), help="liquid density [kg/m^3]")
+    run.add_argument("--viscosity", type=_finite("--viscosity", 0.0, 1e3), help="viscosity factor mu (water 1)")
+    run.add_argument("--seed", type=int, help="seed of the start-state perturbation")
+    run.add_argument("--set", action="append", default=[], metavar="YAML", help="YAML overlay on the diagram file, e.g. 'target: {sagittal_speed: 0.7}' (repeatable)")
+    run.add_argument("--meshcat", action="store_true", help="live view in the browser; keeps serving after the run until Ctrl-C")
+    run.add_argument("--record", metavar="FILE.html", help="write a self-contained Meshcat replay")
+    run.add_argument("--plot", metavar="FILE.png", help="write a plot of speed, feet and liquid forces over time")
+    run.add_argument("--metrics", metavar="FILE.json", help="write the metrics JSON (also printed to stdout)")
+    run.add_argument("--quiet", action="store_true", help="no progress bar, no metrics on stdout")
+
+    graph = sub.add_parser("graph", help="draw a diagram's block wiring (SVG/PNG with Graphviz, else DOT)")
+    graph.add_argument("diagram")
+    graph.add_argument("--out", default="out/diagram.svg", help="output file: .svg, .png or .dot")
+    graph.add_argument("--environment")
+
+    sub.add_parser("blocks", help="list the block tags a diagram file can use, with their fields")
+
+    bench = sub.add_parser("bench", help="performance benchmarks written to JSON (not tests)")
+    bench.add_argument("--suite", choices=["liquid"], default="liquid", help="which benchmark to run")
+    bench.add_argument("--out", help="JSON output file (default bench/results/<suite>.json)")
+    bench.add_argument("--quick", action="store_true", help="fewer repeats, for a smoke run")
+    return parser
+
+
+def _load(args: argparse.Namespace):
+    from hydrowalk.environment import load_environment
+    from hydrowalk.scenario import load_scenario, resolve_resource
+
+    overlays = list(getattr(args, "set", []) or [])
+    if getattr(args, "duration", None) is not None:
+        overlays.append(f"duration: {args.duration!r}")
+    if getattr(args, "seed", None) is not None:
+        overlays.append(f"seed: {args.seed}")
+    if getattr(args, "speed", None) is not None:
+        overlays.append(f"target: {{sagittal_speed: {args.speed!r}}}")
+    if getattr(args, "coronal_speed", None) is not None:
+        overlays.append(f"target: {{coronal_speed: {args.coronal_speed!r}}}")
+    scenario = load_scenario(args.diagram, overlays)
+    env_name = args.environment or scenario.environment
+    relative = None if args.environment else Path(scenario.source)
+    env_path = resolve_resource(env_name, "environments", relative)
+    env_overlays = []
+    if getattr(args, "water_height", None) is not None:
+        env_overlays.append(f"liquid: {{height: {args.water_height!r}, profile: []}}")
+    if getattr(args, "density", None) is not None:
+        env_overlays.append(f"liquid: {{density: {args.density!r}}}")
+    if getattr(args, "viscosity", None) is not None:
+        env_overlays.append(f"liquid: {{viscosity: {args.viscosity!r}}}")
+    environment = load_environment(env_path, env_overlays)
+    return scenario, environment
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    from hydrowalk.runner import run_scenario
+
+    scenario, environment = _load(args)
+    meshcat = None
+    if args.meshcat or args.record:
+        from pydrake.geometry import Meshcat
+
+        meshcat = Meshcat()
+        if args.meshcat:
+            print(f"meshcat: {meshcat.web_url()}", file=sys.stderr, flush=True)
+    result = run_scenario(scenario, environment, meshcat=meshcat, record=bool(args.record), progress=not args.quiet)
+    metrics = result.metrics
+    written = []
+    if args.metrics:
+        path = Path(args.metrics)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(metrics, indent=2) + "\n")
+        written.append(path)
+    if args.plot:
+        from hydrowalk.viz.plot import plot_run
+
+        written.append(plot_run(result.logs, scenario, metrics, args.plot))
+    if args.record and meshcat is not None:
+        path = Path(args.record)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(meshcat.StaticHtml())
+        written.append(path)
+    if not args.quiet:
+        print(json.dumps(metrics, indent=2))
+    for path in written:
+        print(f"wrote {path}", file=sys.stderr)
+    if metrics["status"] != "ok":
+        print(f"hydrowalk: run ended early: {metrics['status']} at {metrics['fall_time']:.2f} s: {metrics['reason']}", file=sys.stderr)
+    if args.meshcat:
+        print(f"meshcat: still serving {meshcat.web_url()} (Ctrl-C to stop)", file=sys.stderr, flush=True)
+        try:
+            while True:
+                time.sleep(1.0)
+        except KeyboardInterrupt:
+            pass
+    return EXIT_OK if metrics["status"] == "ok" else EXIT_FELL
+
+
+def cmd_graph(args: argparse.Namespace) -> int:
+    from hydrowalk.builder import build_diagram
+
+    scenario, environment = _load(args)
+    built = build_diagram(scenario, environment)
+    dot = built.diagram.GetGraphvizString(max_depth=1)
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fmt = out.suffix.lstrip(".").lower()
+    if fmt not in ("svg", "png", "dot"):
+        raise ConfigError(f"--out {args.out}: unknown format .{fmt}; allowed: .svg, .png, .dot")
+    if fmt != "dot" and shutil.which("dot"):
+        subprocess.run(["dot", f"-T{fmt}", "-o", str(out)], input=dot.encode(), check=True)
+    else:
+        if fmt != "dot":
+            out = out.with_suffix(".dot")
+            print("graphviz 'dot' not found (apt-get install graphviz): writing DOT instead", file=sys.stderr)
+        out.write_text(dot)
+    print(f"wrote {out}", file=sys.stderr)
+    return EXIT_OK
+
+
+def cmd_blocks(args: argparse.Namespace) -> int:
+    import dataclasses
+
+    from hydrowalk.registry import REGISTRY
+
+    for tag in REGISTRY.tags():
+        bt = REGISTRY.get(tag)
+        print(f"!{tag}  ({bt.config_type.__module__})  {bt.summary}")
+        for f in dataclasses.fields(bt.config_type):
+            default = f.default if f.default is not dataclasses.MISSING else f.default_factory()  # type: ignore[misc]
+            print(f"    {f.name}: {default!r}")
+    return EXIT_OK
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    out = Path(args.out or f"bench/results/{args.suite}.json")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    if args.suite == "liquid":
+        from hydrowalk.bench.liquid import run_liquid_bench
+
+        result = run_liquid_bench(quick=args.quick)
+    out.write_text(json.dumps(result, indent=2) + "\n")
+    print(json.dumps(result, indent=2))
+    print(f"wrote {out}", file=sys.stderr)
+    return EXIT_OK
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    handlers = {"run": cmd_run, "graph": cmd_graph, "blocks": cmd_blocks, "bench": cmd_bench}
+    try:
+        return handlers[args.command](args)
+    except ConfigError as e:
+        print(f"hydrowalk: error: {e}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,1 @@
+"""Controller blocks: each a LeafSystem with its config dataclass beside it."""

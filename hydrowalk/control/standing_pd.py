@@ -1,0 +1,113 @@
+"""``!StandingPd``: hold a named pose with joint PD and torque limits."""
+
+import dataclasses
+
+import numpy as np
+from pydrake.systems.framework import BasicVector, Context, LeafSystem
+
+from hydrowalk.build_context import BuildContext
+from hydrowalk.control.rotations import rotation_log, rpy_to_matrix
+from hydrowalk.errors import ConfigError
+from hydrowalk.model.plant import CharacterModel
+from hydrowalk.model.poses import POSES, pose_positions
+from hydrowalk.registry import REGISTRY
+
+DEFAULT_GAINS: dict[str, list[float]] = {
+    "pelvis_torso": [500.0, 50.0],
+    "torso_head": [200.0, 20.0],
+    "shoulder": [100.0, 10.0],
+    "elbow": [30.0, 3.0],
+    "hip": [1000.0, 100.0],
+    "knee": [1000.0, 100.0],
+    # Two ankles must out-stiffen the whole body's gravity toppling stiffness
+    # (m g h ~ 720 N m/rad) by a wide margin; kd stays small so a lifted foot
+    # (about 0.01 kg m^2 about the ankle) remains stable at dt 5e-4.
+    "ankle": [2000.0, 8.0],
+    "toe": [50.0, 0.5],
+}
+
+
+@dataclasses.dataclass
+class StandingPd:
+    """Hold a named pose with joint-space PD and the character's torque limits."""
+
+    pose: str = "standing"
+    """Pose to hold (hydrowalk.model.poses): standing."""
+    gains: dict[str, list[float]] = dataclasses.field(default_factory=lambda: {k: list(v) for k, v in DEFAULT_GAINS.items()})
+    """[kp, kd] per joint, keyed by joint name or by name without the l_/r_ side [N m/rad, N m s/rad]."""
+
+
+class StandingPdController(LeafSystem):
+    """Joint PD towards a fixed pose, clamped to the effort limits.
+
+    Ball joints use the rotation error log(R_target R^T) in the joint frame and the
+    relative angular velocity (Drake's BallRpyJoint velocities); 1- and 2-DOF joints
+    a plain per-coordinate PD.
+
+    .. pydrake_system::
+
+        name: StandingPdController
+        input_ports:
+        - state
+        output_ports:
+        - applied_generalized_force
+    """
+
+    def __init__(self, plant, model: CharacterModel, config: StandingPd, where: str = "StandingPd") -> None:
+        super().__init__()
+        if config.pose not in POSES:
+            raise ConfigError(f"{where}.pose: {config.pose!r}; allowed: {', '.join(POSES)}")
+        self._nq = plant.num_positions()
+        self._nv = plant.num_velocities()
+        q_target = pose_positions(plant, model, config.pose)
+        ball_q, ball_v, scalar_q, scalar_v = [], [], [], []
+        ball_gains, scalar_gains = [], []
+        for spec in model.spec.joints:
+            key = spec.name if spec.name in config.gains else spec.name.removeprefix("l_").removeprefix("r_")
+            if key not in config.gains:
+                raise ConfigError(f"{where}.gains: no gains for joint {spec.name!r}; give [kp, kd] under {spec.name!r} or {key!r}")
+            kp_kd = config.gains[key]
+            if len(kp_kd) != 2 or min(kp_kd) < 0:
+                raise ConfigError(f"{where}.gains.{key}: {kp_kd!r} must be [kp, kd] with both >= 0")
+            qs, vs = model.position_slice(spec.name), model.velocity_slice(spec.name)
+            if spec.type == "ball":
+                ball_q.append(list(range(qs.start, qs.stop)))
+                ball_v.append(list(range(vs.start, vs.stop)))
+                ball_gains.append(kp_kd)
+            else:
+                scalar_q.extend(range(qs.start, qs.stop))
+                scalar_v.extend(range(vs.start, vs.stop))
+                scalar_gains.extend([kp_kd] * (qs.stop - qs.start))
+        self._ball_q = np.array(ball_q, dtype=int)
+        self._ball_v = np.array(ball_v, dtype=int)
+        self._scalar_q = np.array(scalar_q, dtype=int)
+        self._scalar_v = np.array(scalar_v, dtype=int)
+        bg = np.array(ball_gains, float).reshape(-1, 2)
+        sg = np.array(scalar_gains, float).reshape(-1, 2)
+        self._ball_kp, self._ball_kd = bg[:, 0:1], bg[:, 1:2]
+        self._scalar_kp, self._scalar_kd = sg[:, 0], sg[:, 1]
+        self._R_target = rpy_to_matrix(q_target[self._ball_q]) if len(ball_q) else np.zeros((0, 3, 3))
+        self._scalar_target = q_target[self._scalar_q]
+        self._limits = model.effort_limits(self._nv)
+        self._state = self.DeclareVectorInputPort("state", self._nq + self._nv)
+        self.DeclareVectorOutputPort(
+            "applied_generalized_force", self._nv, self._calc, prerequisites_of_calc={self._state.ticket()}
+        )
+
+    def _calc(self, context: Context, output: BasicVector) -> None:
+        x = self._state.Eval(context)
+        q, v = x[: self._nq], x[self._nq :]
+        tau = np.zeros(self._nv)
+        if len(self._ball_q):
+            R = rpy_to_matrix(q[self._ball_q])
+            error = rotation_log(self._R_target @ np.transpose(R, (0, 2, 1)))
+            tau[self._ball_v] = self._ball_kp * error - self._ball_kd * v[self._ball_v]
+        tau[self._scalar_v] = self._scalar_kp * (self._scalar_target - q[self._scalar_q]) - self._scalar_kd * v[self._scalar_v]
+        output.SetFromVector(np.clip(tau, -self._limits, self._limits))
+
+
+def make_standing_pd(config: StandingPd, ctx: BuildContext) -> StandingPdController:
+    return StandingPdController(ctx.plant, ctx.model, config, f"{ctx.source}: blocks.{ctx.slot}")
+
+
+REGISTRY.add(StandingPd, make_standing_pd)

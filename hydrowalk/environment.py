@@ -1,0 +1,100 @@
+"""Environment files (``environments/*.yaml``): the ground, the pool, the liquid."""
+
+import dataclasses
+import math
+from pathlib import Path
+
+from hydrowalk.errors import ConfigError
+from hydrowalk.liquid.medium import Liquid
+from hydrowalk.yaml_io import load_typed_file
+
+
+@dataclasses.dataclass
+class Ground:
+    """The flat floor at z = 0."""
+
+    friction: float = 0.8
+    """Coulomb friction coefficient (static = dynamic) [-]."""
+    size: list[float] = dataclasses.field(default_factory=lambda: [60.0, 20.0])
+    """Drawn extent of the floor along x and y [m] (the contact half-space is infinite)."""
+    color: list[float] = dataclasses.field(default_factory=lambda: [0.55, 0.55, 0.5, 1.0])
+    """RGBA of the floor."""
+
+
+@dataclasses.dataclass
+class Pool:
+    """Visible pool walls around the liquid (they collide with the character and balls)."""
+
+    enabled: bool = False
+    """Draw and collide the pool walls."""
+    x_range: list[float] = dataclasses.field(default_factory=lambda: [-2.0, 40.0])
+    """Extent of the pool along world x [m]."""
+    width: float = 4.0
+    """Inner width of the pool along world y, centred on y = 0 [m]."""
+    wall_height: float = 1.4
+    """Height of the walls above the floor [m]."""
+    wall_thickness: float = 0.1
+    """Wall thickness [m]."""
+
+
+@dataclasses.dataclass
+class Environment:
+    """Everything around the character."""
+
+    name: str = ""
+    """Short name, shown in metrics."""
+    description: str = ""
+    """One line for people."""
+    ground: Ground = dataclasses.field(default_factory=Ground)
+    """The floor."""
+    pool: Pool = dataclasses.field(default_factory=Pool)
+    """Pool walls."""
+    liquid: Liquid = dataclasses.field(default_factory=Liquid)
+    """The liquid (height 0 = dry ground)."""
+
+
+def validate_environment(env: Environment, where: str) -> None:
+    """Raise ConfigError (one line: file, key, allowed values) for impossible values."""
+    liq = env.liquid
+
+    def check(key: str, value: float | None, low: float = 0.0) -> None:
+        if value is None:
+            return
+        if not isinstance(value, (int, float)) or math.isnan(value) or math.isinf(value):
+            raise ConfigError(f"{where}: {key}: {value!r} is not a finite number")
+        if value < low:
+            raise ConfigError(f"{where}: {key}: {value} must be >= {low}")
+
+    check("ground.friction", env.ground.friction)
+    check("liquid.height", liq.height)
+    check("liquid.density", liq.density)
+    check("liquid.viscosity", liq.viscosity)
+    if len(liq.current) != 3 or any(math.isnan(c) or math.isinf(c) for c in liq.current):
+        raise ConfigError(f"{where}: liquid.current: {liq.current!r} must be three finite numbers [m/s]")
+    last_x = -math.inf
+    for i, knot in enumerate(liq.profile):
+        if len(knot) != 2:
+            raise ConfigError(f"{where}: liquid.profile[{i}]: {knot!r} must be [x, height]")
+        check(f"liquid.profile[{i}].x", knot[0], -math.inf)
+        check(f"liquid.profile[{i}].height", knot[1])
+        if knot[0] <= last_x:
+            raise ConfigError(f"{where}: liquid.profile[{i}]: x = {knot[0]} must be greater than the previous knot's x = {last_x}")
+        last_x = knot[0]
+    last_t = -math.inf
+    for i, change in enumerate(liq.schedule):
+        check(f"liquid.schedule[{i}].time", change.time)
+        if change.time < last_t:
+            raise ConfigError(f"{where}: liquid.schedule[{i}].time: {change.time} comes before the previous change at {last_t}; list changes in time order")
+        last_t = change.time
+        check(f"liquid.schedule[{i}].height", change.height)
+        check(f"liquid.schedule[{i}].density", change.density)
+        check(f"liquid.schedule[{i}].viscosity", change.viscosity)
+    if env.pool.enabled:
+        check("pool.width", env.pool.width)
+        check("pool.wall_height", env.pool.wall_height)
+
+
+def load_environment(path: Path | str, overlay: str | None = None) -> Environment:
+    env = load_typed_file(Environment, Path(path), overlay)
+    validate_environment(env, str(path))
+    return env

@@ -1,0 +1,140 @@
+"""Solid primitives in a body frame, shared by the model, the visuals and the liquid.
+
+Each shape is a typed YAML node (``!Sphere {...}``) so a character file lists a
+body's volume as ``volume: [!Capsule {a: [...], b: [...], radius: 0.05}]``.
+All lengths are metres, expressed in the body frame (origin at the body's COM,
+Drake axes: x forward, y left, z up in the zero pose).
+"""
+
+
+import dataclasses
+import math
+from typing import Union
+
+import numpy as np
+
+
+@dataclasses.dataclass
+class Sphere:
+    center: list[float] = dataclasses.field(default_factory=lambda: [0.0, 0.0, 0.0])
+    """Centre in the body frame [m]."""
+    radius: float = 0.05
+    """Radius [m]."""
+
+    def volume(self) -> float:
+        return 4.0 / 3.0 * math.pi * self.radius**3
+
+
+@dataclasses.dataclass
+class Capsule:
+    a: list[float] = dataclasses.field(default_factory=lambda: [0.0, 0.0, 0.0])
+    """First end point of the axis segment in the body frame [m]."""
+    b: list[float] = dataclasses.field(default_factory=lambda: [0.0, 0.0, -0.1])
+    """Second end point of the axis segment in the body frame [m]."""
+    radius: float = 0.05
+    """Radius of the cylinder and of the two hemispherical caps [m]."""
+
+    def length(self) -> float:
+        return float(np.linalg.norm(np.subtract(self.b, self.a)))
+
+    def volume(self) -> float:
+        r = self.radius
+        return math.pi * r * r * self.length() + 4.0 / 3.0 * math.pi * r**3
+
+
+@dataclasses.dataclass
+class Cylinder:
+    a: list[float] = dataclasses.field(default_factory=lambda: [0.0, 0.0, 0.0])
+    """Centre of the first flat face in the body frame [m]."""
+    b: list[float] = dataclasses.field(default_factory=lambda: [0.0, 0.0, -0.1])
+    """Centre of the second flat face in the body frame [m]."""
+    radius: float = 0.05
+    """Radius [m]."""
+
+    def length(self) -> float:
+        return float(np.linalg.norm(np.subtract(self.b, self.a)))
+
+    def volume(self) -> float:
+        return math.pi * self.radius**2 * self.length()
+
+
+@dataclasses.dataclass
+class Box:
+    center: list[float] = dataclasses.field(default_factory=lambda: [0.0, 0.0, 0.0])
+    """Centre in the body frame [m]."""
+    size: list[float] = dataclasses.field(default_factory=lambda: [0.1, 0.1, 0.1])
+    """Full edge lengths along the box's own x, y, z axes [m]."""
+    rpy: list[float] = dataclasses.field(default_factory=lambda: [0.0, 0.0, 0.0])
+    """Orientation of the box axes in the body frame, roll-pitch-yaw [rad]."""
+
+    def volume(self) -> float:
+        return float(np.prod(self.size))
+
+
+@dataclasses.dataclass
+class Ellipsoid:
+    center: list[float] = dataclasses.field(default_factory=lambda: [0.0, 0.0, 0.0])
+    """Centre in the body frame [m]."""
+    radii: list[float] = dataclasses.field(default_factory=lambda: [0.1, 0.1, 0.1])
+    """Semi-axes along the ellipsoid's own x, y, z axes [m]."""
+    rpy: list[float] = dataclasses.field(default_factory=lambda: [0.0, 0.0, 0.0])
+    """Orientation of the ellipsoid axes in the body frame, roll-pitch-yaw [rad]."""
+
+    def volume(self) -> float:
+        return 4.0 / 3.0 * math.pi * float(np.prod(self.radii))
+
+
+Shape = Union[Sphere, Capsule, Cylinder, Box, Ellipsoid]
+SHAPE_TYPES: tuple[type, ...] = (Sphere, Capsule, Cylinder, Box, Ellipsoid)
+
+
+def rotation_from_rpy(rpy: list[float]) -> np.ndarray:
+    """R = Rz(yaw) Ry(pitch) Rx(roll), the convention of Drake's RollPitchYaw."""
+    r, p, y = rpy
+    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
+    return np.array(
+        [
+            [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+            [-sp, cp * sr, cp * cr],
+        ]
+    )
+
+
+def contains(shape: Shape, points: np.ndarray) -> np.ndarray:
+    """Boolean mask of which points (N x 3, body frame) lie inside ``shape``."""
+    p = np.asarray(points, dtype=float)
+    if isinstance(shape, Sphere):
+        return np.sum((p - shape.center) ** 2, axis=1) <= shape.radius**2
+    if isinstance(shape, (Capsule, Cylinder)):
+        a, b = np.asarray(shape.a, float), np.asarray(shape.b, float)
+        axis = b - a
+        length2 = float(axis @ axis)
+        t = (p - a) @ axis / length2
+        if isinstance(shape, Capsule):
+            closest = a + np.clip(t, 0.0, 1.0)[:, None] * axis
+            return np.sum((p - closest) ** 2, axis=1) <= shape.radius**2
+        radial = p - (a + t[:, None] * axis)
+        return (t >= 0.0) & (t <= 1.0) & (np.sum(radial**2, axis=1) <= shape.radius**2)
+    if isinstance(shape, Box):
+        local = (p - shape.center) @ rotation_from_rpy(shape.rpy)
+        return np.all(np.abs(local) <= 0.5 * np.asarray(shape.size), axis=1)
+    if isinstance(shape, Ellipsoid):
+        local = (p - shape.center) @ rotation_from_rpy(shape.rpy)
+        return np.sum((local / np.asarray(shape.radii)) ** 2, axis=1) <= 1.0
+    raise TypeError(f"unknown shape {type(shape).__name__}")
+
+
+def bounding_radius(shape: Shape) -> tuple[np.ndarray, float]:
+    """A sphere (centre, radius) in the body frame that encloses ``shape``."""
+    if isinstance(shape, Sphere):
+        return np.asarray(shape.center, float), shape.radius
+    if isinstance(shape, (Capsule, Cylinder)):
+        a, b = np.asarray(shape.a, float), np.asarray(shape.b, float)
+        half = 0.5 * np.linalg.norm(b - a)
+        return 0.5 * (a + b), float(half + shape.radius if isinstance(shape, Capsule) else math.hypot(half, shape.radius))
+    if isinstance(shape, Box):
+        return np.asarray(shape.center, float), 0.5 * float(np.linalg.norm(shape.size))
+    if isinstance(shape, Ellipsoid):
+        return np.asarray(shape.center, float), float(max(shape.radii))
+    raise TypeError(f"unknown shape {type(shape).__name__}")

@@ -1,0 +1,1 @@
+"""Hydrodynamics for partially immersed multibody systems (paper section 4)."""

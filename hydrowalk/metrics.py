@@ -1,0 +1,84 @@
+"""Run metrics from telemetry arrays: pure functions, unit-tested on synthetic logs."""
+
+import math
+
+import numpy as np
+
+from hydrowalk.scenario import Target
+from hydrowalk.targets import target_at
+
+FOOT_REST_HEIGHT = 0.033
+"""Height of a foot's COM above the floor when it rests flat (Bip sole offset) [m]."""
+
+
+def character_frame_velocity(com_velocity: np.ndarray, heading: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Sagittal and coronal components of world COM velocities given pelvis yaw."""
+    c, s = np.cos(heading), np.sin(heading)
+    vx, vy = com_velocity[:, 0], com_velocity[:, 1]
+    return c * vx + s * vy, -s * vx + c * vy
+
+
+def second_half(time: np.ndarray) -> np.ndarray:
+    """Mask of samples in the second half of the simulated span."""
+    if time.size == 0:
+        return np.zeros(0, dtype=bool)
+    mid = time[0] + 0.5 * (time[-1] - time[0])
+    return time >= mid
+
+
+def speed_errors(time: np.ndarray, com_velocity: np.ndarray, heading: np.ndarray, target: Target) -> dict[str, float]:
+    """Mean character-frame COM speeds over the second half and their error against the targets in force."""
+    if time.size < 2:
+        return {"mean_sagittal_speed": math.nan, "sagittal_speed_error": math.nan, "mean_coronal_speed": math.nan, "coronal_speed_error": math.nan}
+    sag, cor = character_frame_velocity(com_velocity, heading)
+    mask = second_half(time)
+    targets = np.array([target_at(target, t) for t in time[mask]])
+    return {
+        "mean_sagittal_speed": float(np.mean(sag[mask])),
+        "sagittal_speed_error": float(abs(np.mean(sag[mask] - targets[:, 0]))),
+        "mean_coronal_speed": float(np.mean(cor[mask])),
+        "coronal_speed_error": float(abs(np.mean(cor[mask] - targets[:, 1]))),
+    }
+
+
+def energy(torques: np.ndarray | None, period: float) -> float:
+    """Sum over samples of ||tau|| * period [N m s]."""
+    if torques is None or len(torques) == 0:
+        return 0.0
+    return float(np.sum(np.linalg.norm(torques, axis=1)) * period)
+
+
+def count_rising_edges(flag: np.ndarray | None) -> int:
+    if flag is None or len(flag) == 0:
+        return 0
+    f = np.asarray(flag).reshape(len(flag), -1)[:, 0] > 0.5
+    return int(np.count_nonzero(f[1:] & ~f[:-1]) + (1 if f[0] else 0))
+
+
+def foot_strikes(gait_phase: np.ndarray | None) -> int:
+    """Number of stance swaps, from the logged step index (gait_phase[:, 2])."""
+    if gait_phase is None or len(gait_phase) == 0:
+        return 0
+    steps = np.asarray(gait_phase)[:, 2]
+    return int(steps[-1] - steps[0])
+
+
+def max_swing_foot_height(feet: np.ndarray | None) -> float:
+    """Highest lift of either foot's COM above its resting height [m]."""
+    if feet is None or len(feet) == 0:
+        return 0.0
+    return float(max(0.0, np.max(feet[:, :, 2]) - FOOT_REST_HEIGHT))
+
+
+def compute_metrics(logs: dict[str, np.ndarray], target: Target, period: float) -> dict[str, float | int]:
+    time = logs.get("time", np.zeros(0))
+    out: dict[str, float | int] = {}
+    out.update(speed_errors(time, logs.get("com_velocity", np.zeros((0, 3))), logs.get("heading", np.zeros(0)), target))
+    out["foot_strikes"] = foot_strikes(logs.get("gait_phase"))
+    out["recovery_steps"] = count_rising_edges(logs.get("recovery"))
+    out["max_swing_foot_height"] = max_swing_foot_height(logs.get("feet"))
+    out["energy"] = energy(logs.get("applied_generalized_force"), period)
+    com = logs.get("com")
+    out["lateral_drift"] = float(com[-1, 1] - com[0, 1]) if com is not None and len(com) else 0.0
+    out["distance"] = float(com[-1, 0] - com[0, 0]) if com is not None and len(com) else 0.0
+    return out

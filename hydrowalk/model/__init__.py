@@ -1,0 +1,1 @@
+"""The humanoid: its description file, the MultibodyPlant built from it, and its poses."""

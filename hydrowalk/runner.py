@@ -1,0 +1,146 @@
+"""Run a scenario: build, simulate with progress, collect metrics, never a traceback."""
+
+import dataclasses
+import math
+import sys
+import time as wallclock
+from importlib.metadata import PackageNotFoundError, version
+from pathlib import Path
+
+import numpy as np
+from pydrake.geometry import Meshcat
+from pydrake.systems.analysis import Simulator
+
+import hydrowalk
+from hydrowalk.builder import BuiltDiagram, build_diagram
+from hydrowalk.environment import Environment
+from hydrowalk.metrics import compute_metrics
+from hydrowalk.model.poses import set_start_state
+from hydrowalk.scenario import Scenario
+
+
+@dataclasses.dataclass
+class RunResult:
+    metrics: dict
+    logs: dict[str, np.ndarray]
+    built: BuiltDiagram
+
+
+def drake_version() -> str:
+    try:
+        return version("drake")
+    except PackageNotFoundError:
+        return "unknown"
+
+
+def environment_height(env: Environment) -> float:
+    liquid = env.liquid
+    return float(max((k[1] for k in liquid.profile), default=liquid.height)) if liquid.profile else float(liquid.height)
+
+
+def run_scenario(
+    scenario: Scenario,
+    environment: Environment,
+    meshcat: Meshcat | None = None,
+    record: bool = False,
+    progress: bool = True,
+    built: BuiltDiagram | None = None,
+) -> RunResult:
+    """Simulate ``scenario`` for its duration (or until a fall) and return metrics and logs."""
+    built = built or build_diagram(scenario, environment, meshcat)
+    simulator = Simulator(built.diagram)
+    context = simulator.get_mutable_context()
+    plant_context = built.plant.GetMyMutableContextFromRoot(context)
+    start = scenario.start
+    set_start_state(built.plant, plant_context, built.model, start.pose, start.x, start.sagittal_velocity, start.joint_noise, scenario.seed)
+    built.telemetry.reset()
+    visualizer = _visualizer(built)
+    if record and visualizer is not None:
+        visualizer.StartRecording(False)
+    status, reason, fall_time = "ok", "", None
+    wall = 0.0
+    bar = _progress_bar(scenario.duration, progress)
+    try:
+        simulator.Initialize()
+        chunk = 0.25
+        t0 = wallclock.perf_counter()
+        while context.get_time() < scenario.duration - 1e-9:
+            target = min(context.get_time() + chunk, scenario.duration)
+            sim_status = simulator.AdvanceTo(target)
+            if bar is not None:
+                elapsed = wallclock.perf_counter() - t0
+                bar.update(context.get_time() - bar.n)
+                bar.set_postfix_str(f"{context.get_time() / max(elapsed, 1e-9):.2f}x real time")
+            if sim_status.reason() == sim_status.ReturnReason.kReachedTerminationCondition:
+                break
+        wall = wallclock.perf_counter() - t0
+    except (RuntimeError, ValueError, FloatingPointError) as e:
+        wall = wallclock.perf_counter() - t0 if "t0" in locals() else 0.0
+        message = str(e).splitlines()[0] if str(e) else type(e).__name__
+        status, reason = "diverged", f"simulation failed: {message}"
+        fall_time = context.get_time()
+    finally:
+        if bar is not None:
+            bar.close()
+    if status == "ok" and built.telemetry.status.status != "ok":
+        status, reason, fall_time = built.telemetry.status.status, built.telemetry.status.reason, built.telemetry.status.time
+    if record and visualizer is not None:
+        visualizer.StopRecording()
+        visualizer.PublishRecording()
+    logs = built.telemetry.arrays()
+    sim_time = float(context.get_time())
+    metrics: dict = {
+        "status": status,
+        "fell": status == "fell",
+        "fall_time": fall_time if status != "ok" else None,
+        "reason": reason,
+        "sim_time": sim_time,
+        "wall_time": wall,
+        "real_time_factor": sim_time / wall if wall > 0 else math.nan,
+        "target_sagittal_speed": scenario.target.sagittal_speed,
+        "target_coronal_speed": scenario.target.coronal_speed,
+    }
+    metrics.update(compute_metrics(logs, scenario.target, scenario.fall.check_period))
+    liquid = environment.liquid
+    metrics.update(
+        {
+            "water_height": environment_height(environment),
+            "density": liquid.density,
+            "viscosity": liquid.viscosity,
+            "environment": environment.name,
+            "diagram": scenario.name or Path(getattr(scenario, "source", "")).stem,
+            "seed": scenario.seed,
+            "duration": scenario.duration,
+            "time_step": scenario.plant.time_step,
+            "hydrowalk_version": hydrowalk.__version__,
+            "drake_version": drake_version(),
+        }
+    )
+    order = ["status", "fell", "fall_time"]
+    metrics = {k: _jsonable(metrics[k]) for k in order + [k for k in metrics if k not in order]}
+    return RunResult(metrics, logs, built)
+
+
+def _jsonable(v):
+    if isinstance(v, (np.floating, np.integer)):
+        v = v.item()
+    if isinstance(v, float) and (math.isnan(v) or math.isinf(v)):
+        return None
+    return v
+
+
+def _visualizer(built: BuiltDiagram):
+    from pydrake.geometry import MeshcatVisualizer
+
+    for system in built.diagram.GetSystems():
+        if isinstance(system, MeshcatVisualizer):
+            return system
+    return None
+
+
+def _progress_bar(duration: float, enabled: bool):
+    if not enabled or duration < 3.0:
+        return None
+    from tqdm import tqdm
+
+    return tqdm(total=duration, unit="s sim", file=sys.stderr, mininterval=1.0, bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} s {postfix}")

@@ -1,0 +1,239 @@
+"""Diagram files (``diagrams/*.yaml``): the typed ``Scenario`` a user runs.
+
+A scenario names its environment and reference controllers, the run's duration,
+targets, plant settings, seed and start state, and one block per slot, chosen by tag::
+
+    environment: water_0.5
+    duration: 10.0
+    blocks:
+      controller: !StandingPd {}
+      liquid: !LiquidForces {element_size: 0.02}
+
+The block union is built from the registry at load time, so blocks from outside
+packages (entry-point group ``hydrowalk.blocks``) are accepted like built-in ones.
+"""
+
+import dataclasses
+import functools
+import typing
+from pathlib import Path
+from typing import Optional
+
+from hydrowalk.errors import ConfigError
+from hydrowalk.registry import REGISTRY
+from hydrowalk.yaml_io import Tagged, load_typed, merge, parse_yaml, read_yaml_file
+
+PACKAGE_DIR = Path(__file__).resolve().parent
+RESOURCE_DIRS = ("diagrams", "environments", "controllers")
+
+
+@dataclasses.dataclass
+class TargetChange:
+    """A step change of the targets at a given simulated time."""
+
+    time: float = 0.0
+    """When the change takes effect [s]."""
+    sagittal_speed: Optional[float] = None
+    """New forward COM speed target [m/s]; unchanged when null."""
+    coronal_speed: Optional[float] = None
+    """New sideways COM speed target, +y = left [m/s]; unchanged when null."""
+    step_width: Optional[float] = None
+    """New step width [m]; unchanged when null."""
+
+
+@dataclasses.dataclass
+class Target:
+    """What the controller is asked to do."""
+
+    sagittal_speed: float = 0.6
+    """Forward COM speed in the character frame [m/s]."""
+    coronal_speed: float = 0.0
+    """Sideways COM speed in the character frame, +y = left [m/s]."""
+    step_width: float = 0.1
+    """Lateral distance between the feet [m]."""
+    schedule: list[TargetChange] = dataclasses.field(default_factory=list)
+    """Step changes over time, in time order."""
+
+
+@dataclasses.dataclass
+class PlantSettings:
+    """The MultibodyPlant's discrete solver and contact."""
+
+    time_step: float = 5e-4
+    """Plant time step [s] (the paper: 5e-4)."""
+    contact_model: str = "point"
+    """Drake contact model: point, hydroelastic, hydroelastic_with_fallback."""
+    discrete_contact_approximation: str = "lagged"
+    """Drake discrete contact approximation: lagged, sap, similar."""
+    penetration_allowance: float = 1e-3
+    """Point contact stiffness is chosen so the resting character sinks about this much [m]."""
+    stiction_tolerance: float = 1e-4
+    """Regularised friction: slip speed below which contact sticks [m/s]."""
+
+
+@dataclasses.dataclass
+class Start:
+    """The initial state."""
+
+    pose: str = "standing"
+    """Named start pose of the character (see hydrowalk.model.poses): standing."""
+    x: float = 0.0
+    """Initial pelvis position along world x [m]."""
+    sagittal_velocity: float = 0.0
+    """Initial forward velocity of every body [m/s] (0 = start from rest)."""
+    joint_noise: float = 0.005
+    """Standard deviation of a seeded perturbation of every joint angle [rad]."""
+
+
+@dataclasses.dataclass
+class FallDetection:
+    """When a run counts as fallen and stops."""
+
+    pelvis_height: float = 0.55
+    """The pelvis origin below this height above the floor means fallen [m]."""
+    check_period: float = 0.01
+    """How often fall, divergence and logs are sampled [s]."""
+
+
+@dataclasses.dataclass
+class Scenario:
+    """One runnable diagram: blocks, environment, targets and run settings."""
+
+    name: str = ""
+    """Short name, shown in metrics and diagram graphs."""
+    description: str = ""
+    """One line for people."""
+    environment: str = "dry"
+    """Environment file: a name in environments/ (``water_0.5``) or a path relative to this file."""
+    controllers: list[str] = dataclasses.field(default_factory=list)
+    """Reference controller files: names in controllers/ or paths relative to this file."""
+    duration: float = 10.0
+    """Simulated time [s]."""
+    seed: int = 0
+    """Seed of every random choice (start-state perturbation); same seed, same result."""
+    target: Target = dataclasses.field(default_factory=Target)
+    """Targets for the controller."""
+    plant: PlantSettings = dataclasses.field(default_factory=PlantSettings)
+    """Plant settings."""
+    start: Start = dataclasses.field(default_factory=Start)
+    """Initial state."""
+    fall: FallDetection = dataclasses.field(default_factory=FallDetection)
+    """Fall detection and logging period."""
+    blocks: dict[str, object] = dataclasses.field(default_factory=dict)
+    """Slot name -> block config chosen by tag (``!StandingPd {...}``); see ``hydrowalk blocks``."""
+
+
+@dataclasses.dataclass
+class _NoBlock:
+    """Placeholder that keeps the block type a Union (so tags parse) when only one block type is registered."""
+
+
+@functools.cache
+def _scenario_schema(config_types: tuple[type, ...]) -> type:
+    options = config_types if len(config_types) > 1 else (*config_types, _NoBlock)
+    union = typing.Union[options]  # noqa: UP007
+    return dataclasses.make_dataclass(
+        "Scenario",
+        [("blocks", dict[str, union], dataclasses.field(default_factory=dict))],
+        bases=(Scenario,),
+        namespace={"__doc__": Scenario.__doc__, "__module__": __name__},
+    )
+
+
+def resolve_resource(name: str, kind: str, relative_to: Path | None = None) -> Path:
+    """Find ``name`` of ``kind`` (diagrams, environments, controllers).
+
+    A path that exists (absolute, relative to cwd, or relative to ``relative_to``) wins;
+    otherwise ``<kind>/<name>.yaml`` is looked up next to the referencing file, in the
+    checkout's top-level folder, then in the installed package's data.
+    """
+    candidates: list[Path] = []
+    p = Path(name)
+    candidates.append(p)
+    if relative_to is not None:
+        candidates.append(relative_to / p)
+    stem = name if name.endswith(".yaml") else f"{name}.yaml"
+    if relative_to is not None:
+        candidates.append(relative_to.parent / kind / stem)
+    candidates.append(Path.cwd() / kind / stem)
+    candidates.append(PACKAGE_DIR.parent / kind / stem)
+    candidates.append(PACKAGE_DIR / "data" / kind / stem)
+    for c in candidates:
+        if c.is_file():
+            return c
+    available = sorted(f.stem for f in list_resources(kind))
+    raise ConfigError(f"{kind}: no file {name!r}; available {kind}: {', '.join(available) or 'none'}")
+
+
+def list_resources(kind: str) -> list[Path]:
+    seen: dict[str, Path] = {}
+    for base in (PACKAGE_DIR / "data" / kind, PACKAGE_DIR.parent / kind, Path.cwd() / kind):
+        if base.is_dir():
+            for f in sorted(base.glob("*.yaml")):
+                seen[f.stem] = f
+    return sorted(seen.values(), key=lambda f: f.stem)
+
+
+def load_scenario(path: Path | str, overlays: list[str] | None = None) -> Scenario:
+    """Load a diagram file with optional YAML overlay strings, validated."""
+    path = resolve_resource(str(path), "diagrams")
+    data = read_yaml_file(path)
+    for i, text in enumerate(overlays or []):
+        extra = parse_yaml(text, f"--set {text!r}")
+        if extra is not None and not isinstance(extra, dict):
+            raise ConfigError(f"--set {text!r}: must be a YAML mapping such as 'duration: 5'")
+        data = merge(data, extra or {})
+    blocks = data.get("blocks", {}) if isinstance(data, dict) else {}
+    if isinstance(blocks, dict):
+        for slot, node in blocks.items():
+            if isinstance(node, Tagged):
+                if node.tag not in REGISTRY.tags():
+                    raise ConfigError(f"{path}: blocks.{slot}: unknown block tag !{node.tag}; known tags: {', '.join('!' + t for t in REGISTRY.tags())}")
+            elif node is not None:
+                raise ConfigError(f"{path}: blocks.{slot}: needs a block tag such as '!StandingPd {{}}'; known tags: {', '.join('!' + t for t in REGISTRY.tags())}")
+    schema = _scenario_schema(REGISTRY.config_types())
+    scenario = load_typed(schema, data, str(path))
+    scenario.source = str(path)  # type: ignore[attr-defined]
+    validate_scenario(scenario, str(path))
+    return scenario
+
+
+def validate_scenario(s: Scenario, where: str) -> None:
+    import math
+
+    def finite(key: str, v: float, low: float = -math.inf, high: float = math.inf) -> None:
+        if math.isnan(v) or math.isinf(v) or not low <= v <= high:
+            raise ConfigError(f"{where}: {key}: {v} must be a finite number in [{low}, {high}]")
+
+    finite("duration", s.duration, 0.0, 1e5)
+    finite("plant.time_step", s.plant.time_step, 1e-5, 0.01)
+    finite("plant.penetration_allowance", s.plant.penetration_allowance, 1e-6, 0.1)
+    finite("target.sagittal_speed", s.target.sagittal_speed, -3.0, 3.0)
+    finite("target.coronal_speed", s.target.coronal_speed, -3.0, 3.0)
+    finite("target.step_width", s.target.step_width, 0.0, 0.6)
+    finite("start.joint_noise", s.start.joint_noise, 0.0, 0.2)
+    finite("fall.check_period", s.fall.check_period, 1e-4, 1.0)
+    models = ("point", "hydroelastic", "hydroelastic_with_fallback")
+    if s.plant.contact_model not in models:
+        raise ConfigError(f"{where}: plant.contact_model: {s.plant.contact_model!r}; allowed: {', '.join(models)}")
+    approximations = ("lagged", "sap", "similar")
+    if s.plant.discrete_contact_approximation not in approximations:
+        raise ConfigError(f"{where}: plant.discrete_contact_approximation: {s.plant.discrete_contact_approximation!r}; allowed: {', '.join(approximations)}")
+    from hydrowalk.model.poses import POSES
+
+    if s.start.pose not in POSES:
+        raise ConfigError(f"{where}: start.pose: {s.start.pose!r}; allowed: {', '.join(POSES)}")
+    last = -math.inf
+    for i, c in enumerate(s.target.schedule):
+        finite(f"target.schedule[{i}].time", c.time, 0.0)
+        if c.time < last:
+            raise ConfigError(f"{where}: target.schedule[{i}].time: {c.time} comes before {last}; list changes in time order")
+        last = c.time
+        for key in ("sagittal_speed", "coronal_speed"):
+            v = getattr(c, key)
+            if v is not None:
+                finite(f"target.schedule[{i}].{key}", v, -3.0, 3.0)
+        if c.step_width is not None:
+            finite(f"target.schedule[{i}].step_width", c.step_width, 0.0, 0.6)
+    if not s.blocks:
+        raise ConfigError(f"{where}: blocks: no blocks; add at least a controller, e.g. 'blocks: {{controller: !StandingPd {{}}}}'")

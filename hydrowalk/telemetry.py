@@ -1,0 +1,140 @@
+"""``Telemetry``: samples the run for metrics and plots, and ends it on a fall.
+
+Every ``period`` seconds it reads the plant state and whatever optional signals the
+diagram provides, appends one row per channel, and checks the run: a NaN or
+infinite state, or a ball joint near its singular pitch, ends the run as
+``diverged``; the pelvis below the fall height, or a body other than the feet
+touching the ground, ends it as ``fell``. It stops the simulation by returning
+``EventStatus.ReachedTermination`` from its publish event.
+"""
+
+import dataclasses
+import math
+
+import numpy as np
+from pydrake.multibody.plant import ContactResults, MultibodyPlant
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import Context, EventStatus, LeafSystem
+
+from hydrowalk.model.plant import CharacterModel
+
+SINGULAR_PITCH_MARGIN = 0.15
+"""A ball joint's |pitch| above pi/2 minus this margin counts as diverged [rad]."""
+
+OPTIONAL_VECTOR_INPUTS: dict[str, str] = {
+    "applied_generalized_force": "joint torques sent to the plant [N m]",
+    "buoyancy_force": "per-body buoyancy, world frame [N]",
+    "drag_force": "per-body drag, world frame [N]",
+    "drag_power": "total drag power [W]",
+    "surface_height_at_root": "liquid height under the pelvis [m]",
+    "target": "targets: sagittal speed, coronal speed, step width [m/s, m/s, m]",
+    "gait_phase": "stance (0 left, 1 right), phase, step index, step event",
+    "recovery": "1 while a recovery step is running",
+}
+
+
+@dataclasses.dataclass
+class RunStatus:
+    status: str = "ok"
+    """ok, fell, diverged or error."""
+    reason: str = ""
+    time: float | None = None
+    """When the run ended early [s]."""
+
+
+class Telemetry(LeafSystem):
+    """Logs and fall detection.
+
+    .. pydrake_system::
+
+        name: Telemetry
+        input_ports:
+        - state
+        - contact_results
+        - applied_generalized_force (optional)
+        - buoyancy_force (optional)
+        - drag_force (optional)
+        - drag_power (optional)
+        - surface_height_at_root (optional)
+        - target (optional)
+        - gait_phase (optional)
+        - recovery (optional)
+    """
+
+    optional_inputs = frozenset(OPTIONAL_VECTOR_INPUTS)
+
+    def __init__(self, plant: MultibodyPlant, model: CharacterModel, period: float, fall_height: float, vector_sizes: dict[str, int]) -> None:
+        super().__init__()
+        self.set_name("telemetry")
+        self._plant = plant
+        self._model = model
+        self._plant_context = plant.CreateDefaultContext()
+        self._nx = plant.num_positions() + plant.num_velocities()
+        self._fall_height = fall_height
+        self._state = self.DeclareVectorInputPort("state", self._nx)
+        self._contacts = self.DeclareAbstractInputPort("contact_results", AbstractValue.Make(ContactResults()))
+        self._vector_inputs = {}
+        for name in OPTIONAL_VECTOR_INPUTS:
+            if name in vector_sizes:
+                self._vector_inputs[name] = self.DeclareVectorInputPort(name, vector_sizes[name])
+        self.DeclarePeriodicPublishEvent(period, 0.0, self._sample)
+        self._pelvis = model.root
+        self._feet = [model.bodies[n] for n in ("l_foot", "r_foot")]
+        foot_names = set(model.spec.feet)
+        self._banned_bodies = {b.index() for n, b in model.bodies.items() if n not in foot_names}
+        self._world = plant.world_body().index()
+        self._ball_pitch = np.array([model.position_slice(j.name).start + 1 for j in model.spec.joints if j.type == "ball"], dtype=int)
+        self._instances = [model.instance]
+        self.status = RunStatus()
+        self.rows: dict[str, list] = {}
+
+    def reset(self) -> None:
+        self.status = RunStatus()
+        self.rows = {}
+
+    def _log(self, key: str, value) -> None:
+        self.rows.setdefault(key, []).append(value)
+
+    def _sample(self, context: Context) -> EventStatus:
+        t = context.get_time()
+        x = self._state.Eval(context)
+        if not np.all(np.isfinite(x)):
+            return self._end(t, "diverged", "the plant state holds NaN or infinite values")
+        plant, pc = self._plant, self._plant_context
+        plant.SetPositionsAndVelocities(pc, x)
+        com = plant.CalcCenterOfMassPositionInWorld(pc, self._instances)
+        com_v = plant.CalcCenterOfMassTranslationalVelocityInWorld(pc, self._instances)
+        X_pelvis = plant.EvalBodyPoseInWorld(pc, self._pelvis)
+        R = X_pelvis.rotation().matrix()
+        heading = math.atan2(R[1, 0], R[0, 0])
+        self._log("time", t)
+        self._log("com", com.copy())
+        self._log("com_velocity", com_v.copy())
+        self._log("pelvis", X_pelvis.translation().copy())
+        self._log("heading", heading)
+        self._log("feet", np.array([plant.EvalBodyPoseInWorld(pc, f).translation() for f in self._feet]))
+        for name, port in self._vector_inputs.items():
+            if port.HasValue(context):
+                self._log(name, port.Eval(context).copy())
+        if self._ball_pitch.size:
+            worst = float(np.max(np.abs(x[self._ball_pitch])))
+            if worst > math.pi / 2 - SINGULAR_PITCH_MARGIN:
+                return self._end(t, "diverged", f"a ball joint reached pitch {worst:.2f} rad, near its singularity")
+        if X_pelvis.translation()[2] < self._fall_height:
+            return self._end(t, "fell", f"pelvis at {X_pelvis.translation()[2]:.2f} m, below {self._fall_height} m")
+        contacts: ContactResults = self._contacts.Eval(context)
+        for i in range(contacts.num_point_pair_contacts()):
+            info = contacts.point_pair_contact_info(i)
+            a, b = info.bodyA_index(), info.bodyB_index()
+            if (a == self._world and b in self._banned_bodies) or (b == self._world and a in self._banned_bodies):
+                body = plant.get_body(b if a == self._world else a).name()
+                return self._end(t, "fell", f"{body} touched the ground")
+        return EventStatus.Succeeded()
+
+    def _end(self, t: float, status: str, reason: str) -> EventStatus:
+        if self.status.status == "ok":
+            self.status = RunStatus(status, reason, t)
+        return EventStatus.ReachedTermination(self, f"{status}: {reason}")
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        return {k: np.asarray(v) for k, v in self.rows.items()}

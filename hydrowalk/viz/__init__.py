@@ -1,0 +1,1 @@
+"""Meshcat drawing helpers: water, plots."""

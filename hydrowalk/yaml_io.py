@@ -1,0 +1,227 @@
+"""Typed YAML loading with overlays and one-line error messages.
+
+Files are read with PyYAML (keeping ``!Tag`` nodes), merged with optional overlay
+strings (``--set 'target: {sagittal_speed: 0.7}'``), then loaded into the schema
+dataclass by ``pydrake.common.yaml.yaml_load_typed``. When that fails, the data is
+walked against the schema to name the file, the key and what is allowed.
+"""
+
+import dataclasses
+import math
+import types
+import typing
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydrake.common.yaml import yaml_load_typed
+
+from hydrowalk.errors import ConfigError
+
+
+@dataclasses.dataclass
+class Tagged:
+    """A YAML node with a ``!Tag``: the tag's name and its (mapping) value."""
+
+    tag: str
+    value: Any
+
+
+class _Loader(yaml.SafeLoader):
+    pass
+
+
+def _construct_tagged(loader: yaml.SafeLoader, suffix: str, node: yaml.Node) -> Tagged:
+    if isinstance(node, yaml.MappingNode):
+        return Tagged(suffix, loader.construct_mapping(node, deep=True))
+    if isinstance(node, yaml.ScalarNode) and node.value == "":
+        return Tagged(suffix, {})
+    raise yaml.constructor.ConstructorError(None, None, f"tag !{suffix} must be followed by a mapping {{...}}", node.start_mark)
+
+
+_Loader.add_multi_constructor("!", _construct_tagged)
+
+
+class _Dumper(yaml.SafeDumper):
+    pass
+
+
+def _represent_tagged(dumper: yaml.SafeDumper, data: Tagged) -> yaml.Node:
+    return dumper.represent_mapping("!" + data.tag, data.value or {})
+
+
+_Dumper.add_representer(Tagged, _represent_tagged)
+
+
+def parse_yaml(text: str, where: str) -> Any:
+    try:
+        return yaml.load(text, Loader=_Loader)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        loc = f" (line {mark.line + 1}, column {mark.column + 1})" if mark else ""
+        problem = getattr(e, "problem", None) or str(e).splitlines()[0]
+        raise ConfigError(f"{where}: YAML syntax error{loc}: {problem}") from None
+
+
+def merge(base: Any, overlay: Any) -> Any:
+    """Deep-merge ``overlay`` into ``base``: mappings merge key by key; a tagged node
+    with the same tag merges its fields, anything else replaces."""
+    if isinstance(base, dict) and isinstance(overlay, dict):
+        out = dict(base)
+        for k, v in overlay.items():
+            out[k] = merge(base[k], v) if k in base else v
+        return out
+    if isinstance(base, Tagged) and isinstance(overlay, Tagged) and base.tag == overlay.tag:
+        return Tagged(base.tag, merge(base.value or {}, overlay.value or {}))
+    if isinstance(base, Tagged) and isinstance(overlay, dict):
+        return Tagged(base.tag, merge(base.value or {}, overlay))
+    return overlay
+
+
+def dump_yaml(data: Any) -> str:
+    return yaml.dump(data, Dumper=_Dumper, sort_keys=False, default_flow_style=False)
+
+
+def read_yaml_file(path: Path) -> Any:
+    try:
+        text = path.read_text()
+    except FileNotFoundError:
+        raise ConfigError(f"{path}: no such file") from None
+    except OSError as e:
+        raise ConfigError(f"{path}: cannot read ({e.strerror})") from None
+    data = parse_yaml(text, str(path))
+    return {} if data is None else data
+
+
+def load_typed(schema: type, data: Any, where: str) -> Any:
+    """Load already-parsed ``data`` into ``schema`` (a dataclass) or raise ConfigError."""
+    if not isinstance(data, dict):
+        raise ConfigError(f"{where}: expected a mapping of keys ({', '.join(f.name for f in dataclasses.fields(schema))}), got {_short(data)}")
+    problem = diagnose(schema, data, "")
+    if problem is not None:
+        raise ConfigError(f"{where}: {problem}")
+    try:
+        return yaml_load_typed(schema=schema, data=dump_yaml(data)) if data else schema()
+    except Exception as e:  # noqa: BLE001 - re-raised as one line
+        raise ConfigError(f"{where}: {str(e).splitlines()[0]}") from None
+
+
+def load_typed_file(schema: type, path: Path, overlay: str | list[str] | None = None) -> Any:
+    data = read_yaml_file(path)
+    overlays = [overlay] if isinstance(overlay, str) else (overlay or [])
+    for i, text in enumerate(overlays):
+        extra = parse_yaml(text, f"overlay {i + 1} ({text!r})")
+        if extra is not None and not isinstance(extra, dict):
+            raise ConfigError(f"overlay {text!r}: must be a YAML mapping such as 'key: value'")
+        data = merge(data, extra or {})
+    return load_typed(schema, data, str(path))
+
+
+def _short(value: Any) -> str:
+    if isinstance(value, Tagged):
+        return f"!{value.tag} {{...}}"
+    text = repr(value)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
+def _type_name(t: Any) -> str:
+    origin = typing.get_origin(t)
+    if origin in (list, typing.List):  # noqa: UP006
+        return f"a list of {_type_name(typing.get_args(t)[0])}"
+    if origin in (dict, typing.Dict):  # noqa: UP006
+        return "a mapping"
+    if t is float:
+        return "a number"
+    if t is int:
+        return "an integer"
+    if t is bool:
+        return "true or false"
+    if t is str:
+        return "a string"
+    if dataclasses.is_dataclass(t):
+        return f"a mapping for {t.__name__}"
+    return getattr(t, "__name__", str(t))
+
+
+def _join(path: str, key: str) -> str:
+    return f"{path}.{key}" if path else key
+
+
+def diagnose(schema: Any, data: Any, path: str) -> str | None:
+    """First mismatch of ``data`` against ``schema`` as 'key.path: problem', or None."""
+    label = path or "top level"
+    origin = typing.get_origin(schema)
+    if origin is typing.Union or origin is types.UnionType:
+        options = typing.get_args(schema)
+        if data is None and type(None) in options:
+            return None
+        concrete = [o for o in options if o is not type(None)]
+        if len(concrete) == 1:
+            return diagnose(concrete[0], data, path)
+        names = [o.__name__ for o in concrete if dataclasses.is_dataclass(o)]
+        if isinstance(data, Tagged):
+            for o in concrete:
+                if dataclasses.is_dataclass(o) and o.__name__ == data.tag:
+                    return diagnose(o, data.value or {}, path)
+            return f"{label}: unknown tag !{data.tag}; allowed tags: {', '.join('!' + n for n in sorted(names))}"
+        if names:
+            return f"{label}: needs a tag such as '!{sorted(names)[0]} {{...}}'; allowed tags: {', '.join('!' + n for n in sorted(names))}"
+        return None
+    if isinstance(data, Tagged) and not (dataclasses.is_dataclass(schema) and schema.__name__ == data.tag):
+        return f"{label}: unexpected tag !{data.tag} here (expected {_type_name(schema)})"
+    if isinstance(data, Tagged):
+        data = data.value or {}
+    if dataclasses.is_dataclass(schema):
+        if not isinstance(data, dict):
+            return f"{label}: expected {_type_name(schema)}, got {_short(data)}"
+        fields = {f.name: f for f in dataclasses.fields(schema)}
+        hints = typing.get_type_hints(schema)
+        for key, value in data.items():
+            if key not in fields:
+                return f"{_join(path, str(key))}: unknown key; allowed keys: {', '.join(fields)}"
+            problem = diagnose(hints[key], value, _join(path, str(key)))
+            if problem:
+                return problem
+        return None
+    if origin in (list, typing.List):  # noqa: UP006
+        if not isinstance(data, list):
+            return f"{label}: expected {_type_name(schema)}, got {_short(data)}"
+        (item,) = typing.get_args(schema)
+        for i, value in enumerate(data):
+            problem = diagnose(item, value, f"{label}[{i}]")
+            if problem:
+                return problem
+        return None
+    if origin in (dict, typing.Dict):  # noqa: UP006
+        if not isinstance(data, dict):
+            return f"{label}: expected a mapping, got {_short(data)}"
+        _, item = typing.get_args(schema)
+        for key, value in data.items():
+            problem = diagnose(item, value, _join(path, str(key)))
+            if problem:
+                return problem
+        return None
+    if schema is float:
+        if isinstance(data, bool) or not isinstance(data, (int, float)):
+            return f"{label}: expected a number, got {_short(data)}"
+        return None
+    if schema is int:
+        if isinstance(data, bool) or not isinstance(data, int):
+            return f"{label}: expected an integer, got {_short(data)}"
+        return None
+    if schema is bool:
+        if not isinstance(data, bool):
+            return f"{label}: expected true or false, got {_short(data)}"
+        return None
+    if schema is str:
+        if not isinstance(data, str):
+            return f"{label}: expected a string, got {_short(data)}"
+        return None
+    return None
+
+
+def require_finite(where: str, key: str, value: float, low: float = -math.inf, high: float = math.inf) -> None:
+    if math.isnan(value) or math.isinf(value):
+        raise ConfigError(f"{where}: {key}: {value} is not a finite number")
+    if not low <= value <= high:
+        raise ConfigError(f"{where}: {key}: {value} must lie in [{low}, {high}]")
