@@ -150,6 +150,11 @@ def build_diagram(
             builder.Connect(providers[name][1], port)
 
     if meshcat is not None:
+        meshcat.Delete()
+        meshcat.SetProperty("/Grid", "visible", False)
+        meshcat.SetProperty("/Axes", "visible", False)
+        x0 = scenario.start.x
+        meshcat.SetCameraPose(np.array([x0 + 2.4, -2.6, 1.5]), np.array([x0 + 0.3, 0.0, 0.75]))
         params = MeshcatVisualizerParams(publish_period=1 / 32.0, role=Role.kIllustration, prefix="scene")
         MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat, params)
         _add_water_visual(builder, meshcat, environment, blocks)

@@ -14,14 +14,14 @@ from hydrowalk.errors import ConfigError
 EXIT_OK, EXIT_ERROR, EXIT_BAD_INPUT, EXIT_FELL = 0, 1, 2, 3
 
 
-def _finite(name: str, low: float = -math.inf, high: float = math.inf):
+def _finite(low: float = -math.inf, high: float = math.inf):
     def parse(text: str) -> float:
         try:
             value = float(text)
         except ValueError:
-            raise argparse.ArgumentTypeError(f"{name}: {text!r} is not a number") from None
+            raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
         if math.isnan(value) or math.isinf(value) or not low <= value <= high:
-            raise argparse.ArgumentTypeError(f"{name}: {text} must be a finite number in [{low}, {high}]")
+            raise argparse.ArgumentTypeError(f"{text} must be a finite number in [{low}, {high}]")
         return value
 
     return parse
@@ -40,12 +40,12 @@ def build_parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="simulate a diagram file and write metrics, plots and replays")
     run.add_argument("diagram", help="diagram file (diagrams/*.yaml) or its name, e.g. paper")
     run.add_argument("--environment", help="environment file or name (default: the diagram's)")
-    run.add_argument("--duration", type=_finite("--duration", 0.0, 1e5), help="simulated time [s]")
-    run.add_argument("--speed", type=_finite("--speed", -3.0, 3.0), help="target sagittal speed [m/s]")
-    run.add_argument("--coronal-speed", type=_finite("--coronal-speed", -3.0, 3.0), help="target coronal speed, +left [m/s]")
-    run.add_argument("--water-height", type=_finite("--water-height", 0.0, 3.0), help="constant water height above the floor [m] (replaces a profile)")
-    run.add_argument("--density", type=_finite("--density", 0.0, 1e5), help="liquid density [kg/m^3]")
-    run.add_argument("--viscosity", type=_finite("--viscosity", 0.0, 1e3), help="viscosity factor mu (water 1)")
+    run.add_argument("--duration", type=_finite(0.0, 1e5), help="simulated time [s]")
+    run.add_argument("--speed", type=_finite(-3.0, 3.0), help="target sagittal speed [m/s]")
+    run.add_argument("--coronal-speed", type=_finite(-3.0, 3.0), help="target coronal speed, +left [m/s]")
+    run.add_argument("--water-height", type=_finite(0.0, 3.0), help="constant water height above the floor [m] (replaces a profile)")
+    run.add_argument("--density", type=_finite(0.0, 1e5), help="liquid density [kg/m^3]")
+    run.add_argument("--viscosity", type=_finite(0.0, 1e3), help="viscosity factor mu (water 1)")
     run.add_argument("--seed", type=int, help="seed of the start-state perturbation")
     run.add_argument("--set", action="append", default=[], metavar="YAML", help="YAML overlay on the diagram file, e.g. 'target: {sagittal_speed: 0.7}' (repeatable)")
     run.add_argument("--meshcat", action="store_true", help="live view in the browser; keeps serving after the run until Ctrl-C")

@@ -17,7 +17,6 @@ import dataclasses
 import functools
 import typing
 from pathlib import Path
-from typing import Optional
 
 from hydrowalk.errors import ConfigError
 from hydrowalk.registry import REGISTRY
@@ -33,11 +32,11 @@ class TargetChange:
 
     time: float = 0.0
     """When the change takes effect [s]."""
-    sagittal_speed: Optional[float] = None
+    sagittal_speed: float | None = None
     """New forward COM speed target [m/s]; unchanged when null."""
-    coronal_speed: Optional[float] = None
+    coronal_speed: float | None = None
     """New sideways COM speed target, +y = left [m/s]; unchanged when null."""
-    step_width: Optional[float] = None
+    step_width: float | None = None
     """New step width [m]; unchanged when null."""
 
 

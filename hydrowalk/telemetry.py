@@ -12,8 +12,8 @@ import dataclasses
 import math
 
 import numpy as np
-from pydrake.multibody.plant import ContactResults, MultibodyPlant
 from pydrake.common.value import AbstractValue
+from pydrake.multibody.plant import ContactResults, MultibodyPlant
 from pydrake.systems.framework import Context, EventStatus, LeafSystem
 
 from hydrowalk.model.plant import CharacterModel

@@ -8,6 +8,7 @@ walked against the schema to name the file, the key and what is allowed.
 
 import dataclasses
 import math
+import re
 import types
 import typing
 from pathlib import Path
@@ -29,6 +30,14 @@ class Tagged:
 
 class _Loader(yaml.SafeLoader):
     pass
+
+
+# YAML 1.1 reads "1e-3" as a string; accept the exponent forms people write.
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+$"),
+    list("-+0123456789"),
+)
 
 
 def _construct_tagged(loader: yaml.SafeLoader, suffix: str, node: yaml.Node) -> Tagged:
@@ -102,7 +111,7 @@ def load_typed(schema: type, data: Any, where: str) -> Any:
         raise ConfigError(f"{where}: {problem}")
     try:
         return yaml_load_typed(schema=schema, data=dump_yaml(data)) if data else schema()
-    except Exception as e:  # noqa: BLE001 - re-raised as one line
+    except Exception as e:
         raise ConfigError(f"{where}: {str(e).splitlines()[0]}") from None
 
 

@@ -87,6 +87,8 @@ def contact_shapes(body: str) -> list[dict]:
 #  - hips, back, neck: J = (y, z, x): roll = flexion, pitch = twist, yaw = abduction.
 #  - shoulders: J = (x, -z, y): the arm hangs by a rotation of ~pi/2 about x (roll);
 #    arm swing about y is yaw; pitch is the twist about the vertical, never near pi/2.
+PITCH_LIMIT = 1.2  # [rad], 0.37 rad short of the singularity
+
 BALL_FRAMES = {
     "hip": [[0, 1, 0], [0, 0, 1], [1, 0, 0]],
     "spine": [[0, 1, 0], [0, 0, 1], [1, 0, 0]],
@@ -149,6 +151,9 @@ def convert(cw: dict) -> dict:
                 lo, hi = (lo, hi) if sign > 0 else (-hi, -lo)
                 lower.append(lo)
                 upper.append(hi)
+            # BallRpyJoint is singular at |pitch| = pi/2: targets are clamped to these
+            # limits, so the pitch range is kept within +-PITCH_LIMIT.
+            lower[1], upper[1] = max(lower[1], -PITCH_LIMIT), min(upper[1], PITCH_LIMIT)
             out["lower"], out["upper"] = lower, upper
         else:
             raise ValueError(f"unsupported joint type {j['type']}")

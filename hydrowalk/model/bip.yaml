@@ -125,8 +125,8 @@ joints:
   position_in_parent: [0.02, 0.2, 0.07]
   position_in_child: [0.0, -0.17, 0.0]
   frame_axes: [[1, 0, 0], [0, 0, -1], [0, 1, 0]]
-  lower: [-1.7, -1.5, -1.5]
-  upper: [1.7, 1.5, 1.5]
+  lower: [-1.7, -1.2, -1.5]
+  upper: [1.7, 1.2, 1.5]
   effort_limit: 100.0
 - name: r_shoulder
   type: ball
@@ -135,8 +135,8 @@ joints:
   position_in_parent: [0.02, -0.2, 0.07]
   position_in_child: [0.0, 0.17, 0.0]
   frame_axes: [[1, 0, 0], [0, 0, -1], [0, 1, 0]]
-  lower: [-1.7, -1.5, -1.5]
-  upper: [1.7, 1.5, 1.5]
+  lower: [-1.7, -1.2, -1.5]
+  upper: [1.7, 1.2, 1.5]
   effort_limit: 100.0
 - name: l_elbow
   type: revolute

@@ -27,8 +27,8 @@ from pydrake.multibody.tree import (
     RigidBody,
     RotationalInertia,
     SpatialInertia,
-    UniversalJoint,
     UnitInertia,
+    UniversalJoint,
 )
 
 from hydrowalk.geometry import Box, Capsule, Cylinder, Ellipsoid, Shape, Sphere

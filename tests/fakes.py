@@ -1,0 +1,35 @@
+"""Fake blocks for tests: registered into a throwaway copy of the global registry."""
+
+import dataclasses
+
+import numpy as np
+from pydrake.systems.framework import LeafSystem
+
+
+@dataclasses.dataclass
+class ExplodingTorque:
+    """Test block: after ``start`` seconds, apply ``value`` to every joint (to make a run diverge)."""
+
+    start: float = 0.05
+    value: float = 1e9
+
+
+class ExplodingTorqueSystem(LeafSystem):
+    def __init__(self, nv: int, start: float, value: float) -> None:
+        super().__init__()
+        self._nv, self._start, self._value = nv, start, value
+        self.DeclareVectorOutputPort("applied_generalized_force", nv, self._calc, prerequisites_of_calc={self.time_ticket()})
+
+    def _calc(self, context, output) -> None:
+        tau = np.zeros(self._nv)
+        if context.get_time() >= self._start:
+            tau[6:] = self._value
+        output.SetFromVector(tau)
+
+
+def register_fakes(monkeypatch) -> None:
+    from hydrowalk.registry import REGISTRY
+
+    REGISTRY.tags()
+    monkeypatch.setattr(REGISTRY, "_types", dict(REGISTRY._types))
+    REGISTRY.add(ExplodingTorque, lambda config, ctx: ExplodingTorqueSystem(ctx.plant.num_velocities(), config.start, config.value))

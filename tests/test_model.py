@@ -1,0 +1,121 @@
+"""Invariants of the Bip model: mass, DOFs, limits, symmetry, contact, singularity margin."""
+
+import math
+
+import numpy as np
+import pytest
+from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
+from pydrake.systems.framework import DiagramBuilder
+
+from hydrowalk.model.character import load_character
+from hydrowalk.model.plant import add_character, add_ground, exclude_self_collisions
+from hydrowalk.model.poses import lowest_contact_height, set_start_state
+
+
+@pytest.fixture(scope="module")
+def bip():
+    builder = DiagramBuilder()
+    plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 5e-4)
+    model = add_character(plant, load_character(), scene_graph)
+    ground = add_ground(plant, 0.8)
+    plant.Finalize()
+    exclude_self_collisions(scene_graph, model)
+    diagram = builder.Build()
+    context = diagram.CreateDefaultContext()
+    return plant, scene_graph, model, ground, diagram, context
+
+
+def test_total_mass_and_dofs(bip):
+    plant, _, model, *_ = bip
+    assert plant.CalcTotalMass(plant.CreateDefaultContext()) == pytest.approx(70.4, abs=1e-9)
+    assert model.spec.num_joint_dofs == 28
+    # Floating base (quaternion + position: 7 q, 6 v) plus 28 joint DOFs.
+    assert plant.num_positions() == 7 + 28
+    assert plant.num_velocities() == 6 + 28
+    assert len(model.spec.bodies) == 15
+
+
+def test_effort_limits_follow_the_paper(bip):
+    plant, _, model, *_ = bip
+    limits = model.effort_limits(plant.num_velocities())
+    assert np.all(limits[:6] == 0.0), "the floating base is unactuated"
+    for spec in model.spec.joints:
+        expected = 200.0 if spec.name.endswith(("hip", "knee")) else 100.0
+        assert np.all(limits[model.velocity_slice(spec.name)] == expected), spec.name
+
+
+def test_hinge_limits_are_in_the_plant(bip):
+    _, _, model, *_ = bip
+    knee = model.joints["l_knee"]
+    assert knee.position_lower_limits()[0] == 0.0 and knee.position_upper_limits()[0] == 2.5
+    toe = model.joints["r_toe"]
+    assert toe.position_lower_limits()[0] == pytest.approx(-0.52)
+
+
+def test_left_right_mirror_symmetry(bip):
+    _, _, model, *_ = bip
+    pos = model.spec.zero_pose_body_positions()
+    for name, p in pos.items():
+        if name.startswith("l_"):
+            q = pos["r_" + name[2:]]
+            assert np.allclose(p * [1, -1, 1], q), name
+            assert model.spec.body(name).mass == model.spec.body("r_" + name[2:]).mass
+
+
+def test_zero_pose_matches_cartwheel_standing_height(bip):
+    # Cartwheel places the root at y = 1.035 with the feet on the ground: our
+    # lowest sole point with the pelvis at that height must sit within 5 mm of z = 0.
+    plant, _, model, *_ = bip
+    ctx = plant.CreateDefaultContext()
+    q = plant.GetPositions(ctx)
+    q[4:7] = [0.0, 0.0, 1.035]
+    plant.SetPositions(ctx, q)
+    assert abs(lowest_contact_height(plant, ctx, model)) < 0.005
+
+
+def test_ball_joint_pitch_limits_keep_clear_of_the_singularity(bip):
+    _, _, model, *_ = bip
+    for spec in model.spec.joints:
+        if spec.type == "ball":
+            assert max(abs(spec.lower[1]), abs(spec.upper[1])) <= 1.2 < math.pi / 2, spec.name
+
+
+def test_ball_joint_frames_put_pitch_on_the_quiet_axis(bip):
+    # Hips and spine: pitch is the twist about the vertical; walking flexes about y.
+    _, _, model, *_ = bip
+    for name in ("l_hip", "r_hip", "pelvis_torso", "torso_head"):
+        assert model.spec.joint(name).frame_axes[1] == [0.0, 0.0, 1.0], name
+
+
+def test_no_self_collisions_but_ground_contact(bip):
+    plant, scene_graph, model, ground, diagram, context = bip
+    inspector = scene_graph.model_inspector()
+    ids = [g for gs in model.collision_ids.values() for g in gs]
+    assert len(ids) > 20
+    for a in ids[:8]:
+        for b in ids[-8:]:
+            if a != b:
+                assert inspector.CollisionFiltered(a, b)
+        assert not inspector.CollisionFiltered(a, ground)
+
+
+def test_feet_have_spread_contact_points(bip):
+    _, _, model, *_ = bip
+    for foot in ("l_foot", "r_foot"):
+        centers = np.array([s.center for s in model.spec.body(foot).contact])
+        assert len(centers) >= 4
+        assert np.ptp(centers[:, 0]) >= 0.1 and np.ptp(centers[:, 1]) >= 0.06, "grip against yaw needs spread"
+
+
+def test_standing_start_pose_rests_flat_with_toe_clearance(bip):
+    plant, _, model, *_ = bip
+    ctx = plant.CreateDefaultContext()
+    set_start_state(plant, ctx, model, "standing")
+    assert abs(lowest_contact_height(plant, ctx, model)) < 1e-9
+    com = plant.CalcCenterOfMassPositionInWorld(ctx)
+    assert abs(com[0]) < 1e-9 and abs(com[1]) < 1e-9
+    # Feet flat: every foot contact sphere touches the floor within 1 mm.
+    for foot in ("l_foot", "r_foot"):
+        X = plant.EvalBodyPoseInWorld(ctx, model.bodies[foot])
+        bottoms = [(X @ np.asarray(s.center))[2] - s.radius for s in model.spec.body(foot).contact]
+        assert max(bottoms) < 1e-3

@@ -1,0 +1,59 @@
+"""End-to-end runs: standing holds, falls and blow-ups end with a status, runs repeat exactly."""
+
+import pytest
+
+from hydrowalk.environment import Environment
+from hydrowalk.runner import run_scenario
+from hydrowalk.scenario import load_scenario
+
+METRIC_KEYS = {
+    "fell", "fall_time", "status", "sim_time", "wall_time", "real_time_factor", "foot_strikes", "recovery_steps",
+    "target_sagittal_speed", "mean_sagittal_speed", "sagittal_speed_error", "target_coronal_speed", "mean_coronal_speed",
+    "coronal_speed_error", "max_swing_foot_height", "energy", "water_height", "density", "viscosity", "environment",
+    "diagram", "seed", "hydrowalk_version", "drake_version",
+}
+TIMING_KEYS = {"wall_time", "real_time_factor"}
+DRY = Environment(name="dry")
+
+
+def test_standing_holds_for_20_seconds_on_dry_ground():
+    result = run_scenario(load_scenario("standing", ["duration: 20"]), DRY, progress=False)
+    m = result.metrics
+    assert METRIC_KEYS <= set(m)
+    assert m["status"] == "ok" and m["fell"] is False and m["fall_time"] is None
+    assert m["sim_time"] == pytest.approx(20.0)
+    assert abs(m["mean_sagittal_speed"]) < 0.01
+    # Standing still: the pelvis never drops more than 3 cm from its start height.
+    pelvis_z = result.logs["pelvis"][:, 2]
+    assert pelvis_z.min() > pelvis_z[0] - 0.03
+
+
+def test_same_seed_same_metrics_different_seed_different_start():
+    s = load_scenario("standing", ["duration: 1.0", "seed: 7"])
+    a = run_scenario(s, DRY, progress=False).metrics
+    b = run_scenario(s, DRY, progress=False).metrics
+    assert {k: v for k, v in a.items() if k not in TIMING_KEYS} == {k: v for k, v in b.items() if k not in TIMING_KEYS}
+    c = run_scenario(load_scenario("standing", ["duration: 1.0", "seed: 8"]), DRY, progress=False).metrics
+    assert c["energy"] != a["energy"]
+
+
+def test_a_limp_character_falls_and_the_run_stops_early():
+    gains = "{" + ", ".join(f"{k}: [0, 0]" for k in ("pelvis_torso", "torso_head", "shoulder", "elbow", "hip", "knee", "ankle", "toe")) + "}"
+    s = load_scenario("standing", ["duration: 10", f"blocks: {{controller: {{gains: {gains}}}}}"])
+    m = run_scenario(s, DRY, progress=False).metrics
+    assert m["status"] == "fell" and m["fell"] is True
+    assert 0.0 < m["fall_time"] < 3.0
+    assert m["sim_time"] == pytest.approx(m["fall_time"], abs=0.011)
+    assert m["reason"]
+
+
+def test_a_blow_up_ends_as_diverged_not_a_traceback(tmp_path, monkeypatch):
+    from tests.fakes import register_fakes
+
+    register_fakes(monkeypatch)
+    path = tmp_path / "boom.yaml"
+    path.write_text("duration: 2\nblocks: {boom: !ExplodingTorque {}}\n")
+    m = run_scenario(load_scenario(path), DRY, progress=False).metrics
+    assert m["status"] in ("diverged", "fell")
+    assert m["sim_time"] < 1.0
+    assert METRIC_KEYS <= set(m)
