@@ -23,6 +23,7 @@ from hydrowalk.environment import Environment
 from hydrowalk.errors import ConfigError
 from hydrowalk.model.character import CharacterSpec, load_character
 from hydrowalk.model.plant import CharacterModel, add_character, add_ground, exclude_self_collisions
+from hydrowalk.pushes import Ball, add_balls
 from hydrowalk.registry import REGISTRY
 from hydrowalk.scenario import Scenario
 from hydrowalk.targets import TargetSource
@@ -39,6 +40,7 @@ class BuiltDiagram:
     model: CharacterModel
     telemetry: Telemetry
     blocks: dict[str, System]
+    balls: list[Ball]
     meshcat: Meshcat | None
     scenario: Scenario
     environment: Environment
@@ -103,6 +105,11 @@ def build_diagram(
     scene_graph.set_name("scene_graph")
     model = add_character(plant, character or load_character(), scene_graph)
     add_scene(plant, environment)
+    bodies = model.body_names()
+    for i, push in enumerate(environment.pushes):
+        if push.target not in bodies:
+            raise ConfigError(f"{environment.name or 'environment'}: pushes[{i}].target: {push.target!r} is not a body; bodies: {', '.join(bodies)}")
+    balls = add_balls(plant, environment.pushes, environment.ground.friction)
     plant.Finalize()
     exclude_self_collisions(scene_graph, model)
     if model.joints[model.spec.joints[0].name].position_start() != 7:
@@ -161,7 +168,7 @@ def build_diagram(
 
     diagram = builder.Build()
     diagram.set_name(scenario.name or Path(source).stem)
-    return BuiltDiagram(diagram, plant, model, telemetry, blocks, meshcat, scenario, environment)
+    return BuiltDiagram(diagram, plant, model, telemetry, blocks, balls, meshcat, scenario, environment)
 
 
 def _add_water_visual(builder: DiagramBuilder, meshcat: Meshcat, environment: Environment, blocks: dict[str, System]) -> None:

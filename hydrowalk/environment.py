@@ -6,6 +6,7 @@ from pathlib import Path
 
 from hydrowalk.errors import ConfigError
 from hydrowalk.liquid.medium import Liquid
+from hydrowalk.pushes import DIRECTIONS, Push
 from hydrowalk.yaml_io import load_typed_file
 
 
@@ -51,6 +52,8 @@ class Environment:
     """Pool walls."""
     liquid: Liquid = dataclasses.field(default_factory=Liquid)
     """The liquid (height 0 = dry ground)."""
+    pushes: list[Push] = dataclasses.field(default_factory=list)
+    """Balls thrown at the character, in time order."""
 
 
 def validate_environment(env: Environment, where: str) -> None:
@@ -89,6 +92,18 @@ def validate_environment(env: Environment, where: str) -> None:
         check(f"liquid.schedule[{i}].height", change.height)
         check(f"liquid.schedule[{i}].density", change.density)
         check(f"liquid.schedule[{i}].viscosity", change.viscosity)
+    last_t = -math.inf
+    for i, push in enumerate(env.pushes):
+        check(f"pushes[{i}].time", push.time)
+        if push.time < last_t:
+            raise ConfigError(f"{where}: pushes[{i}].time: {push.time} comes before the previous push at {last_t}; list pushes in time order")
+        last_t = push.time
+        for key in ("mass", "radius", "speed", "launch_distance"):
+            check(f"pushes[{i}].{key}", getattr(push, key))
+            if getattr(push, key) <= 0:
+                raise ConfigError(f"{where}: pushes[{i}].{key}: must be > 0")
+        if push.direction not in DIRECTIONS:
+            raise ConfigError(f"{where}: pushes[{i}].direction: {push.direction!r}; allowed: {', '.join(DIRECTIONS)}")
     if env.pool.enabled:
         check("pool.width", env.pool.width)
         check("pool.wall_height", env.pool.wall_height)

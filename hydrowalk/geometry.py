@@ -84,7 +84,7 @@ class Ellipsoid:
         return 4.0 / 3.0 * math.pi * float(np.prod(self.radii))
 
 
-Shape = Union[Sphere, Capsule, Cylinder, Box, Ellipsoid]
+Shape = Union[Sphere, Capsule, Cylinder, Box, Ellipsoid]  # noqa: UP007 - typing.Union is what yaml_load_typed reads
 SHAPE_TYPES: tuple[type, ...] = (Sphere, Capsule, Cylinder, Box, Ellipsoid)
 
 

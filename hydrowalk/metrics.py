@@ -82,3 +82,57 @@ def compute_metrics(logs: dict[str, np.ndarray], target: Target, period: float) 
     out["lateral_drift"] = float(com[-1, 1] - com[0, 1]) if com is not None and len(com) else 0.0
     out["distance"] = float(com[-1, 0] - com[0, 0]) if com is not None and len(com) else 0.0
     return out
+
+
+RECOVERY_TOLERANCE = 0.05
+"""A push is recovered from once the speed is back within this of the target [m/s]."""
+
+
+def push_metrics(logs: dict[str, np.ndarray], target: Target, pushes: list[dict]) -> dict:
+    """Per-push speed deviation and recovery, from the push's predicted arrival to the next push.
+
+    Deviation is the norm of (character-frame COM velocity - target velocity). Recovery
+    is judged on step-averaged speeds when a gait phase is logged (``steps_to_recover``:
+    steps after the impact until one whose mean is within RECOVERY_TOLERANCE), and on a
+    0.5 s moving average otherwise (``time_to_recover``). None means not recovered.
+    """
+    time = logs.get("time", np.zeros(0))
+    out: dict = {"pushes": [], "max_speed_deviation_after_push": None, "steps_to_recover": None, "time_to_recover": None}
+    if not pushes or time.size < 2:
+        out["pushes"] = pushes
+        return out
+    sag, cor = character_frame_velocity(logs["com_velocity"], logs["heading"])
+    targets = np.array([target_at(target, t) for t in time])
+    deviation = np.hypot(sag - targets[:, 0], cor - targets[:, 1])
+    gait = logs.get("gait_phase")
+    period = float(time[1] - time[0])
+    records = []
+    for k, push in enumerate(pushes):
+        start = push["predicted_arrival"]
+        end = pushes[k + 1]["time"] if k + 1 < len(pushes) else time[-1] + period
+        window = (time >= start) & (time < end)
+        record = dict(push)
+        record["max_speed_deviation"] = float(deviation[window].max()) if window.any() else None
+        record["time_to_recover"] = None
+        record["steps_to_recover"] = None
+        if window.any():
+            idx = np.flatnonzero(window)
+            n = max(1, int(round(0.5 / period)))
+            smooth = np.convolve(deviation, np.ones(n) / n, mode="full")[: len(deviation)]
+            ok = idx[(smooth[idx] <= RECOVERY_TOLERANCE) & (time[idx] >= start + 0.5)]
+            record["time_to_recover"] = float(time[ok[0]] - start) if ok.size else None
+            if gait is not None and len(gait) == len(time):
+                steps = gait[:, 2]
+                first = steps[idx[0]]
+                for step in np.unique(steps[idx]):
+                    in_step = window & (steps == step)
+                    if step > first and np.mean(deviation[in_step]) <= RECOVERY_TOLERANCE:
+                        record["steps_to_recover"] = int(step - first)
+                        break
+        records.append(record)
+    out["pushes"] = records
+    devs = [r["max_speed_deviation"] for r in records if r["max_speed_deviation"] is not None]
+    out["max_speed_deviation_after_push"] = max(devs) if devs else None
+    out["steps_to_recover"] = records[0]["steps_to_recover"] if len(records) == 1 else [r["steps_to_recover"] for r in records]
+    out["time_to_recover"] = records[0]["time_to_recover"] if len(records) == 1 else [r["time_to_recover"] for r in records]
+    return out

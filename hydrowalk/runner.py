@@ -14,8 +14,9 @@ from pydrake.systems.analysis import Simulator
 import hydrowalk
 from hydrowalk.builder import BuiltDiagram, build_diagram
 from hydrowalk.environment import Environment
-from hydrowalk.metrics import compute_metrics
+from hydrowalk.metrics import compute_metrics, push_metrics
 from hydrowalk.model.poses import set_start_state
+from hydrowalk.pushes import launch, park_balls
 from hydrowalk.scenario import Scenario
 
 
@@ -53,6 +54,9 @@ def run_scenario(
     plant_context = built.plant.GetMyMutableContextFromRoot(context)
     start = scenario.start
     set_start_state(built.plant, plant_context, built.model, start.pose, start.x, start.sagittal_velocity, start.joint_noise, scenario.seed)
+    park_balls(built.plant, plant_context, built.balls)
+    pending = sorted(built.balls, key=lambda b: b.push.time)
+    pushes: list[dict] = []
     built.telemetry.reset()
     visualizer = _visualizer(built)
     if record and visualizer is not None:
@@ -66,7 +70,13 @@ def run_scenario(
         t0 = wallclock.perf_counter()
         while context.get_time() < scenario.duration - 1e-9:
             target = min(context.get_time() + chunk, scenario.duration)
+            if pending and pending[0].push.time <= target:
+                target = max(pending[0].push.time, context.get_time())
             sim_status = simulator.AdvanceTo(target)
+            if pending and context.get_time() >= pending[0].push.time - 1e-12 and sim_status.succeeded() and built.telemetry.status.status == "ok":
+                ball = pending.pop(0)
+                heading = _heading(built.plant.EvalBodyPoseInWorld(plant_context, built.model.root))
+                pushes.append(launch(built.plant, plant_context, ball, built.model.bodies[ball.push.target], heading))
             if bar is not None:
                 elapsed = wallclock.perf_counter() - t0
                 bar.update(context.get_time() - bar.n)
@@ -101,6 +111,7 @@ def run_scenario(
         "target_coronal_speed": scenario.target.coronal_speed,
     }
     metrics.update(compute_metrics(logs, scenario.target, scenario.fall.check_period))
+    metrics.update(push_metrics(logs, scenario.target, pushes))
     liquid = environment.liquid
     metrics.update(
         {
@@ -119,6 +130,11 @@ def run_scenario(
     order = ["status", "fell", "fall_time"]
     metrics = {k: _jsonable(metrics[k]) for k in order + [k for k in metrics if k not in order]}
     return RunResult(metrics, logs, built)
+
+
+def _heading(X_WP) -> float:
+    R = X_WP.rotation().matrix()
+    return math.atan2(R[1, 0], R[0, 0])
 
 
 def _jsonable(v):

@@ -177,7 +177,7 @@ def load_scenario(path: Path | str, overlays: list[str] | None = None) -> Scenar
     """Load a diagram file with optional YAML overlay strings, validated."""
     path = resolve_resource(str(path), "diagrams")
     data = read_yaml_file(path)
-    for i, text in enumerate(overlays or []):
+    for text in overlays or []:
         extra = parse_yaml(text, f"--set {text!r}")
         if extra is not None and not isinstance(extra, dict):
             raise ConfigError(f"--set {text!r}: must be a YAML mapping such as 'duration: 5'")

@@ -33,3 +33,14 @@ def register_fakes(monkeypatch) -> None:
     REGISTRY.tags()
     monkeypatch.setattr(REGISTRY, "_types", dict(REGISTRY._types))
     REGISTRY.add(ExplodingTorque, lambda config, ctx: ExplodingTorqueSystem(ctx.plant.num_velocities(), config.start, config.value))
+
+
+@dataclasses.dataclass
+class NeedsInput:
+    """Test block with an input nobody produces."""
+
+
+class NeedsInputSystem(LeafSystem):
+    def __init__(self) -> None:
+        super().__init__()
+        self.DeclareVectorInputPort("imaginary_signal", 1)

@@ -88,7 +88,7 @@ def test_ball_joint_frames_put_pitch_on_the_quiet_axis(bip):
 
 
 def test_no_self_collisions_but_ground_contact(bip):
-    plant, scene_graph, model, ground, diagram, context = bip
+    _, scene_graph, model, ground, *_ = bip
     inspector = scene_graph.model_inspector()
     ids = [g for gs in model.collision_ids.values() for g in gs]
     assert len(ids) > 20

@@ -1,0 +1,48 @@
+"""Every shipped diagram builds with every shipped environment; wiring errors are one line."""
+
+from pathlib import Path
+
+import pytest
+
+from hydrowalk.builder import build_diagram
+from hydrowalk.environment import Environment, load_environment
+from hydrowalk.errors import ConfigError
+from hydrowalk.scenario import load_scenario
+
+ROOT = Path(__file__).resolve().parents[1]
+DIAGRAMS = sorted((ROOT / "diagrams").glob("*.yaml"))
+ENVIRONMENTS = sorted((ROOT / "environments").glob("*.yaml"))
+
+
+@pytest.mark.parametrize("diagram", DIAGRAMS, ids=lambda p: p.stem)
+def test_diagram_builds_with_every_environment(diagram):
+    scenario = load_scenario(diagram)
+    for env_path in ENVIRONMENTS:
+        built = build_diagram(scenario, load_environment(env_path))
+        names = {s.get_name() for s in built.diagram.GetSystems()}
+        assert {"plant", "scene_graph", "telemetry", "targets"} <= names
+        assert set(scenario.blocks) <= names
+
+
+def test_a_block_input_without_a_producer_is_a_one_line_error(tmp_path, monkeypatch):
+    from tests.fakes import register_fakes
+
+    register_fakes(monkeypatch)
+    from hydrowalk.registry import REGISTRY
+    from tests.fakes import NeedsInput, NeedsInputSystem
+
+    REGISTRY.add(NeedsInput, lambda config, ctx: NeedsInputSystem())
+    path = tmp_path / "d.yaml"
+    path.write_text("blocks: {needy: !NeedsInput {}}\n")
+    with pytest.raises(ConfigError) as info:
+        build_diagram(load_scenario(path), Environment(name="dry"))
+    message = str(info.value)
+    assert "blocks.needy" in message and "'imaginary_signal'" in message and "state" in message
+
+
+def test_two_producers_of_one_signal_are_refused(tmp_path):
+    path = tmp_path / "d.yaml"
+    path.write_text("blocks: {a: !StandingPd {}, b: !StandingPd {}}\n")
+    with pytest.raises(ConfigError) as info:
+        build_diagram(load_scenario(path), Environment(name="dry"))
+    assert "applied_generalized_force" in str(info.value) and "blocks.b" in str(info.value)
