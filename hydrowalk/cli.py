@@ -62,7 +62,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub.add_parser("blocks", help="list the block tags a diagram file can use, with their fields")
 
     bench = sub.add_parser("bench", help="performance benchmarks written to JSON (not tests)")
-    bench.add_argument("--suite", choices=["liquid"], default="liquid", help="which benchmark to run")
+    bench.add_argument("--suite", choices=["performance", "liquid"], default="performance", help="performance: real-time factors against the bare plant; liquid: LiquidForces micro-benchmark")
     bench.add_argument("--out", help="JSON output file (default bench/results/<suite>.json)")
     bench.add_argument("--quick", action="store_true", help="fewer repeats, for a smoke run")
     return parser
@@ -183,6 +183,11 @@ def cmd_bench(args: argparse.Namespace) -> int:
         from hydrowalk.bench.liquid import run_liquid_bench
 
         result = run_liquid_bench(quick=args.quick)
+    else:
+        from hydrowalk.bench.performance import markdown_table, run_performance_bench
+
+        result = run_performance_bench(quick=args.quick)
+        out.with_suffix(".md").write_text(markdown_table(result))
     out.write_text(json.dumps(result, indent=2) + "\n")
     print(json.dumps(result, indent=2))
     print(f"wrote {out}", file=sys.stderr)

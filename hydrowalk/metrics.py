@@ -117,7 +117,7 @@ def push_metrics(logs: dict[str, np.ndarray], target: Target, pushes: list[dict]
         record["steps_to_recover"] = None
         if window.any():
             idx = np.flatnonzero(window)
-            n = max(1, int(round(0.5 / period)))
+            n = max(1, round(0.5 / period))
             smooth = np.convolve(deviation, np.ones(n) / n, mode="full")[: len(deviation)]
             ok = idx[(smooth[idx] <= RECOVERY_TOLERANCE) & (time[idx] >= start + 0.5)]
             record["time_to_recover"] = float(time[ok[0]] - start) if ok.size else None

@@ -1,0 +1,134 @@
+"""``hydrowalk bench``: real-time factors and per-block costs, written to JSON and markdown.
+
+Configurations (each at dt 5e-4 and 1e-3, real-time factor = median of ``repeats`` runs):
+- ``bare``: the plant with the same model and contact, standing PD only — the ceiling;
+- ``liquid``: the same plus ``LiquidForces``, at water heights 0, 0.5, 1.0 m;
+- ``full``: the walking stack (``paper``, else ``coros2010``, when shipped) at those heights.
+The headline is the ratio of the full stack's wall time to the bare plant's.
+"""
+
+import platform
+import statistics
+import time
+from pathlib import Path
+
+import numpy as np
+
+from hydrowalk.environment import Environment
+from hydrowalk.liquid.medium import Liquid
+from hydrowalk.runner import drake_version, run_scenario
+from hydrowalk.scenario import list_resources, load_scenario
+
+HEIGHTS = (0.0, 0.5, 1.0)
+TIME_STEPS = (5e-4, 1e-3)
+
+
+def cpu_model() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
+def _environment(height: float) -> Environment:
+    return Environment(name=f"water_{height}" if height > 0 else "dry", liquid=Liquid(height=height))
+
+
+def block_costs(built, context, repeats: int = 200) -> dict[str, float]:
+    """Median microseconds to evaluate each block's outputs once its inputs are computed."""
+    plant = built.plant
+    pc = plant.GetMyMutableContextFromRoot(context)
+    x = plant.GetPositionsAndVelocities(pc).copy()
+    costs = {}
+    for slot, system in built.blocks.items():
+        sc = system.GetMyContextFromRoot(context)
+        inputs = [system.get_input_port(i) for i in range(system.num_input_ports())]
+        outputs = [system.get_output_port(i) for i in range(system.num_output_ports())]
+        samples = []
+        for _ in range(repeats):
+            plant.SetPositionsAndVelocities(pc, x)  # invalidates every state-dependent cache
+            for port in inputs:
+                if port.HasValue(sc):
+                    port.Eval(sc)
+            t0 = time.perf_counter()
+            for port in outputs:
+                port.Eval(sc)
+            samples.append(time.perf_counter() - t0)
+        costs[slot] = 1e6 * float(np.median(samples))
+    return costs
+
+
+def _rtf(diagram: str, height: float, dt: float, duration: float, repeats: int, extra: list[str]) -> dict:
+    scenario = load_scenario(diagram, [f"duration: {duration}", f"plant: {{time_step: {dt}}}", *extra])
+    factors, result = [], None
+    for _ in range(repeats):
+        result = run_scenario(scenario, _environment(height), progress=False)
+        factors.append(result.metrics["real_time_factor"] or 0.0)
+    assert result is not None
+    entry = {
+        "diagram": diagram,
+        "water_height": height,
+        "time_step": dt,
+        "sim_time": result.metrics["sim_time"],
+        "status": result.metrics["status"],
+        "real_time_factor": statistics.median(factors),
+        "real_time_factors": factors,
+    }
+    if result.built.blocks:
+        from pydrake.systems.analysis import Simulator
+
+        sim = Simulator(result.built.diagram)
+        entry["block_us"] = block_costs(result.built, sim.get_mutable_context(), repeats=50 if repeats == 1 else 200)
+    return entry
+
+
+def run_performance_bench(quick: bool = False) -> dict:
+    repeats = 1 if quick else 3
+    duration = 2.0 if quick else 6.0
+    walking = [d for d in ("paper", "coros2010") if d in {p.stem for p in list_resources("diagrams")}]
+    rows = []
+    for dt in TIME_STEPS:
+        rows.append({"config": "bare", **_rtf("standing", 0.0, dt, duration, repeats, [])})
+        for h in HEIGHTS:
+            rows.append({"config": "liquid", **_rtf("demo", h, dt, duration, repeats, [])})
+        if walking:
+            for h in HEIGHTS:
+                rows.append({"config": "full", **_rtf(walking[0], h, dt, duration, repeats, [])})
+    headline = {}
+    for dt in TIME_STEPS:
+        bare = next(r for r in rows if r["config"] == "bare" and r["time_step"] == dt)
+        for r in rows:
+            if r["time_step"] == dt and r["config"] != "bare" and r["real_time_factor"]:
+                key = f"{r['config']}_h{r['water_height']}_dt{dt}"
+                headline[key] = bare["real_time_factor"] / r["real_time_factor"]
+    return {
+        "suite": "performance",
+        "cpu": cpu_model(),
+        "python": platform.python_version(),
+        "drake": drake_version(),
+        "quick": quick,
+        "walking_diagram": walking[0] if walking else None,
+        "rows": rows,
+        "wall_time_ratio_to_bare": headline,
+    }
+
+
+def markdown_table(result: dict) -> str:
+    lines = [
+        f"CPU: {result['cpu']}; Python {result['python']}; drake {result['drake']}; quick={result['quick']}",
+        "",
+        "| config | diagram | water [m] | dt [s] | real-time factor | wall time / bare | status | slowest blocks [µs/eval] |",
+        "|---|---|---:|---:|---:|---:|---|---|",
+    ]
+    for r in result["rows"]:
+        key = f"{r['config']}_h{r['water_height']}_dt{r['time_step']}"
+        ratio = result["wall_time_ratio_to_bare"].get(key)
+        blocks = sorted(r.get("block_us", {}).items(), key=lambda kv: -kv[1])[:3]
+        lines.append(
+            f"| {r['config']} | {r['diagram']} | {r['water_height']} | {r['time_step']:g} | {r['real_time_factor']:.2f}× | "
+            f"{'' if ratio is None else f'{ratio:.2f}'} | {r['status']} | {', '.join(f'{k} {v:.0f}' for k, v in blocks)} |"
+        )
+    return "\n".join(lines) + "\n"

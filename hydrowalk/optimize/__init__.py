@@ -1,0 +1,1 @@
+"""Offline CMA-ES optimization (paper section 6): parallel, checkpointed, resumable."""

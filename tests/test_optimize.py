@@ -1,0 +1,73 @@
+"""CMA-ES machinery: executors agree, checkpoints resume bit for bit."""
+
+import pickle
+
+import numpy as np
+import pytest
+
+from hydrowalk.optimize.cmaes import CHECKPOINT, CmaSettings, optimize
+from hydrowalk.optimize.executors import SerialExecutor, make_executor
+from hydrowalk.optimize.problems import ProblemSpec, evaluate
+
+ROSEN = ProblemSpec("rosenbrock")
+SETTINGS = CmaSettings(sigma0=0.3, max_generations=3, seed=5)
+
+
+def test_resume_after_an_interruption_is_bit_identical(tmp_path):
+    x0 = np.array([0.5, -0.2, 0.1, 0.3])
+    full = optimize(ROSEN, x0, SETTINGS, tmp_path / "full", SerialExecutor(), progress=False)
+
+    # Run one generation, then "kill" (stop) and resume from the checkpoint in a fresh strategy.
+    one = CmaSettings(sigma0=0.3, max_generations=3, seed=5)
+    part = tmp_path / "part"
+    calls = {"n": 0}
+
+    class Killed(Exception):
+        pass
+
+    class DyingExecutor(SerialExecutor):
+        def map(self, fn, *iterables, **kwargs):
+            calls["n"] += 1
+            if calls["n"] == 2:  # die in the middle of generation 2
+                raise Killed
+            return super().map(fn, *iterables, **kwargs)
+
+    with pytest.raises(Killed):
+        optimize(ROSEN, x0, one, part, DyingExecutor(), progress=False)
+    assert pickle.loads((part / CHECKPOINT).read_bytes())["generation"] == 1
+    np.random.seed(12345)  # whatever the process did meanwhile must not matter
+    resumed = optimize(ROSEN, x0, one, part, SerialExecutor(), resume=True, progress=False)
+    assert resumed.generations == full.generations == 3
+    assert resumed.best_f == full.best_f
+    assert np.array_equal(resumed.best_x, full.best_x)
+    assert [h["best"] for h in resumed.history] == [h["best"] for h in full.history]
+    assert (part / "log.csv").read_text().count("\n") == 4
+    assert (part / "convergence.png").stat().st_size > 1000
+
+
+def test_cma_es_converges_on_a_sphere(tmp_path):
+    out = optimize(ProblemSpec("sphere"), np.zeros(4), CmaSettings(sigma0=0.5, max_generations=60, seed=2), tmp_path, SerialExecutor(), progress=False)
+    assert out.best_f < 1e-4  # from 4.0 at the start
+    assert np.allclose(out.best_x, 1.0, atol=0.01)
+
+
+def test_process_pool_and_dask_give_the_same_results_as_serial():
+    spec = ProblemSpec("standing_energy", (("duration", "0.1"),))
+    xs = [np.array([v]) for v in (-0.3, 0.0, 0.4)]
+    serial = [evaluate(spec, x)[0] for x in xs]
+    with make_executor("process", workers=2) as pool:
+        pooled = [r[0] for r in pool.map(evaluate, [spec] * 3, xs)]
+    assert pooled == serial
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        executor = make_executor(dask_address=cluster.scheduler_address)
+        dasked = [r[0] for r in executor.map(evaluate, [spec] * 3, xs)]
+        executor._hydrowalk_client.close()
+    assert dasked == serial
+
+
+def test_a_worker_reuses_its_diagram_without_leaking_state():
+    spec = ProblemSpec("standing_energy", (("duration", "0.1"),))
+    a = evaluate(spec, np.array([0.2]))[0]
+    evaluate(spec, np.array([-0.5]))
+    assert evaluate(spec, np.array([0.2]))[0] == a
