@@ -1,6 +1,7 @@
 """CMA-ES machinery: executors agree, checkpoints resume bit for bit."""
 
 import pickle
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -71,3 +72,43 @@ def test_a_worker_reuses_its_diagram_without_leaking_state():
     a = evaluate(spec, np.array([0.2]))[0]
     evaluate(spec, np.array([-0.5]))
     assert evaluate(spec, np.array([0.2]))[0] == a
+
+
+KILL_SCRIPT = """
+import sys
+import numpy as np
+from hydrowalk.optimize.cmaes import CmaSettings, optimize
+from hydrowalk.optimize.executors import SerialExecutor
+from hydrowalk.optimize.problems import ProblemSpec
+optimize(ProblemSpec("sphere", (("sleep", "0.02"),)), np.zeros(3), CmaSettings(sigma0=0.4, max_generations=6, seed=9),
+         sys.argv[1], SerialExecutor(), resume=len(sys.argv) > 2, progress=False)
+"""
+
+
+def test_sigkill_mid_generation_then_resume_matches_an_uninterrupted_run(tmp_path):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    settings = CmaSettings(sigma0=0.4, max_generations=6, seed=9)
+    reference = optimize(ProblemSpec("sphere"), np.zeros(3), settings, tmp_path / "ref", SerialExecutor(), progress=False)
+    out = tmp_path / "killed"
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1])}
+    proc = subprocess.Popen([sys.executable, "-c", KILL_SCRIPT, str(out)], env=env)
+    deadline = time.time() + 60
+    while time.time() < deadline:
+        ckpt = out / CHECKPOINT
+        if ckpt.exists() and pickle.loads(ckpt.read_bytes())["generation"] >= 2:
+            break
+        time.sleep(0.01)
+    time.sleep(0.05)  # now inside a later generation's evaluations
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    assert pickle.loads((out / CHECKPOINT).read_bytes())["generation"] < 6, "the kill came too late to test anything"
+    subprocess.run([sys.executable, "-c", KILL_SCRIPT, str(out), "resume"], env=env, check=True)
+    state = pickle.loads((out / CHECKPOINT).read_bytes())
+    assert state["generation"] == reference.generations
+    assert state["best_f"] == reference.best_f
+    assert np.array_equal(state["best_x"], reference.best_x)

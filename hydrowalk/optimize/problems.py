@@ -66,9 +66,14 @@ def _rosenbrock(spec: ProblemSpec) -> Evaluator:
 
 @problem_kind("sphere")
 def _sphere(spec: ProblemSpec) -> Evaluator:
-    """Analytic test problem: squared distance to the all-ones vector."""
+    """Analytic test problem: squared distance to the all-ones vector (``sleep`` seconds per call)."""
+    import time
+
+    pause = float(spec.get("sleep", "0"))
 
     def f(x: np.ndarray) -> tuple[float, dict]:
+        if pause:
+            time.sleep(pause)
         return float(np.sum((x - 1.0) ** 2)), {}
 
     return f
