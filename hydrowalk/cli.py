@@ -194,7 +194,17 @@ def cmd_bench(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+class _DropKnownNoise:
+    """Drake warns that the floor half-space is not used for deformable contact; hydrowalk has no deformables."""
+
+    def filter(self, record) -> bool:
+        return "half spaces are not currently supported for deformable contact" not in record.getMessage()
+
+
 def main(argv: list[str] | None = None) -> int:
+    import logging
+
+    logging.getLogger("drake").addFilter(_DropKnownNoise())
     args = build_parser().parse_args(argv)
     handlers = {"run": cmd_run, "graph": cmd_graph, "blocks": cmd_blocks, "bench": cmd_bench}
     try:
