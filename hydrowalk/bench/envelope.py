@@ -1,0 +1,179 @@
+"""``hydrowalk envelope``: the capability envelope against the paper's section 8.2.
+
+Each cell is one run (default 30 s) of a diagram under one condition and seed. Cells run
+in parallel in a process pool (fresh interpreters; each builds its own diagrams), show
+progress, and are cached one JSON file per cell, keyed by the cell's full definition,
+so an interrupted sweep resumes where it stopped and a finished cell is never
+recomputed. A cell passes when the character does not fall and its sagittal speed
+error is at most 0.05 m/s (5 % of the target above 1 m/s).
+"""
+
+import concurrent.futures
+import dataclasses
+import hashlib
+import json
+import multiprocessing
+import os
+import time
+import traceback
+from pathlib import Path
+
+import numpy as np
+
+SPEEDS = tuple(round(0.1 * i, 1) for i in range(1, 13))
+HEIGHTS = (0.0, 0.25, 0.5, 0.75, 1.0)
+CORONAL = (-0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3)
+DENSITY_FACTORS = (1.0, 1.5, 2.0)
+VISCOSITY_FACTORS = (1.0, 3.0, 5.0)
+PUSH_SPEEDS = (4.0, 5.4, 6.0, 7.0, 8.0)
+PUSH_DIRECTIONS = ("front", "back", "left", "right")
+
+
+@dataclasses.dataclass(frozen=True)
+class Cell:
+    sweep: str
+    """Which sweep the cell belongs to (sagittal, coronal, liquid, push, ramp)."""
+    diagram: str
+    environment: str
+    seed: int
+    duration: float
+    overlays: tuple[str, ...] = ()
+    """YAML overlays on the diagram file."""
+    environment_overlays: tuple[str, ...] = ()
+    """YAML overlays on the environment file."""
+    labels: tuple[tuple[str, float | str], ...] = ()
+    """The condition, for tables and plots: (name, value) pairs."""
+
+    def key(self) -> str:
+        return hashlib.sha256(json.dumps(dataclasses.asdict(self), sort_keys=True).encode()).hexdigest()[:20]
+
+
+def cell_passes(metrics: dict) -> bool:
+    if metrics.get("status") != "ok":
+        return False
+    target = abs(metrics.get("target_sagittal_speed") or 0.0)
+    error = metrics.get("sagittal_speed_error")
+    if error is None:
+        return False
+    return error <= (0.05 * target if target > 1.0 else 0.05)
+
+
+def make_cells(diagram: str, baseline: str | None, seeds: tuple[int, ...], duration: float, quick: bool = False) -> list[Cell]:
+    cells: list[Cell] = []
+
+    def add(sweep: str, env: str, overlays: list[str], env_overlays: list[str], labels: dict, diagram_name: str = diagram) -> None:
+        for seed in seeds:
+            cells.append(Cell(sweep, diagram_name, env, seed, duration, tuple(overlays), tuple(env_overlays), tuple(labels.items())))
+
+    speeds = (0.3, 0.6, 0.9) if quick else SPEEDS
+    heights = (0.0, 0.5) if quick else HEIGHTS
+    for h in heights:
+        for v in speeds:
+            add("sagittal", "dry", [f"target: {{sagittal_speed: {v}}}"], [f"liquid: {{height: {h}}}"], {"speed": v, "height": h})
+    if quick:
+        return cells
+    for h in (0.0, 0.5, 1.0):
+        for c in CORONAL:
+            add("coronal", "dry", ["target: {sagittal_speed: 0.6, coronal_speed: %s}" % c], [f"liquid: {{height: {h}}}"], {"coronal": c, "height": h})
+    for h in (0.5, 0.75):
+        for d in DENSITY_FACTORS:
+            for mu in VISCOSITY_FACTORS:
+                add("liquid", "dry", ["target: {sagittal_speed: 0.6}"], [f"liquid: {{height: {h}, density: {1000.0 * d}, viscosity: {mu}}}"], {"height": h, "density": d, "viscosity": mu})
+    for h in (0.0, 0.5):
+        for s in PUSH_SPEEDS:
+            for direction in PUSH_DIRECTIONS:
+                push = f"pushes: [{{time: {duration / 2}, mass: 5.0, speed: {s}, direction: {direction}}}]"
+                add("push", "dry", ["target: {sagittal_speed: 0.6}"], [f"liquid: {{height: {h}}}", push], {"height": h, "push_speed": s, "direction": direction})
+    for name in [diagram] + ([baseline] if baseline else []):
+        add("ramp", "pool_ramp", ["target: {sagittal_speed: 0.6}"], [], {"diagram": name}, diagram_name=name)
+    return cells
+
+
+def run_cell(cell: Cell) -> dict:
+    """Worker: one run; never raises (errors become status 'error' in the result)."""
+    import logging
+
+    logging.getLogger("drake").setLevel(logging.ERROR)
+    t0 = time.perf_counter()
+    try:
+        from hydrowalk.environment import load_environment
+        from hydrowalk.runner import run_scenario
+        from hydrowalk.scenario import load_scenario, resolve_resource
+
+        scenario = load_scenario(cell.diagram, [*cell.overlays, f"duration: {cell.duration}", f"seed: {cell.seed}"])
+        env = load_environment(resolve_resource(cell.environment, "environments"), list(cell.environment_overlays))
+        result = run_scenario(scenario, env, progress=False)
+        metrics = result.metrics
+        logs = result.logs
+        series = {}
+        if cell.sweep == "push" and "time" in logs:
+            from hydrowalk.metrics import character_frame_velocity
+
+            sag, _ = character_frame_velocity(logs["com_velocity"], logs["heading"])
+            series = {"time": logs["time"][::5].round(3).tolist(), "sagittal_speed": sag[::5].round(4).tolist()}
+    except Exception as e:
+        metrics = {"status": "error", "fell": False, "reason": f"{type(e).__name__}: {e}", "traceback": traceback.format_exc(limit=3)}
+        series = {}
+    return {"cell": dataclasses.asdict(cell), "key": cell.key(), "metrics": metrics, "passed": cell_passes(metrics), "series": series, "cell_wall_time": time.perf_counter() - t0}
+
+
+def run_envelope(cells: list[Cell], cache_dir: Path, workers: int | None = None, progress: bool = True) -> list[dict]:
+    cache_dir.mkdir(parents=True, exist_ok=True)
+    results: dict[str, dict] = {}
+    todo = []
+    for cell in cells:
+        path = cache_dir / f"{cell.key()}.json"
+        if path.exists():
+            results[cell.key()] = json.loads(path.read_text())
+        else:
+            todo.append(cell)
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(cells), initial=len(cells) - len(todo), unit="cell", desc="envelope")
+    if todo:
+        ctx = multiprocessing.get_context("spawn")
+        with concurrent.futures.ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1, mp_context=ctx) as pool:
+            futures = {pool.submit(run_cell, c): c for c in todo}
+            for future in concurrent.futures.as_completed(futures):
+                out = future.result()
+                tmp = cache_dir / f"{out['key']}.json.tmp"
+                tmp.write_text(json.dumps(out))
+                os.replace(tmp, cache_dir / f"{out['key']}.json")
+                results[out["key"]] = out
+                if bar is not None:
+                    bar.update(1)
+    if bar is not None:
+        bar.close()
+    return [results[c.key()] for c in cells]
+
+
+def summarize(results: list[dict]) -> dict:
+    """Group seeds of the same condition: fall rate, mean speed error, recovery steps."""
+    groups: dict[tuple, list[dict]] = {}
+    for r in results:
+        c = r["cell"]
+        key = (c["sweep"], c["diagram"], json.dumps(c["labels"]))
+        groups.setdefault(key, []).append(r)
+    rows = []
+    for (sweep, diagram, labels), rs in groups.items():
+        ms = [r["metrics"] for r in rs]
+        errors = [m.get("sagittal_speed_error") for m in ms if m.get("sagittal_speed_error") is not None]
+        coronal = [m.get("coronal_speed_error") for m in ms if m.get("coronal_speed_error") is not None]
+        rows.append(
+            {
+                "sweep": sweep,
+                "diagram": diagram,
+                **dict(json.loads(labels)),
+                "runs": len(rs),
+                "fall_rate": float(np.mean([m.get("status") != "ok" for m in ms])),
+                "passed_all": all(r["passed"] for r in rs),
+                "sagittal_speed_error": float(np.mean(errors)) if errors else None,
+                "coronal_speed_error": float(np.mean(coronal)) if coronal else None,
+                "recovery_steps": float(np.mean([m.get("recovery_steps") or 0 for m in ms])),
+                "fall_times": [m.get("fall_time") for m in ms],
+                "statuses": [m.get("status") for m in ms],
+            }
+        )
+    return {"rows": rows}

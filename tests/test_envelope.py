@@ -1,0 +1,42 @@
+"""Envelope machinery: cells pass by the issue's thresholds, the cache resumes without recomputing."""
+
+import json
+
+from hydrowalk.bench import envelope
+from hydrowalk.bench.envelope import Cell, cell_passes, make_cells, run_envelope, summarize
+
+
+def test_pass_threshold_is_absolute_below_1_ms_and_relative_above():
+    assert cell_passes({"status": "ok", "target_sagittal_speed": 0.6, "sagittal_speed_error": 0.05})
+    assert not cell_passes({"status": "ok", "target_sagittal_speed": 0.6, "sagittal_speed_error": 0.051})
+    assert cell_passes({"status": "ok", "target_sagittal_speed": 1.2, "sagittal_speed_error": 0.059})
+    assert not cell_passes({"status": "fell", "target_sagittal_speed": 0.6, "sagittal_speed_error": 0.0})
+
+
+def test_full_sweep_has_every_condition_of_the_issue():
+    cells = make_cells("paper", "coros2010", (0, 1, 2), 30.0)
+    by = {}
+    for c in cells:
+        by.setdefault(c.sweep, set()).add(c.labels)
+    assert len(by["sagittal"]) == 12 * 5
+    assert len(by["coronal"]) == 7 * 3
+    assert len(by["liquid"]) == 3 * 3 * 2
+    assert len(by["push"]) == 5 * 4 * 2
+    assert len(by["ramp"]) == 2
+    assert len({c.key() for c in cells}) == len(cells)
+
+
+def test_cache_resumes_without_recomputing(tmp_path, monkeypatch):
+    cells = [Cell("sagittal", "standing", "dry", seed, 0.2, ("target: {sagittal_speed: 0.0}",), (), (("speed", 0.0),)) for seed in (0, 1)]
+    first = run_envelope(cells, tmp_path, workers=2, progress=False)
+    assert all(r["metrics"]["status"] == "ok" for r in first)
+    # A second sweep over finished cells starts no worker at all.
+    def fake_pool(*args, **kwargs):
+        raise AssertionError("no pool should start for cached cells")
+
+    monkeypatch.setattr(envelope.concurrent.futures, "ProcessPoolExecutor", fake_pool)
+    again = run_envelope(cells, tmp_path, progress=False)
+    assert [r["key"] for r in again] == [r["key"] for r in first]
+    assert json.dumps(again, sort_keys=True) == json.dumps(first, sort_keys=True)
+    rows = summarize(again)["rows"]
+    assert len(rows) == 1 and rows[0]["runs"] == 2 and rows[0]["fall_rate"] == 0.0
