@@ -74,7 +74,7 @@ def make_cells(diagram: str, baseline: str | None, seeds: tuple[int, ...], durat
         return cells
     for h in (0.0, 0.5, 1.0):
         for c in CORONAL:
-            add("coronal", "dry", ["target: {sagittal_speed: 0.6, coronal_speed: %s}" % c], [f"liquid: {{height: {h}}}"], {"coronal": c, "height": h})
+            add("coronal", "dry", [f"target: {{sagittal_speed: 0.6, coronal_speed: {c}}}"], [f"liquid: {{height: {h}}}"], {"coronal": c, "height": h})
     for h in (0.5, 0.75):
         for d in DENSITY_FACTORS:
             for mu in VISCOSITY_FACTORS:
