@@ -65,7 +65,36 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--suite", choices=["performance", "liquid"], default="performance", help="performance: real-time factors against the bare plant; liquid: LiquidForces micro-benchmark")
     bench.add_argument("--out", help="JSON output file (default bench/results/<suite>.json)")
     bench.add_argument("--quick", action="store_true", help="fewer repeats, for a smoke run")
+    env = sub.add_parser("envelope", help="capability sweep against the paper's section 8.2 (parallel, cached, resumable)")
+    env.add_argument("--diagram", default="paper", help="diagram to sweep (default: paper)")
+    env.add_argument("--baseline", default="coros2010", help="baseline diagram for the pool-ramp ablation ('' for none)")
+    env.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2], help="seeds per condition")
+    env.add_argument("--duration", type=_finite(1.0, 600.0), default=30.0, help="simulated time per cell [s]")
+    env.add_argument("--quick", action="store_true", help="a small subset (sagittal 0.3/0.6/0.9 m/s in 0 and 0.5 m)")
+    env.add_argument("--workers", type=int, help="parallel workers (default: all cores)")
+    env.add_argument("--cache", default="bench/envelope_cache", help="folder of finished cells (delete to recompute)")
+    env.add_argument("--out", default="bench/results/envelope.json", help="summary JSON")
     return parser
+
+
+def cmd_envelope(args: argparse.Namespace) -> int:
+    from hydrowalk.bench.envelope import make_cells, run_envelope, summarize
+    from hydrowalk.scenario import resolve_resource
+
+    for name in filter(None, [args.diagram, args.baseline]):
+        resolve_resource(name, "diagrams")
+    cells = make_cells(args.diagram, args.baseline or None, tuple(args.seeds), args.duration, args.quick)
+    t0 = time.perf_counter()
+    results = run_envelope(cells, Path(args.cache), args.workers)
+    summary = summarize(results)
+    summary.update({"diagram": args.diagram, "baseline": args.baseline, "seeds": args.seeds, "duration": args.duration, "quick": args.quick, "cells": len(cells), "wall_time": time.perf_counter() - t0})
+    summary["results"] = results
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(summary, indent=1) + "\n")
+    passed = sum(r["passed"] for r in results)
+    print(f"{passed}/{len(results)} cells passed; wrote {out}", file=sys.stderr)
+    return EXIT_OK
 
 
 def _load(args: argparse.Namespace):
@@ -206,7 +235,7 @@ def main(argv: list[str] | None = None) -> int:
 
     logging.getLogger("drake").addFilter(_DropKnownNoise())
     args = build_parser().parse_args(argv)
-    handlers = {"run": cmd_run, "graph": cmd_graph, "blocks": cmd_blocks, "bench": cmd_bench}
+    handlers = {"run": cmd_run, "graph": cmd_graph, "blocks": cmd_blocks, "bench": cmd_bench, "envelope": cmd_envelope}
     try:
         return handlers[args.command](args)
     except ConfigError as e:
