@@ -19,7 +19,7 @@ from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, Multibod
 from pydrake.systems.framework import Diagram, DiagramBuilder, InputPort, OutputPort, PortDataType, System
 
 from hydrowalk.build_context import BuildContext
-from hydrowalk.environment import Environment
+from hydrowalk.environment import Environment, floor_extent
 from hydrowalk.errors import ConfigError
 from hydrowalk.model.character import CharacterSpec, load_character
 from hydrowalk.model.plant import CharacterModel, add_character, add_ground, exclude_self_collisions
@@ -63,9 +63,9 @@ def add_scene(plant: MultibodyPlant, environment: Environment) -> None:
     """Floor (collision half-space plus a drawn slab) and, if enabled, pool walls."""
     ground = environment.ground
     add_ground(plant, ground.friction)
-    sx, sy = ground.size
+    (x0, x1), (y0, y1) = floor_extent(ground)
     plant.RegisterVisualGeometry(
-        plant.world_body(), RigidTransform([sx / 2 - 5.0, 0.0, -0.025]), DrakeBox(sx, sy, 0.05), "floor", np.asarray(ground.color, float)
+        plant.world_body(), RigidTransform([(x0 + x1) / 2, (y0 + y1) / 2, -0.025]), DrakeBox(x1 - x0, y1 - y0, 0.05), "floor", np.asarray(ground.color, float)
     )
     pool = environment.pool
     if not pool.enabled:
@@ -79,9 +79,9 @@ def add_scene(plant: MultibodyPlant, environment: Environment) -> None:
         "pool_wall_back": (RigidTransform([x0 - t / 2, 0.0, h / 2]), DrakeBox(t, w, h)),
         "pool_wall_front": (RigidTransform([x1 + t / 2, 0.0, h / 2]), DrakeBox(t, w, h)),
     }
+    # hydrowalk.viz.water draws the walls (with the water); here they only collide.
     for name, (X, box) in walls.items():
         plant.RegisterCollisionGeometry(plant.world_body(), X, box, name, friction)
-        plant.RegisterVisualGeometry(plant.world_body(), X, box, name + "_visual", np.array([0.82, 0.85, 0.88, 1.0]))
 
 
 def _outputs(system: System) -> dict[str, OutputPort]:

@@ -18,8 +18,16 @@ class Ground:
     """Coulomb friction coefficient (static = dynamic) [-]."""
     size: list[float] = dataclasses.field(default_factory=lambda: [60.0, 20.0])
     """Drawn extent of the floor along x and y [m] (the contact half-space is infinite)."""
+    x_start: float = -5.0
+    """Where the drawn floor (and open water) begins along x; it extends size[0] forward [m]."""
     color: list[float] = dataclasses.field(default_factory=lambda: [0.55, 0.55, 0.5, 1.0])
     """RGBA of the floor."""
+
+
+def floor_extent(ground: Ground) -> tuple[tuple[float, float], tuple[float, float]]:
+    """(x range, y range) of the drawn floor, centred on y = 0 [m]."""
+    sx, sy = ground.size
+    return (ground.x_start, ground.x_start + sx), (-0.5 * sy, 0.5 * sy)
 
 
 @dataclasses.dataclass

@@ -33,6 +33,15 @@ ENTRY_POINT_GROUP = "hydrowalk.blocks"
 
 _BUILTIN_MODULES = (
     "hydrowalk.control.standing_pd",
+    "hydrowalk.control.sensors",
+    "hydrowalk.control.gait_phase",
+    "hydrowalk.control.pose_targets",
+    "hydrowalk.control.pd_tracking",
+    "hydrowalk.control.torque_limiter",
+    "hydrowalk.control.gravity_compensator",
+    "hydrowalk.control.linear_ipm",
+    "hydrowalk.control.swing_ik",
+    "hydrowalk.control.virtual_force",
     "hydrowalk.liquid.liquid_forces",
 )
 

@@ -2,7 +2,6 @@
 scheduled in time), density, viscosity factor and current."""
 
 import dataclasses
-from typing import Optional
 
 
 @dataclasses.dataclass
@@ -11,11 +10,11 @@ class LiquidChange:
 
     time: float = 0.0
     """When the change takes effect [s]."""
-    height: Optional[float] = None
+    height: float | None = None
     """New surface height above the floor [m]; unchanged when null. Shifts a depth profile by the difference."""
-    density: Optional[float] = None
+    density: float | None = None
     """New density [kg/m^3]; unchanged when null."""
-    viscosity: Optional[float] = None
+    viscosity: float | None = None
     """New viscosity factor mu (1 = water, as in the paper) [-]; unchanged when null."""
 
 

@@ -30,7 +30,27 @@ def _standing(model: CharacterModel) -> dict[str, list[float]]:
     }
 
 
-POSES: dict[str, Callable[[CharacterModel], dict[str, list[float]]]] = {"standing": _standing}
+def _walking(model: CharacterModel) -> dict[str, list[float]]:
+    """Mid-stride: about phase 0.2 of a left-stance step of the reference walk
+    (controllers/bip_walk_simbicon.yaml). Left foot flat under the body, right leg
+    swinging forward with the knee bent and the toes clear of the floor; the stance
+    shank leans 0.07 rad forward, the thigh 0.07 rad back, so the hip is right above
+    the ankle; the pelvis leans 0.07 rad forward (stance hip + knee + ankle = -0.07)."""
+    pose = _standing(model)
+    pose.update(
+        {
+            "l_hip": [-0.14, 0.0, 0.0],
+            "l_knee": [0.14],
+            "l_ankle": [-0.07, 0.0],
+            "r_hip": [-0.5, 0.0, 0.0],
+            "r_knee": [0.85],
+            "r_ankle": [-0.25, 0.0],
+        }
+    )
+    return pose
+
+
+POSES: dict[str, Callable[[CharacterModel], dict[str, list[float]]]] = {"standing": _standing, "walking": _walking}
 
 
 def pose_positions(plant: MultibodyPlant, model: CharacterModel, pose: str) -> np.ndarray:

@@ -1,0 +1,223 @@
+"""``!CharacterSensors``: read the plant once per controller tick into one flat vector.
+
+Every walking block takes this ``sensors`` vector instead of reading the plant
+itself, so the plant's outputs are converted to numpy once per tick, however many
+blocks there are. Layout (bodies in character-file order, n = 15 for the Bip), see
+``SensorLayout``:
+
+====================  ======  ==================================================
+rotations             9 n     R_WB of each body, row-major
+positions             3 n     COM (= body frame origin) of each body, world [m]
+angular_velocities    3 n     w_WB, world [rad/s]
+linear_velocities     3 n     v_WB of the COM, world [m/s]
+com                   3       whole-body centre of mass, world [m]
+com_velocity          3       whole-body COM velocity, world [m/s]
+foot_force            2       vertical ground force on foot + toes, left, right [N]
+heel_toe_force        4       vertical force on the rear / front half of each sole
+                              (left rear, left front, right rear, right front) [N]
+====================  ======  ==================================================
+"""
+
+import dataclasses
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.math import RigidTransform
+from pydrake.multibody.math import SpatialVelocity
+from pydrake.multibody.plant import ContactResults
+from pydrake.multibody.tree import BodyIndex
+from pydrake.systems.framework import BasicVector, Context, LeafSystem
+
+from hydrowalk.build_context import BuildContext
+from hydrowalk.control.skeleton import Skeleton
+from hydrowalk.registry import REGISTRY
+
+
+class SensorLayout:
+    """Slices of the ``sensors`` vector for a character with ``n`` bodies."""
+
+    def __init__(self, n: int) -> None:
+        self.n = n
+        o = 0
+        self.rotations = slice(o, o + 9 * n)
+        o += 9 * n
+        self.positions = slice(o, o + 3 * n)
+        o += 3 * n
+        self.angular_velocities = slice(o, o + 3 * n)
+        o += 3 * n
+        self.linear_velocities = slice(o, o + 3 * n)
+        o += 3 * n
+        self.com = slice(o, o + 3)
+        o += 3
+        self.com_velocity = slice(o, o + 3)
+        o += 3
+        self.foot_force = slice(o, o + 2)
+        o += 2
+        self.heel_toe_force = slice(o, o + 4)
+        o += 4
+        self.size = o
+
+    def unpack(self, x: np.ndarray) -> "SensorView":
+        n = self.n
+        return SensorView(
+            R=x[self.rotations].reshape(n, 3, 3),
+            p=x[self.positions].reshape(n, 3),
+            w=x[self.angular_velocities].reshape(n, 3),
+            v=x[self.linear_velocities].reshape(n, 3),
+            com=x[self.com],
+            com_velocity=x[self.com_velocity],
+            foot_force=x[self.foot_force],
+            heel_toe_force=x[self.heel_toe_force],
+        )
+
+    def pack(self, view: "SensorView") -> np.ndarray:
+        x = np.zeros(self.size)
+        x[self.rotations] = np.asarray(view.R).ravel()
+        x[self.positions] = np.asarray(view.p).ravel()
+        x[self.angular_velocities] = np.asarray(view.w).ravel()
+        x[self.linear_velocities] = np.asarray(view.v).ravel()
+        x[self.com] = view.com
+        x[self.com_velocity] = view.com_velocity
+        x[self.foot_force] = view.foot_force
+        x[self.heel_toe_force] = view.heel_toe_force
+        return x
+
+
+@dataclasses.dataclass
+class SensorView:
+    R: np.ndarray
+    p: np.ndarray
+    w: np.ndarray
+    v: np.ndarray
+    com: np.ndarray
+    com_velocity: np.ndarray
+    foot_force: np.ndarray
+    heel_toe_force: np.ndarray
+
+
+@dataclasses.dataclass
+class CharacterSensors:
+    """Body poses, velocities, COM and foot forces in one vector (read once per tick)."""
+
+    heel_toe_split: float = -0.015
+    """Contact points behind this x in the foot frame count as heel [m] (the foot COM is at 0)."""
+
+
+class CharacterSensorsSystem(LeafSystem):
+    """Flattens the plant's body poses, velocities and foot contact forces.
+
+    .. pydrake_system::
+
+        name: CharacterSensors
+        input_ports:
+        - body_poses
+        - body_spatial_velocities
+        - contact_results
+        output_ports:
+        - sensors
+    """
+
+    def __init__(self, plant, model, config: CharacterSensors) -> None:
+        super().__init__()
+        self.skeleton = Skeleton(plant, model)
+        self.layout = SensorLayout(self.skeleton.n_bodies)
+        self._plant = plant
+        self._idx = [int(i) for i in self.skeleton.plant_body_index]
+        self._masses = self.skeleton.masses / self.skeleton.total_mass
+        self._split = config.heel_toe_split
+        # Which side (0 left, 1 right) each foot/toe plant body belongs to, -1 otherwise.
+        self._side: dict[int, int] = {}
+        self._is_toe: dict[int, bool] = {}
+        for name, side in (("l_foot", 0), ("l_toes", 0), ("r_foot", 1), ("r_toes", 1)):
+            if name in model.bodies:
+                self._side[int(model.bodies[name].index())] = side
+                self._is_toe[int(model.bodies[name].index())] = name.endswith("toes")
+        self._foot_index = {0: self.skeleton.b("l_foot"), 1: self.skeleton.b("r_foot")}
+        self._poses = self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
+        self._vels = self.DeclareAbstractInputPort("body_spatial_velocities", AbstractValue.Make([SpatialVelocity()]))
+        self._contacts = self.DeclareAbstractInputPort("contact_results", AbstractValue.Make(ContactResults()))
+        self.DeclareVectorOutputPort(
+            "sensors",
+            self.layout.size,
+            self._calc,
+            prerequisites_of_calc={self._poses.ticket(), self._vels.ticket(), self._contacts.ticket()},
+        )
+
+    def _calc(self, context: Context, output: BasicVector) -> None:
+        poses = self._poses.Eval(context)
+        vels = self._vels.Eval(context)
+        n = self.layout.n
+        R = np.empty((n, 3, 3))
+        p = np.empty((n, 3))
+        w = np.empty((n, 3))
+        v = np.empty((n, 3))
+        for k, i in enumerate(self._idx):
+            X = poses[i]
+            R[k] = X.rotation().matrix()
+            p[k] = X.translation()
+            V = vels[i]
+            w[k] = V.rotational()
+            v[k] = V.translational()
+        com = self._masses @ p
+        com_v = self._masses @ v
+        foot = np.zeros(2)
+        heel_toe = np.zeros(4)
+        contacts: ContactResults = self._contacts.Eval(context)
+        for c in range(contacts.num_point_pair_contacts()):
+            info = contacts.point_pair_contact_info(c)
+            a, b = int(info.bodyA_index()), int(info.bodyB_index())
+            f = info.contact_force()  # on B, world
+            if b in self._side:
+                side, fz = self._side[b], f[2]
+                body = b
+            elif a in self._side:
+                side, fz = self._side[a], -f[2]
+                body = a
+            else:
+                continue
+            foot[side] += fz
+            if self._is_toe[body]:
+                heel_toe[2 * side + 1] += fz
+            else:
+                fi = self._foot_index[side]
+                local = R[fi].T @ (info.contact_point() - p[fi])
+                heel_toe[2 * side + (0 if local[0] < self._split else 1)] += fz
+        out = output.get_mutable_value()
+        L = self.layout
+        out[L.rotations] = R.ravel()
+        out[L.positions] = p.ravel()
+        out[L.angular_velocities] = w.ravel()
+        out[L.linear_velocities] = v.ravel()
+        out[L.com] = com
+        out[L.com_velocity] = com_v
+        out[L.foot_force] = foot
+        out[L.heel_toe_force] = heel_toe
+
+
+def make_character_sensors(config: CharacterSensors, ctx: BuildContext) -> CharacterSensorsSystem:
+    return CharacterSensorsSystem(ctx.plant, ctx.model, config)
+
+
+REGISTRY.add(CharacterSensors, make_character_sensors)
+
+
+def sensors_from_plant(plant, plant_context, skeleton: Skeleton, foot_force=(0.0, 0.0), heel_toe_force=(0.0, 0.0, 0.0, 0.0)) -> np.ndarray:
+    """A ``sensors`` vector computed from a plant context (for tests and tools), with given foot forces."""
+    layout = SensorLayout(skeleton.n_bodies)
+    bodies = [plant.get_body(BodyIndex(int(i))) for i in skeleton.plant_body_index]
+    poses = [plant.EvalBodyPoseInWorld(plant_context, b) for b in bodies]
+    vels = [plant.EvalBodySpatialVelocityInWorld(plant_context, b) for b in bodies]
+    p = np.array([X.translation() for X in poses])
+    v = np.array([V.translational() for V in vels])
+    m = skeleton.masses / skeleton.total_mass
+    view = SensorView(
+        R=np.array([X.rotation().matrix() for X in poses]),
+        p=p,
+        w=np.array([V.rotational() for V in vels]),
+        v=v,
+        com=m @ p,
+        com_velocity=m @ v,
+        foot_force=np.asarray(foot_force, float),
+        heel_toe_force=np.asarray(heel_toe_force, float),
+    )
+    return layout.pack(view)

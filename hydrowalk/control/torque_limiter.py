@@ -1,0 +1,97 @@
+"""``!TorqueLimiter``: sum the torque contributions, clamp to the effort limits, hold at 1 kHz.
+
+Inputs ``pd_torque``, ``compensation_torque`` and ``velocity_torque`` (generalized
+forces, size nv; the last two optional) are summed and clamped per joint DOF to the
+character's effort limits (hips and knees 200 N m, others 100 N m: bip.yaml). The
+result is latched every ``period`` seconds (a zero-order hold in discrete state), so
+the controller blocks upstream are evaluated once per period, not once per plant
+step. The floating base always gets zero.
+
+Also outputs ``saturation``: per joint DOF, 1 where the last latched sum hit its limit.
+"""
+
+import dataclasses
+
+import numpy as np
+from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
+
+from hydrowalk.build_context import BuildContext
+from hydrowalk.registry import REGISTRY
+
+
+@dataclasses.dataclass
+class TorqueLimiter:
+    """Sum of torque contributions, clamped to the effort limits, latched every period."""
+
+    period: float = 1e-3
+    """Controller period: the torque is held between updates [s] (0 = no latch, every plant step)."""
+    limit_scale: float = 1.0
+    """Multiplies the character's effort limits [-]."""
+
+
+class TorqueLimiterSystem(LeafSystem):
+    """Torque sum + limits + zero-order hold.
+
+    .. pydrake_system::
+
+        name: TorqueLimiter
+        input_ports:
+        - pd_torque
+        - compensation_torque (optional)
+        - velocity_torque (optional)
+        output_ports:
+        - applied_generalized_force
+        - saturation
+    """
+
+    optional_inputs = frozenset({"compensation_torque", "velocity_torque"})
+
+    def __init__(self, nv: int, limits: np.ndarray, config: TorqueLimiter) -> None:
+        super().__init__()
+        self._nv = nv
+        self._limits = np.asarray(limits, float) * config.limit_scale
+        self._inputs = [self.DeclareVectorInputPort(n, nv) for n in ("pd_torque", "compensation_torque", "velocity_torque")]
+        tickets = {p.ticket() for p in self._inputs}
+        self._period = config.period
+        if config.period > 0:
+            self._xd = self.DeclareDiscreteState(2 * nv)
+            self.DeclarePeriodicDiscreteUpdateEvent(config.period, 0.0, self._update)
+            self.DeclareVectorOutputPort("applied_generalized_force", nv, self._out_latched, prerequisites_of_calc={self.xd_ticket()})
+            self.DeclareVectorOutputPort("saturation", nv, self._sat_latched, prerequisites_of_calc={self.xd_ticket()})
+        else:
+            self.DeclareVectorOutputPort("applied_generalized_force", nv, self._out_direct, prerequisites_of_calc=tickets)
+            self.DeclareVectorOutputPort("saturation", nv, self._sat_direct, prerequisites_of_calc=tickets)
+
+    def limited(self, context: Context) -> tuple[np.ndarray, np.ndarray]:
+        total = np.zeros(self._nv)
+        for port in self._inputs:
+            if port.HasValue(context):
+                total += port.Eval(context)
+        clamped = np.minimum(np.maximum(total, -self._limits), self._limits)
+        clamped[:6] = 0.0
+        saturated = (np.abs(total) >= self._limits) & (self._limits > 0)
+        return clamped, saturated.astype(float)
+
+    def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
+        tau, sat = self.limited(context)
+        discrete_state.set_value(0, np.concatenate([tau, sat]))
+
+    def _out_latched(self, context: Context, output: BasicVector) -> None:
+        output.SetFromVector(context.get_discrete_state(0).get_value()[: self._nv])
+
+    def _sat_latched(self, context: Context, output: BasicVector) -> None:
+        output.SetFromVector(context.get_discrete_state(0).get_value()[self._nv :])
+
+    def _out_direct(self, context: Context, output: BasicVector) -> None:
+        output.SetFromVector(self.limited(context)[0])
+
+    def _sat_direct(self, context: Context, output: BasicVector) -> None:
+        output.SetFromVector(self.limited(context)[1])
+
+
+def make_torque_limiter(config: TorqueLimiter, ctx: BuildContext) -> TorqueLimiterSystem:
+    nv = ctx.plant.num_velocities()
+    return TorqueLimiterSystem(nv, ctx.model.effort_limits(nv), config)
+
+
+REGISTRY.add(TorqueLimiter, make_torque_limiter)

@@ -1,0 +1,176 @@
+"""``!VirtualForce``: speed control by a virtual force at the COM (Coros 2010).
+
+A desired COM acceleration along the character frame's axes,
+
+    a_sagittal = kv_sagittal (V_d,sagittal - v_sagittal)
+    a_coronal  = kd_coronal (-d_coronal) + kv_coronal (V_d,coronal - v_coronal)
+
+(d the COM relative to the stance foot, as Cartwheel-3d's IKVMC controller does),
+times the body mass and clamped to +-``max_sagittal`` / +-``max_coronal``, is
+realised through J^T on the stance leg (ankle, knee, hip) and the back
+(pelvis_torso): each joint gets r x F with r the mass-weighted lever arm of the
+bodies the chain moves (stance shank, thigh, pelvis, torso), as in Cartwheel-3d.
+Torques act on the joint's child: the stance-leg joints, whose child is on the
+foot side, get -r x F. The stance hip also makes up the back's reaction on the pelvis.
+
+The stance ankle's share is filtered (Cartwheel-3d): its pitch part only while the
+toes touch the floor and 0.2 < phi < 0.8, bounded to +-``max_ankle_pitch``, and a
+toes-down push only while the heel still carries ``min_heel_share`` of the foot's load
+(found here: otherwise the sole rolls onto its two toe spheres and spins about the
+vertical); its roll part bounded to +-``max_ankle_roll`` and dropped while the foot
+rolls faster than 1 rad/s.
+
+Output ``velocity_torque`` (generalized forces, size nv).
+"""
+
+import dataclasses
+
+import numpy as np
+from pydrake.systems.framework import BasicVector, Context, LeafSystem
+
+from hydrowalk.build_context import BuildContext
+from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
+from hydrowalk.control.sensors import SensorLayout
+from hydrowalk.control.skeleton import Skeleton, clamp, cross, heading_of, yaw_matrix
+from hydrowalk.registry import REGISTRY
+
+
+@dataclasses.dataclass
+class VirtualForce:
+    """Virtual COM force towards the target speeds, through the stance leg and back."""
+
+    kv_sagittal: float = 30.0
+    """Sagittal speed gain [1/s]."""
+    kv_coronal: float = 9.0
+    """Coronal speed gain [1/s]."""
+    kd_coronal: float = 20.0
+    """Coronal position gain on the COM offset from the stance foot [1/s^2]."""
+    max_sagittal: float = 60.0
+    """Bound of the sagittal force [N]."""
+    max_coronal: float = 100.0
+    """Bound of the coronal force [N]."""
+    back_share: float = 0.5
+    """Fraction of the back's J^T torque applied at pelvis_torso [-]."""
+    max_ankle_roll: float = 20.0
+    """Bound of the stance ankle's roll torque [N m]."""
+    max_ankle_pitch: float = 30.0
+    """Bound of the stance ankle's pitch torque [N m]."""
+    min_heel_share: float = 0.2
+    """A toes-down ankle push is dropped while the heel carries less than this share of
+    the stance foot's force: the sole would roll onto its toes and spin [-]."""
+    toe_force: float = 10.0
+    """Toe contact force above which the ankle may push in pitch [N]."""
+    min_contact_force: float = 20.0
+    """No virtual force while the stance foot carries less than this [N]."""
+
+
+class VirtualForceSystem(LeafSystem):
+    """Virtual force speed control.
+
+    .. pydrake_system::
+
+        name: VirtualForce
+        input_ports:
+        - sensors
+        - gait_phase
+        - target
+        output_ports:
+        - velocity_torque
+        - virtual_force
+    """
+
+    def __init__(self, plant, model, config: VirtualForce) -> None:
+        super().__init__()
+        sk = self.skeleton = Skeleton(plant, model)
+        self._cfg = config
+        self._legs = []
+        for side in ("l", "r"):
+            ankle, knee, hip = sk.j(f"{side}_ankle"), sk.j(f"{side}_knee"), sk.j(f"{side}_hip")
+            shank, thigh = sk.child[knee], sk.child[hip]
+            self._legs.append((ankle, knee, hip, shank, thigh, sk.child[ankle]))
+        self._back = sk.j("pelvis_torso")
+        self._torso = sk.child[self._back]
+        self._pelvis = sk.root_body
+        self._sl = SensorLayout(sk.n_bodies)
+        self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
+        self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
+        self._target = self.DeclareVectorInputPort("target", 3)
+        tickets = {self._sensors.ticket(), self._phase.ticket(), self._target.ticket()}
+        self.DeclareVectorOutputPort("velocity_torque", sk.nv, self._calc, prerequisites_of_calc=tickets)
+        self.DeclareVectorOutputPort("virtual_force", 3, self._calc_force, prerequisites_of_calc=tickets)
+
+    def force(self, sv, stance: int, target: np.ndarray) -> np.ndarray:
+        """The virtual force at the COM, world frame [N]."""
+        cfg, sk = self._cfg, self.skeleton
+        if sv.foot_force[stance] < cfg.min_contact_force:
+            return np.zeros(3)
+        Rh = yaw_matrix(heading_of(sv.R[sk.root_body]))
+        foot = self._legs[stance][5]
+        d = Rh.T @ (sv.com - sv.p[foot])
+        v = Rh.T @ sv.com_velocity
+        a_sag = cfg.kv_sagittal * (target[0] - v[0])
+        a_cor = cfg.kd_coronal * (-d[1]) + cfg.kv_coronal * (target[1] - v[1])
+        f = np.array(
+            [clamp(a_sag * sk.total_mass, -cfg.max_sagittal, cfg.max_sagittal), clamp(a_cor * sk.total_mass, -cfg.max_coronal, cfg.max_coronal), 0.0]
+        )
+        return Rh @ f
+
+    def joint_torques(self, sv, gait_phase: np.ndarray, target: np.ndarray) -> np.ndarray:
+        cfg, sk = self._cfg, self.skeleton
+        stance = round(gait_phase[0])
+        phi = gait_phase[1]
+        tau = np.zeros((sk.n_joints, 3))
+        F = self.force(sv, stance, target)
+        if not np.any(F):
+            return tau
+        ankle, knee, hip, shank, thigh, foot = self._legs[stance]
+        m = sk.masses
+        chain = np.array([shank, thigh, self._pelvis, self._torso])
+        mass = m[chain].sum()
+        pj = sk.joint_positions_world(sv.R, sv.p)
+        mp = m[chain][:, None] * sv.p[chain]
+        f1 = (mp.sum(axis=0) - mass * pj[ankle]) / mass
+        f2 = (mp[1:].sum(axis=0) - m[chain][1:].sum() * pj[knee]) / mass
+        f3 = (mp[2:].sum(axis=0) - m[chain][2:].sum() * pj[hip]) / mass
+        f4 = (mp[3] - m[self._torso] * pj[self._back]) / mass
+        t_ankle = -cross(f1, F)
+        # Ankle filter in the foot frame (x roll, y pitch).
+        R_f = sv.R[foot]
+        local = R_f.T @ t_ankle
+        w_local = R_f.T @ sv.w[foot]
+        toe = sv.heel_toe_force[2 * stance + 1] > cfg.toe_force
+        if not toe or phi < 0.2 or phi > 0.8 or abs(w_local[1]) > 1.0:
+            local[1] = 0.0
+        if (w_local[0] < -0.2 and local[0] > 0) or (w_local[0] > 0.2 and local[0] < 0) or abs(w_local[0]) > 1.0:
+            local[0] = 0.0
+        heel = sv.heel_toe_force[2 * stance]
+        if local[1] > 0 and heel < cfg.min_heel_share * max(float(sv.foot_force[stance]), 1e-9):
+            local[1] = 0.0
+        local[0] = clamp(local[0], -cfg.max_ankle_roll, cfg.max_ankle_roll)
+        local[1] = clamp(local[1], -cfg.max_ankle_pitch, cfg.max_ankle_pitch)
+        tau[ankle] = R_f @ local
+        tau[knee] = -cross(f2, F)
+        tau[hip] = -cross(f3, F)
+        tau[self._back] = cfg.back_share * cross(f4, F)
+        # The back's torque pushes back on the pelvis: the stance hip makes it up.
+        tau[hip] -= tau[self._back]
+        return tau
+
+    def _calc(self, context: Context, output: BasicVector) -> None:
+        sensors = self._sensors.Eval(context)
+        sv = self._sl.unpack(sensors)
+        tau = self.joint_torques(sv, self._phase.Eval(context), self._target.Eval(context))
+        out = np.zeros(self.skeleton.nv)
+        out[6:] = self.skeleton.torque_to_generalized(sv.R, tau)
+        output.SetFromVector(out)
+
+    def _calc_force(self, context: Context, output: BasicVector) -> None:
+        sv = self._sl.unpack(self._sensors.Eval(context))
+        output.SetFromVector(self.force(sv, round(self._phase.Eval(context)[0]), self._target.Eval(context)))
+
+
+def make_virtual_force(config: VirtualForce, ctx: BuildContext) -> VirtualForceSystem:
+    return VirtualForceSystem(ctx.plant, ctx.model, config)
+
+
+REGISTRY.add(VirtualForce, make_virtual_force)

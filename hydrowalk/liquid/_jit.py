@@ -1,0 +1,34 @@
+"""``njit`` from numba when it is installed, else a no-op decorator.
+
+The liquid kernels are written in the subset of Python that numba compiles. Without
+numba they still run, as plain (slow) Python, so the block keeps working and the
+tests still pass; install numba for the measured speed (docs/LIQUID.md).
+"""
+
+from collections.abc import Callable
+from typing import Any
+
+try:
+    from numba import njit as _numba_njit
+
+    HAVE_NUMBA = True
+except ImportError:  # pragma: no cover - exercised only on machines without numba
+    _numba_njit = None
+    HAVE_NUMBA = False
+
+
+def njit(function: Callable[..., Any]) -> Callable[..., Any]:
+    """Compile ``function`` with numba (cached on disk, no Python objects), if available."""
+    if _numba_njit is None:
+        return function
+    return _numba_njit(cache=True, nogil=True, error_model="numpy")(function)
+
+
+def njit_reassociating(function: Callable[..., Any]) -> Callable[..., Any]:
+    """Like ``njit``, and lets the compiler reorder floating-point sums so loops vectorize.
+
+    Only reassociation and fused multiply-add are allowed: NaN and infinity keep their meaning.
+    """
+    if _numba_njit is None:
+        return function
+    return _numba_njit(cache=True, nogil=True, error_model="numpy", fastmath={"reassoc", "contract", "nsz"})(function)

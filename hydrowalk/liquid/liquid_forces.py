@@ -1,0 +1,410 @@
+"""LiquidForces block: buoyancy and drag of a liquid with a free surface (paper section 4).
+
+Buoyancy F_B = rho g V_i acts at the centre of buoyancy of each body's immersed part
+(exact plane cuts of its volume shapes, ``hydrowalk.liquid.immersion``). Drag
+F_D = 1/2 rho v^2 A_n Cd mu acts on every wet surface element that faces the flow
+(``hydrowalk.liquid.surface_elements``), v relative to the liquid's current. The
+equations, conventions and measured cost are in docs/LIQUID.md.
+"""
+
+import dataclasses
+import math
+from collections.abc import Mapping, Sequence
+from operator import itemgetter
+from typing import Any
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.math import RigidTransform
+from pydrake.multibody.math import SpatialForce, SpatialVelocity
+from pydrake.multibody.plant import ExternallyAppliedSpatialForce, MultibodyPlant
+from pydrake.multibody.tree import BodyIndex, RigidBody
+from pydrake.systems.framework import BasicVector, Context, LeafSystem, ValueProducer
+
+from hydrowalk.build_context import BuildContext
+from hydrowalk.errors import ConfigError
+from hydrowalk.geometry import Shape, bounding_radius
+from hydrowalk.liquid.immersion import pack_shapes, quadrature_rule
+from hydrowalk.liquid.kernel import BODY_SIZE, ELEMENT_ROWS, OUT_SIZE, STEP_SIZE, evaluate
+from hydrowalk.liquid.medium import Liquid
+from hydrowalk.liquid.surface import LiquidTimeline, check_liquid
+from hydrowalk.liquid.surface_elements import SurfaceElements, sample_body
+from hydrowalk.registry import REGISTRY
+
+
+@dataclasses.dataclass
+class LiquidForces:
+    """Buoyancy and per-element drag of the environment's liquid on every body of the character."""
+
+    element_size: float = 0.02
+    """Edge length of the drag surface elements [m] (paper: 2 cm). Default 0.02; allowed 0.002 to 0.5."""
+    drag_coefficient: float = 1.0
+    """Drag coefficient Cd of every element [-] (paper: 1.0, "average value for a man"). Default 1.0."""
+    buoyancy: bool = True
+    """Apply buoyancy (off for ablations). Default true."""
+    drag: bool = True
+    """Apply drag (off for ablations). Default true."""
+    cap_quadrature_order: int = 8
+    """Gauss-Legendre nodes per smooth piece when integrating a capsule's hemispherical cap [-]. Default 8."""
+
+
+@dataclasses.dataclass
+class LiquidForcesResult:
+    """What one evaluation computed (the system's cache entry)."""
+
+    table: np.ndarray
+    """Per-body results, kernel layout (``kernel.OUT_SIZE`` columns)."""
+    forces: list
+    """ExternallyAppliedSpatialForce for every body that feels the liquid."""
+    finite: bool = True
+    """False when the poses, velocities or liquid parameters were not finite (then all forces are zero)."""
+    liquid_state: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(3))
+    """[height parameter, density, viscosity] used."""
+    body_indices: list = dataclasses.field(default_factory=list)
+    """BodyIndex of each row of ``table``."""
+
+    def __post_init__(self) -> None:
+        # Views of each body's spatial force [torque, force] in ``table``, and one force object
+        # per body owned by this result (so evaluations in other contexts never alter it).
+        self.rows = [self.table[b, 0:6] for b in range(len(self.table))]
+        self.force_objects = []
+        for index in self.body_indices:
+            force = ExternallyAppliedSpatialForce()
+            force.body_index = index
+            force.p_BoBq_B = np.zeros(3)
+            self.force_objects.append(force)
+
+    def __deepcopy__(self, memo: dict) -> "LiquidForcesResult":
+        # Contexts are cloned by deep copy: rebuild the views and force objects for the copy.
+        copy = LiquidForcesResult(self.table.copy(), [], self.finite, self.liquid_state.copy(), list(self.body_indices))
+        for b, acts in enumerate(copy.table[:, 21].tolist()):
+            if acts and copy.finite:
+                copy.force_objects[b].F_Bq_W = SpatialForce(copy.rows[b])
+                copy.forces.append(copy.force_objects[b])
+        return copy
+
+
+def _pick(indices: list[int]) -> Any:
+    """A callable returning the items at ``indices`` of a list, always as a tuple."""
+    if len(indices) == 1:
+        only = indices[0]
+        return lambda items: (items[only],)
+    return itemgetter(*indices)
+
+
+class LiquidForcesSystem(LeafSystem):
+    """Buoyancy and drag of a liquid with a free surface on bodies of a MultibodyPlant.
+
+    .. pydrake_system::
+
+        name: LiquidForcesSystem
+        input_ports:
+        - body_poses
+        - body_spatial_velocities
+        - liquid_parameters (optional)
+        output_ports:
+        - applied_spatial_force
+        - immersed_volume
+        - buoyancy_force
+        - buoyancy_center
+        - drag_force
+        - drag_torque_about_parent
+        - drag_power
+        - surface_height_at_root
+        - liquid_state
+        - input_not_finite
+
+    Inputs: ``body_poses`` and ``body_spatial_velocities`` are the plant's outputs of the
+    same names. ``liquid_parameters`` (optional, 3) = [height parameter H (m), density
+    (kg/m^3), viscosity factor mu (-)]; when connected it replaces the environment's values
+    and its schedule. H is the surface height above the floor for a constant-depth liquid;
+    with a depth profile, the profile is shifted by H - liquid.height (so H = liquid.height
+    reproduces the profile), and the surface never goes below the floor. Negative density or
+    viscosity count as 0.
+
+    Outputs, per body in the order of ``volumes`` (vectors flattened body by body, world
+    frame): ``applied_spatial_force`` (list of ExternallyAppliedSpatialForce for the
+    plant's input of that name: buoyancy plus drag, about the body origin, only for
+    bodies that feel the liquid); ``immersed_volume`` (nb, m^3); ``buoyancy_force`` (3 nb, N);
+    ``buoyancy_center`` (3 nb, m, the body origin when dry); ``drag_force`` (3 nb, N);
+    ``drag_torque_about_parent`` (3 nb, N m: the torque of the drag about the origin of the
+    body's parent joint, about its own origin for the floating base: the paper's f_drag
+    term); ``drag_power`` (1, W: total power of the drag in the liquid's rest frame, <= 0);
+    ``surface_height_at_root`` (1, m: surface height above the floor under the first body);
+    ``liquid_state`` (3: [H, density, viscosity] in force now, depends on time and the
+    input only); ``input_not_finite`` (1: 1.0 when a pose, velocity or liquid parameter was
+    NaN or infinite; every force output is then zero, so NaN never reaches the plant, and
+    ``surface_height_at_root`` is the surface at x = 0). Where the liquid is nowhere above
+    the floor (a dry environment) the plant is not read at all: every output is zero.
+
+    Everything is computed once per context change in one cache entry; every output
+    reads it.
+    """
+
+    def __init__(
+        self,
+        plant: MultibodyPlant,
+        volumes: Mapping[RigidBody | BodyIndex, Sequence[Shape]],
+        liquid: Liquid,
+        config: LiquidForces | None = None,
+        where: str = "LiquidForces",
+    ) -> None:
+        LeafSystem.__init__(self)
+        config = config or LiquidForces()
+        self._check_config(config, where)
+        check_liquid(liquid, where)
+        if not plant.is_finalized():
+            raise ConfigError(f"{where}: the plant must be finalized before building LiquidForcesSystem")
+        if not volumes:
+            raise ConfigError(f"{where}: no bodies given; pass at least one body with its volume shapes")
+        self._config = config
+        self._timeline = LiquidTimeline(liquid)
+        self._current = np.asarray(liquid.current, float)
+        self._gravity = np.asarray(plant.gravity_field().gravity_vector(), float)
+
+        bodies = [plant.get_body(key) if isinstance(key, BodyIndex) else key for key in volumes]
+        shapes_per_body = [list(volumes[key]) for key in volumes]
+        for body, shapes in zip(bodies, shapes_per_body, strict=True):
+            if not shapes:
+                raise ConfigError(
+                    f"{where}: body {body.name()!r} has no volume shapes; give every body in the liquid at least one shape"
+                )
+        self.body_indices = [body.index() for body in bodies]
+        self.body_names = [body.name() for body in bodies]
+        self._pick = _pick([int(i) for i in self.body_indices])
+        self._num_bodies = nb = len(bodies)
+        self._pack(plant, bodies, shapes_per_body, config)
+
+        # Ports.
+        self._poses_port = self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
+        self._velocities_port = self.DeclareAbstractInputPort(
+            "body_spatial_velocities", AbstractValue.Make([SpatialVelocity()])
+        )
+        self._parameters_port = self.DeclareVectorInputPort("liquid_parameters", BasicVector(3))
+        self.optional_inputs = frozenset({"liquid_parameters"})
+        """Inputs the diagram builder may leave unconnected."""
+        parameter_tickets = {self._parameters_port.ticket()}
+        if self._timeline.varies_in_time:
+            parameter_tickets.add(self.time_ticket())
+        self._cache = self.DeclareCacheEntry(
+            "liquid forces and per-body results",
+            ValueProducer(allocate=lambda: AbstractValue.Make(self._empty_result()), calc=self._calc_result),
+            prerequisites_of_calc={self._poses_port.ticket(), self._velocities_port.ticket(), *parameter_tickets},
+        )
+        result_ticket = {self._cache.ticket()}
+        force_template = ExternallyAppliedSpatialForce()
+        force_template.body_index = self.body_indices[0]
+        force_template.p_BoBq_B = np.zeros(3)
+        force_template.F_Bq_W = SpatialForce(np.zeros(6))
+        self.DeclareAbstractOutputPort(
+            "applied_spatial_force",
+            lambda: AbstractValue.Make([force_template]),
+            self._output_forces,
+            prerequisites_of_calc=result_ticket,
+        )
+        for name, size, columns in (
+            ("immersed_volume", nb, slice(6, 7)),
+            ("buoyancy_force", 3 * nb, slice(7, 10)),
+            ("buoyancy_center", 3 * nb, slice(16, 19)),
+            ("drag_force", 3 * nb, slice(10, 13)),
+            ("drag_torque_about_parent", 3 * nb, slice(13, 16)),
+        ):
+            self.DeclareVectorOutputPort(name, size, self._column_output(columns), prerequisites_of_calc=result_ticket)
+        self.DeclareVectorOutputPort("drag_power", 1, self._output_drag_power, prerequisites_of_calc=result_ticket)
+        self.DeclareVectorOutputPort(
+            "surface_height_at_root", 1, self._output_root_height, prerequisites_of_calc=result_ticket
+        )
+        self.DeclareVectorOutputPort(
+            "liquid_state", 3, self._output_liquid_state, prerequisites_of_calc=parameter_tickets
+        )
+        self.DeclareVectorOutputPort(
+            "input_not_finite", 1, self._output_not_finite, prerequisites_of_calc=result_ticket
+        )
+
+    # ----- construction helpers -------------------------------------------------------
+
+    @staticmethod
+    def _check_config(config: LiquidForces, where: str) -> None:
+        def number(key: str, value: float, low: float, high: float = math.inf) -> None:
+            if (
+                isinstance(value, bool)
+                or not isinstance(value, (int, float))
+                or not math.isfinite(value)
+                or not low <= value <= high
+            ):
+                raise ConfigError(f"{where}: {key}: {value!r} must be a number in [{low}, {high}]")
+
+        number("element_size", config.element_size, 0.002, 0.5)
+        number("drag_coefficient", config.drag_coefficient, 0.0)
+        if (
+            isinstance(config.cap_quadrature_order, bool)
+            or not isinstance(config.cap_quadrature_order, int)
+            or not 2 <= config.cap_quadrature_order <= 64
+        ):
+            raise ConfigError(
+                f"{where}: cap_quadrature_order: {config.cap_quadrature_order!r} must be an integer in [2, 64]"
+            )
+
+    def _pack(
+        self, plant: MultibodyPlant, bodies: list[RigidBody], shapes_per_body: list[list[Shape]], config: LiquidForces
+    ) -> None:
+        nb = len(bodies)
+        parent_joint_origin = {}
+        for joint_index in plant.GetJointIndices():
+            joint = plant.get_joint(joint_index)
+            parent_joint_origin[int(joint.child_body().index())] = (
+                joint.frame_on_child().GetFixedPoseInBodyFrame().translation()
+            )
+        self._bodies = np.zeros((nb, BODY_SIZE))
+        element_parts: list[SurfaceElements] = []
+        shape_rows = []
+        element_start = [0]
+        shape_start = [0]
+        for b, (body, shapes) in enumerate(zip(bodies, shapes_per_body, strict=True)):
+            spheres = [bounding_radius(s) for s in shapes]
+            lo = np.min([c - r for c, r in spheres], axis=0)
+            hi = np.max([c + r for c, r in spheres], axis=0)
+            centre = 0.5 * (lo + hi)
+            self._bodies[b, 0:3] = centre
+            self._bodies[b, 3] = max(float(np.linalg.norm(c - centre)) + r for c, r in spheres) * (1 + 1e-9) + 1e-9
+            self._bodies[b, 4:7] = parent_joint_origin.get(int(body.index()), np.zeros(3))
+            elements = sample_body(shapes, config.element_size)
+            element_parts.append(elements)
+            element_start.append(element_start[-1] + len(elements))
+            shape_rows.append(pack_shapes(shapes, b))
+            shape_start.append(shape_start[-1] + len(shapes))
+        elements = SurfaceElements.concatenate(element_parts)
+        self.elements_per_body = [len(e) for e in element_parts]
+        self._elements = np.zeros((ELEMENT_ROWS, len(elements)))
+        self._elements[0:3] = elements.centres.T
+        self._elements[3:6] = (elements.normals * elements.areas[:, None]).T
+        self._element_start = np.asarray(element_start, dtype=np.int64)
+        self._shapes = np.ascontiguousarray(np.concatenate(shape_rows))
+        self._shape_start = np.asarray(shape_start, dtype=np.int64)
+        self._nodes, self._weights = quadrature_rule(config.cap_quadrature_order)
+        self._profile = np.ascontiguousarray(self._timeline.profile)
+        self._highest_knot = float(self._profile[:, 1].max())
+        self._reference_height = self._timeline.reference_height
+        self._step = np.zeros(STEP_SIZE)
+        self._step[3] = config.drag_coefficient
+        self._step[4:7] = self._current
+        self._step[7:10] = self._gravity
+        self._step[10] = 1.0 if config.buoyancy else 0.0
+        self._step[11] = 1.0 if config.drag else 0.0
+
+    @property
+    def num_elements(self) -> int:
+        """Number of drag surface elements over all bodies."""
+        return self._elements.shape[1]
+
+    def surface_elements(self, body: int) -> SurfaceElements:
+        """Drag elements of body number ``body`` (position in ``volumes``), body frame."""
+        cols = slice(self._element_start[body], self._element_start[body + 1])
+        scaled = self._elements[3:6, cols].T
+        areas = np.linalg.norm(scaled, axis=1)
+        return SurfaceElements(self._elements[0:3, cols].T.copy(), scaled / areas[:, None], areas)
+
+    def parent_joint_origin(self, body: int) -> np.ndarray:
+        """Origin of the parent joint of body number ``body`` in its body frame [m]."""
+        return self._bodies[body, 4:7].copy()
+
+    def _empty_result(self) -> LiquidForcesResult:
+        return LiquidForcesResult(np.zeros((self._num_bodies, OUT_SIZE)), [], body_indices=list(self.body_indices))
+
+    # ----- per-step evaluation --------------------------------------------------------
+
+    def _liquid_state(self, context: Context) -> tuple[float, float, float, bool]:
+        if self._parameters_port.HasValue(context):
+            height, density, viscosity = self._parameters_port.Eval(context)
+            finite = math.isfinite(height) and math.isfinite(density) and math.isfinite(viscosity)
+            return float(height), max(0.0, float(density)), max(0.0, float(viscosity)), finite
+        height, density, viscosity = self._timeline.state_at(context.get_time())
+        return height, density, viscosity, True
+
+    def _calc_result(self, context: Context, value: AbstractValue) -> None:
+        result: LiquidForcesResult = value.get_mutable_value()
+        height, density, viscosity, finite = self._liquid_state(context)
+        state = result.liquid_state
+        state[0], state[1], state[2] = height, density, viscosity
+        table = result.table
+        offset = height - self._reference_height
+        if not finite:
+            table[:] = 0.0
+            result.forces = []
+            result.finite = False
+            return
+        if self._highest_knot + offset <= 0.0:
+            # Dry everywhere: no need to read the plant.
+            table[:] = 0.0
+            result.forces = []
+            result.finite = True
+            return
+        poses = np.array(list(map(RigidTransform.GetAsMatrix34, self._pick(self._poses_port.Eval(context)))))
+        velocities = np.array(list(map(SpatialVelocity.get_coeffs, self._pick(self._velocities_port.Eval(context)))))
+        step = self._step
+        step[0], step[1], step[2] = offset, density, viscosity
+        result.finite = evaluate(
+            poses,
+            velocities,
+            step,
+            self._profile,
+            self._bodies,
+            self._elements,
+            self._element_start,
+            self._shapes,
+            self._shape_start,
+            self._nodes,
+            self._weights,
+            table,
+        )
+        if not result.finite:
+            table[:, 20] = float(self._timeline.surface(0.0, height))
+            result.forces = []
+            return
+        forces = []
+        rows, force_objects = result.rows, result.force_objects
+        for b, acts in enumerate(table[:, 21].tolist()):
+            if acts:
+                force = force_objects[b]
+                force.F_Bq_W = SpatialForce(rows[b])
+                forces.append(force)
+        result.forces = forces
+
+    def result(self, context: Context) -> LiquidForcesResult:
+        """The cached evaluation for ``context`` (computed if out of date)."""
+        return self._cache.Eval(context)
+
+    def _output_forces(self, context: Context, output: AbstractValue) -> None:
+        output.set_value(self._cache.Eval(context).forces)
+
+    def _column_output(self, columns: slice) -> Any:
+        def calc(context: Context, output: BasicVector) -> None:
+            output.SetFromVector(self._cache.Eval(context).table[:, columns].ravel())
+
+        return calc
+
+    def _output_drag_power(self, context: Context, output: BasicVector) -> None:
+        output.SetAtIndex(0, float(self._cache.Eval(context).table[:, 19].sum()))
+
+    def _output_root_height(self, context: Context, output: BasicVector) -> None:
+        output.SetAtIndex(0, float(self._cache.Eval(context).table[0, 20]))
+
+    def _output_liquid_state(self, context: Context, output: BasicVector) -> None:
+        height, density, viscosity, _ = self._liquid_state(context)
+        output.SetFromVector([height, density, viscosity])
+
+    def _output_not_finite(self, context: Context, output: BasicVector) -> None:
+        output.SetAtIndex(0, 0.0 if self._cache.Eval(context).finite else 1.0)
+
+
+def make_liquid_forces(config: LiquidForces, ctx: BuildContext) -> LiquidForcesSystem:
+    """The block for the character in ``ctx.model`` and the liquid of ``ctx.environment``."""
+    where = f"{ctx.source}: blocks.{ctx.slot}" if ctx.slot else ctx.source
+    volumes = {ctx.model.bodies[body.name]: body.volume for body in ctx.model.spec.bodies}
+    system = LiquidForcesSystem(ctx.plant, volumes, ctx.environment.liquid, config, where)
+    if ctx.slot:
+        system.set_name(ctx.slot)
+    return system
+
+
+REGISTRY.add(LiquidForces, make_liquid_forces)

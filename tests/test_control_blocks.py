@@ -1,0 +1,280 @@
+"""Each walking block in isolation, with hand-made contexts (FixValue, Eval, compare)."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from pydrake.multibody.plant import MultibodyPlant
+
+from hydrowalk.control.gait_phase import GaitPhase, GaitPhaseSystem
+from hydrowalk.control.gravity_compensator import GravityCompensator, GravityCompensatorSystem
+from hydrowalk.control.linear_ipm import LinearIpm, LinearIpmSystem, ipm_step
+from hydrowalk.control.pd_tracking import PdTracking, PdTrackingSystem
+from hydrowalk.control.pose_targets import PoseTargets, PoseTargetsSystem
+from hydrowalk.control.reference import MIRROR, CompiledReference, load_reference
+from hydrowalk.control.sensors import SensorLayout, sensors_from_plant
+from hydrowalk.control.skeleton import GRAVITY, Skeleton
+from hydrowalk.control.swing_ik import SwingIk, SwingIkSystem, two_link_ik
+from hydrowalk.control.torque_limiter import TorqueLimiter, TorqueLimiterSystem
+from hydrowalk.control.virtual_force import VirtualForce, VirtualForceSystem
+from hydrowalk.model.character import load_character
+from hydrowalk.model.plant import add_character
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def bip():
+    plant = MultibodyPlant(5e-4)
+    model = add_character(plant, load_character())
+    plant.Finalize()
+    return plant, model, Skeleton(plant, model)
+
+
+@pytest.fixture(scope="module")
+def reference():
+    return CompiledReference(load_reference(ROOT / "controllers" / "bip_walk_simbicon.yaml"))
+
+
+def posed(plant, model, pose="walking", mirror=False):
+    from hydrowalk.model.poses import POSES, pose_positions
+
+    ctx = plant.CreateDefaultContext()
+    q = pose_positions(plant, model, pose)
+    if mirror:
+        values = POSES[pose](model)
+        for joint, v in values.items():
+            other = {"l_": "r_", "r_": "l_"}.get(joint[:2], "")
+            if other:
+                q[model.position_slice(other + joint[2:])] = v
+    q[4:7] = [0.0, 0.0, 1.0]
+    plant.SetPositions(ctx, q)
+    return ctx
+
+
+def port_names(system):
+    ins = [system.get_input_port(i).get_name() for i in range(system.num_input_ports())]
+    outs = [system.get_output_port(i).get_name() for i in range(system.num_output_ports())]
+    return ins, outs
+
+
+def step_gait_phase(system, context, t):
+    context.SetTime(t)
+    xd = system.EvalUniquePeriodicDiscreteUpdate(context)
+    context.SetDiscreteState(0, xd.get_vector(0).CopyToVector())
+    return system.get_output_port().Eval(context)
+
+
+def test_gait_phase_swaps_stance_on_a_strike_and_not_before_the_minimum_phase():
+    n = 15
+    layout = SensorLayout(n)
+    system = GaitPhaseSystem(n, GaitPhase(min_phase=0.5, strike_force=20.0), 0.7)
+    ctx = system.CreateDefaultContext()
+    sensors = np.zeros(layout.size)
+    sensors[layout.foot_force] = [600.0, 0.0]
+    port = system.get_input_port()
+    port.FixValue(ctx, sensors)
+    out = step_gait_phase(system, ctx, 0.1)
+    assert out[0] == 0 and out[2] == 0 and out[3] == 0
+    sensors[layout.foot_force] = [300.0, 300.0]  # swing foot loaded early (phi 0.43): no swap
+    port.FixValue(ctx, sensors)
+    out = step_gait_phase(system, ctx, 0.3)
+    assert out[0] == 0 and out[1] == pytest.approx(0.3 / 0.7)
+    out = step_gait_phase(system, ctx, 0.4)  # phi 0.57 >= 0.5: strike
+    assert out[0] == 1 and out[2] == 1 and out[3] == 1 and out[1] == pytest.approx(0.0)
+    out = step_gait_phase(system, ctx, 0.401)
+    assert out[0] == 1 and out[3] == 0 and out[1] == pytest.approx(0.001 / 0.7)
+    sensors[layout.foot_force] = [0.0, 600.0]
+    port.FixValue(ctx, sensors)
+    out = step_gait_phase(system, ctx, 0.4 + 1.5 * 0.7 + 0.01)  # time-out
+    assert out[0] == 0 and out[2] == 2
+
+
+def test_pose_targets_are_left_right_mirror_images(bip, reference):
+    plant, model, sk = bip
+    system = PoseTargetsSystem(plant, model, PoseTargets(), reference)
+    L = system.layout
+    left = system.evaluate(sensors_from_plant(plant, posed(plant, model), sk), np.array([0.0, 0.4, 0, 0]))
+    right = system.evaluate(sensors_from_plant(plant, posed(plant, model, mirror=True), sk), np.array([1.0, 0.4, 0, 0]))
+    R_left = sk.q_to_rotations(left[L.q])
+    R_right = sk.q_to_rotations(right[L.q])
+    for name in sk.joint_names:
+        other = {"l_": "r_", "r_": "l_"}.get(name[:2], "") + name[2:] if name[:2] in ("l_", "r_") else name
+        np.testing.assert_allclose(R_right[sk.j(other)], MIRROR @ R_left[sk.j(name)] @ MIRROR, atol=1e-9, err_msg=name)
+    np.testing.assert_allclose(right[L.root].reshape(3, 3), MIRROR @ left[L.root].reshape(3, 3) @ MIRROR, atol=1e-12)
+    assert left[L.active][sk.j("l_hip")] == 0 and right[L.active][sk.j("r_hip")] == 0
+    assert np.all(left[L.q] >= sk.lower - 1e-12) and np.all(left[L.q] <= sk.upper + 1e-12)
+
+
+def test_two_link_ik_reaches_reachable_targets_within_a_millimetre_and_clamps_others(bip):
+    plant, model, sk = bip
+    ik = SwingIkSystem(plant, model, SwingIk())
+    thigh, shank = ik._thigh, ik._shank
+    hip = np.array([0.0, -0.1, 0.95])
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        target = hip + np.array([rng.uniform(-0.3, 0.4), rng.uniform(-0.15, 0.1), -rng.uniform(0.5, 0.85)])
+        R, knee = two_link_ik(hip, target, np.array([0.0, 1.0, 0.0]), thigh, shank, 0.3, 0.995)
+        c, s = np.cos(knee), np.sin(knee)
+        ankle = hip + R @ (thigh + np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]]) @ shank)
+        assert np.linalg.norm(ankle - target) < 1e-3
+        np.testing.assert_allclose(R.T @ R, np.eye(3), atol=1e-12)
+        assert knee > 0
+    far = hip + np.array([0.5, 0.0, -1.5])
+    R, knee = two_link_ik(hip, far, np.array([0.0, 1.0, 0.0]), thigh, shank, 0.3, 0.995)
+    c, s = np.cos(knee), np.sin(knee)
+    ankle = hip + R @ (thigh + np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]]) @ shank)
+    direction = (far - hip) / np.linalg.norm(far - hip)
+    np.testing.assert_allclose((ankle - hip) / np.linalg.norm(ankle - hip), direction, atol=1e-9)
+    assert np.linalg.norm(ankle - hip) == pytest.approx(0.995 * (np.linalg.norm(thigh) + np.linalg.norm(shank)))
+    # Through the block: a reachable target gives hip/knee coordinates that put the ankle there.
+    ctx = posed(plant, model)
+    sensors = sensors_from_plant(plant, ctx, sk)
+    sv = SensorLayout(sk.n_bodies).unpack(sensors)
+    hip_w = sv.p[sk.root_body] + sv.R[sk.root_body] @ sk.pos_in_parent[sk.j("r_hip")]
+    target = hip_w + np.array([0.2, -0.02, -0.8])
+    out = ik.evaluate(sensors, np.array([0.0, 0.5, 0, 0]), np.concatenate([target, np.zeros(3)]))
+    q = plant.GetPositions(ctx).copy()
+    q[7:][np.flatnonzero(sk.dof_joint == sk.j("r_hip"))] = out[1:4]
+    q[7:][np.flatnonzero(sk.dof_joint == sk.j("r_knee"))] = out[4]
+    plant.SetPositions(ctx, q)
+    X = plant.EvalBodyPoseInWorld(ctx, model.bodies["r_lower_leg"])
+    assert np.linalg.norm(X @ sk.pos_in_parent[sk.j("r_ankle")] - target) < 1e-3
+
+
+def test_ipm_gives_the_closed_form_for_known_com_states(bip, reference):
+    plant, model, sk = bip
+    v, h, g = 0.8, 0.95, GRAVITY
+    assert ipm_step(np.array([v]), h)[0] == pytest.approx(v * np.sqrt(h / g + v * v / (4 * g * g)))
+    system = LinearIpmSystem(plant, model, LinearIpm(alpha=0.05, coronal_limits=[-1, 1], sagittal_limits=[-1, 1]), reference)
+    ctx = posed(plant, model)
+    layout = SensorLayout(sk.n_bodies)
+    sensors = sensors_from_plant(plant, ctx, sk)
+    sv = layout.unpack(sensors)
+    sv.com_velocity[:] = [0.8, 0.1, 0.0]
+    sensors = layout.pack(sv)
+    P = system.placement(layout.unpack(sensors), 0, np.array([0.6, 0.0, 0.1]), sv.com, sv.com_velocity)
+    h = sv.com[2] - sv.p[sk.b("l_foot")][2]
+    d = ipm_step(np.array([0.8, 0.1]), h)
+    np.testing.assert_allclose(P[:2] - sv.com[:2], [d[0] - 0.05 * 0.6, d[1] - 0.05], atol=1e-9)
+    # At phase 1 the swing-foot target is the placement itself (horizontal fraction 1).
+    out = system.evaluate(sensors, np.array([0.0, 1.0, 0, 0]), np.array([0.6, 0.0, 0.1]), np.array([-0.3, -0.1, 0.05]))
+    np.testing.assert_allclose(out[:2], P[:2], atol=1e-9)
+
+
+@pytest.mark.parametrize("stance", [0, 1])
+def test_gravity_compensation_of_a_static_pose_equals_the_plants_gravity_torques(bip, stance):
+    plant, model, sk = bip
+    ctx = posed(plant, model)
+    sensors = sensors_from_plant(plant, ctx, sk)
+    sv = SensorLayout(sk.n_bodies).unpack(sensors)
+    gravity = plant.CalcGravityGeneralizedForces(ctx)[6:]
+    # Chains ending at the pelvis ('none'): every joint outside the stance leg carries its subtree.
+    system = GravityCompensatorSystem(plant, model, GravityCompensator(stance_chain="none"))
+    gen = sk.torque_to_generalized(sv.R, system.joint_torques(sv.R, sv.p, stance))
+    leg = sk.subtree[sk.j(("l_hip", "r_hip")[stance])]
+    outside = np.array([not leg[sk.child[j]] for j in sk.dof_joint])
+    np.testing.assert_allclose(gen[outside], -gravity[outside], atol=1e-9)
+    np.testing.assert_allclose(gen[~outside], 0.0, atol=1e-12)
+    # 'hip': the stance hip also carries everything it supports: the net moment about it
+    # equals the weight moment of all compensated bodies about the hip.
+    system = GravityCompensatorSystem(plant, model, GravityCompensator(stance_chain="hip"))
+    tau = system.joint_torques(sv.R, sv.p, stance)
+    hip = sk.j(("l_hip", "r_hip")[stance])
+    pj = sk.joint_positions_world(sv.R, sv.p)
+    bodies = ~leg
+    bodies[sk.root_body] = False
+    F = np.zeros((sk.n_bodies, 3))
+    F[:, 2] = sk.masses * GRAVITY
+    expected = -np.cross(sv.p[bodies] - pj[hip], F[bodies]).sum(axis=0)
+    np.testing.assert_allclose(tau[hip], expected, atol=1e-9)
+
+
+def test_torque_limits_hold():
+    nv = 34
+    limits = np.r_[np.zeros(6), np.full(28, 100.0)]
+    limits[10] = 200.0
+    system = TorqueLimiterSystem(nv, limits, TorqueLimiter(period=0.0))
+    ctx = system.CreateDefaultContext()
+    rng = np.random.default_rng(0)
+    system.GetInputPort("pd_torque").FixValue(ctx, rng.normal(0, 300, nv))
+    system.GetInputPort("compensation_torque").FixValue(ctx, rng.normal(0, 300, nv))
+    out = system.GetOutputPort("applied_generalized_force").Eval(ctx)
+    assert np.all(np.abs(out) <= limits + 1e-12)
+    assert np.all(out[:6] == 0)
+    sat = system.GetOutputPort("saturation").Eval(ctx)
+    assert np.all((np.abs(out[6:]) == limits[6:]) == (sat[6:] > 0.5))
+    latched = TorqueLimiterSystem(nv, limits, TorqueLimiter(period=1e-3))
+    lctx = latched.CreateDefaultContext()
+    latched.GetInputPort("pd_torque").FixValue(lctx, np.full(nv, 1e4))
+    xd = latched.EvalUniquePeriodicDiscreteUpdate(lctx)
+    lctx.SetDiscreteState(0, xd.get_vector(0).CopyToVector())
+    np.testing.assert_array_equal(latched.GetOutputPort("applied_generalized_force").Eval(lctx), limits)
+
+
+def test_pd_holds_no_torque_at_its_target_and_makes_up_the_root_torque_at_the_hips(bip, reference):
+    plant, model, sk = bip
+    pd = PdTrackingSystem(plant, model, PdTracking(), reference.ref.gains)
+    targets_sys = PoseTargetsSystem(plant, model, PoseTargets(), reference)
+    ctx = posed(plant, model)
+    sensors = sensors_from_plant(plant, ctx, sk, foot_force=(700.0, 0.0))
+    targets = targets_sys.evaluate(sensors, np.array([0.0, 0.3, 0, 0]))
+    tau = pd.joint_torques(sensors, np.array([0.0, 0.3, 0, 0]), targets, None)
+    sv = SensorLayout(sk.n_bodies).unpack(sensors)
+    R_pel = sv.R[sk.root_body]
+    # Net torque on the pelvis from its child joints = the root PD torque.
+    net = -tau[sk.root_children].sum(axis=0)
+    L = targets_sys.layout
+    from hydrowalk.control.rotations import rotation_log
+
+    e = rotation_log((targets[L.root].reshape(3, 3) @ R_pel.T)[None])[0]
+    g = reference.ref.gains["root"]
+    expected = R_pel @ (np.asarray(g.scale) * (R_pel.T @ (g.kp * e)))
+    np.testing.assert_allclose(net, expected, atol=1e-9)
+    # A pose exactly at its local targets gets no torque on those joints.
+    q = plant.GetPositions(ctx).copy()
+    q[7:] = targets[L.q]
+    plant.SetPositions(ctx, q)
+    sensors = sensors_from_plant(plant, ctx, sk, foot_force=(700.0, 0.0))
+    tau = pd.joint_torques(sensors, np.array([0.0, 0.3, 0, 0]), targets, None)
+    local = [sk.j(n) for n in ("l_knee", "r_knee", "l_elbow", "r_elbow", "l_shoulder", "r_shoulder", "l_toe", "r_toe")]
+    np.testing.assert_allclose(tau[local], 0.0, atol=1e-9)
+
+
+def test_virtual_force_is_bounded_and_pushes_towards_the_target_speed(bip):
+    plant, model, sk = bip
+    vf = VirtualForceSystem(plant, model, VirtualForce())
+    ctx = posed(plant, model)
+    layout = SensorLayout(sk.n_bodies)
+    sensors = sensors_from_plant(plant, ctx, sk, foot_force=(700.0, 0.0))
+    sv = layout.unpack(sensors)
+    F = vf.force(sv, 0, np.array([0.6, 0.0, 0.1]))
+    assert 0 < F[0] <= 60.0 and abs(F[1]) <= 100.0
+    sv.com_velocity[0] = 1.0
+    F = vf.force(sv, 0, np.array([0.6, 0.0, 0.1]))
+    assert F[0] == pytest.approx(-60.0)
+    tau = vf.joint_torques(sv, np.array([0.0, 0.5, 0, 0]), np.array([0.6, 0.0, 0.1]))
+    assert np.all(tau[[sk.j("r_hip"), sk.j("r_knee"), sk.j("r_ankle")]] == 0)
+
+
+def test_port_names_are_spelled_as_documented(bip, reference):
+    plant, model, _ = bip
+    cases = [
+        (GaitPhaseSystem(15, GaitPhase(), 0.7), ["sensors"], ["gait_phase"]),
+        (PoseTargetsSystem(plant, model, PoseTargets(), reference), ["sensors", "gait_phase"], ["joint_targets"]),
+        (PdTrackingSystem(plant, model, PdTracking(), reference.ref.gains), ["sensors", "gait_phase", "joint_targets", "swing_leg_targets"], ["pd_torque"]),
+        (LinearIpmSystem(plant, model, LinearIpm(), reference), ["sensors", "gait_phase", "target"], ["swing_foot_target"]),
+        (SwingIkSystem(plant, model, SwingIk()), ["sensors", "gait_phase", "swing_foot_target"], ["swing_leg_targets"]),
+        (GravityCompensatorSystem(plant, model, GravityCompensator()), ["sensors", "gait_phase"], ["compensation_torque"]),
+        (VirtualForceSystem(plant, model, VirtualForce()), ["sensors", "gait_phase", "target"], ["velocity_torque", "virtual_force"]),
+        (
+            TorqueLimiterSystem(34, np.zeros(34), TorqueLimiter()),
+            ["pd_torque", "compensation_torque", "velocity_torque"],
+            ["applied_generalized_force", "saturation"],
+        ),
+    ]
+    for system, ins, outs in cases:
+        assert port_names(system) == (ins, outs), type(system).__name__
+        doc = type(system).__doc__
+        for name in ins + outs:
+            assert f"- {name}" in doc, (type(system).__name__, name)

@@ -1,0 +1,42 @@
+"""Integration: the Coros 2010 diagram walks on dry ground (long: about a minute of wall time)."""
+
+import pytest
+
+from hydrowalk.environment import load_environment
+from hydrowalk.runner import run_scenario
+from hydrowalk.scenario import load_scenario, resolve_resource
+
+
+def test_the_coros2010_diagram_builds_and_wires_every_block():
+    from hydrowalk.builder import build_diagram
+
+    scenario = load_scenario("diagrams/coros2010.yaml")
+    from pathlib import Path
+
+    env = load_environment(resolve_resource(scenario.environment, "environments", relative_to=Path(scenario.source)))
+    built = build_diagram(scenario, env)
+    assert set(built.blocks) == {
+        "sensors",
+        "gait_phase",
+        "pose_targets",
+        "foot_placement",
+        "swing_ik",
+        "pd",
+        "compensator",
+        "velocity_controller",
+        "torque_limiter",
+    }
+
+
+@pytest.mark.long
+def test_walks_20_seconds_at_0_6_m_s_on_dry_ground():
+    from pathlib import Path
+
+    scenario = load_scenario("diagrams/coros2010.yaml", ["duration: 20.0", "target: {sagittal_speed: 0.6}"])
+    env = load_environment(resolve_resource(scenario.environment, "environments", relative_to=Path(scenario.source)))
+    result = run_scenario(scenario, env, progress=False)
+    m = result.metrics
+    assert m["status"] == "ok", m["reason"]
+    assert m["foot_strikes"] >= 25
+    assert abs(m["mean_sagittal_speed"] - 0.6) < 0.1
+    assert abs(m["lateral_drift"]) < 0.5
