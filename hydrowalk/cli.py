@@ -1,8 +1,10 @@
 """The ``hydrowalk`` command line."""
 
 import argparse
+import dataclasses
 import json
 import math
+import shlex
 import shutil
 import subprocess
 import sys
@@ -74,7 +76,70 @@ def build_parser() -> argparse.ArgumentParser:
     env.add_argument("--workers", type=int, help="parallel workers (default: all cores)")
     env.add_argument("--cache", default="bench/envelope_cache", help="folder of finished cells (delete to recompute)")
     env.add_argument("--out", default="bench/results/envelope.json", help="summary JSON")
+    opt = sub.add_parser("optimize", help="CMA-ES optimization of a reference gait with the paper's objective (eq. 2)")
+    opt.add_argument("diagram", help="diagram whose walk is optimized (e.g. paper)")
+    opt.add_argument("--speed", type=_finite(-3.0, 3.0), required=True, help="target sagittal speed [m/s]")
+    opt.add_argument("--water-height", type=_finite(0.0, 3.0), required=True, help="constant water height [m]")
+    opt.add_argument("--out", required=True, help="reference controller to write (best so far, every generation)")
+    opt.add_argument("--config", help="optimization config YAML (schema: hydrowalk.optimize.gait_problem.OptimizationConfig)")
+    opt.add_argument("--start", help="starting reference (name or path); default: the config's, else the diagram's first controller")
+    opt.add_argument("--set", action="append", default=[], metavar="YAML", help="overlay on the optimization config, e.g. 'cma: {seed: 3}'")
+    opt.add_argument("--work-dir", help="checkpoint, logs and plot (default: controllers/logs/<out name>)")
+    opt.add_argument("--resume", action="store_true", help="continue from the work dir's checkpoint")
+    opt.add_argument("--workers", type=int, help="process-pool workers (default: all cores)")
+    opt.add_argument("--serial", action="store_true", help="evaluate in this process (debugging)")
+    opt.add_argument("--dask", metavar="tcp://HOST:PORT", help="run the evaluations on a Dask scheduler")
     return parser
+
+
+def cmd_optimize(args: argparse.Namespace) -> int:
+    from hydrowalk.control.reference import load_reference
+    from hydrowalk.optimize.cmaes import optimize
+    from hydrowalk.optimize.executors import make_executor
+    from hydrowalk.optimize.gait_params import bounds, parameter_vector, with_parameters, write_reference
+    from hydrowalk.optimize.gait_problem import OptimizationConfig, make_spec
+    from hydrowalk.scenario import load_scenario, resolve_resource
+    from hydrowalk.yaml_io import dump_yaml, load_typed_file, merge, parse_yaml
+
+    if args.config:
+        config = load_typed_file(OptimizationConfig, Path(args.config), args.set)
+    else:
+        from hydrowalk.yaml_io import load_typed
+
+        data: dict = {}
+        for text in args.set:
+            data = merge(data, parse_yaml(text, f"--set {text!r}") or {})
+        config = load_typed(OptimizationConfig, data, "--set")
+    overlays = [f"target: {{sagittal_speed: {args.speed!r}}}"]
+    scenario = load_scenario(args.diagram, overlays)
+    start_name = args.start or config.start_reference or (scenario.controllers[0] if scenario.controllers else "")
+    if not start_name:
+        raise ConfigError(f"{scenario.source}: controllers: empty; give --start REFERENCE")
+    start_path = resolve_resource(start_name, "controllers", Path(scenario.source))
+    start = load_reference(start_path)
+    x0 = parameter_vector(start, config.free, args.config or "--set")
+    lo, hi = bounds(start, config.free)
+    config_yaml = dump_yaml(dataclasses.asdict(config))
+    spec = make_spec(str(scenario.source), overlays, scenario.environment, [f"liquid: {{height: {args.water_height!r}, profile: []}}"], start_path.read_text(), config_yaml)
+    out = Path(args.out)
+    work = Path(args.work_dir or out.parent / "logs" / out.stem)
+    command = shlex.join(["hydrowalk", *sys.argv[1:]]) if sys.argv and sys.argv[0].endswith("hydrowalk") else f"hydrowalk optimize {args.diagram} --speed {args.speed} --water-height {args.water_height} --out {args.out}"
+
+    def on_best(x, f, info):
+        ref = with_parameters(start, config.free, x)
+        ref.name = out.stem
+        ref.description = f"optimized for {args.speed} m/s in {args.water_height} m of water (eq. 2, weights {config.weights})"
+        header = f"Optimized by: {command}\nStart: {start_path.name}; seed {config.cma.seed}; best fitness {f:.6g}; details {json.dumps(info)}"
+        write_reference(ref, out, header)
+
+    executor = make_executor("serial" if args.serial else "process", args.workers, args.dask)
+    try:
+        result = optimize(spec, x0, config.cma, work, executor, resume=args.resume, bounds=(lo, hi), on_best=on_best)
+    finally:
+        executor.shutdown()
+    (work / "result.json").write_text(json.dumps({"best_f": result.best_f, "best_info": result.best_info, "generations": result.generations, "evaluations": result.evaluations, "wall_time": result.wall_time, "command": command}, indent=1) + "\n")
+    print(f"best fitness {result.best_f:.6g} after {result.generations} generations ({result.evaluations} evaluations, {result.wall_time:.0f} s); wrote {out} and {work}", file=sys.stderr)
+    return EXIT_OK
 
 
 def cmd_envelope(args: argparse.Namespace) -> int:
@@ -235,7 +300,7 @@ def main(argv: list[str] | None = None) -> int:
 
     logging.getLogger("drake").addFilter(_DropKnownNoise())
     args = build_parser().parse_args(argv)
-    handlers = {"run": cmd_run, "graph": cmd_graph, "blocks": cmd_blocks, "bench": cmd_bench, "envelope": cmd_envelope}
+    handlers = {"run": cmd_run, "graph": cmd_graph, "blocks": cmd_blocks, "bench": cmd_bench, "envelope": cmd_envelope, "optimize": cmd_optimize}
     try:
         return handlers[args.command](args)
     except ConfigError as e:

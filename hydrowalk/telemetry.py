@@ -30,6 +30,9 @@ OPTIONAL_VECTOR_INPUTS: dict[str, str] = {
     "target": "targets: sagittal speed, coronal speed, step width [m/s, m/s, m]",
     "gait_phase": "stance (0 left, 1 right), phase, step index, step event",
     "recovery": "1 while a recovery step is running",
+    "joint_targets": "PoseTargets' joint targets (q, v, ...) for the objective's desired accelerations",
+    "drag_torque_about_parent": "per-body drag torque about the parent joint [N m] (objective f_drag)",
+    "ipm_offset": "adaptive foot-placement offset Delta [m] (objective R_ipm_alt)",
 }
 
 
@@ -59,6 +62,9 @@ class Telemetry(LeafSystem):
         - target (optional)
         - gait_phase (optional)
         - recovery (optional)
+        - joint_targets (optional)
+        - drag_torque_about_parent (optional)
+        - ipm_offset (optional)
     """
 
     optional_inputs = frozenset(OPTIONAL_VECTOR_INPUTS)
@@ -85,6 +91,9 @@ class Telemetry(LeafSystem):
         self._world = plant.world_body().index()
         self._ball_pitch = np.array([model.position_slice(j.name).start + 1 for j in model.spec.joints if j.type == "ball"], dtype=int)
         self._instances = [model.instance]
+        nq = plant.num_positions()
+        first_joint = min(model.velocity_slice(j.name).start for j in model.spec.joints)
+        self._joint_v = slice(nq + first_joint, nq + first_joint + model.spec.num_joint_dofs)
         self.status = RunStatus()
         self.rows: dict[str, list] = {}
 
@@ -113,6 +122,7 @@ class Telemetry(LeafSystem):
         self._log("pelvis", X_pelvis.translation().copy())
         self._log("heading", heading)
         self._log("feet", np.array([plant.EvalBodyPoseInWorld(pc, f).translation() for f in self._feet]))
+        self._log("joint_velocities", x[self._joint_v].copy())
         for name, port in self._vector_inputs.items():
             if port.HasValue(context):
                 self._log(name, port.Eval(context).copy())

@@ -56,3 +56,14 @@ def test_penalties_rank_failures_from_worst_to_best():
     # Tiers keep the paper's order: any fall > any recovery > any speed miss > any motion cost here.
     assert late_fall > penalty(False, None, T, 100, 10.0, 0.6)
     assert penalty(False, None, T, 1, 0.0, 0.6) > penalty(False, None, T, 0, 100.0, 0.6)
+
+
+def test_evaluation_window_opens_at_the_tenth_strike_or_the_time_out():
+    from hydrowalk.optimize.gait_problem import evaluation_window
+
+    t = np.arange(0.0, 20.0, 0.01)
+    steps = np.floor(t / 0.6)
+    gait = np.stack([steps % 2, np.zeros_like(t), steps, np.zeros_like(t)], axis=1)
+    assert evaluation_window(t, gait, 10, 12.0) == pytest.approx(6.0)
+    assert evaluation_window(t, gait, 30, 12.0) == 12.0
+    assert evaluation_window(t, None, 10, 12.0) == 12.0

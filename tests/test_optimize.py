@@ -112,3 +112,21 @@ def test_sigkill_mid_generation_then_resume_matches_an_uninterrupted_run(tmp_pat
     assert state["generation"] == reference.generations
     assert state["best_f"] == reference.best_f
     assert np.array_equal(state["best_x"], reference.best_x)
+
+
+def test_optimize_command_writes_reference_logs_and_plot(tmp_path):
+    from hydrowalk.cli import main
+    from hydrowalk.control.reference import load_reference
+
+    out = tmp_path / "walk_test.yaml"
+    code = main([
+        "optimize", "coros2010", "--speed", "0.6", "--water-height", "0.0", "--out", str(out), "--serial",
+        "--set", "cma: {max_generations: 2, popsize: 2, seed: 3}", "--set", "settle_steps: 1",
+        "--set", "max_settle_time: 0.6", "--set", "evaluation_time: 0.3",
+    ])
+    assert code == 0
+    ref = load_reference(out)
+    assert ref.name == "walk_test"
+    work = tmp_path / "logs" / "walk_test"
+    assert (work / "log.csv").read_text().count("\n") == 3
+    assert (work / "convergence.png").exists() and (work / CHECKPOINT).exists()

@@ -1,0 +1,162 @@
+"""The gait optimization problem of the paper's section 6, as a ``ProblemSpec`` kind.
+
+A worker gets the diagram, its overlays, the starting reference (YAML text), the
+free-knot selection and the objective settings, and for each parameter vector writes
+the candidate reference to its own scratch file, runs the diagram with it (the
+diagram is rebuilt per candidate — about 0.1 s against 10 s of simulation — because
+reference trajectories are compiled into the pose-target block at build time), and
+scores eq. (2) over the evaluation window: ``settle_steps`` foot strikes to settle,
+then ``evaluation_time`` seconds.
+"""
+
+import dataclasses
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from hydrowalk.optimize.cmaes import CmaSettings
+from hydrowalk.optimize.gait_params import FreeKnots, with_parameters, write_reference
+from hydrowalk.optimize.objective import (
+    WEIGHT_PRESETS,
+    ObjectiveWeights,
+    acceleration_cost,
+    drag_torque_norms,
+    joint_torque_norms,
+    motion_cost,
+    penalty,
+)
+from hydrowalk.optimize.problems import ProblemSpec, problem_kind
+
+
+@dataclasses.dataclass
+class OptimizationConfig:
+    """An optimization run (``hydrowalk optimize --config FILE``)."""
+
+    free: FreeKnots = dataclasses.field(default_factory=FreeKnots)
+    """Which knots move."""
+    cma: CmaSettings = dataclasses.field(default_factory=CmaSettings)
+    """CMA-ES settings (popsize 0 = 4 + 3 ln N)."""
+    weights: str = "default"
+    """Objective weights (eta, beta, gamma): default (3, 6, 1), drag (2, 8, 1), energy (4, 5, 1)."""
+    settle_steps: int = 10
+    """Foot strikes before the evaluation window opens (paper: 10)."""
+    max_settle_time: float = 12.0
+    """The window opens at this time at the latest, strikes or not [s]."""
+    evaluation_time: float = 5.0
+    """Length of the evaluation window (paper: 5 s) [s]."""
+    start_reference: str = ""
+    """Starting reference controller (name or path); empty = the diagram's first controller."""
+
+
+def evaluation_window(time: np.ndarray, gait_phase: np.ndarray | None, settle_steps: int, max_settle_time: float) -> float:
+    """Start of the evaluation window: the ``settle_steps``-th foot strike, or ``max_settle_time``."""
+    if gait_phase is not None and len(gait_phase):
+        steps = gait_phase[:, 2]
+        reached = np.flatnonzero(steps >= steps[0] + settle_steps)
+        if reached.size:
+            return float(min(time[reached[0]], max_settle_time))
+    return float(max_settle_time)
+
+
+def gait_fitness(logs: dict, metrics: dict, config: OptimizationConfig, joint_slices: list[slice], joint_masses: np.ndarray, target_speed: float) -> tuple[float, dict]:
+    """Eq. (2) over the window, with the graded penalties of ``objective.penalty``."""
+    time = logs.get("time", np.zeros(0))
+    duration = config.max_settle_time + config.evaluation_time
+    start = evaluation_window(time, logs.get("gait_phase"), config.settle_steps, config.max_settle_time)
+    end = start + config.evaluation_time
+    fell = metrics["status"] != "ok" or (time.size == 0) or time[-1] < end - 0.02
+    if fell:
+        t_fall = metrics.get("fall_time") or (float(time[-1]) if time.size else 0.0)
+        return penalty(True, t_fall, duration, 0, 0.0, target_speed), {"status": metrics["status"], "fall_time": t_fall}
+    window = (time >= start) & (time < end)
+    dt = float(time[1] - time[0])
+    from hydrowalk.metrics import character_frame_velocity
+
+    sag, _ = character_frame_velocity(logs["com_velocity"], logs["heading"])
+    speed_error = abs(float(np.mean(sag[window])) - target_speed)
+    recovery = logs.get("recovery")
+    n_recovery = 0
+    if recovery is not None:
+        flags = recovery[window, 0] > 0.5
+        n_recovery = int(np.count_nonzero(flags[1:] & ~flags[:-1]) + flags[0])
+    n = int(np.count_nonzero(window))
+    tau = logs["applied_generalized_force"][window][:, 6:]
+    energy = joint_torque_norms(tau, joint_slices)
+    drag = drag_torque_norms(logs["drag_torque_about_parent"][window]) if "drag_torque_about_parent" in logs else np.zeros(n)
+    qd = logs["joint_velocities"]
+    qdd = np.gradient(qd, dt, axis=0)[window]
+    if "joint_targets" in logs:
+        nd = qd.shape[1]
+        qdd_d = np.gradient(logs["joint_targets"][:, nd : 2 * nd], dt, axis=0)[window]
+    else:
+        qdd_d = np.zeros_like(qdd)
+    acc = acceleration_cost(qdd, qdd_d, joint_slices, joint_masses)
+    offset = logs["ipm_offset"][window] if "ipm_offset" in logs else None
+    w = ObjectiveWeights(*WEIGHT_PRESETS[config.weights])
+    motion = motion_cost(dt, w, energy, drag, acc, offset)
+    extra = penalty(False, None, duration, n_recovery, speed_error, target_speed)
+    details = {
+        "status": "ok",
+        "motion_cost": motion,
+        "penalty": extra,
+        "speed_error": speed_error,
+        "recovery_steps": n_recovery,
+        "energy": float(np.sum(energy) * dt),
+        "drag": float(np.sum(drag) * dt),
+        "acc": float(np.sum(acc) * dt),
+        "window_start": start,
+        "max_swing_foot_height": metrics.get("max_swing_foot_height"),
+    }
+    return motion + extra, details
+
+
+def make_spec(diagram: str, overlays: list[str], environment: str, environment_overlays: list[str], reference_yaml: str, config_yaml: str) -> ProblemSpec:
+    payload = (
+        ("diagram", diagram),
+        ("overlays", "\n---\n".join(overlays)),
+        ("environment", environment),
+        ("environment_overlays", "\n---\n".join(environment_overlays)),
+        ("reference", reference_yaml),
+        ("config", config_yaml),
+    )
+    return ProblemSpec("gait", payload)
+
+
+@problem_kind("gait")
+def _gait(spec: ProblemSpec):
+    import logging
+
+    from hydrowalk.control.reference import load_reference
+    from hydrowalk.environment import load_environment
+    from hydrowalk.runner import run_scenario
+    from hydrowalk.scenario import load_scenario, resolve_resource
+    from hydrowalk.yaml_io import load_typed, parse_yaml
+
+    logging.getLogger("drake").setLevel(logging.ERROR)
+    config = load_typed(OptimizationConfig, parse_yaml(spec.get("config") or "{}", "optimization config") or {}, "optimization config")
+    split = lambda text: [t for t in (text or "").split("\n---\n") if t.strip()]  # noqa: E731
+    scratch = Path(tempfile.mkdtemp(prefix=f"hydrowalk_gait_{os.getpid()}_"))
+    base_path = scratch / "start.yaml"
+    base_path.write_text(spec.get("reference") or "")
+    base = load_reference(base_path)
+    overlays = [*split(spec.get("overlays")), f"duration: {config.max_settle_time + config.evaluation_time}"]
+    scenario = load_scenario(spec.get("diagram"), overlays)
+    environment = load_environment(resolve_resource(spec.get("environment"), "environments"), split(spec.get("environment_overlays")))
+    target_speed = scenario.target.sagittal_speed
+
+    def evaluate(x: np.ndarray) -> tuple[float, dict]:
+        candidate = scratch / "candidate.yaml"
+        write_reference(with_parameters(base, config.free, x), candidate)
+        scenario.controllers = [str(candidate), *scenario.controllers[1:]]
+        result = run_scenario(scenario, environment, progress=False)
+        model = result.built.model
+        slices, masses = [], []
+        for j in model.spec.joints:
+            vs = model.velocity_slice(j.name)
+            slices.append(slice(vs.start - 6, vs.stop - 6))
+            masses.append(model.spec.body(j.child).mass)
+        return gait_fitness(result.logs, result.metrics, config, slices, np.asarray(masses), target_speed)
+
+    return evaluate
