@@ -1,5 +1,6 @@
 """End-to-end runs: standing holds, falls and blow-ups end with a status, runs repeat exactly."""
 
+import numpy as np
 import pytest
 
 from hydrowalk.environment import Environment
@@ -57,3 +58,20 @@ def test_a_blow_up_ends_as_diverged_not_a_traceback(tmp_path, monkeypatch):
     assert m["status"] in ("diverged", "fell")
     assert m["sim_time"] < 1.0
     assert METRIC_KEYS <= set(m)
+
+
+def test_standing_gains_are_capped_for_explicit_stability_at_a_coarser_step():
+    # Uncapped, these gains stood at dt 5e-4 but fell after 2.3 s at dt 1e-3 (the unloaded
+    # foot's roll and the thigh's twist have tiny inertia): the cap keeps dt 1e-3 standing.
+    s = load_scenario("standing", ["duration: 5", "plant: {time_step: 1e-3}"])
+    result = run_scenario(s, DRY, progress=False)
+    assert result.metrics["status"] == "ok"
+    pd = result.built.blocks["controller"]
+    model, plant = result.built.model, result.built.plant
+    from hydrowalk.model.poses import pose_positions
+
+    ctx = plant.CreateDefaultContext()
+    plant.SetPositions(ctx, pose_positions(plant, model, "standing"))
+    inertia = 1.0 / np.diag(np.linalg.inv(plant.CalcMassMatrix(ctx)))
+    assert np.all(pd.kd[6:] * 1e-3 / inertia[6:] <= 0.4 + 1e-12)
+    assert np.all(pd.kp[6:] * 1e-6 / inertia[6:] <= 0.4 + 1e-12)

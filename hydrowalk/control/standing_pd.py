@@ -35,6 +35,10 @@ class StandingPd:
     """Pose to hold (hydrowalk.model.poses): standing."""
     gains: dict[str, list[float]] = dataclasses.field(default_factory=lambda: {k: list(v) for k, v in DEFAULT_GAINS.items()})
     """[kp, kd] per joint, keyed by joint name or by name without the l_/r_ side [N m/rad, N m s/rad]."""
+    stability_limit: float = 0.4
+    """Explicit PD is stable while kd dt / I and kp dt^2 / I stay below about 0.5, I the DOF's
+    effective inertia 1 / (M^-1)_ii in the pose (floating base free, no contact): each DOF's
+    gains are capped at this fraction [-]; 0 disables the cap."""
 
 
 class StandingPdController(LeafSystem):
@@ -82,10 +86,16 @@ class StandingPdController(LeafSystem):
         self._ball_v = np.array(ball_v, dtype=int)
         self._scalar_q = np.array(scalar_q, dtype=int)
         self._scalar_v = np.array(scalar_v, dtype=int)
-        bg = np.array(ball_gains, float).reshape(-1, 2)
-        sg = np.array(scalar_gains, float).reshape(-1, 2)
-        self._ball_kp, self._ball_kd = bg[:, 0:1], bg[:, 1:2]
-        self._scalar_kp, self._scalar_kd = sg[:, 0], sg[:, 1]
+        kp = np.zeros(self._nv)
+        kd = np.zeros(self._nv)
+        bv, sv = np.array(ball_v, dtype=int).reshape(-1, 3), np.array(scalar_v, dtype=int)
+        kp[bv], kd[bv] = np.array(ball_gains, float).reshape(-1, 1, 2)[..., 0], np.array(ball_gains, float).reshape(-1, 1, 2)[..., 1]
+        kp[sv], kd[sv] = np.array(scalar_gains, float).reshape(-1, 2)[:, 0], np.array(scalar_gains, float).reshape(-1, 2)[:, 1]
+        if config.stability_limit > 0 and plant.time_step() > 0:
+            kp, kd = _stability_capped(plant, q_target, kp, kd, config.stability_limit)
+        self._ball_kp, self._ball_kd = kp[bv], kd[bv]
+        self._scalar_kp, self._scalar_kd = kp[sv], kd[sv]
+        self.kp, self.kd = kp, kd
         self._R_target = rpy_to_matrix(q_target[self._ball_q]) if len(ball_q) else np.zeros((0, 3, 3))
         self._scalar_target = q_target[self._scalar_q]
         self._limits = model.effort_limits(self._nv)
@@ -104,6 +114,15 @@ class StandingPdController(LeafSystem):
             tau[self._ball_v] = self._ball_kp * error - self._ball_kd * v[self._ball_v]
         tau[self._scalar_v] = self._scalar_kp * (self._scalar_target - q[self._scalar_q]) - self._scalar_kd * v[self._scalar_v]
         output.SetFromVector(np.clip(tau, -self._limits, self._limits))
+
+
+def _stability_capped(plant, q: np.ndarray, kp: np.ndarray, kd: np.ndarray, fraction: float) -> tuple[np.ndarray, np.ndarray]:
+    """Cap per-DOF gains so kd dt / I and kp dt^2 / I stay below ``fraction``."""
+    context = plant.CreateDefaultContext()
+    plant.SetPositions(context, q if q.size == plant.num_positions() else np.concatenate([q, plant.GetPositions(context)[q.size :]]))
+    inertia = 1.0 / np.diag(np.linalg.inv(plant.CalcMassMatrix(context)))
+    dt = plant.time_step()
+    return np.minimum(kp, fraction * inertia / dt**2), np.minimum(kd, fraction * inertia / dt)
 
 
 def make_standing_pd(config: StandingPd, ctx: BuildContext) -> StandingPdController:
