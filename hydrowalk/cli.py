@@ -71,11 +71,16 @@ def build_parser() -> argparse.ArgumentParser:
     env.add_argument("--diagram", default="paper", help="diagram to sweep (default: paper)")
     env.add_argument("--baseline", default="coros2010", help="baseline diagram for the pool-ramp ablation ('' for none)")
     env.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2], help="seeds per condition")
-    env.add_argument("--duration", type=_finite(1.0, 600.0), default=30.0, help="simulated time per cell [s]")
+    env.add_argument("--duration", type=_finite(0.01, 600.0), default=30.0, help="simulated time per cell [s]")
     env.add_argument("--quick", action="store_true", help="a small subset (sagittal 0.3/0.6/0.9 m/s in 0 and 0.5 m)")
     env.add_argument("--workers", type=int, help="parallel workers (default: all cores)")
+    env.add_argument("--max-cells", type=int, help="only the first N cells (smoke runs)")
     env.add_argument("--cache", default="bench/envelope_cache", help="folder of finished cells (delete to recompute)")
     env.add_argument("--out", default="bench/results/envelope.json", help="summary JSON")
+    rep = sub.add_parser("report", help="write docs/RESULTS.md and its figures from bench/results/*.json")
+    rep.add_argument("--results", default="bench/results", help="folder of performance.json and envelope.json")
+    rep.add_argument("--docs", default="docs", help="where RESULTS.md and results/*.png go")
+
     opt = sub.add_parser("optimize", help="CMA-ES optimization of a reference gait with the paper's objective (eq. 2)")
     opt.add_argument("diagram", help="diagram whose walk is optimized (e.g. paper)")
     opt.add_argument("--speed", type=_finite(-3.0, 3.0), required=True, help="target sagittal speed [m/s]")
@@ -142,6 +147,14 @@ def cmd_optimize(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def cmd_report(args: argparse.Namespace) -> int:
+    from hydrowalk.bench.report import write_report
+
+    out = write_report(Path(args.results), Path(args.docs))
+    print(f"wrote {out}", file=sys.stderr)
+    return EXIT_OK
+
+
 def cmd_envelope(args: argparse.Namespace) -> int:
     from hydrowalk.bench.envelope import make_cells, run_envelope, summarize
     from hydrowalk.scenario import resolve_resource
@@ -149,6 +162,8 @@ def cmd_envelope(args: argparse.Namespace) -> int:
     for name in filter(None, [args.diagram, args.baseline]):
         resolve_resource(name, "diagrams")
     cells = make_cells(args.diagram, args.baseline or None, tuple(args.seeds), args.duration, args.quick)
+    if args.max_cells:
+        cells = cells[: args.max_cells]
     t0 = time.perf_counter()
     results = run_envelope(cells, Path(args.cache), args.workers)
     summary = summarize(results)
@@ -300,7 +315,7 @@ def main(argv: list[str] | None = None) -> int:
 
     logging.getLogger("drake").addFilter(_DropKnownNoise())
     args = build_parser().parse_args(argv)
-    handlers = {"run": cmd_run, "graph": cmd_graph, "blocks": cmd_blocks, "bench": cmd_bench, "envelope": cmd_envelope, "optimize": cmd_optimize}
+    handlers = {"run": cmd_run, "graph": cmd_graph, "blocks": cmd_blocks, "bench": cmd_bench, "envelope": cmd_envelope, "optimize": cmd_optimize, "report": cmd_report}
     try:
         return handlers[args.command](args)
     except ConfigError as e:

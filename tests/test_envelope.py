@@ -40,3 +40,20 @@ def test_cache_resumes_without_recomputing(tmp_path, monkeypatch):
     assert json.dumps(again, sort_keys=True) == json.dumps(first, sort_keys=True)
     rows = summarize(again)["rows"]
     assert len(rows) == 1 and rows[0]["runs"] == 2 and rows[0]["fall_rate"] == 0.0
+
+
+def test_envelope_quick_and_report_run_end_to_end(tmp_path):
+    from hydrowalk.cli import main
+
+    results = tmp_path / "results"
+    argv = ["envelope", "--diagram", "standing", "--baseline", "", "--quick", "--seeds", "0", "--duration", "0.3",
+            "--max-cells", "2", "--workers", "2", "--cache", str(tmp_path / "cache"), "--out", str(results / "envelope.json")]
+    assert main(argv) == 0
+    data = json.loads((results / "envelope.json").read_text())
+    assert data["cells"] == 2 and len(data["results"]) == 2
+    # Standing still is not walking at 0.3 m/s: those cells must be reported as failures.
+    assert not any(r["passed"] for r in data["results"])
+    assert main(["report", "--results", str(results), "--docs", str(tmp_path / "docs")]) == 0
+    report = (tmp_path / "docs" / "RESULTS.md").read_text()
+    assert "| claim | paper | hydrowalk (measured) |" in report and "none passed" in report
+    assert (tmp_path / "docs" / "results" / "fall_rate.png").exists()
