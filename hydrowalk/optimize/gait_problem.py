@@ -93,7 +93,12 @@ def gait_fitness(logs: dict, metrics: dict, config: OptimizationConfig, joint_sl
     else:
         qdd_d = np.zeros_like(qdd)
     acc = acceleration_cost(qdd, qdd_d, joint_slices, joint_masses)
-    offset = logs["ipm_offset"][window] if "ipm_offset" in logs else None
+    if "ipm_offset" in logs:
+        offset = logs["ipm_offset"][window]
+    elif "foot_placement_state" in logs:  # !ImmersedIpm: [falling, Delta_s sagittal, Delta_s coronal]
+        offset = logs["foot_placement_state"][window][:, 1:3]
+    else:
+        offset = None
     w = ObjectiveWeights(*WEIGHT_PRESETS[config.weights])
     motion = motion_cost(dt, w, energy, drag, acc, offset)
     extra = penalty(False, None, duration, n_recovery, speed_error, target_speed)
