@@ -119,3 +119,19 @@ def test_standing_start_pose_rests_flat_with_toe_clearance(bip):
         X = plant.EvalBodyPoseInWorld(ctx, model.bodies[foot])
         bottoms = [(X @ np.asarray(s.center))[2] - s.radius for s in model.spec.body(foot).contact]
         assert max(bottoms) < 1e-3
+
+
+def test_committed_model_matches_the_converter(tmp_path):
+    import importlib.util
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    source = root.parent / "shared" / "reference" / "cartwheel-3d" / "bip_character.yaml"
+    if not source.exists():
+        pytest.skip("Cartwheel reference files not beside the checkout")
+    spec = importlib.util.spec_from_file_location("convert_cartwheel", root / "tools" / "convert_cartwheel.py")
+    conv = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(conv)
+    out = tmp_path / "bip.yaml"
+    assert conv.main(["convert", str(source), str(out)]) == 0
+    assert out.read_text() == (root / "hydrowalk" / "model" / "bip.yaml").read_text()
