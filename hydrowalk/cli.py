@@ -13,7 +13,7 @@ from pathlib import Path
 
 from hydrowalk.errors import ConfigError
 
-EXIT_OK, EXIT_ERROR, EXIT_BAD_INPUT, EXIT_FELL = 0, 1, 2, 3
+EXIT_OK, EXIT_ERROR, EXIT_BAD_INPUT, EXIT_FELL, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
 
 
 def _finite(low: float = -math.inf, high: float = math.inf):
@@ -246,6 +246,10 @@ def cmd_run(args: argparse.Namespace) -> int:
                 time.sleep(1.0)
         except KeyboardInterrupt:
             pass
+    if metrics["status"] == "interrupted":
+        return EXIT_INTERRUPTED
+    if metrics["status"] == "error":
+        return EXIT_ERROR
     return EXIT_OK if metrics["status"] == "ok" else EXIT_FELL
 
 

@@ -84,10 +84,18 @@ def run_scenario(
             if sim_status.reason() == sim_status.ReturnReason.kReachedTerminationCondition:
                 break
         wall = wallclock.perf_counter() - t0
-    except (RuntimeError, ValueError, FloatingPointError) as e:
+    except (RuntimeError, FloatingPointError) as e:
+        # Drake's solvers raise RuntimeError when the state blows up (e.g. "factorization not ready").
         wall = wallclock.perf_counter() - t0 if "t0" in locals() else 0.0
-        message = str(e).splitlines()[0] if str(e) else type(e).__name__
-        status, reason = "diverged", f"simulation failed: {message}"
+        status, reason = "diverged", f"simulation failed: {_first_line(e)}"
+        fall_time = context.get_time()
+    except KeyboardInterrupt:
+        wall = wallclock.perf_counter() - t0 if "t0" in locals() else 0.0
+        status, reason = "interrupted", "stopped by the user (Ctrl-C)"
+        fall_time = context.get_time()
+    except Exception as e:  # noqa: BLE001 - a block's bug ends the run with a status, not a traceback
+        wall = wallclock.perf_counter() - t0 if "t0" in locals() else 0.0
+        status, reason = "error", f"{type(e).__name__} in a block: {_first_line(e)}"
         fall_time = context.get_time()
     finally:
         if bar is not None:
@@ -130,6 +138,10 @@ def run_scenario(
     order = ["status", "fell", "fall_time"]
     metrics = {k: _jsonable(metrics[k]) for k in order + [k for k in metrics if k not in order]}
     return RunResult(metrics, logs, built)
+
+
+def _first_line(e: BaseException) -> str:
+    return str(e).splitlines()[0] if str(e) else type(e).__name__
 
 
 def _heading(X_WP) -> float:

@@ -33,6 +33,7 @@ def register_fakes(monkeypatch) -> None:
     REGISTRY.tags()
     monkeypatch.setattr(REGISTRY, "_types", dict(REGISTRY._types))
     REGISTRY.add(ExplodingTorque, lambda config, ctx: ExplodingTorqueSystem(ctx.plant.num_velocities(), config.start, config.value))
+    REGISTRY.add(BuggyBlock, lambda config, ctx: BuggyBlockSystem(ctx.plant.num_velocities(), config.start))
 
 
 @dataclasses.dataclass
@@ -44,3 +45,22 @@ class NeedsInputSystem(LeafSystem):
     def __init__(self) -> None:
         super().__init__()
         self.DeclareVectorInputPort("imaginary_signal", 1)
+
+
+@dataclasses.dataclass
+class BuggyBlock:
+    """Test block whose output raises after ``start`` seconds (a bug in a block)."""
+
+    start: float = 0.05
+
+
+class BuggyBlockSystem(LeafSystem):
+    def __init__(self, nv: int, start: float) -> None:
+        super().__init__()
+        self._nv, self._start = nv, start
+        self.DeclareVectorOutputPort("applied_generalized_force", nv, self._calc, prerequisites_of_calc={self.time_ticket()})
+
+    def _calc(self, context, output) -> None:
+        if context.get_time() >= self._start:
+            raise KeyError("no such joint 'l_kneee'")
+        output.SetFromVector(np.zeros(self._nv))

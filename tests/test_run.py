@@ -75,3 +75,16 @@ def test_standing_gains_are_capped_for_explicit_stability_at_a_coarser_step():
     inertia = 1.0 / np.diag(np.linalg.inv(plant.CalcMassMatrix(ctx)))
     assert np.all(pd.kd[6:] * 1e-3 / inertia[6:] <= 0.4 + 1e-12)
     assert np.all(pd.kp[6:] * 1e-6 / inertia[6:] <= 0.4 + 1e-12)
+
+
+def test_a_bug_in_a_block_ends_the_run_with_status_error_and_keeps_the_logs(tmp_path, monkeypatch):
+    from tests.fakes import register_fakes
+
+    register_fakes(monkeypatch)
+    path = tmp_path / "buggy.yaml"
+    path.write_text("duration: 1\nblocks: {buggy: !BuggyBlock {start: 0.2}}\n")
+    result = run_scenario(load_scenario(path), DRY, progress=False)
+    m = result.metrics
+    assert m["status"] == "error" and "KeyError" in m["reason"] and "l_kneee" in m["reason"]
+    assert m["sim_time"] == pytest.approx(0.2, abs=0.01)
+    assert len(result.logs["time"]) >= 20  # what was computed before the bug is kept
