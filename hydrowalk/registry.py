@@ -42,6 +42,11 @@ _BUILTIN_MODULES = (
     "hydrowalk.control.linear_ipm",
     "hydrowalk.control.swing_ik",
     "hydrowalk.control.virtual_force",
+    "hydrowalk.control.force_field_compensator",
+    "hydrowalk.control.immersed_ipm",
+    "hydrowalk.control.reference_combiner",
+    "hydrowalk.control.single_reference",
+    "hydrowalk.control.learned_velocity_tuner",
     "hydrowalk.liquid.liquid_forces",
 )
 

@@ -93,7 +93,7 @@ def run_scenario(
         wall = wallclock.perf_counter() - t0 if "t0" in locals() else 0.0
         status, reason = "interrupted", "stopped by the user (Ctrl-C)"
         fall_time = context.get_time()
-    except Exception as e:  # noqa: BLE001 - a block's bug ends the run with a status, not a traceback
+    except Exception as e:  # a block's bug ends the run with a status, not a traceback
         wall = wallclock.perf_counter() - t0 if "t0" in locals() else 0.0
         status, reason = "error", f"{type(e).__name__} in a block: {_first_line(e)}"
         fall_time = context.get_time()

@@ -30,6 +30,8 @@ OPTIONAL_VECTOR_INPUTS: dict[str, str] = {
     "target": "targets: sagittal speed, coronal speed, step width [m/s, m/s, m]",
     "gait_phase": "stance (0 left, 1 right), phase, step index, step event",
     "recovery": "1 while a recovery step is running",
+    "learned_velocity_curves": "learned target-velocity key points (sagittal, coronal), offsets K_off, Delta_avg [m/s]",
+    "foot_placement_state": "falling phase (IPM driving the swing foot), Delta_s sagittal, coronal [-, m, m]",
     "joint_targets": "PoseTargets' joint targets (q, v, ...) for the objective's desired accelerations",
     "drag_torque_about_parent": "per-body drag torque about the parent joint [N m] (objective f_drag)",
     "ipm_offset": "adaptive foot-placement offset Delta [m] (objective R_ipm_alt)",

@@ -137,13 +137,13 @@ class LinearIpmSystem(LeafSystem):
         dt = 1e-3
         out = np.zeros(SWING_FOOT_TARGET_SIZE)
         positions = []
-        for k, (ph, com) in enumerate(((phi, sv.com), (min(phi + dt / self._T, 1.0), sv.com + sv.com_velocity * dt))):
+        # Now, and 1 ms ahead with the COM moved by its velocity: the target's velocity.
+        for ph, com in ((phi, sv.com), (min(phi + dt / self._T, 1.0), sv.com + sv.com_velocity * dt)):
             P = self.placement(sv, stance, target, com, sv.com_velocity)
             s = float(self._ref.swing_horizontal.catmull_rom(ph)[0])
             h = float(self._ref.swing_height.catmull_rom(ph)[0])
             xy = (1.0 - s) * lift_off[:2] + s * P[:2]
             positions.append(np.array([xy[0], xy[1], self._rest_height + h]))
-            del k
         out[:3] = positions[0]
         out[3:] = (positions[1] - positions[0]) / dt
         return out

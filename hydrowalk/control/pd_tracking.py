@@ -54,9 +54,9 @@ class PdTracking:
     than ``grip_share`` of the load), the stance hip's vertical (yaw) torque is bounded by
     yaw_grip x the stance foot's vertical force: two spheres 3.5 cm either side of the
     sole's middle hold about friction 0.8 x 3.5 cm x load, so the stance foot does not
-    spin [m]; 0 = no bound."""
-    yaw_grip_flat: float = 0.05
-    """The same bound while heel and front both carry load (four sole spheres) [m]."""
+    spin [m]; 0 = no bound. (Bounding the flat foot too lets the pelvis yaw wander: worse.)"""
+    yaw_grip_flat: float = 0.0
+    """The same bound while heel and front both carry load (four sole spheres) [m]; 0 = no bound."""
     grip_share: float = 0.15
     """Share of the stance foot's load that heel and front must each carry to count as flat [-]."""
 
@@ -147,7 +147,7 @@ class PdTrackingSystem(LeafSystem):
             makeup = -tau[sk.root_children].sum(axis=0) - t_root
             tau[stance_hip] = ratio * makeup
             tau[swing_hip] = tau[swing_hip] + (1.0 - ratio) * makeup
-        if self._cfg.yaw_grip > 0:
+        if self._cfg.yaw_grip > 0 or self._cfg.yaw_grip_flat > 0:
             # Vertical torque reaches the sole through the stance leg (knee and ankle axes are
             # horizontal): bound it to what the sole's friction can hold.
             axis = np.array([0.0, 0.0, 1.0])
@@ -155,8 +155,9 @@ class PdTrackingSystem(LeafSystem):
             load = max(float(forces[stance]), 0.0)
             heel, front = sv.heel_toe_force[2 * stance], sv.heel_toe_force[2 * stance + 1]
             flat = min(heel, front) > self._cfg.grip_share * load
-            bound = (self._cfg.yaw_grip_flat if flat else self._cfg.yaw_grip) * load
-            if abs(twist) > bound:
+            grip = self._cfg.yaw_grip_flat if flat else self._cfg.yaw_grip
+            bound = grip * load
+            if grip > 0 and abs(twist) > bound:
                 tau[stance_hip] = tau[stance_hip] - (twist - np.sign(twist) * bound) * axis
         return tau
 

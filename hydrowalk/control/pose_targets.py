@@ -24,6 +24,7 @@ from pydrake.systems.framework import BasicVector, Context, LeafSystem
 from hydrowalk.build_context import BuildContext
 from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
 from hydrowalk.control.reference import ROLES, CompiledReference, mirror_rotations, role_joint, scenario_reference
+from hydrowalk.control.reference_set import compose_role_rotations
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import Skeleton, clamp, heading_of, yaw_matrix
 from hydrowalk.registry import REGISTRY
@@ -85,9 +86,13 @@ class PoseTargetsSystem(LeafSystem):
         input_ports:
         - sensors
         - gait_phase
+        - reference_angles (optional)
         output_ports:
         - joint_targets
     """
+
+    optional_inputs = frozenset({"reference_angles"})
+    """``reference_angles`` (issue 5, ``!ReferenceCombiner``): blended component angles replacing the reference's own."""
 
     def __init__(self, plant, model, config: PoseTargets, reference: CompiledReference) -> None:
         super().__init__()
@@ -103,17 +108,21 @@ class PoseTargetsSystem(LeafSystem):
         self._stance_hip = np.array([sk.j("l_hip"), sk.j("r_hip")], dtype=int)
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
         self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
+        self._angles = self.DeclareVectorInputPort("reference_angles", max(reference.n_components, 1))
         self.DeclareVectorOutputPort(
-            "joint_targets", self.layout.size, self._calc, prerequisites_of_calc={self._sensors.ticket(), self._phase.ticket()}
+            "joint_targets",
+            self.layout.size,
+            self._calc,
+            prerequisites_of_calc={self._sensors.ticket(), self._phase.ticket(), self._angles.ticket()},
         )
 
-    def evaluate(self, sensors: np.ndarray, gait_phase: np.ndarray) -> np.ndarray:
+    def evaluate(self, sensors: np.ndarray, gait_phase: np.ndarray, angles: np.ndarray | None = None) -> np.ndarray:
         sk, ref, L = self.skeleton, self.reference, self.layout
         sv = self._sl.unpack(sensors)
         stance = round(gait_phase[0])
         phi = clamp(gait_phase[1], 0.0, 1.0)
         Rh, d, v, _ = stance_frame(sv, sk, stance)
-        R_roles = ref.role_rotations(phi, d[:2], v[:2])
+        R_roles = ref.role_rotations(phi, d[:2], v[:2]) if angles is None else compose_role_rotations(ref, angles)
         strength_roles = ref.strengths(phi)
         if stance == 1:
             R_roles = mirror_rotations(R_roles)
@@ -140,7 +149,8 @@ class PoseTargetsSystem(LeafSystem):
         return out
 
     def _calc(self, context: Context, output: BasicVector) -> None:
-        output.SetFromVector(self.evaluate(self._sensors.Eval(context), self._phase.Eval(context)))
+        angles = self._angles.Eval(context) if self._angles.HasValue(context) else None
+        output.SetFromVector(self.evaluate(self._sensors.Eval(context), self._phase.Eval(context), angles))
 
 
 def make_pose_targets(config: PoseTargets, ctx: BuildContext) -> PoseTargetsSystem:

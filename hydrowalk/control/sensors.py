@@ -146,18 +146,11 @@ class CharacterSensorsSystem(LeafSystem):
     def _calc(self, context: Context, output: BasicVector) -> None:
         poses = self._poses.Eval(context)
         vels = self._vels.Eval(context)
-        n = self.layout.n
-        R = np.empty((n, 3, 3))
-        p = np.empty((n, 3))
-        w = np.empty((n, 3))
-        v = np.empty((n, 3))
-        for k, i in enumerate(self._idx):
-            X = poses[i]
-            R[k] = X.rotation().matrix()
-            p[k] = X.translation()
-            V = vels[i]
-            w[k] = V.rotational()
-            v[k] = V.translational()
+        # One pybind call per body and port (the ports hold lists of Drake objects).
+        M = np.array([poses[i].GetAsMatrix34() for i in self._idx])
+        C = np.array([vels[i].get_coeffs() for i in self._idx])
+        R, p = M[:, :, :3], M[:, :, 3]
+        w, v = C[:, :3], C[:, 3:]
         com = self._masses @ p
         com_v = self._masses @ v
         foot = np.zeros(2)

@@ -22,7 +22,7 @@ Conventions
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 
-from hydrowalk.control.rotations import matrix_to_rpy, rotation_log, rpy_to_matrix
+from hydrowalk.control.rotations import matrix_to_rpy, rpy_to_matrix
 from hydrowalk.model.plant import CharacterModel
 
 GRAVITY = 9.81
@@ -188,7 +188,12 @@ class Skeleton:
             q[self.universal_q[:, 0]] = np.arctan2(R_FM[:, 2, 1], R_FM[:, 1, 1])
             q[self.universal_q[:, 1]] = np.arctan2(R_FM[:, 0, 2], R_FM[:, 0, 0])
         if self.hinge.size:
-            q[self.hinge_q] = np.einsum("ja,ja->j", rotation_log(R_rel[self.hinge]), self.hinge_axis)
+            # Pure rotation about the hinge axis a: sin = vee(R - R^T) / 2 . a, cos = (trace - 1) / 2.
+            Rh = R_rel[self.hinge]
+            a = self.hinge_axis
+            sin = 0.5 * ((Rh[:, 2, 1] - Rh[:, 1, 2]) * a[:, 0] + (Rh[:, 0, 2] - Rh[:, 2, 0]) * a[:, 1] + (Rh[:, 1, 0] - Rh[:, 0, 1]) * a[:, 2])
+            cos = 0.5 * (Rh[:, 0, 0] + Rh[:, 1, 1] + Rh[:, 2, 2] - 1.0)
+            q[self.hinge_q] = np.arctan2(sin, cos)
         return q
 
     def q_to_rotations(self, q: np.ndarray) -> np.ndarray:

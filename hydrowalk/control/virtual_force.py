@@ -18,7 +18,8 @@ toes touch the floor and 0.2 < phi < 0.8, bounded to +-``max_ankle_pitch``, and 
 toes-down push only while the heel still carries ``min_heel_share`` of the foot's load
 (found here: otherwise the sole rolls onto its two toe spheres and spins about the
 vertical); its roll part bounded to +-``max_ankle_roll`` and dropped while the foot
-rolls faster than 1 rad/s.
+rolls faster than 1 rad/s or is rolled onto its heel or front (found here: the roll
+torque tipped a heel-only sole onto one sphere, which then spun at 10 rad/s).
 
 Output ``velocity_torque`` (generalized forces, size nv).
 """
@@ -143,9 +144,14 @@ class VirtualForceSystem(LeafSystem):
             local[1] = 0.0
         if (w_local[0] < -0.2 and local[0] > 0) or (w_local[0] > 0.2 and local[0] < 0) or abs(w_local[0]) > 1.0:
             local[0] = 0.0
-        heel = sv.heel_toe_force[2 * stance]
-        if local[1] > 0 and heel < cfg.min_heel_share * max(float(sv.foot_force[stance]), 1e-9):
+        heel, front = sv.heel_toe_force[2 * stance], sv.heel_toe_force[2 * stance + 1]
+        load = max(float(sv.foot_force[stance]), 1e-9)
+        if local[1] > 0 and heel < cfg.min_heel_share * load:
             local[1] = 0.0
+        if min(heel, front) < cfg.min_heel_share * load:
+            # A sole rolled onto its heel or its front stands on two spheres: a roll torque
+            # would tip it onto one and let it spin about the vertical.
+            local[0] = 0.0
         local[0] = clamp(local[0], -cfg.max_ankle_roll, cfg.max_ankle_roll)
         local[1] = clamp(local[1], -cfg.max_ankle_pitch, cfg.max_ankle_pitch)
         tau[ankle] = R_f @ local
