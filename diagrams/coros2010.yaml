@@ -13,9 +13,9 @@ blocks:
   sensors: !CharacterSensors {}
   gait_phase: !GaitPhase {start_phase: 0.2}
   pose_targets: !PoseTargets {}
-  foot_placement: !LinearIpm {alpha: 0.05}
+  foot_placement: !LinearIpm {alpha: 0.15, alpha_coronal: 0.12}
   swing_ik: !SwingIk {}
   pd: !PdTracking {}
   compensator: !GravityCompensator {}
-  velocity_controller: !VirtualForce {}
+  velocity_controller: !VirtualForce {kd_coronal: 10.0}
   torque_limiter: !TorqueLimiter {}

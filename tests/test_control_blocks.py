@@ -261,9 +261,13 @@ def test_port_names_are_spelled_as_documented(bip, reference):
     plant, model, _ = bip
     cases = [
         (GaitPhaseSystem(15, GaitPhase(), 0.7), ["sensors"], ["gait_phase"]),
-        (PoseTargetsSystem(plant, model, PoseTargets(), reference), ["sensors", "gait_phase"], ["joint_targets"]),
+        (PoseTargetsSystem(plant, model, PoseTargets(), reference), ["sensors", "gait_phase", "reference_angles"], ["joint_targets"]),
         (PdTrackingSystem(plant, model, PdTracking(), reference.ref.gains), ["sensors", "gait_phase", "joint_targets", "swing_leg_targets"], ["pd_torque"]),
-        (LinearIpmSystem(plant, model, LinearIpm(), reference), ["sensors", "gait_phase", "target"], ["swing_foot_target"]),
+        (
+            LinearIpmSystem(plant, model, LinearIpm(), reference),
+            ["sensors", "gait_phase", "target", "swing_foot_reference"],
+            ["swing_foot_target"],
+        ),
         (SwingIkSystem(plant, model, SwingIk()), ["sensors", "gait_phase", "swing_foot_target"], ["swing_leg_targets"]),
         (GravityCompensatorSystem(plant, model, GravityCompensator()), ["sensors", "gait_phase"], ["compensation_torque"]),
         (VirtualForceSystem(plant, model, VirtualForce()), ["sensors", "gait_phase", "target"], ["velocity_torque", "virtual_force"]),
@@ -278,3 +282,5 @@ def test_port_names_are_spelled_as_documented(bip, reference):
         doc = type(system).__doc__
         for name in ins + outs:
             assert f"- {name}" in doc, (type(system).__name__, name)
+        for name in getattr(system, "optional_inputs", ()):
+            assert f"- {name} (optional)" in doc, (type(system).__name__, name)

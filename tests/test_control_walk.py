@@ -40,3 +40,28 @@ def test_walks_20_seconds_at_0_6_m_s_on_dry_ground():
     assert m["foot_strikes"] >= 25
     assert abs(m["mean_sagittal_speed"] - 0.6) < 0.1
     assert abs(m["lateral_drift"]) < 0.5
+
+
+def test_sensors_block_matches_the_plant():
+    from pathlib import Path
+
+    import numpy as np
+
+    from hydrowalk.builder import build_diagram
+    from hydrowalk.control.sensors import sensors_from_plant
+    from hydrowalk.model.poses import set_start_state
+
+    scenario = load_scenario("diagrams/coros2010.yaml")
+    env = load_environment(resolve_resource(scenario.environment, "environments", relative_to=Path(scenario.source)))
+    built = build_diagram(scenario, env)
+    ctx = built.diagram.CreateDefaultContext()
+    pc = built.plant.GetMyMutableContextFromRoot(ctx)
+    set_start_state(built.plant, pc, built.model, "walking", 0.0, 0.7, 0.01, 0)
+    sensors = built.blocks["sensors"]
+    out = sensors.GetOutputPort("sensors").Eval(sensors.GetMyContextFromRoot(ctx))
+    layout = sensors.layout
+    ref = sensors_from_plant(built.plant, pc, sensors.skeleton)
+    np.testing.assert_allclose(out[: layout.foot_force.start], ref[: layout.foot_force.start], atol=1e-12)
+    # The stance (left) foot rests on the floor: it carries load, the swing foot none.
+    force = out[layout.foot_force]
+    assert force[1] == 0.0

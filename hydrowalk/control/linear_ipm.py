@@ -70,9 +70,14 @@ class LinearIpmSystem(LeafSystem):
         - sensors
         - gait_phase
         - target
+        - swing_foot_reference (optional)
         output_ports:
         - swing_foot_target
     """
+
+    optional_inputs = frozenset({"swing_foot_reference"})
+    """``swing_foot_reference`` (issue 5, ``!ReferenceCombiner``): [h(phi), s(phi), h(phi + dt/T), s(phi + dt/T)]
+    replacing the reference's own swing-foot lift and horizontal fraction."""
 
     def __init__(self, plant, model, config: LinearIpm, reference: CompiledReference) -> None:
         super().__init__()
@@ -90,6 +95,7 @@ class LinearIpmSystem(LeafSystem):
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
         self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
         self._target = self.DeclareVectorInputPort("target", 3)
+        self._swing_ref = self.DeclareVectorInputPort("swing_foot_reference", 4)
         # State: swing ankle lift-off position (3), valid flag.
         self.DeclareDiscreteState(np.zeros(4))
         self.DeclarePeriodicDiscreteUpdateEvent(config.period, 0.0, self._update)
@@ -97,7 +103,13 @@ class LinearIpmSystem(LeafSystem):
             "swing_foot_target",
             SWING_FOOT_TARGET_SIZE,
             self._calc,
-            prerequisites_of_calc={self._sensors.ticket(), self._phase.ticket(), self._target.ticket(), self.xd_ticket()},
+            prerequisites_of_calc={
+                self._sensors.ticket(),
+                self._phase.ticket(),
+                self._target.ticket(),
+                self._swing_ref.ticket(),
+                self.xd_ticket(),
+            },
         )
 
     def ankle_position(self, sv, side: int) -> np.ndarray:
@@ -130,7 +142,9 @@ class LinearIpmSystem(LeafSystem):
         offset = Rh @ np.array([sag, outward * cor_out, 0.0])
         return np.array([com[0] + offset[0], com[1] + offset[1], 0.0])
 
-    def evaluate(self, sensors: np.ndarray, gait_phase: np.ndarray, target: np.ndarray, lift_off: np.ndarray) -> np.ndarray:
+    def evaluate(
+        self, sensors: np.ndarray, gait_phase: np.ndarray, target: np.ndarray, lift_off: np.ndarray, profile: np.ndarray | None = None
+    ) -> np.ndarray:
         sv = self._sl.unpack(sensors)
         stance = round(gait_phase[0])
         phi = clamp(gait_phase[1], 0.0, 1.0)
@@ -138,10 +152,10 @@ class LinearIpmSystem(LeafSystem):
         out = np.zeros(SWING_FOOT_TARGET_SIZE)
         positions = []
         # Now, and 1 ms ahead with the COM moved by its velocity: the target's velocity.
-        for ph, com in ((phi, sv.com), (min(phi + dt / self._T, 1.0), sv.com + sv.com_velocity * dt)):
+        for k, (ph, com) in enumerate(((phi, sv.com), (min(phi + dt / self._T, 1.0), sv.com + sv.com_velocity * dt))):
             P = self.placement(sv, stance, target, com, sv.com_velocity)
-            s = float(self._ref.swing_horizontal.catmull_rom(ph)[0])
-            h = float(self._ref.swing_height.catmull_rom(ph)[0])
+            s = float(self._ref.swing_horizontal.catmull_rom(ph)[0]) if profile is None else float(profile[2 * k + 1])
+            h = float(self._ref.swing_height.catmull_rom(ph)[0]) if profile is None else float(profile[2 * k])
             xy = (1.0 - s) * lift_off[:2] + s * P[:2]
             positions.append(np.array([xy[0], xy[1], self._rest_height + h]))
         out[:3] = positions[0]
@@ -155,7 +169,8 @@ class LinearIpmSystem(LeafSystem):
         lift_off = x[:3]
         if x[3] < 0.5 or gp[3] > 0.5:
             lift_off = self.ankle_position(self._sl.unpack(sensors), 1 - round(gp[0]))
-        output.SetFromVector(self.evaluate(sensors, gp, self._target.Eval(context), lift_off))
+        profile = self._swing_ref.Eval(context) if self._swing_ref.HasValue(context) else None
+        output.SetFromVector(self.evaluate(sensors, gp, self._target.Eval(context), lift_off, profile))
 
 
 def make_linear_ipm(config: LinearIpm, ctx: BuildContext) -> LinearIpmSystem:

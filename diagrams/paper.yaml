@@ -1,0 +1,24 @@
+# The paper's controller (immersed-biped-walking, sections 5.1-5.4) on the Coros 2010 skeleton:
+# square-law reference combiner over speed and liquid height, IPM foot placement only while
+# falling with an adaptive per-step offset, gravity-and-buoyancy force-field compensation,
+# learned intra-step velocity tuning with recovery steps. Each slot holds the same block as in
+# diagrams/coros2010.yaml but for its tag: every ablation is a one-line change (docs/PAPER.md).
+name: paper
+description: The immersed-walking controller of the paper (combiner, immersed IPM, force-field compensator, learned velocity tuner) in 0.5 m of water.
+environment: water_0.5
+controllers: [bip_walk_simbicon]
+duration: 20.0
+target: {sagittal_speed: 0.6}
+start: {pose: walking, sagittal_velocity: 0.7}
+blocks:
+  sensors: !CharacterSensors {}
+  gait_phase: !GaitPhase {start_phase: 0.2}
+  combiner: !ReferenceCombiner {}
+  pose_targets: !PoseTargets {}
+  foot_placement: !ImmersedIpm {alpha: 0.15, beta: 0.03}
+  swing_ik: !SwingIk {}
+  pd: !PdTracking {}
+  compensator: !ForceFieldCompensator {}
+  velocity_controller: !LearnedVelocityTuner {}
+  torque_limiter: !TorqueLimiter {}
+  liquid: !LiquidForces {}

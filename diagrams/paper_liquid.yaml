@@ -1,0 +1,20 @@
+# The paper's controller in 0.5 m of water whose density turns 1.5x at 5 s and viscosity 3x at 10 s.
+name: paper_liquid
+description: The paper's controller in 0.5 m of water, density x1.5 at 5 s, viscosity x3 at 10 s (environments/schedule_liquid.yaml).
+environment: schedule_liquid
+controllers: [bip_walk_simbicon]
+duration: 30.0
+target: {sagittal_speed: 0.6}
+start: {pose: walking, sagittal_velocity: 0.7}
+blocks:
+  sensors: !CharacterSensors {}
+  gait_phase: !GaitPhase {start_phase: 0.2}
+  combiner: !ReferenceCombiner {}
+  pose_targets: !PoseTargets {}
+  foot_placement: !ImmersedIpm {alpha: 0.15, beta: 0.03}
+  swing_ik: !SwingIk {}
+  pd: !PdTracking {}
+  compensator: !ForceFieldCompensator {}
+  velocity_controller: !LearnedVelocityTuner {}
+  torque_limiter: !TorqueLimiter {}
+  liquid: !LiquidForces {}

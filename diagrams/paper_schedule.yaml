@@ -1,0 +1,24 @@
+# The paper's controller following a speed schedule in 0.25 m of water: 0.3 -> 0.7 -> 0.4 m/s.
+name: paper_schedule
+description: The paper's controller in 0.25 m of water with target speed 0.3, 0.7 and 0.4 m/s for 20 s each.
+environment: water_0.25
+controllers: [bip_walk_simbicon]
+duration: 60.0
+target:
+  sagittal_speed: 0.3
+  schedule:
+  - {time: 20.0, sagittal_speed: 0.7}
+  - {time: 40.0, sagittal_speed: 0.4}
+start: {pose: walking, sagittal_velocity: 0.7}
+blocks:
+  sensors: !CharacterSensors {}
+  gait_phase: !GaitPhase {start_phase: 0.2}
+  combiner: !ReferenceCombiner {}
+  pose_targets: !PoseTargets {}
+  foot_placement: !ImmersedIpm {alpha: 0.15, beta: 0.03}
+  swing_ik: !SwingIk {}
+  pd: !PdTracking {}
+  compensator: !ForceFieldCompensator {}
+  velocity_controller: !LearnedVelocityTuner {}
+  torque_limiter: !TorqueLimiter {}
+  liquid: !LiquidForces {}

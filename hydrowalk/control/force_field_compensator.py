@@ -1,0 +1,175 @@
+"""``!ForceFieldCompensator``: joint torques J^T(-(m_i g + F_B,i)) against gravity and buoyancy (paper 5.3).
+
+The paper's extension of Coros 2010's gravity compensation: every body i gets the
+virtual force that opposes the external force fields acting on it, its weight and the
+liquid's buoyancy,
+
+    F_i = m_i g z - rho g V_i z      (paper: F = -m g + rho V_i, its y axis pointing down)
+
+The weight part acts at the body's COM, the buoyancy part at its centre of buoyancy
+(both from the liquid block, so the torques are exact for the immersed shapes); drag is
+ignored, as in the paper. Each force is realised by the joints on the chain from the
+support body to body i exactly as ``!GravityCompensator`` does it (same ``stance_chain``
+choices, same +-1 chain matrices): tau_j = sum_i c_ji [(p_i - p_j) x W_i - (b_i - p_j) x B_i]
+with W_i = m_i g z, B_i the buoyancy force (rho g V_i z) and b_i its centre.
+
+Without a liquid block (dry ground: the inputs ``buoyancy_force`` and ``buoyancy_center``
+are unconnected) this is exactly ``!GravityCompensator``.
+
+Output ``compensation_torque`` (generalized forces, size nv): the same port as the
+baseline, so swapping the tag is the whole ablation.
+"""
+
+import dataclasses
+
+import numpy as np
+from pydrake.systems.framework import BasicVector, Context, LeafSystem
+
+from hydrowalk.build_context import BuildContext
+from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
+from hydrowalk.control.gravity_compensator import STANCE_CHAINS, chain_matrices
+from hydrowalk.control.sensors import SensorLayout
+from hydrowalk.control.skeleton import GRAVITY, Skeleton, cross
+from hydrowalk.errors import ConfigError
+from hydrowalk.registry import REGISTRY
+
+
+@dataclasses.dataclass
+class ForceFieldCompensator:
+    """Torques that cancel gravity and buoyancy on each body through the chain to the stance leg."""
+
+    stance_chain: str = "hip"
+    """How far down the stance leg the forces are carried: none, hip, knee, ankle. Default hip."""
+    include_root: bool = False
+    """Also compensate the pelvis's own weight and buoyancy (through the stance leg). Default false."""
+    gain: float = 1.0
+    """Fraction of the weights compensated [-]. Default 1."""
+    buoyancy_gain: float = 1.0
+    """Fraction of the buoyancy compensated [-]. Default 1 (0 = gravity compensation only)."""
+    drag_gain: float = 0.0
+    """Fraction of the liquid's drag (the liquid block's per-body drag force and its torque about the
+    parent joint, this tick) compensated the same way [-]. Default 0: the paper ignores drag here;
+    an extension, see docs/PAPER.md."""
+    drag_bodies: str = "swing_leg"
+    """Bodies whose drag is compensated (with drag_gain > 0): swing_leg or all. Default swing_leg."""
+
+
+class ForceFieldCompensatorSystem(LeafSystem):
+    """Gravity-and-buoyancy compensation torques.
+
+    .. pydrake_system::
+
+        name: ForceFieldCompensator
+        input_ports:
+        - sensors
+        - gait_phase
+        - buoyancy_force (optional)
+        - buoyancy_center (optional)
+        - drag_force (optional)
+        - drag_torque_about_parent (optional)
+        output_ports:
+        - compensation_torque
+    """
+
+    optional_inputs = frozenset({"buoyancy_force", "buoyancy_center", "drag_force", "drag_torque_about_parent"})
+
+    def __init__(self, plant, model, config: ForceFieldCompensator, liquid_bodies: list[str] | None = None) -> None:
+        super().__init__()
+        sk = self.skeleton = Skeleton(plant, model)
+        self._cfg = config
+        self._C = chain_matrices(sk, config.stance_chain, config.include_root)
+        self._W = np.zeros((sk.n_bodies, 3))
+        self._W[:, 2] = sk.masses * GRAVITY * config.gain
+        # The liquid block lists its bodies in the character file's order (docs/LIQUID.md);
+        # ``liquid_bodies`` maps its rows onto ours when given.
+        names = liquid_bodies or sk.body_names
+        self._rows = np.array([names.index(n) for n in sk.body_names], dtype=int)
+        nb = len(names)
+        self._sl = SensorLayout(sk.n_bodies)
+        self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
+        self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
+        self._buoyancy = self.DeclareVectorInputPort("buoyancy_force", 3 * nb)
+        self._center = self.DeclareVectorInputPort("buoyancy_center", 3 * nb)
+        self._drag = self.DeclareVectorInputPort("drag_force", 3 * nb)
+        self._drag_torque = self.DeclareVectorInputPort("drag_torque_about_parent", 3 * nb)
+        # Parent joint of each body (the one whose child it is); the root's drag torque is about its origin.
+        self._parent_joint = np.full(sk.n_bodies, -1, dtype=int)
+        self._parent_joint[sk.child] = np.arange(sk.n_joints)
+        # Per stance: which bodies' drag is compensated.
+        if config.drag_bodies == "all":
+            self._drag_mask = np.ones((2, sk.n_bodies))
+        else:
+            self._drag_mask = np.array([sk.subtree[sk.j(h)] for h in ("r_hip", "l_hip")], float)
+        self.DeclareVectorOutputPort(
+            "compensation_torque",
+            sk.nv,
+            self._calc,
+            prerequisites_of_calc={
+                self._sensors.ticket(),
+                self._phase.ticket(),
+                self._buoyancy.ticket(),
+                self._center.ticket(),
+                self._drag.ticket(),
+                self._drag_torque.ticket(),
+            },
+        )
+
+    def joint_torques(
+        self,
+        R: np.ndarray,
+        p: np.ndarray,
+        stance: int,
+        buoyancy: np.ndarray | None = None,
+        center: np.ndarray | None = None,
+        drag: np.ndarray | None = None,
+        drag_torque: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """World joint torques (n_joints, 3): body rotations R, COMs p, buoyancy forces and centres, drag
+        forces and their torques about each body's parent joint (all (n_bodies, 3))."""
+        sk, C = self.skeleton, self._C[stance]
+        pj = sk.joint_positions_world(R, p)
+        A = C @ cross(p, self._W)
+        B = C @ self._W
+        if buoyancy is not None and center is not None:
+            Fb = -self._cfg.buoyancy_gain * buoyancy
+            A = A + C @ cross(center, Fb)
+            B = B + C @ Fb
+        if drag is not None and drag_torque is not None and self._cfg.drag_gain > 0:
+            mask = self._drag_mask[stance][:, None]
+            Fd = -self._cfg.drag_gain * drag * mask
+            pJ = np.where((self._parent_joint >= 0)[:, None], pj[np.maximum(self._parent_joint, 0)], p)
+            A = A + C @ (cross(pJ, Fd) - self._cfg.drag_gain * drag_torque * mask)
+            B = B + C @ Fd
+        return A - cross(pj, B)
+
+    def _calc(self, context: Context, output: BasicVector) -> None:
+        sv = self._sl.unpack(self._sensors.Eval(context))
+        stance = round(self._phase.Eval(context)[0])
+        buoyancy = center = None
+        if self._buoyancy.HasValue(context) and self._center.HasValue(context):
+            buoyancy = self._buoyancy.Eval(context).reshape(-1, 3)[self._rows]
+            center = self._center.Eval(context).reshape(-1, 3)[self._rows]
+        drag = drag_torque = None
+        if self._cfg.drag_gain > 0 and self._drag.HasValue(context) and self._drag_torque.HasValue(context):
+            drag = self._drag.Eval(context).reshape(-1, 3)[self._rows]
+            drag_torque = self._drag_torque.Eval(context).reshape(-1, 3)[self._rows]
+        tau = self.joint_torques(sv.R, sv.p, stance, buoyancy, center, drag, drag_torque)
+        out = np.zeros(self.skeleton.nv)
+        out[6:] = self.skeleton.torque_to_generalized(sv.R, tau)
+        output.SetFromVector(out)
+
+
+def make_force_field_compensator(config: ForceFieldCompensator, ctx: BuildContext) -> ForceFieldCompensatorSystem:
+    where = f"{ctx.source}: blocks.{ctx.slot}"
+    if config.stance_chain not in STANCE_CHAINS:
+        raise ConfigError(f"{where}.stance_chain: {config.stance_chain!r}; allowed: {', '.join(STANCE_CHAINS)}")
+    if config.drag_bodies not in ("swing_leg", "all"):
+        raise ConfigError(f"{where}.drag_bodies: {config.drag_bodies!r}; allowed: swing_leg, all")
+    if not (0.0 <= config.gain <= 2.0 and 0.0 <= config.buoyancy_gain <= 2.0 and 0.0 <= config.drag_gain <= 2.0):
+        raise ConfigError(
+            f"{where}: gain {config.gain}, buoyancy_gain {config.buoyancy_gain}, drag_gain {config.drag_gain}; allowed: 0 to 2"
+        )
+    return ForceFieldCompensatorSystem(ctx.plant, ctx.model, config, [b.name for b in ctx.model.spec.bodies])
+
+
+REGISTRY.add(ForceFieldCompensator, make_force_field_compensator)

@@ -1,0 +1,289 @@
+"""``!ImmersedIpm``: foot placement of the paper (5.2): the IPM only while falling, plus an adaptive offset.
+
+5.2.1 - the swing foot follows the user's trajectory while the COM rises and the
+inverted pendulum takes over once the COM's vertical velocity turns downward (the
+paper's falling phase, V_COM > 0 with its y axis down; here v_z < -``falling_speed``,
+latched for the rest of the step; the target moves from the user's placement to the
+IPM's over ``handover`` of phase) and for the whole step during a recovery step (the
+optional ``recovery`` input, from ``!LearnedVelocityTuner``).
+
+5.2.2 - the placement is P = P_IPM - alpha V_d + Delta_s along each character-frame
+axis, and at every step end Delta_s <- clip(Delta_s + beta (V - V_d), +-max_offset),
+V the step's mean COM velocity (heading frame), V_d the target (paper: max 0.09 m).
+
+Swing-foot trajectory (as ``!LinearIpm``): horizontally a fraction s(phi) of the way
+from the lift-off position to the placement target, vertically the ``height`` knots
+above the ankle's flat-foot height. Before the falling phase the target is the user's:
+the same formula with the COM velocity measured at lift-off (``rising_velocity: lift_off``:
+the step is planned once, and not corrected while the body rises) or the target velocity
+(``target``) in place of the current one, so a reference whose
+s(phi) stays 0 early lifts the foot straight up (paper figure 1) and the IPM moves it
+only once the body falls. s and the height come from the optional
+``swing_foot_reference`` input ([h(phi), s(phi), h(phi + dt/T), s(phi + dt/T)], from
+``!ReferenceCombiner``) or else from the reference controller.
+
+Outputs ``swing_foot_target`` = [ankle target position (world, 3), its velocity (3)] and
+``foot_placement_state`` = [falling (0/1), Delta_s sagittal, Delta_s coronal].
+State (discrete, updated every ``period``): lift-off position, valid flag, Delta_s,
+falling latch, running sum and count of the step's COM velocity, the planned velocity.
+"""
+
+import dataclasses
+
+import numpy as np
+from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
+
+from hydrowalk.build_context import BuildContext
+from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
+from hydrowalk.control.linear_ipm import SWING_FOOT_TARGET_SIZE, ipm_step
+from hydrowalk.control.reference import CompiledReference, scenario_reference
+from hydrowalk.control.sensors import SensorLayout
+from hydrowalk.control.skeleton import Skeleton, clamp, heading_of, yaw_matrix
+from hydrowalk.errors import ConfigError
+from hydrowalk.registry import REGISTRY
+
+SWING_FOOT_REFERENCE_SIZE = 4
+FOOT_PLACEMENT_STATE_SIZE = 3
+
+# Discrete state layout.
+_LIFT = slice(0, 3)
+_VALID = 3
+_DELTA = slice(4, 6)
+_FALLING = 6
+_VSUM = slice(7, 9)
+_COUNT = 9
+_PLANNED = slice(10, 12)
+_ONSET = 12
+_STATE_SIZE = 13
+RISING_VELOCITIES = ("lift_off", "target")
+
+
+@dataclasses.dataclass
+class ImmersedIpm:
+    """Inverted-pendulum foot placement only while falling, with the adaptive per-step offset (paper 5.2)."""
+
+    reference: str = ""
+    """Reference controller holding the swing-foot trajectory; empty = the scenario's first. Default empty."""
+    alpha: float = 0.05
+    """Sagittal correction: the target moves back by alpha x target speed [s]. Default 0.05."""
+    alpha_coronal: float = 0.05
+    """Coronal correction per coronal target speed [s]. Default 0.05."""
+    beta: float = 0.1
+    """Offset learning rate: Delta_s += beta (V - V_d) per step [s]. Default 0.1."""
+    max_offset: float = 0.09
+    """Bound of each component of Delta_s [m] (paper: 0.09). Default 0.09."""
+    rising_velocity: str = "lift_off"
+    """Velocity of the user's trajectory before the falling phase: lift_off (the COM velocity measured at
+    lift-off: the step is planned once and not corrected until the body falls) or target (V_d). Default lift_off."""
+    falling_speed: float = 0.0
+    """The COM falls when its vertical velocity is below -falling_speed [m/s]. Default 0."""
+    handover: float = 0.1
+    """Phase over which the target moves from the user's placement to the IPM's once the body falls
+    (a linear blend; 0 = a jump) [-]. Default 0.1."""
+    min_falling_phase: float = 0.0
+    """The falling phase cannot start before this phase (the previous step's fall may last past the strike) [-]. Default 0."""
+    sagittal_gain: float = 1.0
+    """Multiplies the IPM's sagittal offset [-]. Default 1."""
+    coronal_gain: float = 1.0
+    """Multiplies the IPM's coronal offset [-]. Default 1."""
+    sagittal_limits: list[float] = dataclasses.field(default_factory=lambda: [-0.3, 0.6])
+    """Bounds of the sagittal offset from the COM [m]. Default [-0.3, 0.6]."""
+    coronal_limits: list[float] = dataclasses.field(default_factory=lambda: [-0.1, 0.35])
+    """Bounds of the outward coronal offset from the COM [m]. Default [-0.1, 0.35]."""
+    period: float = 1e-3
+    """Update period of the state [s] (match GaitPhase). Default 1e-3."""
+
+
+class ImmersedIpmSystem(LeafSystem):
+    """Swing-foot target: user trajectory while rising, IPM while falling or recovering.
+
+    .. pydrake_system::
+
+        name: ImmersedIpm
+        input_ports:
+        - sensors
+        - gait_phase
+        - target
+        - recovery (optional)
+        - swing_foot_reference (optional)
+        output_ports:
+        - swing_foot_target
+        - foot_placement_state
+    """
+
+    optional_inputs = frozenset({"recovery", "swing_foot_reference"})
+
+    def __init__(self, plant, model, config: ImmersedIpm, reference: CompiledReference) -> None:
+        super().__init__()
+        sk = self.skeleton = Skeleton(plant, model)
+        self._cfg = config
+        self._ref = reference
+        self._T = reference.step_time
+        self._feet = (sk.b("l_foot"), sk.b("r_foot"))
+        self._ankles = (sk.j("l_ankle"), sk.j("r_ankle"))
+        foot = model.spec.body("l_foot")
+        lowest = min(s.center[2] - s.radius for s in foot.contact) if foot.contact else -0.033
+        self._rest_height = float(np.asarray(model.spec.joint("l_ankle").position_in_child)[2] - lowest)
+        self._sl = SensorLayout(sk.n_bodies)
+        self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
+        self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
+        self._target = self.DeclareVectorInputPort("target", 3)
+        self._recovery = self.DeclareVectorInputPort("recovery", 1)
+        self._swing_ref = self.DeclareVectorInputPort("swing_foot_reference", SWING_FOOT_REFERENCE_SIZE)
+        self.DeclareDiscreteState(np.zeros(_STATE_SIZE))
+        self.DeclarePeriodicDiscreteUpdateEvent(config.period, 0.0, self._update)
+        tickets = {
+            self._sensors.ticket(),
+            self._phase.ticket(),
+            self._target.ticket(),
+            self._recovery.ticket(),
+            self._swing_ref.ticket(),
+            self.xd_ticket(),
+        }
+        self.DeclareVectorOutputPort("swing_foot_target", SWING_FOOT_TARGET_SIZE, self._calc, prerequisites_of_calc=tickets)
+        self.DeclareVectorOutputPort("foot_placement_state", FOOT_PLACEMENT_STATE_SIZE, self._calc_state, prerequisites_of_calc=tickets)
+
+    # --- pieces (public for tests) -------------------------------------------------------
+    def ankle_position(self, sv, side: int) -> np.ndarray:
+        j = self._ankles[side]
+        sk = self.skeleton
+        return sv.p[sk.child[j]] + sv.R[sk.child[j]] @ sk.pos_in_child[j]
+
+    def falling_now(self, sv, phi: float) -> bool:
+        return bool(sv.com_velocity[2] < -self._cfg.falling_speed and phi >= self._cfg.min_falling_phase)
+
+    @staticmethod
+    def heading_velocity(sv, root_body: int) -> np.ndarray:
+        Rh = yaw_matrix(heading_of(sv.R[root_body]))
+        return (Rh.T @ sv.com_velocity)[:2]
+
+    def next_state(self, x: np.ndarray, sensors: np.ndarray, gait_phase: np.ndarray, target: np.ndarray) -> np.ndarray:
+        """The state after one update: on a step event, lift-off and Delta_s <- Delta_s + beta (V - V_d)."""
+        cfg = self._cfg
+        sv = self._sl.unpack(sensors)
+        x = x.copy()
+        v = self.heading_velocity(sv, self.skeleton.root_body)
+        if gait_phase[3] > 0.5 or x[_VALID] < 0.5:
+            if x[_VALID] > 0.5 and x[_COUNT] > 0:
+                mean_v = x[_VSUM] / x[_COUNT]
+                delta = x[_DELTA] + cfg.beta * (mean_v - target[:2])
+                x[_DELTA] = np.minimum(np.maximum(delta, -cfg.max_offset), cfg.max_offset)
+            x[_LIFT] = self.ankle_position(sv, 1 - round(gait_phase[0]))
+            x[_PLANNED] = v if cfg.rising_velocity == "lift_off" else target[:2]
+            x[_VALID] = 1.0
+            x[_FALLING] = 0.0
+            x[_VSUM] = 0.0
+            x[_COUNT] = 0.0
+        else:
+            if self.falling_now(sv, gait_phase[1]) and x[_FALLING] < 0.5:
+                x[_FALLING] = 1.0
+                x[_ONSET] = gait_phase[1]
+            x[_VSUM] += v
+            x[_COUNT] += 1.0
+        return x
+
+    def placement(
+        self,
+        sv,
+        stance: int,
+        target: np.ndarray,
+        com: np.ndarray,
+        velocity: np.ndarray,
+        delta: np.ndarray,
+        use_ipm: bool,
+        planned: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """World position of the placement target on the floor: IPM of the measured velocity
+        (``use_ipm``) or of the user's planned velocity (``planned``, heading frame; V_d when None), - alpha V_d + Delta_s."""
+        cfg = self._cfg
+        Rh = yaw_matrix(heading_of(sv.R[self.skeleton.root_body]))
+        h = max(float(com[2] - sv.p[self._feet[stance]][2]), 0.1)
+        v = (Rh.T @ velocity)[:2] if use_ipm else np.asarray(target[:2] if planned is None else planned, float)
+        d = ipm_step(v, h)
+        sag = cfg.sagittal_gain * d[0] - cfg.alpha * target[0] + delta[0]
+        cor = cfg.coronal_gain * d[1] - cfg.alpha_coronal * target[1] + delta[1]
+        outward = -1.0 if stance == 0 else 1.0
+        cor = cor + outward * 0.5 * target[2]
+        sag = clamp(sag, *cfg.sagittal_limits)
+        cor_out = clamp(outward * cor, *cfg.coronal_limits)
+        offset = Rh @ np.array([sag, outward * cor_out, 0.0])
+        return np.array([com[0] + offset[0], com[1] + offset[1], 0.0])
+
+    def swing_profile(self, phi: float) -> np.ndarray:
+        dphi = 1e-3 / self._T
+        phis = np.array([phi, min(phi + dphi, 1.0)])
+        h = np.array([self._ref.swing_height.catmull_rom(p)[0] for p in phis])
+        s = np.array([self._ref.swing_horizontal.catmull_rom(p)[0] for p in phis])
+        return np.array([h[0], s[0], h[1], s[1]])
+
+    def evaluate(
+        self, sensors: np.ndarray, gait_phase: np.ndarray, target: np.ndarray, x: np.ndarray, recovery: bool, profile: np.ndarray | None
+    ) -> tuple[np.ndarray, bool]:
+        """(swing_foot_target, whether the IPM drives it) for state ``x``."""
+        sv = self._sl.unpack(sensors)
+        stance = round(gait_phase[0])
+        phi = clamp(gait_phase[1], 0.0, 1.0)
+        lift_off, planned = x[_LIFT], x[_PLANNED]
+        if x[_VALID] < 0.5 or gait_phase[3] > 0.5:
+            lift_off = self.ankle_position(sv, 1 - stance)
+            planned = self.heading_velocity(sv, self.skeleton.root_body) if self._cfg.rising_velocity == "lift_off" else target[:2]
+        use_ipm = bool(recovery or x[_FALLING] > 0.5 or self.falling_now(sv, gait_phase[1]))
+        onset = x[_ONSET] if x[_FALLING] > 0.5 else gait_phase[1]
+        blend = 1.0 if recovery or self._cfg.handover <= 0 else clamp((gait_phase[1] - onset) / self._cfg.handover, 0.0, 1.0)
+        if profile is None:
+            profile = self.swing_profile(phi)
+        dt = 1e-3
+        positions = []
+        for k, com in enumerate((sv.com, sv.com + sv.com_velocity * dt)):
+            P = self.placement(sv, stance, target, com, sv.com_velocity, x[_DELTA], False, planned)
+            if use_ipm:
+                P = P + blend * (self.placement(sv, stance, target, com, sv.com_velocity, x[_DELTA], True) - P)
+            h, s = profile[2 * k], profile[2 * k + 1]
+            xy = (1.0 - s) * lift_off[:2] + s * P[:2]
+            positions.append(np.array([xy[0], xy[1], self._rest_height + h]))
+        out = np.zeros(SWING_FOOT_TARGET_SIZE)
+        out[:3] = positions[0]
+        out[3:] = (positions[1] - positions[0]) / dt
+        return out, use_ipm
+
+    # --- Drake callbacks ---------------------------------------------------------------
+    def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
+        x = context.get_discrete_state(0).get_value()
+        discrete_state.set_value(0, self.next_state(x, self._sensors.Eval(context), self._phase.Eval(context), self._target.Eval(context)))
+
+    def _inputs(self, context: Context):
+        recovery = bool(self._recovery.HasValue(context) and self._recovery.Eval(context)[0] > 0.5)
+        profile = self._swing_ref.Eval(context) if self._swing_ref.HasValue(context) else None
+        return recovery, profile
+
+    def _calc(self, context: Context, output: BasicVector) -> None:
+        recovery, profile = self._inputs(context)
+        x = context.get_discrete_state(0).get_value()
+        out, _ = self.evaluate(self._sensors.Eval(context), self._phase.Eval(context), self._target.Eval(context), x, recovery, profile)
+        output.SetFromVector(out)
+
+    def _calc_state(self, context: Context, output: BasicVector) -> None:
+        recovery, _ = self._inputs(context)
+        x = context.get_discrete_state(0).get_value()
+        sv = self._sl.unpack(self._sensors.Eval(context))
+        falling = recovery or x[_FALLING] > 0.5 or self.falling_now(sv, self._phase.Eval(context)[1])
+        output.SetFromVector([1.0 if falling else 0.0, x[4], x[5]])
+
+
+def make_immersed_ipm(config: ImmersedIpm, ctx: BuildContext) -> ImmersedIpmSystem:
+    where = f"{ctx.source}: blocks.{ctx.slot}"
+    if config.rising_velocity not in RISING_VELOCITIES:
+        raise ConfigError(f"{where}.rising_velocity: {config.rising_velocity!r}; allowed: {', '.join(RISING_VELOCITIES)}")
+    if config.beta < 0:
+        raise ConfigError(f"{where}.beta: {config.beta}; allowed: >= 0")
+    if config.max_offset < 0:
+        raise ConfigError(f"{where}.max_offset: {config.max_offset}; allowed: >= 0")
+    for key in ("sagittal_limits", "coronal_limits"):
+        lim = getattr(config, key)
+        if len(lim) != 2 or lim[0] > lim[1]:
+            raise ConfigError(f"{where}.{key}: {lim!r}; allowed: [min, max] with min <= max")
+    ref = CompiledReference(scenario_reference(ctx, override=config.reference))
+    return ImmersedIpmSystem(ctx.plant, ctx.model, config, ref)
+
+
+REGISTRY.add(ImmersedIpm, make_immersed_ipm)

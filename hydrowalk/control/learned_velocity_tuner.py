@@ -1,0 +1,393 @@
+"""``!LearnedVelocityTuner``: the paper's velocity tuning (5.4): two chains, mass-weighted J^T, learned curves, recovery.
+
+A virtual force at the COM controls the speed, as in Coros 2010 (``!VirtualForce``), with
+the paper's three changes:
+
+1. *Two chains.* Chain 1 runs from the pelvis to the stance foot (stance ankle, knee and
+   hip; bodies stance shank, thigh and pelvis), chain 2 is the pelvis-torso joint alone
+   (body: torso). The head and arms are not used.
+2. *Mass-weighted Jacobian* J^T_n(p) = (1/M) sum_{0<i<=n} (P_i - P_{i-1}) M_i. Written per
+   joint j of a chain that is the lever r_j = (1/M) sum_{i moved by j} M_i (c_i - p_j)
+   (c_i body COMs, p_j the joint centre, M the mass of all four bodies): tau_j = r_j x F
+   (on the torso for the back; -r_j x F on the foot-side child for the stance-leg joints),
+   i.e. exactly the Jacobian transpose of the chains' mass-weighted COM point
+   (1/M) sum M_i c_i with the stance foot fixed (tested by finite differences).
+3. *Learned intra-step target velocity.* Per axis (sagittal, coronal in the stance-mirrored
+   character frame, so that both stances share one curve) a curve of ``key_points`` (paper:
+   k = 11) values at uniformly spaced phases, Catmull-Rom in between; the target velocity at
+   phase phi is curve(phi) + K_off. During a step the COM velocity is recorded per key point
+   (mean of the ticks nearest to each); at the step end, with f_obs the observed curve and
+   Delta_avg = mean_i |f_obs(i) - f(i)| over the observed key points:
+   - Delta_avg <= threshold: f(i) <- f(i) + clip(f_obs(i) - f(i), -Delta_avg, Delta_avg)
+     (eq. 1: each move limited to Delta_avg so it converges without oscillation);
+   - always: K_off <- K_off + (V_d - V_obs) K_evo (K_evo 1.0 sagittal, 0.2 coronal;
+     V_obs the step's mean velocity), bounded where the force saturates (anti-windup);
+   - Delta_avg > threshold (either axis): a recovery step (the ``recovery`` output is 1 for
+     the next step: ``!ImmersedIpm`` then places the foot by the IPM for the whole step);
+     after more than ``max_recovery_steps`` recovery steps in a row the curves are reset to
+     the constant target (K_off 0) and learning starts again.
+
+The force: a = kv (v_target(phi) - v) sagittal, kd (-d) + kv (v_target(phi) - v) coronal
+(d the COM relative to the stance foot, as ``!VirtualForce``), times the body mass and
+bounded. The stance ankle's share is bounded (``max_ankle_roll``, ``max_ankle_pitch``) and
+its toes-down push dropped while the heel carries less than ``min_heel_share`` of the
+foot's load (found for ``!VirtualForce``: the sole otherwise rolls onto its toes and spins).
+
+Outputs ``velocity_torque`` (generalized forces, nv), ``virtual_force`` (world, 3),
+``recovery`` (1 during a recovery step: the name telemetry logs and counts) and
+``learned_velocity_curves`` = [sagittal key points (k), coronal key points (k),
+K_off sagittal, K_off coronal, Delta_avg sagittal, Delta_avg coronal]. All learning state
+is Drake discrete state, updated on the gait_phase step event.
+"""
+
+import dataclasses
+
+import numpy as np
+from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
+
+from hydrowalk.build_context import BuildContext
+from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
+from hydrowalk.control.sensors import SensorLayout
+from hydrowalk.control.skeleton import Skeleton, clamp, cross, heading_of, yaw_matrix
+from hydrowalk.errors import ConfigError
+from hydrowalk.registry import REGISTRY
+
+
+@dataclasses.dataclass
+class LearnedVelocityTuner:
+    """Virtual-force speed control with learned intra-step target velocities and recovery steps (paper 5.4)."""
+
+    key_points: int = 11
+    """Key points k of each learned velocity curve, uniformly spaced over phi in [0, 1] [-]. Default 11 (paper)."""
+    k_evo_sagittal: float = 1.0
+    """K_evo of the sagittal offset [-]. Default 1.0 (paper)."""
+    k_evo_coronal: float = 0.2
+    """K_evo of the coronal offset [-]. Default 0.2 (paper)."""
+    recovery_threshold: float = 0.25
+    """Delta_avg above this on the sagittal axis starts recovery steps [m/s]. Default 0.25."""
+    coronal_recovery_threshold: float = 0.25
+    """The same on the coronal axis [m/s]. Default 0.25."""
+    max_recovery_steps: int = 5
+    """More recovery steps in a row than this reset the curves to the constant target [-]. Default 5 (paper)."""
+    max_offset: float = 0.5
+    """Bound of each K_off [m/s]; it is also bounded to max force / (kv x mass) per axis, the offset at
+    which the force saturates on its own (anti-windup: beyond it K_off would only wind up). Default 0.5."""
+    kv_sagittal: float = 30.0
+    """Sagittal speed gain [1/s]. Default 30 (Coros 2010)."""
+    kv_coronal: float = 9.0
+    """Coronal speed gain [1/s]. Default 9."""
+    kd_coronal: float = 20.0
+    """Coronal position gain on the COM offset from the stance foot [1/s^2]. Default 20."""
+    max_sagittal: float = 60.0
+    """Bound of the sagittal force [N]. Default 60."""
+    max_coronal: float = 100.0
+    """Bound of the coronal force [N]. Default 100."""
+    max_ankle_roll: float = 20.0
+    """Bound of the stance ankle's roll torque [N m]. Default 20."""
+    max_ankle_pitch: float = 30.0
+    """Bound of the stance ankle's pitch torque [N m]. Default 30."""
+    min_heel_share: float = 0.2
+    """Toes-down ankle push dropped while the heel carries less than this share of the foot's load [-]. Default 0.2."""
+    toe_force: float = 10.0
+    """Toe contact force above which the ankle may push in pitch [N]. Default 10."""
+    back_reaction_at_hip: bool = True
+    """The stance hip also makes up the back torque's reaction on the pelvis (as ``!VirtualForce``). Default true."""
+    min_contact_force: float = 20.0
+    """No virtual force while the stance foot carries less than this [N]. Default 20."""
+    period: float = 1e-3
+    """Update period of the learning state [s] (match GaitPhase). Default 1e-3."""
+
+
+class StateLayout:
+    """Slices of the tuner's discrete state for k key points."""
+
+    def __init__(self, k: int) -> None:
+        o = 0
+
+        def take(n: int) -> slice:
+            nonlocal o
+            s = slice(o, o + n)
+            o += n
+            return s
+
+        self.curves = take(2 * k)  # sagittal, coronal
+        self.offset = take(2)
+        self.bin_sum = take(2 * k)
+        self.bin_count = take(k)
+        self.step_sum = take(2)
+        self.step_count = o
+        o += 1
+        self.recovery = o
+        o += 1
+        self.recovery_count = o
+        o += 1
+        self.valid = o
+        o += 1
+        self.delta = take(2)
+        self.size = o
+
+
+def catmull_rom_uniform(values: np.ndarray, phi: float) -> np.ndarray:
+    """Catmull-Rom through (rows of) ``values`` at k uniformly spaced phases in [0, 1] (end knots repeated)."""
+    v = np.atleast_2d(values)
+    k = v.shape[1]
+    x = clamp(phi, 0.0, 1.0) * (k - 1)
+    i = min(int(x), k - 2)
+    s = x - i
+    p0, p1, p2, p3 = v[:, max(i - 1, 0)], v[:, i], v[:, i + 1], v[:, min(i + 2, k - 1)]
+    m1, m2 = 0.5 * (p2 - p0), 0.5 * (p3 - p1)
+    return p1 + s * (m1 + s * (-3 * p1 - 2 * m1 + 3 * p2 - m2 + s * (2 * p1 + m1 - 2 * p2 + m2)))
+
+
+def learn_step(curve: np.ndarray, observed: np.ndarray, seen: np.ndarray) -> tuple[np.ndarray, float]:
+    """Eq. (1) on one curve: (new key points, Delta_avg) from the observed key points (``seen`` mask)."""
+    if not np.any(seen):
+        return curve.copy(), 0.0
+    diff = observed[seen] - curve[seen]
+    delta = float(np.mean(np.abs(diff)))
+    out = curve.copy()
+    out[seen] = curve[seen] + np.minimum(np.maximum(diff, -delta), delta)
+    return out, delta
+
+
+class LearnedVelocityTunerSystem(LeafSystem):
+    """Learned velocity tuning through two mass-weighted chains.
+
+    .. pydrake_system::
+
+        name: LearnedVelocityTuner
+        input_ports:
+        - sensors
+        - gait_phase
+        - target
+        output_ports:
+        - velocity_torque
+        - virtual_force
+        - recovery
+        - learned_velocity_curves
+    """
+
+    def __init__(self, plant, model, config: LearnedVelocityTuner) -> None:
+        super().__init__()
+        sk = self.skeleton = Skeleton(plant, model)
+        self._cfg = config
+        self._k = k = config.key_points
+        self.state_layout = S = StateLayout(k)
+        self._evo = np.array([config.k_evo_sagittal, config.k_evo_coronal])
+        self._thr = np.array([config.recovery_threshold, config.coronal_recovery_threshold])
+        kv = np.maximum(np.array([config.kv_sagittal, config.kv_coronal]), 1e-9)
+        self._offset_bound = np.minimum(config.max_offset, np.array([config.max_sagittal, config.max_coronal]) / (kv * sk.total_mass))
+        self._legs = []
+        for side in ("l", "r"):
+            ankle, knee, hip = sk.j(f"{side}_ankle"), sk.j(f"{side}_knee"), sk.j(f"{side}_hip")
+            self._legs.append((ankle, knee, hip, sk.child[knee], sk.child[hip], sk.child[ankle]))
+        self._back = sk.j("pelvis_torso")
+        self._torso = sk.child[self._back]
+        self._pelvis = sk.root_body
+        m = sk.masses
+        self._M = float(m[[self._legs[0][3], self._legs[0][4], self._pelvis, self._torso]].sum())
+        self._sl = SensorLayout(sk.n_bodies)
+        self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
+        self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
+        self._target = self.DeclareVectorInputPort("target", 3)
+        self.DeclareDiscreteState(np.zeros(S.size))
+        self.DeclarePeriodicDiscreteUpdateEvent(config.period, 0.0, self._update)
+        tickets = {self._sensors.ticket(), self._phase.ticket(), self._target.ticket(), self.xd_ticket()}
+        self.DeclareVectorOutputPort("velocity_torque", sk.nv, self._calc_torque, prerequisites_of_calc=tickets)
+        self.DeclareVectorOutputPort("virtual_force", 3, self._calc_force, prerequisites_of_calc=tickets)
+        self.DeclareVectorOutputPort("recovery", 1, self._calc_recovery, prerequisites_of_calc={self.xd_ticket()})
+        self.DeclareVectorOutputPort("learned_velocity_curves", 2 * k + 4, self._calc_curves, prerequisites_of_calc={self.xd_ticket()})
+
+    # --- learning ----------------------------------------------------------------------
+    def mirrored(self, sv, stance: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Heading rotation, COM velocity and COM - stance foot (sagittal, coronal), coronal mirrored for right stance."""
+        Rh = yaw_matrix(heading_of(sv.R[self._pelvis]))
+        v = (Rh.T @ sv.com_velocity)[:2]
+        d = (Rh.T @ (sv.com - sv.p[self._legs[stance][5]]))[:2]
+        sign = 1.0 if stance == 0 else -1.0
+        return Rh, np.array([v[0], sign * v[1]]), np.array([d[0], sign * d[1]])
+
+    @staticmethod
+    def mirrored_target(target: np.ndarray, stance: int) -> np.ndarray:
+        return np.array([target[0], (1.0 if stance == 0 else -1.0) * target[1]])
+
+    def reset_curves(self, x: np.ndarray, target: np.ndarray, stance: int) -> None:
+        S, k = self.state_layout, self._k
+        vd = self.mirrored_target(target, stance)
+        x[S.curves] = np.repeat(vd, k)
+        x[S.offset] = 0.0
+
+    def end_of_step(self, x: np.ndarray, target: np.ndarray, stance: int) -> np.ndarray:
+        """Eq. (1), the offsets and the recovery logic for the step that ran with ``stance``."""
+        cfg, S, k = self._cfg, self.state_layout, self._k
+        x = x.copy()
+        counts = x[S.bin_count]
+        seen = counts > 0
+        observed = x[S.bin_sum].reshape(2, k) / np.where(seen, counts, 1.0)[None]
+        curves = x[S.curves].reshape(2, k)
+        new = np.empty_like(curves)
+        deltas = np.zeros(2)
+        for a in range(2):
+            new[a], deltas[a] = learn_step(curves[a], observed[a], seen)
+        vd = self.mirrored_target(target, stance)
+        if x[S.step_count] > 0:
+            v_obs = x[S.step_sum] / x[S.step_count]
+            x[S.offset] = np.minimum(np.maximum(x[S.offset] + (vd - v_obs) * self._evo, -self._offset_bound), self._offset_bound)
+        x[S.delta] = deltas
+        if np.all(deltas <= self._thr):
+            x[S.curves] = new.ravel()
+            x[S.recovery] = 0.0
+            x[S.recovery_count] = 0.0
+        else:
+            x[S.recovery] = 1.0
+            x[S.recovery_count] += 1.0
+            if x[S.recovery_count] > cfg.max_recovery_steps:
+                self.reset_curves(x, target, stance)
+                x[S.recovery] = 0.0
+                x[S.recovery_count] = 0.0
+        x[S.bin_sum] = 0.0
+        x[S.bin_count] = 0.0
+        x[S.step_sum] = 0.0
+        x[S.step_count] = 0.0
+        return x
+
+    def record(self, x: np.ndarray, v: np.ndarray, phi: float) -> np.ndarray:
+        S, k = self.state_layout, self._k
+        x = x.copy()
+        i = round(clamp(phi, 0.0, 1.0) * (k - 1))
+        x[S.bin_sum.start + i] += v[0]
+        x[S.bin_sum.start + k + i] += v[1]
+        x[S.bin_count.start + i] += 1.0
+        x[S.step_sum] += v
+        x[S.step_count] += 1.0
+        return x
+
+    def next_state(self, x: np.ndarray, sensors: np.ndarray, gait_phase: np.ndarray, target: np.ndarray) -> np.ndarray:
+        S = self.state_layout
+        stance = round(gait_phase[0])
+        if x[S.valid] < 0.5:
+            x = np.zeros_like(x)
+            self.reset_curves(x, target, stance)
+            x[S.valid] = 1.0
+        elif gait_phase[3] > 0.5:
+            x = self.end_of_step(x, target, 1 - stance)
+        sv = self._sl.unpack(sensors)
+        _, v, _ = self.mirrored(sv, stance)
+        return self.record(x, v, gait_phase[1])
+
+    # --- force and torques -------------------------------------------------------------
+    def target_velocity(self, x: np.ndarray, phi: float, target: np.ndarray, stance: int) -> np.ndarray:
+        """Learned target velocity (mirrored frame) at ``phi``: curve(phi) + K_off."""
+        S, k = self.state_layout, self._k
+        if x[S.valid] < 0.5:
+            return self.mirrored_target(target, stance)
+        return catmull_rom_uniform(x[S.curves].reshape(2, k), phi) + x[S.offset]
+
+    def force(self, sv, gait_phase: np.ndarray, target: np.ndarray, x: np.ndarray) -> np.ndarray:
+        cfg, sk = self._cfg, self.skeleton
+        stance = round(gait_phase[0])
+        if sv.foot_force[stance] < cfg.min_contact_force:
+            return np.zeros(3)
+        Rh, v, d = self.mirrored(sv, stance)
+        vt = self.target_velocity(x, gait_phase[1], target, stance)
+        a_sag = cfg.kv_sagittal * (vt[0] - v[0])
+        a_cor = cfg.kd_coronal * (-d[1]) + cfg.kv_coronal * (vt[1] - v[1])
+        sign = 1.0 if stance == 0 else -1.0
+        f = np.array(
+            [
+                clamp(a_sag * sk.total_mass, -cfg.max_sagittal, cfg.max_sagittal),
+                sign * clamp(a_cor * sk.total_mass, -cfg.max_coronal, cfg.max_coronal),
+                0.0,
+            ]
+        )
+        return Rh @ f
+
+    def levers(self, sv, stance: int) -> tuple[np.ndarray, np.ndarray]:
+        """Mass-weighted levers r_j (world) of chain 1 (ankle, knee, hip) and chain 2 (back)."""
+        sk = self.skeleton
+        ankle, knee, hip, shank, thigh, _ = self._legs[stance]
+        m = sk.masses
+        pj = sk.joint_positions_world(sv.R, sv.p)
+        chain = np.array([shank, thigh, self._pelvis])
+        mp = m[chain][:, None] * sv.p[chain]
+        cum = np.cumsum(mp[::-1], axis=0)[::-1]  # bodies moved by ankle (all), knee (thigh, pelvis), hip (pelvis)
+        mass = np.cumsum(m[chain][::-1])[::-1]
+        r1 = (cum - mass[:, None] * pj[[ankle, knee, hip]]) / self._M
+        r2 = m[self._torso] * (sv.p[self._torso] - pj[self._back]) / self._M
+        return r1, r2
+
+    def joint_torques(self, sv, gait_phase: np.ndarray, F: np.ndarray) -> np.ndarray:
+        cfg, sk = self._cfg, self.skeleton
+        stance = round(gait_phase[0])
+        tau = np.zeros((sk.n_joints, 3))
+        if not np.any(F):
+            return tau
+        ankle, knee, hip, _, _, foot = self._legs[stance]
+        r1, r2 = self.levers(sv, stance)
+        t1 = -cross(r1, np.broadcast_to(F, r1.shape))
+        # The stance ankle's share, filtered as ``!VirtualForce`` does (Cartwheel-3d's IKVMC):
+        # pitch only while the toes touch, 0.2 < phi < 0.8 and the foot is not pitching fast;
+        # roll not against the foot's roll rate and not while it rolls fast.
+        R_f = sv.R[foot]
+        local = R_f.T @ t1[0]
+        w_local = R_f.T @ sv.w[foot]
+        phi = gait_phase[1]
+        toe = sv.heel_toe_force[2 * stance + 1] > cfg.toe_force
+        if not toe or phi < 0.2 or phi > 0.8 or abs(w_local[1]) > 1.0:
+            local[1] = 0.0
+        if (w_local[0] < -0.2 and local[0] > 0) or (w_local[0] > 0.2 and local[0] < 0) or abs(w_local[0]) > 1.0:
+            local[0] = 0.0
+        heel = sv.heel_toe_force[2 * stance]
+        if local[1] > 0 and heel < cfg.min_heel_share * max(float(sv.foot_force[stance]), 1e-9):
+            local[1] = 0.0
+        local[0] = clamp(local[0], -cfg.max_ankle_roll, cfg.max_ankle_roll)
+        local[1] = clamp(local[1], -cfg.max_ankle_pitch, cfg.max_ankle_pitch)
+        tau[ankle] = R_f @ local
+        tau[knee] = t1[1]
+        tau[hip] = t1[2]
+        tau[self._back] = cross(r2, F)
+        if cfg.back_reaction_at_hip:
+            tau[hip] -= tau[self._back]
+        return tau
+
+    # --- Drake callbacks ---------------------------------------------------------------
+    def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
+        x = context.get_discrete_state(0).get_value()
+        discrete_state.set_value(0, self.next_state(x, self._sensors.Eval(context), self._phase.Eval(context), self._target.Eval(context)))
+
+    def _force_now(self, context: Context):
+        sv = self._sl.unpack(self._sensors.Eval(context))
+        gp = self._phase.Eval(context)
+        x = context.get_discrete_state(0).get_value()
+        return sv, gp, self.force(sv, gp, self._target.Eval(context), x)
+
+    def _calc_torque(self, context: Context, output: BasicVector) -> None:
+        sv, gp, F = self._force_now(context)
+        out = np.zeros(self.skeleton.nv)
+        out[6:] = self.skeleton.torque_to_generalized(sv.R, self.joint_torques(sv, gp, F))
+        output.SetFromVector(out)
+
+    def _calc_force(self, context: Context, output: BasicVector) -> None:
+        output.SetFromVector(self._force_now(context)[2])
+
+    def _calc_recovery(self, context: Context, output: BasicVector) -> None:
+        output.SetFromVector([context.get_discrete_state(0).get_value()[self.state_layout.recovery]])
+
+    def _calc_curves(self, context: Context, output: BasicVector) -> None:
+        x = context.get_discrete_state(0).get_value()
+        S = self.state_layout
+        output.SetFromVector(np.concatenate([x[S.curves], x[S.offset], x[S.delta]]))
+
+
+def make_learned_velocity_tuner(config: LearnedVelocityTuner, ctx: BuildContext) -> LearnedVelocityTunerSystem:
+    where = f"{ctx.source}: blocks.{ctx.slot}"
+    if not isinstance(config.key_points, int) or config.key_points < 2:
+        raise ConfigError(f"{where}.key_points: {config.key_points!r}; allowed: an integer >= 2 (paper: 11)")
+    if config.max_recovery_steps < 0:
+        raise ConfigError(f"{where}.max_recovery_steps: {config.max_recovery_steps}; allowed: >= 0")
+    if config.recovery_threshold <= 0 or config.coronal_recovery_threshold <= 0:
+        raise ConfigError(f"{where}: recovery thresholds must be > 0 m/s")
+    return LearnedVelocityTunerSystem(ctx.plant, ctx.model, config)
+
+
+REGISTRY.add(LearnedVelocityTuner, make_learned_velocity_tuner)

@@ -1,0 +1,158 @@
+"""``!ReferenceCombiner``: square-law blend of the reference controllers over speed and liquid height (paper 5.1).
+
+The variants (``controllers/walk_v*_h*.yaml``, see ``hydrowalk.control.reference_set``)
+lie on a full grid of target speeds V_i and liquid heights H_j. At each step end (the
+gait_phase step event) the block reads the target sagittal speed V_d and the liquid
+height under the character H (``surface_height_at_root``, 0 without a liquid block) and
+stores the weights of the paper's square law in its discrete state:
+
+    R = ((V_d - V_i) / (V_{i+1} - V_i))^2 for V_i <= V_d <= V_{i+1};  R_0 = 0, R_n = 1 outside
+    f = f_i (1 - R) + f_{i+1} R
+
+applied over speed and over height (four cells, weights (1-Rv)(1-Rh), Rv(1-Rh), ...).
+Every tick it evaluates the (up to four) weighted variants at the current phase, with
+their balance feedback, and outputs the blended component angles of the standard's
+trajectories (``reference_angles``, consumed by ``!PoseTargets``) and the blended
+swing-foot trajectory (``swing_foot_reference`` = [h(phi), s(phi), h(phi + dt/T),
+s(phi + dt/T)], consumed by ``!ImmersedIpm``), plus the weights (``reference_weights``,
+speeds major). Gains and the step time stay the standard's.
+
+The baseline is ``!SingleReference`` (single_reference.py): the same outputs from the
+standard reference alone.
+"""
+
+import dataclasses
+
+import numpy as np
+from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
+
+from hydrowalk.build_context import BuildContext
+from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
+from hydrowalk.control.immersed_ipm import SWING_FOOT_REFERENCE_SIZE
+from hydrowalk.control.pose_targets import stance_frame
+from hydrowalk.control.reference import CompiledReference, scenario_reference
+from hydrowalk.control.reference_set import ReferenceGrid, find_variant_files, grid_weights, load_grid
+from hydrowalk.control.sensors import SensorLayout
+from hydrowalk.control.skeleton import Skeleton, clamp
+from hydrowalk.registry import REGISTRY
+
+
+@dataclasses.dataclass
+class ReferenceCombiner:
+    """Square-law blend of the two nearest reference controllers over target speed and liquid height."""
+
+    pattern: str = "walk_v*_h*"
+    """Variant files: controllers/<pattern>.yaml (shell pattern on the file stem). Default walk_v*_h*."""
+    reference: str = ""
+    """The standard controller the variants modify; empty = the scenario's first ``controllers`` entry. Default empty."""
+    period: float = 1e-3
+    """Update period of the weights' state [s] (match GaitPhase). Default 1e-3."""
+
+
+class BlendedReferenceSystem(LeafSystem):
+    """Blended component angles and swing-foot trajectory of a grid of references.
+
+    .. pydrake_system::
+
+        name: ReferenceCombiner
+        input_ports:
+        - sensors
+        - gait_phase
+        - target
+        - surface_height_at_root (optional)
+        output_ports:
+        - reference_angles
+        - swing_foot_reference
+        - reference_weights
+    """
+
+    optional_inputs = frozenset({"surface_height_at_root", "target"})
+
+    def __init__(self, plant, model, standard: CompiledReference, grid: ReferenceGrid, period: float = 1e-3) -> None:
+        super().__init__()
+        sk = self.skeleton = Skeleton(plant, model)
+        sk.foot_bodies = (sk.b("l_foot"), sk.b("r_foot"))
+        self.standard = standard
+        self.grid = grid
+        self._flat = [c for row in grid.compiled for c in row]
+        self._n = len(self._flat)
+        self._T = standard.step_time
+        self._sl = SensorLayout(sk.n_bodies)
+        self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
+        self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
+        self._target = self.DeclareVectorInputPort("target", 3)
+        self._height = self.DeclareVectorInputPort("surface_height_at_root", 1)
+        # State: the weights (n cells) and a valid flag.
+        self.DeclareDiscreteState(np.zeros(self._n + 1))
+        self.DeclarePeriodicDiscreteUpdateEvent(period, 0.0, self._update)
+        inputs = {self._sensors.ticket(), self._phase.ticket(), self._target.ticket(), self._height.ticket(), self.xd_ticket()}
+        self.DeclareVectorOutputPort("reference_angles", max(standard.n_components, 1), self._calc_angles, prerequisites_of_calc=inputs)
+        self.DeclareVectorOutputPort("swing_foot_reference", SWING_FOOT_REFERENCE_SIZE, self._calc_swing, prerequisites_of_calc=inputs)
+        self.DeclareVectorOutputPort("reference_weights", self._n, self._calc_weights, prerequisites_of_calc=inputs)
+
+    def weights_for(self, speed: float, height: float) -> np.ndarray:
+        return grid_weights(speed, height, self.grid.speeds, self.grid.heights).ravel()
+
+    def _conditions(self, context: Context) -> tuple[float, float]:
+        speed = float(self._target.Eval(context)[0]) if self._target.HasValue(context) else 0.0
+        height = float(self._height.Eval(context)[0]) if self._height.HasValue(context) else 0.0
+        return speed, height
+
+    def current_weights(self, context: Context) -> np.ndarray:
+        x = context.get_discrete_state(0).get_value()
+        if x[-1] > 0.5 and self._phase.Eval(context)[3] < 0.5:
+            return x[:-1]
+        return self.weights_for(*self._conditions(context))
+
+    def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
+        x = context.get_discrete_state(0).get_value()
+        if x[-1] < 0.5 or self._phase.Eval(context)[3] > 0.5:
+            discrete_state.set_value(0, np.concatenate([self.weights_for(*self._conditions(context)), [1.0]]))
+
+    def blend_angles(self, weights: np.ndarray, sensors: np.ndarray, gait_phase: np.ndarray) -> np.ndarray:
+        sv = self._sl.unpack(sensors)
+        stance = round(gait_phase[0])
+        phi = clamp(gait_phase[1], 0.0, 1.0)
+        _, d, v, _ = stance_frame(sv, self.skeleton, stance)
+        out = np.zeros(self.standard.n_components)
+        for k in np.flatnonzero(weights > 0.0):
+            out += weights[k] * self._flat[k].component_angles(phi, d[:2], v[:2])
+        return out
+
+    def blend_swing(self, weights: np.ndarray, gait_phase: np.ndarray) -> np.ndarray:
+        phi = clamp(gait_phase[1], 0.0, 1.0)
+        phis = np.array([phi, min(phi + 1e-3 / self._T, 1.0)])
+        out = np.zeros(SWING_FOOT_REFERENCE_SIZE)
+        for k in np.flatnonzero(weights > 0.0):
+            ref = self._flat[k]
+            h = ref.swing_height.catmull_rom(phis[0])[0], ref.swing_height.catmull_rom(phis[1])[0]
+            s = ref.swing_horizontal.catmull_rom(phis[0])[0], ref.swing_horizontal.catmull_rom(phis[1])[0]
+            out += weights[k] * np.array([h[0], s[0], h[1], s[1]])
+        return out
+
+    def _calc_angles(self, context: Context, output: BasicVector) -> None:
+        w = self.current_weights(context)
+        out = self.blend_angles(w, self._sensors.Eval(context), self._phase.Eval(context))
+        output.SetFromVector(out if out.size else np.zeros(1))
+
+    def _calc_swing(self, context: Context, output: BasicVector) -> None:
+        output.SetFromVector(self.blend_swing(self.current_weights(context), self._phase.Eval(context)))
+
+    def _calc_weights(self, context: Context, output: BasicVector) -> None:
+        output.SetFromVector(self.current_weights(context))
+
+
+def make_reference_combiner(config: ReferenceCombiner, ctx: BuildContext) -> BlendedReferenceSystem:
+    from pathlib import Path
+
+    where = f"{ctx.source}: blocks.{ctx.slot}"
+    standard_ref = scenario_reference(ctx, override=config.reference)
+    source_dir = Path(getattr(ctx.scenario, "source", "") or ".").parent / "controllers"
+    files = find_variant_files(config.pattern, source_dir if source_dir.is_dir() else None)
+    if not files:
+        files = find_variant_files(config.pattern)
+    grid = load_grid(standard_ref, files, f"{where}.pattern {config.pattern!r}")
+    return BlendedReferenceSystem(ctx.plant, ctx.model, CompiledReference(standard_ref), grid, config.period)
+
+
+REGISTRY.add(ReferenceCombiner, make_reference_combiner)

@@ -1,0 +1,522 @@
+"""The paper's controller blocks (issue 5) in isolation: FixValue / Eval / compare against independent expectations."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from pydrake.multibody.math import SpatialForce
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.multibody.tree import BodyIndex, MultibodyForces
+
+from hydrowalk.control.force_field_compensator import ForceFieldCompensator, ForceFieldCompensatorSystem
+from hydrowalk.control.immersed_ipm import ImmersedIpm, ImmersedIpmSystem
+from hydrowalk.control.learned_velocity_tuner import LearnedVelocityTuner, LearnedVelocityTunerSystem, catmull_rom_uniform, learn_step
+from hydrowalk.control.linear_ipm import ipm_step
+from hydrowalk.control.reference import CompiledReference, catmull_rom, load_reference
+from hydrowalk.control.reference_combiner import BlendedReferenceSystem
+from hydrowalk.control.reference_set import ReferenceVariant, check_same_structure, grid_weights, load_grid, merge_variant, square_law
+from hydrowalk.control.sensors import SensorLayout, sensors_from_plant
+from hydrowalk.control.skeleton import GRAVITY, Skeleton
+from hydrowalk.errors import ConfigError
+from hydrowalk.model.character import load_character
+from hydrowalk.model.plant import add_character
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def bip():
+    plant = MultibodyPlant(5e-4)
+    model = add_character(plant, load_character())
+    plant.Finalize()
+    return plant, model, Skeleton(plant, model)
+
+
+@pytest.fixture(scope="module")
+def standard():
+    return load_reference(ROOT / "controllers" / "bip_walk_simbicon.yaml")
+
+
+def posed(plant, model, pose="walking"):
+    from hydrowalk.model.poses import pose_positions
+
+    ctx = plant.CreateDefaultContext()
+    q = pose_positions(plant, model, pose)
+    q[4:7] = [0.0, 0.0, 1.0]
+    plant.SetPositions(ctx, q)
+    return ctx
+
+
+# --- ReferenceCombiner -----------------------------------------------------------------
+
+
+def test_square_law_weights_are_exact_at_the_knots_squared_between_and_clamped_outside():
+    knots = np.array([0.3, 0.7])
+    assert square_law(0.3, knots) == (0, 0.0)
+    assert square_law(0.7, knots) == (0, 1.0)
+    i, r = square_law(0.4, knots)
+    assert i == 0 and r == pytest.approx(0.25**2)
+    assert square_law(0.1, knots) == (0, 0.0)  # R_0 = 0 below
+    assert square_law(1.2, knots) == (0, 1.0)  # R_n = 1 above
+    heights = np.array([0.0, 0.25, 0.5, 0.75, 1.0])
+    i, r = square_law(0.6, heights)
+    assert i == 2 and r == pytest.approx(0.4**2)
+    w = grid_weights(0.4, 0.6, knots, heights)
+    rv, rh = 0.25**2, 0.4**2
+    assert w.sum() == pytest.approx(1.0)
+    assert w[0, 2] == pytest.approx((1 - rv) * (1 - rh)) and w[1, 2] == pytest.approx(rv * (1 - rh))
+    assert w[0, 3] == pytest.approx((1 - rv) * rh) and w[1, 3] == pytest.approx(rv * rh)
+    assert np.count_nonzero(w) == 4
+
+
+def _variant(standard, speed, height, shift):
+    """A variant that changes the root pitch and the swing-foot lift by ``shift``."""
+    import copy
+
+    root = copy.deepcopy(next(t for t in standard.trajectories if t.joint == "root"))
+    for k in root.components[0].knots:
+        k[1] += shift
+    swing = copy.deepcopy(standard.swing_foot)
+    swing.height = [[p, h + shift] for p, h in swing.height]
+    return ReferenceVariant(name=f"v{speed}_{height}", speed=speed, water_height=height, trajectories=[root], swing_foot=swing)
+
+
+def _write(tmp_path, v: ReferenceVariant) -> Path:
+    from hydrowalk.yaml_io import dump_yaml
+
+    data = {"name": v.name, "speed": v.speed, "water_height": v.water_height, "trajectories": [_traj(t) for t in v.trajectories]}
+    data["swing_foot"] = {"height": v.swing_foot.height, "horizontal": v.swing_foot.horizontal}
+    path = tmp_path / f"{v.name}.yaml"
+    path.write_text(dump_yaml(data))
+    return path
+
+
+def _traj(t):
+    return {
+        "joint": t.joint,
+        "frame": t.frame,
+        "strength": t.strength,
+        "components": [{"axis": c.axis, "knots": c.knots} for c in t.components],
+    }
+
+
+@pytest.fixture(scope="module")
+def combiner(bip, standard, tmp_path_factory):
+    plant, model, _ = bip
+    tmp = tmp_path_factory.mktemp("grid")
+    shifts = {}
+    files = []
+    for a, speed in enumerate((0.3, 0.7)):
+        for b, height in enumerate((0.0, 0.5, 1.0)):
+            shifts[(speed, height)] = 0.01 * (1 + a + 3 * b)
+            files.append(_write(tmp, _variant(standard, speed, height, shifts[(speed, height)])))
+    grid = load_grid(standard, files, "test")
+    system = BlendedReferenceSystem(plant, model, CompiledReference(standard), grid)
+    return system, shifts
+
+
+def _eval_combiner(system, plant, model, sk, speed, height, phi=0.4):
+    ctx = system.CreateDefaultContext()
+    sensors = sensors_from_plant(plant, posed(plant, model), sk)
+    system.GetInputPort("sensors").FixValue(ctx, sensors)
+    system.GetInputPort("gait_phase").FixValue(ctx, np.array([0.0, phi, 3.0, 1.0]))
+    system.GetInputPort("target").FixValue(ctx, np.array([speed, 0.0, 0.1]))
+    system.GetInputPort("surface_height_at_root").FixValue(ctx, np.array([height]))
+    xd = system.EvalUniquePeriodicDiscreteUpdate(ctx)
+    ctx.SetDiscreteState(0, xd.get_vector(0).CopyToVector())
+    system.GetInputPort("gait_phase").FixValue(ctx, np.array([0.0, phi, 3.0, 0.0]))
+    return ctx, sensors
+
+
+def test_combiner_gives_the_exact_reference_at_grid_points_and_the_square_law_between(bip, standard, combiner):
+    plant, model, sk = bip
+    system, shifts = combiner
+    std = CompiledReference(standard)
+    root_pitch = int(np.flatnonzero(std.role_of == 0)[0])  # the root's first component: pitch
+    base = catmull_rom(standard.trajectories[0].components[0].knots, 0.4)
+    base_h = catmull_rom(standard.swing_foot.height, 0.4)
+    for (speed, height), shift in shifts.items():
+        ctx, sensors = _eval_combiner(system, plant, model, sk, speed, height)
+        angles = system.GetOutputPort("reference_angles").Eval(ctx)
+        ref = system.grid.compiled[[0.3, 0.7].index(speed)][[0.0, 0.5, 1.0].index(height)]
+        sv = SensorLayout(sk.n_bodies).unpack(sensors)
+        from hydrowalk.control.pose_targets import stance_frame
+
+        _, d, v, _ = stance_frame(sv, system.skeleton, 0)
+        np.testing.assert_allclose(angles, ref.component_angles(0.4, d[:2], v[:2]), atol=1e-12)
+        assert angles[root_pitch] == pytest.approx(base + shift, abs=1e-12)
+        swing = system.GetOutputPort("swing_foot_reference").Eval(ctx)
+        assert swing[0] == pytest.approx(base_h + shift, abs=1e-12)
+    # Between: square law over speed (0.4 m/s: R = 0.0625) and height (0.75 m: R = 0.25).
+    ctx, _ = _eval_combiner(system, plant, model, sk, 0.4, 0.75)
+    rv, rh = 0.25**2, 0.5**2
+    expected = (
+        (1 - rv) * (1 - rh) * shifts[(0.3, 0.5)]
+        + rv * (1 - rh) * shifts[(0.7, 0.5)]
+        + (1 - rv) * rh * shifts[(0.3, 1.0)]
+        + rv * rh * shifts[(0.7, 1.0)]
+    )
+    angles = system.GetOutputPort("reference_angles").Eval(ctx)
+    assert angles[root_pitch] == pytest.approx(base + expected, abs=1e-12)
+    assert system.GetOutputPort("swing_foot_reference").Eval(ctx)[0] == pytest.approx(base_h + expected, abs=1e-12)
+    # Clamped outside the grid: the nearest corner exactly.
+    ctx, _ = _eval_combiner(system, plant, model, sk, 1.5, 2.0)
+    assert system.GetOutputPort("reference_angles").Eval(ctx)[root_pitch] == pytest.approx(base + shifts[(0.7, 1.0)], abs=1e-12)
+    ctx, _ = _eval_combiner(system, plant, model, sk, 0.0, -1.0)
+    assert system.GetOutputPort("reference_angles").Eval(ctx)[root_pitch] == pytest.approx(base + shifts[(0.3, 0.0)], abs=1e-12)
+
+
+def test_combiner_weights_change_only_at_step_events(bip, combiner):
+    plant, model, sk = bip
+    system, _ = combiner
+    ctx, _ = _eval_combiner(system, plant, model, sk, 0.3, 0.0)
+    w0 = system.GetOutputPort("reference_weights").Eval(ctx).copy()
+    system.GetInputPort("target").FixValue(ctx, np.array([0.7, 0.0, 0.1]))  # mid-step change: held
+    np.testing.assert_array_equal(system.GetOutputPort("reference_weights").Eval(ctx), w0)
+    system.GetInputPort("gait_phase").FixValue(ctx, np.array([1.0, 0.0, 4.0, 1.0]))  # step event: new weights
+    w1 = system.GetOutputPort("reference_weights").Eval(ctx)
+    assert w1[3] == pytest.approx(1.0) and w0[0] == pytest.approx(1.0)
+
+
+def test_variants_must_keep_the_standard_structure_and_cover_the_grid(standard, tmp_path):
+    import copy
+
+    bad = _variant(standard, 0.3, 0.0, 0.0)
+    bad.trajectories[0].components = bad.trajectories[0].components[:1]
+    merged = merge_variant(standard, bad, "bad.yaml")
+    with pytest.raises(ConfigError, match="components per role differ"):
+        check_same_structure(CompiledReference(standard), CompiledReference(merged), "bad.yaml")
+    files = [_write(tmp_path, _variant(standard, 0.3, 0.0, 0.0)), _write(tmp_path, _variant(standard, 0.7, 0.5, 0.0))]
+    with pytest.raises(ConfigError, match="no reference variant for speed"):
+        load_grid(standard, files, "grid")
+    good = copy.deepcopy(standard)
+    assert merge_variant(good, ReferenceVariant(), "empty.yaml").trajectories == standard.trajectories
+
+
+def test_the_shipped_reference_grid_is_complete(standard):
+    from hydrowalk.control.reference_set import find_variant_files
+
+    files = find_variant_files("walk_v*_h*", ROOT / "controllers")
+    grid = load_grid(standard, files, "controllers")
+    np.testing.assert_allclose(grid.speeds, [0.3, 0.7])
+    np.testing.assert_allclose(grid.heights, [0.0, 0.25, 0.5, 0.75, 1.0])
+
+
+# --- ImmersedIpm ------------------------------------------------------------------------
+
+
+def _ipm_inputs(plant, model, sk, vz, vx=0.6):
+    layout = SensorLayout(sk.n_bodies)
+    sv = layout.unpack(sensors_from_plant(plant, posed(plant, model), sk, foot_force=(700.0, 0.0)))
+    sv.com_velocity[:] = [vx, 0.0, vz]
+    return layout.pack(sv)
+
+
+def test_immersed_ipm_switches_to_the_ipm_exactly_when_the_com_starts_to_fall(bip, standard):
+    plant, model, sk = bip
+    system = ImmersedIpmSystem(
+        plant,
+        model,
+        ImmersedIpm(alpha=0.1, rising_velocity="target", handover=0.0, sagittal_limits=[-1, 1], coronal_limits=[-1, 1]),
+        CompiledReference(standard),
+    )
+    ctx = system.CreateDefaultContext()
+    target = np.array([0.4, 0.0, 0.1])
+    system.GetInputPort("target").FixValue(ctx, target)
+    system.GetInputPort("gait_phase").FixValue(ctx, np.array([0.0, 0.3, 1.0, 0.0]))
+    layout = SensorLayout(sk.n_bodies)
+    for vz, falling in ((+0.05, False), (0.0, False), (-1e-6, True)):
+        sensors = _ipm_inputs(plant, model, sk, vz, vx=0.9)
+        system.GetInputPort("sensors").FixValue(ctx, sensors)
+        state = system.GetOutputPort("foot_placement_state").Eval(ctx)
+        assert bool(state[0]) == falling, vz
+        sv = layout.unpack(sensors)
+        P_user = system.placement(sv, 0, target, sv.com, sv.com_velocity, np.zeros(2), use_ipm=False)
+        P_ipm = system.placement(sv, 0, target, sv.com, sv.com_velocity, np.zeros(2), use_ipm=True)
+        # Closed forms: the user's target uses V_d, the IPM the measured velocity.
+        h = sv.com[2] - sv.p[sk.b("l_foot")][2]
+        assert P_user[0] - sv.com[0] == pytest.approx(ipm_step(np.array([0.4]), h)[0] - 0.1 * 0.4, abs=1e-12)
+        assert P_ipm[0] - sv.com[0] == pytest.approx(ipm_step(np.array([0.9]), h)[0] - 0.1 * 0.4, abs=1e-12)
+        out, used = system.evaluate(sensors, np.array([0.0, 1.0, 1.0, 0.0]), target, ctx.get_discrete_state(0).get_value(), False, None)
+        assert used == falling
+        np.testing.assert_allclose(out[:2], (P_ipm if falling else P_user)[:2], atol=1e-12)  # s(1) = 1
+    # The falling phase latches for the rest of the step, and a recovery step uses the IPM all step.
+    x = system.next_state(
+        ctx.get_discrete_state(0).get_value(), _ipm_inputs(plant, model, sk, -0.1), np.array([0.0, 0.3, 1.0, 0.0]), target
+    )
+    x = system.next_state(x, _ipm_inputs(plant, model, sk, -0.1), np.array([0.0, 0.31, 1.0, 0.0]), target)
+    assert x[6] == 1.0
+    _, used = system.evaluate(_ipm_inputs(plant, model, sk, +0.3), np.array([0.0, 0.4, 1.0, 0.0]), target, x, False, None)
+    assert used
+    x = system.next_state(x, _ipm_inputs(plant, model, sk, +0.3), np.array([1.0, 0.0, 2.0, 1.0]), target)
+    assert x[6] == 0.0
+    _, used = system.evaluate(_ipm_inputs(plant, model, sk, +0.3), np.array([1.0, 0.1, 2.0, 0.0]), target, x, False, None)
+    assert not used
+    _, used = system.evaluate(_ipm_inputs(plant, model, sk, +0.3), np.array([1.0, 0.1, 2.0, 0.0]), target, x, True, None)
+    assert used
+
+
+def test_immersed_ipm_offset_update_follows_the_paper_and_is_bounded(bip, standard):
+    plant, model, sk = bip
+    beta, bound = 0.1, 0.09
+    system = ImmersedIpmSystem(plant, model, ImmersedIpm(beta=beta, max_offset=bound), CompiledReference(standard))
+    target = np.array([0.6, 0.0, 0.1])
+    x = system.next_state(
+        np.zeros(13), _ipm_inputs(plant, model, sk, 0.0, vx=0.8), np.array([0.0, 0.2, 0.0, 0.0]), target
+    )  # first tick: init
+    delta = np.zeros(2)
+    for step in range(1, 12):
+        for phi in (0.1, 0.3, 0.5):  # a step at a constant 0.8 m/s
+            x = system.next_state(x, _ipm_inputs(plant, model, sk, 0.0, vx=0.8), np.array([step % 2 == 0, phi, step - 1, 0.0]), target)
+        x = system.next_state(x, _ipm_inputs(plant, model, sk, 0.0, vx=0.8), np.array([step % 2, 0.0, step, 1.0]), target)
+        delta = np.minimum(delta + beta * (np.array([0.8, 0.0]) - target[:2]), bound)
+        np.testing.assert_allclose(x[4:6], delta, atol=1e-12)
+    assert x[4] == pytest.approx(bound)  # 11 steps x 0.02 m would be 0.22 m: bounded at 0.09
+
+
+# --- ForceFieldCompensator ---------------------------------------------------------------
+
+
+@pytest.mark.parametrize("stance", [0, 1])
+def test_compensator_matches_inverse_dynamics_with_buoyancy_on_the_chains_it_controls(bip, stance):
+    """Static pose under water: the torques a joint must supply to hold its subtree against weight
+    and buoyancy (inverse dynamics, zero velocity and acceleration, the buoyancy applied as
+    external forces at the centres of buoyancy) equal the compensator's on every joint outside
+    the stance leg (chains ending at the pelvis)."""
+    from pydrake.multibody.math import SpatialVelocity
+
+    from hydrowalk.liquid.liquid_forces import LiquidForces, LiquidForcesSystem
+    from hydrowalk.liquid.medium import Liquid
+
+    plant, model, sk = bip
+    ctx = posed(plant, model)
+    q = plant.GetPositions(ctx)
+    q[6] = 0.55  # pelvis low in 0.9 m of water: legs and part of the trunk immersed
+    plant.SetPositions(ctx, q)
+    volumes = {model.bodies[b.name]: b.volume for b in model.spec.bodies}
+    liquid = LiquidForcesSystem(plant, volumes, Liquid(height=0.9, density=1000.0), LiquidForces())
+    lctx = liquid.CreateDefaultContext()
+    liquid.GetInputPort("body_poses").FixValue(
+        lctx, [plant.EvalBodyPoseInWorld(ctx, plant.get_body(BodyIndex(i))) for i in range(plant.num_bodies())]
+    )
+    liquid.GetInputPort("body_spatial_velocities").FixValue(lctx, [SpatialVelocity(np.zeros(6)) for _ in range(plant.num_bodies())])
+    buoyancy = liquid.GetOutputPort("buoyancy_force").Eval(lctx).reshape(-1, 3)
+    center = liquid.GetOutputPort("buoyancy_center").Eval(lctx).reshape(-1, 3)
+    assert buoyancy[:, 2].sum() > 100.0  # a real share of the weight
+    # Inverse dynamics with gravity and the buoyancy forces applied.
+    forces = MultibodyForces(plant)
+    forces.mutable_generalized_forces()[:] = plant.CalcGravityGeneralizedForces(ctx)
+    for k, name in enumerate(sk.body_names):
+        body = model.bodies[name]
+        X = plant.EvalBodyPoseInWorld(ctx, body)
+        body.AddInForce(ctx, center[k] - X.translation(), SpatialForce(np.zeros(3), buoyancy[k]), plant.world_frame(), forces)
+    tau_id = plant.CalcInverseDynamics(ctx, np.zeros(plant.num_velocities()), forces)[6:]
+    sv = SensorLayout(sk.n_bodies).unpack(sensors_from_plant(plant, ctx, sk))
+    system = ForceFieldCompensatorSystem(plant, model, ForceFieldCompensator(stance_chain="none"))
+    gen = sk.torque_to_generalized(sv.R, system.joint_torques(sv.R, sv.p, stance, buoyancy, center))
+    leg = sk.subtree[sk.j(("l_hip", "r_hip")[stance])]
+    outside = np.array([not leg[sk.child[j]] for j in sk.dof_joint])
+    np.testing.assert_allclose(gen[outside], tau_id[outside], atol=1e-8)
+    # Dry (no buoyancy inputs) it is the gravity compensator.
+    from hydrowalk.control.gravity_compensator import GravityCompensator, GravityCompensatorSystem
+
+    gc = GravityCompensatorSystem(plant, model, GravityCompensator(stance_chain="hip"))
+    ff = ForceFieldCompensatorSystem(plant, model, ForceFieldCompensator(stance_chain="hip"))
+    np.testing.assert_allclose(ff.joint_torques(sv.R, sv.p, stance), gc.joint_torques(sv.R, sv.p, stance), atol=1e-12)
+
+
+def test_compensator_system_reads_the_liquid_ports(bip):
+    plant, model, sk = bip
+    system = ForceFieldCompensatorSystem(plant, model, ForceFieldCompensator())
+    ctx = system.CreateDefaultContext()
+    pctx = posed(plant, model)
+    sensors = sensors_from_plant(plant, pctx, sk)
+    system.GetInputPort("sensors").FixValue(ctx, sensors)
+    system.GetInputPort("gait_phase").FixValue(ctx, np.array([0.0, 0.3, 0.0, 0.0]))
+    dry = system.GetOutputPort("compensation_torque").Eval(ctx).copy()
+    sv = SensorLayout(sk.n_bodies).unpack(sensors)
+    B = np.zeros((sk.n_bodies, 3))
+    B[:, 2] = sk.masses * GRAVITY  # neutral buoyancy at the COMs: nothing left to compensate
+    system.GetInputPort("buoyancy_force").FixValue(ctx, B.ravel())
+    system.GetInputPort("buoyancy_center").FixValue(ctx, sv.p.ravel())
+    wet = system.GetOutputPort("compensation_torque").Eval(ctx)
+    assert np.abs(dry).max() > 10.0
+    np.testing.assert_allclose(wet, 0.0, atol=1e-9)
+
+
+# --- LearnedVelocityTuner ---------------------------------------------------------------
+
+
+def test_eq1_converges_to_a_fixed_observed_curve_without_oscillation():
+    rng = np.random.default_rng(0)
+    observed = 0.6 + 0.15 * np.sin(np.linspace(0, np.pi, 11)) + 0.02 * rng.normal(size=11)
+    curve = np.full(11, 0.6)
+    seen = np.ones(11, bool)
+    errors = []
+    for _ in range(60):
+        before = observed - curve
+        curve, delta = learn_step(curve, observed, seen)
+        after = observed - curve
+        # Every key point moves toward the observation by at most Delta_avg and never overshoots.
+        assert np.all(np.abs(after) <= np.abs(before) + 1e-15)
+        assert np.all(np.sign(after) * np.sign(before) >= 0)
+        assert np.all(np.abs(after - before) <= delta + 1e-15)
+        errors.append(np.abs(after).max())
+    # Monotone (no oscillation); the largest error shrinks geometrically as Delta_avg does.
+    assert np.all(np.diff(errors) <= 1e-15) and errors[-1] < 1e-3 * 0.6
+    # Unobserved key points keep their value.
+    curve2, _ = learn_step(np.zeros(11), np.ones(11), np.arange(11) < 5)
+    np.testing.assert_array_equal(curve2[5:], 0.0)
+
+
+def test_uniform_catmull_rom_matches_the_reference_spline():
+    values = np.array([0.1, 0.5, 0.2, 0.9, 0.4, 0.6, 0.3, 0.8, 0.7, 0.2, 0.5])
+    knots = np.column_stack([np.linspace(0, 1, 11), values])
+    for phi in (0.0, 0.03, 0.25, 0.5, 0.77, 1.0):
+        assert catmull_rom_uniform(values, phi)[0] == pytest.approx(catmull_rom(knots, phi), abs=1e-12)
+
+
+def _tuner_step(system, x, sensors, stance, target, k=11):
+    for phi in np.linspace(0.0, 1.0, k):
+        x = system.next_state(x, sensors, np.array([stance, phi, 0.0, 0.0]), target)
+    return system.next_state(x, sensors, np.array([1 - stance, 0.0, 1.0, 1.0]), target)
+
+
+def test_tuner_offsets_evolve_per_axis_and_recovery_triggers_then_resets(bip):
+    plant, model, sk = bip
+    cfg = LearnedVelocityTuner(recovery_threshold=0.1, coronal_recovery_threshold=0.1, max_sagittal=1e4, max_coronal=1e4)
+    system = LearnedVelocityTunerSystem(plant, model, cfg)
+    S = system.state_layout
+    layout = SensorLayout(sk.n_bodies)
+    sv = layout.unpack(sensors_from_plant(plant, posed(plant, model), sk, foot_force=(700.0, 0.0)))
+    target = np.array([0.6, 0.1, 0.1])
+    # Observed 0.55 forward and 0.05 sideways, constant: Delta_avg 0.05 (below the threshold).
+    sv.com_velocity[:] = [0.55, 0.05, 0.0]
+    sensors = layout.pack(sv)
+    x = np.zeros(S.size)
+    x = system.next_state(x, sensors, np.array([0.0, 0.0, 0.0, 0.0]), target)  # init: curves = target
+    np.testing.assert_allclose(x[S.curves][:11], 0.6)
+    x = _tuner_step(system, x, sensors, 0, target)
+    np.testing.assert_allclose(x[S.offset], [(0.6 - 0.55) * 1.0, (0.1 - 0.05) * 0.2], atol=1e-12)
+    assert x[S.recovery] == 0.0
+    np.testing.assert_allclose(x[S.curves][:11], 0.55, atol=1e-12)  # moved all the way (|diff| = Delta_avg)
+    # A step far from the learned curve (Delta_avg 0.4 > 0.1): recovery, the curve is kept.
+    sv.com_velocity[:] = [0.15, 0.05, 0.0]
+    fast = layout.pack(sv)
+    curves = x[S.curves].copy()
+    recoveries = []
+    for _ in range(6):
+        x = _tuner_step(system, x, fast, 0, target)
+        recoveries.append(x[S.recovery])
+        if len(recoveries) < 6:
+            np.testing.assert_array_equal(x[S.curves], curves)
+    # Five recovery steps, then the sixth resets the curves to the constant target and learns again.
+    assert recoveries == [1.0] * 5 + [0.0]
+    np.testing.assert_allclose(x[S.curves][:11], 0.6)
+    np.testing.assert_allclose(x[S.offset], 0.0)
+    # Drake ports: the recovery flag and the curves come from the state.
+    ctx = system.CreateDefaultContext()
+    ctx.SetDiscreteState(0, x)
+    assert system.GetOutputPort("recovery").Eval(ctx)[0] == 0.0
+    assert system.GetOutputPort("learned_velocity_curves").size() == 2 * 11 + 4
+
+
+def test_mass_weighted_jacobian_against_finite_differences(bip):
+    """Generalized forces of the tuner = d(chain's mass-weighted COM)/dq . F with the stance foot fixed."""
+    plant, model, sk = bip
+    cfg = LearnedVelocityTuner(max_ankle_roll=1e9, max_ankle_pitch=1e9, min_heel_share=0.0, toe_force=0.0, back_reaction_at_hip=False)
+    system = LearnedVelocityTunerSystem(plant, model, cfg)
+    ctx = posed(plant, model)
+    rng = np.random.default_rng(1)
+    q0 = plant.GetPositions(ctx).copy()
+    q0[7:] += rng.normal(0, 0.1, len(q0) - 7)
+    plant.SetPositions(ctx, q0)
+    stance = 0
+    sv = SensorLayout(sk.n_bodies).unpack(
+        sensors_from_plant(plant, ctx, sk, foot_force=(700.0, 0.0), heel_toe_force=(350.0, 350.0, 0.0, 0.0))
+    )
+    sv.w[:] = 0.0
+    F = np.array([23.0, -11.0, 4.0])
+    gen = sk.torque_to_generalized(sv.R, system.joint_torques(sv, np.array([stance, 0.5, 0, 0]), F))
+    foot = model.bodies["l_foot"]
+    M = system._M
+    chain1 = ["l_lower_leg", "l_upper_leg", "pelvis"]
+
+    def chain_point(names):
+        X_WF = plant.EvalBodyPoseInWorld(ctx, foot)
+        c = sum(sk.masses[sk.b(n)] * (X_WF.inverse() @ plant.EvalBodyPoseInWorld(ctx, model.bodies[n]).translation()) for n in names)
+        return c / M, X_WF.rotation().matrix()
+
+    eps = 1e-6
+    for joint, names in (("l_ankle", chain1), ("l_knee", chain1), ("l_hip", chain1), ("pelvis_torso", ["torso"])):
+        for k in range(model.velocity_slice(joint).start, model.velocity_slice(joint).stop):
+            v = np.zeros(plant.num_velocities())
+            v[k] = 1.0
+            plant.SetPositions(ctx, q0)
+            _, R_WF = chain_point(names)
+            qdot = plant.MapVelocityToQDot(ctx, v)
+            plant.SetPositions(ctx, q0 + eps * qdot)
+            c1, _ = chain_point(names)
+            plant.SetPositions(ctx, q0 - eps * qdot)
+            cm, _ = chain_point(names)
+            dc = (c1 - cm) / (2 * eps)  # velocity of the chain point relative to the foot, foot frame
+            assert gen[k - 6] == pytest.approx(dc @ (R_WF.T @ F), abs=1e-6), (joint, k)
+    plant.SetPositions(ctx, q0)
+    # Joints outside the two chains get nothing.
+    chains = {sk.j(n) for n in ("l_ankle", "l_knee", "l_hip", "pelvis_torso")}
+    others = np.array([j not in chains for j in sk.dof_joint])
+    np.testing.assert_allclose(gen[others], 0.0)
+
+
+def test_bad_config_is_one_line(bip):
+    from hydrowalk.control.learned_velocity_tuner import make_learned_velocity_tuner
+
+    class Ctx:
+        source, slot = "paper.yaml", "velocity_controller"
+
+    with pytest.raises(ConfigError, match=r"paper.yaml: blocks.velocity_controller.key_points: 1; allowed"):
+        make_learned_velocity_tuner(LearnedVelocityTuner(key_points=1), Ctx())
+
+
+def test_tuner_offset_stops_where_the_force_saturates(bip):
+    plant, model, sk = bip
+    cfg = LearnedVelocityTuner(kv_sagittal=30.0, max_sagittal=60.0, recovery_threshold=10.0, coronal_recovery_threshold=10.0)
+    system = LearnedVelocityTunerSystem(plant, model, cfg)
+    S = system.state_layout
+    layout = SensorLayout(sk.n_bodies)
+    sv = layout.unpack(sensors_from_plant(plant, posed(plant, model), sk, foot_force=(700.0, 0.0)))
+    sv.com_velocity[:] = [0.2, 0.0, 0.0]
+    sensors = layout.pack(sv)
+    x = system.next_state(np.zeros(S.size), sensors, np.array([0.0, 0.0, 0.0, 0.0]), np.array([0.6, 0.0, 0.1]))
+    for _ in range(5):
+        x = _tuner_step(system, x, sensors, 0, np.array([0.6, 0.0, 0.1]))
+    assert x[S.offset][0] == pytest.approx(60.0 / (30.0 * sk.total_mass))
+
+
+def test_drag_compensation_option_matches_inverse_dynamics_with_the_drag_applied(bip):
+    """drag_gain 1 (an extension; the paper ignores drag): the same J^T identity with arbitrary drag wrenches."""
+    plant, model, sk = bip
+    ctx = posed(plant, model)
+    rng = np.random.default_rng(3)
+    forces = MultibodyForces(plant)
+    drag = rng.normal(0, 20, (sk.n_bodies, 3))
+    points = np.zeros((sk.n_bodies, 3))
+    sv = SensorLayout(sk.n_bodies).unpack(sensors_from_plant(plant, ctx, sk))
+    pj = sk.joint_positions_world(sv.R, sv.p)
+    torque_about_parent = np.zeros((sk.n_bodies, 3))
+    for k, name in enumerate(sk.body_names):
+        body = model.bodies[name]
+        X = plant.EvalBodyPoseInWorld(ctx, body)
+        points[k] = X.translation() + rng.normal(0, 0.05, 3)
+        body.AddInForce(ctx, points[k] - X.translation(), SpatialForce(np.zeros(3), drag[k]), plant.world_frame(), forces)
+        joints = np.flatnonzero(sk.child == k)
+        origin = pj[joints[0]] if joints.size else sv.p[k]
+        torque_about_parent[k] = np.cross(points[k] - origin, drag[k])
+    tau_id = plant.CalcInverseDynamics(ctx, np.zeros(plant.num_velocities()), forces)[6:]
+    system = ForceFieldCompensatorSystem(
+        plant, model, ForceFieldCompensator(stance_chain="none", gain=0.0, drag_gain=1.0, drag_bodies="all")
+    )
+    gen = sk.torque_to_generalized(sv.R, system.joint_torques(sv.R, sv.p, 0, None, None, drag, torque_about_parent))
+    leg = sk.subtree[sk.j("l_hip")]
+    outside = np.array([not leg[sk.child[j]] for j in sk.dof_joint])
+    np.testing.assert_allclose(gen[outside], tau_id[outside], atol=1e-8)

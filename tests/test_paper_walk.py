@@ -1,0 +1,75 @@
+"""Integration: the paper's diagram builds, wires every block, and (long) walks in 0.5 m of water."""
+
+from pathlib import Path
+
+import pytest
+
+from hydrowalk.environment import load_environment
+from hydrowalk.scenario import load_scenario, resolve_resource
+
+
+def _env(scenario):
+    return load_environment(resolve_resource(scenario.environment, "environments", relative_to=Path(scenario.source)))
+
+
+def test_the_paper_diagram_builds_and_wires_every_block():
+    from hydrowalk.builder import build_diagram
+
+    scenario = load_scenario("diagrams/paper.yaml")
+    built = build_diagram(scenario, _env(scenario))
+    assert {"combiner", "foot_placement", "compensator", "velocity_controller", "liquid"} <= set(built.blocks)
+    tags = {slot: type(cfg).__name__ for slot, cfg in scenario.blocks.items()}
+    assert tags["combiner"] == "ReferenceCombiner" and tags["foot_placement"] == "ImmersedIpm"
+    assert tags["compensator"] == "ForceFieldCompensator" and tags["velocity_controller"] == "LearnedVelocityTuner"
+    # The paper's blocks are wired to their inputs.
+    ctx = built.diagram.CreateDefaultContext()
+    for slot, port in (
+        ("pose_targets", "reference_angles"),
+        ("foot_placement", "recovery"),
+        ("foot_placement", "swing_foot_reference"),
+        ("compensator", "buoyancy_force"),
+    ):
+        system = built.blocks[slot]
+        assert system.GetInputPort(port).HasValue(system.GetMyContextFromRoot(ctx)), (slot, port)
+
+
+def test_paper_and_coros2010_share_their_common_slots():
+    paper = load_scenario("diagrams/paper.yaml")
+    coros = load_scenario("diagrams/coros2010.yaml")
+    common = set(paper.blocks) & set(coros.blocks)
+    assert {
+        "sensors",
+        "gait_phase",
+        "pose_targets",
+        "foot_placement",
+        "swing_ik",
+        "pd",
+        "compensator",
+        "velocity_controller",
+        "torque_limiter",
+    } <= common
+
+
+@pytest.mark.long
+def test_walks_20_seconds_in_half_a_metre_of_water_at_0_6_m_s():
+    from hydrowalk.runner import run_scenario
+
+    scenario = load_scenario("diagrams/paper.yaml", ["duration: 20.0", "environment: water_0.5", "target: {sagittal_speed: 0.6}"])
+    m = run_scenario(scenario, _env(scenario), progress=False).metrics
+    assert m["status"] == "ok", m["reason"]
+    assert m["foot_strikes"] >= 20
+
+
+def test_a_reused_paper_diagram_gives_identical_runs():
+    """All learning state (combiner weights, IPM offset, learned curves) lives in the context:
+    running the same built diagram twice gives the same metrics."""
+    from hydrowalk.builder import build_diagram
+    from hydrowalk.runner import run_scenario
+
+    scenario = load_scenario("diagrams/paper.yaml", ["duration: 0.8", "environment: water_0.25"])
+    env = _env(scenario)
+    built = build_diagram(scenario, env)
+    keys = ("status", "mean_sagittal_speed", "foot_strikes", "max_swing_foot_height", "energy", "distance")
+    a = run_scenario(scenario, env, progress=False, built=built).metrics
+    b = run_scenario(scenario, env, progress=False, built=built).metrics
+    assert {k: a[k] for k in keys} == {k: b[k] for k in keys}
