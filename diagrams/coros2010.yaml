@@ -12,6 +12,7 @@ start: {pose: walking, sagittal_velocity: 0.7}
 blocks:
   sensors: !CharacterSensors {}
   gait_phase: !GaitPhase {start_phase: 0.2}
+  combiner: !SingleReference {}
   pose_targets: !PoseTargets {}
   foot_placement: !LinearIpm {alpha: 0.15, alpha_coronal: 0.12}
   swing_ik: !SwingIk {}
@@ -19,3 +20,4 @@ blocks:
   compensator: !GravityCompensator {}
   velocity_controller: !VirtualForce {kd_coronal: 10.0}
   torque_limiter: !TorqueLimiter {}
+  liquid: !LiquidForces {}

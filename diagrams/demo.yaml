@@ -1,9 +1,21 @@
-# `make demo`: the Bip standing in 0.5 m of water for 10 s, buoyancy and drag acting on it.
+# `make demo`: the paper's controller walking from dry ground down into a short pool 0.5 m deep and
+# out again (environments/pool_short.yaml); 16 s at 0.6 m/s ends on dry ground before the far wall.
 name: demo
-description: Stand in 0.5 m of water under joint PD, with the liquid's buoyancy and drag.
-environment: water_0.5
-duration: 10.0
-target: {sagittal_speed: 0.0}
+description: "`make demo`: the paper's controller walks from dry ground into 0.5 m of water and out again (short pool)."
+environment: pool_short
+controllers: [bip_walk_simbicon]
+duration: 16.0
+target: {sagittal_speed: 0.6}
+start: {pose: walking, sagittal_velocity: 0.7}
 blocks:
-  controller: !StandingPd {}
+  sensors: !CharacterSensors {}
+  gait_phase: !GaitPhase {start_phase: 0.2}
+  combiner: !ReferenceCombiner {}
+  pose_targets: !PoseTargets {}
+  foot_placement: !ImmersedIpm {alpha: 0.15, beta: 0.03}
+  swing_ik: !SwingIk {}
+  pd: !PdTracking {}
+  compensator: !ForceFieldCompensator {}
+  velocity_controller: !LearnedVelocityTuner {}
+  torque_limiter: !TorqueLimiter {}
   liquid: !LiquidForces {}

@@ -161,7 +161,12 @@ def build_diagram(
         meshcat.SetProperty("/Grid", "visible", False)
         meshcat.SetProperty("/Axes", "visible", False)
         x0 = scenario.start.x
-        meshcat.SetCameraPose(np.array([x0 + 2.4, -2.6, 1.5]), np.array([x0 + 0.3, 0.0, 0.75]))
+        pool = environment.pool
+        if pool.enabled:  # the whole pool from above its side wall, so a walk through it stays in view
+            mid = 0.5 * (pool.x_range[0] + pool.x_range[1])
+            meshcat.SetCameraPose(np.array([mid - 0.5, -0.5 * pool.width - 3.0, pool.wall_height + 1.5]), np.array([mid, 0.0, 0.35]))
+        else:  # front-right three-quarter view of the start
+            meshcat.SetCameraPose(np.array([x0 + 2.4, -2.6, 1.5]), np.array([x0 + 0.3, 0.0, 0.75]))
         params = MeshcatVisualizerParams(publish_period=1 / 32.0, role=Role.kIllustration, prefix="scene")
         MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat, params)
         _add_water_visual(builder, meshcat, environment, blocks)

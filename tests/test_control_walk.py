@@ -18,6 +18,7 @@ def test_the_coros2010_diagram_builds_and_wires_every_block():
     assert set(built.blocks) == {
         "sensors",
         "gait_phase",
+        "combiner",
         "pose_targets",
         "foot_placement",
         "swing_ik",
@@ -25,6 +26,7 @@ def test_the_coros2010_diagram_builds_and_wires_every_block():
         "compensator",
         "velocity_controller",
         "torque_limiter",
+        "liquid",
     }
 
 

@@ -93,7 +93,7 @@ def run_performance_bench(quick: bool = False) -> dict:
     for dt in TIME_STEPS:
         rows.append({"config": "bare", **_rtf("standing", 0.0, dt, duration, repeats, [])})
         for h in HEIGHTS:
-            rows.append({"config": "liquid", **_rtf("demo", h, dt, duration, repeats, [])})
+            rows.append({"config": "liquid", **_rtf("stand_in_water", h, dt, duration, repeats, [])})
         if walking:
             for h in HEIGHTS:
                 rows.append({"config": "full", **_rtf(walking[0], h, dt, duration, repeats, [])})

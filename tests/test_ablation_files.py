@@ -1,0 +1,15 @@
+"""paper.yaml and coros2010.yaml differ only in block tags: every ablation is a one-line change."""
+
+from hydrowalk.scenario import load_scenario
+
+
+def test_paper_and_coros2010_have_the_same_slots_in_the_same_order():
+    paper, coros = load_scenario("paper"), load_scenario("coros2010")
+    assert list(paper.blocks) == list(coros.blocks)
+    for slot in paper.blocks:
+        a, b = paper.blocks[slot], coros.blocks[slot]
+        if type(a) is type(b):
+            assert a == b, f"slot {slot}: same tag !{type(a).__name__} but different settings"
+    swapped = {slot for slot in paper.blocks if type(paper.blocks[slot]) is not type(coros.blocks[slot])}
+    assert swapped == {"combiner", "foot_placement", "compensator", "velocity_controller"}
+    assert paper.controllers == coros.controllers and paper.start == coros.start and paper.target == coros.target
