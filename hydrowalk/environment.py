@@ -6,6 +6,7 @@ from pathlib import Path
 
 from hydrowalk.errors import ConfigError
 from hydrowalk.liquid.medium import Liquid
+from hydrowalk.liquid.surface import check_liquid
 from hydrowalk.pushes import DIRECTIONS, Push
 from hydrowalk.yaml_io import load_typed_file
 
@@ -77,29 +78,7 @@ def validate_environment(env: Environment, where: str) -> None:
             raise ConfigError(f"{where}: {key}: {value} must be >= {low}")
 
     check("ground.friction", env.ground.friction)
-    check("liquid.height", liq.height)
-    check("liquid.density", liq.density)
-    check("liquid.viscosity", liq.viscosity)
-    if len(liq.current) != 3 or any(math.isnan(c) or math.isinf(c) for c in liq.current):
-        raise ConfigError(f"{where}: liquid.current: {liq.current!r} must be three finite numbers [m/s]")
-    last_x = -math.inf
-    for i, knot in enumerate(liq.profile):
-        if len(knot) != 2:
-            raise ConfigError(f"{where}: liquid.profile[{i}]: {knot!r} must be [x, height]")
-        check(f"liquid.profile[{i}].x", knot[0], -math.inf)
-        check(f"liquid.profile[{i}].height", knot[1])
-        if knot[0] <= last_x:
-            raise ConfigError(f"{where}: liquid.profile[{i}]: x = {knot[0]} must be greater than the previous knot's x = {last_x}")
-        last_x = knot[0]
-    last_t = -math.inf
-    for i, change in enumerate(liq.schedule):
-        check(f"liquid.schedule[{i}].time", change.time)
-        if change.time < last_t:
-            raise ConfigError(f"{where}: liquid.schedule[{i}].time: {change.time} comes before the previous change at {last_t}; list changes in time order")
-        last_t = change.time
-        check(f"liquid.schedule[{i}].height", change.height)
-        check(f"liquid.schedule[{i}].density", change.density)
-        check(f"liquid.schedule[{i}].viscosity", change.viscosity)
+    check_liquid(liq, where)
     last_t = -math.inf
     for i, push in enumerate(env.pushes):
         check(f"pushes[{i}].time", push.time)
