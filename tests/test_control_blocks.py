@@ -4,7 +4,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from pydrake.multibody.plant import MultibodyPlant
 
 from hydrowalk.control.gait_phase import GaitPhase, GaitPhaseSystem
 from hydrowalk.control.gravity_compensator import GravityCompensator, GravityCompensatorSystem
@@ -13,22 +12,12 @@ from hydrowalk.control.pd_tracking import PdTracking, PdTrackingSystem
 from hydrowalk.control.pose_targets import PoseTargets, PoseTargetsSystem
 from hydrowalk.control.reference import MIRROR, CompiledReference, load_reference
 from hydrowalk.control.sensors import SensorLayout, sensors_from_plant
-from hydrowalk.control.skeleton import GRAVITY, Skeleton
+from hydrowalk.control.skeleton import GRAVITY
 from hydrowalk.control.swing_ik import SwingIk, SwingIkSystem, two_link_ik
 from hydrowalk.control.torque_limiter import TorqueLimiter, TorqueLimiterSystem
 from hydrowalk.control.virtual_force import VirtualForce, VirtualForceSystem
-from hydrowalk.model.character import load_character
-from hydrowalk.model.plant import add_character
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-@pytest.fixture(scope="module")
-def bip():
-    plant = MultibodyPlant(5e-4)
-    model = add_character(plant, load_character())
-    plant.Finalize()
-    return plant, model, Skeleton(plant, model)
 
 
 @pytest.fixture(scope="module")

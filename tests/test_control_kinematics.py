@@ -8,19 +8,10 @@ import pytest
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import JacobianWrtVariable
 
-from hydrowalk.control.skeleton import Skeleton
 from hydrowalk.model.character import load_character
 from hydrowalk.model.plant import add_character
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-@pytest.fixture(scope="module")
-def bip():
-    plant = MultibodyPlant(5e-4)
-    model = add_character(plant, load_character())
-    plant.Finalize()
-    return plant, model, Skeleton(plant, model)
 
 
 def random_pose(plant, sk, seed=1):

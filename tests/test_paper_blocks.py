@@ -5,7 +5,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 from pydrake.multibody.math import SpatialForce
-from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import BodyIndex, MultibodyForces
 
 from hydrowalk.control.force_field_compensator import ForceFieldCompensator, ForceFieldCompensatorSystem
@@ -16,20 +15,10 @@ from hydrowalk.control.reference import CompiledReference, catmull_rom, load_ref
 from hydrowalk.control.reference_combiner import BlendedReferenceSystem
 from hydrowalk.control.reference_set import ReferenceVariant, check_same_structure, grid_weights, load_grid, merge_variant, square_law
 from hydrowalk.control.sensors import SensorLayout, sensors_from_plant
-from hydrowalk.control.skeleton import GRAVITY, Skeleton
+from hydrowalk.control.skeleton import GRAVITY
 from hydrowalk.errors import ConfigError
-from hydrowalk.model.character import load_character
-from hydrowalk.model.plant import add_character
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-@pytest.fixture(scope="module")
-def bip():
-    plant = MultibodyPlant(5e-4)
-    model = add_character(plant, load_character())
-    plant.Finalize()
-    return plant, model, Skeleton(plant, model)
 
 
 @pytest.fixture(scope="module")
