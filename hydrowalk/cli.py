@@ -49,7 +49,13 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--density", type=_finite(0.0, 1e5), help="liquid density [kg/m^3]")
     run.add_argument("--viscosity", type=_finite(0.0, 1e3), help="viscosity factor mu (water 1)")
     run.add_argument("--seed", type=int, help="seed of the start-state perturbation")
-    run.add_argument("--set", action="append", default=[], metavar="YAML", help="YAML overlay on the diagram file, e.g. 'target: {sagittal_speed: 0.7}' (repeatable)")
+    run.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="YAML",
+        help="YAML overlay on the diagram file, e.g. 'target: {sagittal_speed: 0.7}' (repeatable)",
+    )
     run.add_argument("--meshcat", action="store_true", help="live view in the browser; keeps serving after the run until Ctrl-C")
     run.add_argument("--record", metavar="FILE.html", help="write a self-contained Meshcat replay")
     run.add_argument("--plot", metavar="FILE.png", help="write a plot of speed, feet and liquid forces over time")
@@ -64,7 +70,12 @@ def build_parser() -> argparse.ArgumentParser:
     sub.add_parser("blocks", help="list the block tags a diagram file can use, with their fields")
 
     bench = sub.add_parser("bench", help="performance benchmarks written to JSON (not tests)")
-    bench.add_argument("--suite", choices=["performance", "liquid"], default="performance", help="performance: real-time factors against the bare plant; liquid: LiquidForces micro-benchmark")
+    bench.add_argument(
+        "--suite",
+        choices=["performance", "liquid"],
+        default="performance",
+        help="performance: real-time factors against the bare plant; liquid: LiquidForces micro-benchmark",
+    )
     bench.add_argument("--out", help="JSON output file (default bench/results/<suite>.json)")
     bench.add_argument("--quick", action="store_true", help="fewer repeats, for a smoke run")
     env = sub.add_parser("envelope", help="capability sweep against the paper's section 8.2 (parallel, cached, resumable)")
@@ -98,10 +109,17 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def cmd_optimize(args: argparse.Namespace) -> int:
-    from hydrowalk.control.reference import load_reference
     from hydrowalk.optimize.cmaes import optimize
     from hydrowalk.optimize.executors import make_executor
-    from hydrowalk.optimize.gait_params import bounds, parameter_vector, with_parameters, write_reference
+    from hydrowalk.optimize.gait_params import (
+        bounds,
+        parameter_vector,
+        reference_to_yaml,
+        variant_of,
+        with_parameters,
+        write_reference,
+        write_variant,
+    )
     from hydrowalk.optimize.gait_problem import OptimizationConfig, make_spec
     from hydrowalk.scenario import load_scenario, resolve_resource
     from hydrowalk.yaml_io import dump_yaml, load_typed_file, merge, parse_yaml
@@ -121,30 +139,89 @@ def cmd_optimize(args: argparse.Namespace) -> int:
     if not start_name:
         raise ConfigError(f"{scenario.source}: controllers: empty; give --start REFERENCE")
     start_path = resolve_resource(start_name, "controllers", Path(scenario.source))
-    start = load_reference(start_path)
+    start, variant_roles = _start_reference(start_path, scenario, config)
     x0 = parameter_vector(start, config.free, args.config or "--set")
     lo, hi = bounds(start, config.free)
     config_yaml = dump_yaml(dataclasses.asdict(config))
-    spec = make_spec(str(scenario.source), overlays, scenario.environment, [f"liquid: {{height: {args.water_height!r}, profile: []}}"], start_path.read_text(), config_yaml)
+    start_yaml = reference_to_yaml(start) if variant_roles is not None else start_path.read_text()
+    spec = make_spec(
+        str(scenario.source),
+        overlays,
+        scenario.environment,
+        [f"liquid: {{height: {args.water_height!r}, profile: []}}"],
+        start_yaml,
+        config_yaml,
+    )
     out = Path(args.out)
     work = Path(args.work_dir or out.parent / "logs" / out.stem)
-    command = shlex.join(["hydrowalk", *sys.argv[1:]]) if sys.argv and sys.argv[0].endswith("hydrowalk") else f"hydrowalk optimize {args.diagram} --speed {args.speed} --water-height {args.water_height} --out {args.out}"
+    command = (
+        shlex.join(["hydrowalk", *sys.argv[1:]])
+        if sys.argv and sys.argv[0].endswith("hydrowalk")
+        else f"hydrowalk optimize {args.diagram} --speed {args.speed} --water-height {args.water_height} --out {args.out}"
+    )
 
     def on_best(x, f, info):
         ref = with_parameters(start, config.free, x)
         ref.name = out.stem
         ref.description = f"optimized for {args.speed} m/s in {args.water_height} m of water (eq. 2, weights {config.weights})"
-        header = f"Optimized by: {command}\nStart: {start_path.name}; seed {config.cma.seed}; best fitness {f:.6g}; details {json.dumps(info)}"
-        write_reference(ref, out, header)
+        header = (
+            f"Optimized by: {command}\nStart: {start_path.name}; seed {config.cma.seed}; best fitness {f:.6g}; details {json.dumps(info)}"
+        )
+        if variant_roles is None:
+            write_reference(ref, out, header)
+        else:
+            ref.source = f"hydrowalk optimize (CMA-ES, eq. 2) from {start_path.name}"
+            write_variant(
+                variant_of(ref, variant_roles, args.speed, args.water_height),
+                out,
+                header + "\nVariant of the diagram's standard controller: lists only what differs.",
+            )
 
     executor = make_executor("serial" if args.serial else "process", args.workers, args.dask)
     try:
         result = optimize(spec, x0, config.cma, work, executor, resume=args.resume, bounds=(lo, hi), on_best=on_best)
     finally:
         executor.shutdown()
-    (work / "result.json").write_text(json.dumps({"best_f": result.best_f, "best_info": result.best_info, "generations": result.generations, "evaluations": result.evaluations, "wall_time": result.wall_time, "command": command}, indent=1) + "\n")
-    print(f"best fitness {result.best_f:.6g} after {result.generations} generations ({result.evaluations} evaluations, {result.wall_time:.0f} s); wrote {out} and {work}", file=sys.stderr)
+    (work / "result.json").write_text(
+        json.dumps(
+            {
+                "best_f": result.best_f,
+                "best_info": result.best_info,
+                "generations": result.generations,
+                "evaluations": result.evaluations,
+                "wall_time": result.wall_time,
+                "command": command,
+            },
+            indent=1,
+        )
+        + "\n"
+    )
+    print(
+        f"best fitness {result.best_f:.6g} after {result.generations} generations ({result.evaluations} evaluations, {result.wall_time:.0f} s); wrote {out} and {work}",
+        file=sys.stderr,
+    )
     return EXIT_OK
+
+
+def _start_reference(path: Path, scenario, config) -> tuple:
+    """The complete starting reference, and the roles to write back when ``path`` is a variant
+    (``controllers/walk_v*_h*.yaml``: merged onto the diagram's standard controller; the result is
+    written as a variant again, holding the variant's roles and the free ones). ``None`` roles:
+    ``path`` is a complete reference."""
+    from hydrowalk.control.reference import load_reference
+    from hydrowalk.control.reference_set import load_variant, merge_variant
+    from hydrowalk.scenario import resolve_resource
+    from hydrowalk.yaml_io import parse_yaml
+
+    data = parse_yaml(path.read_text(), str(path)) or {}
+    if "gains" in data or "step_time" in data:
+        return load_reference(path), None
+    if not scenario.controllers:
+        raise ConfigError(f"{path}: a variant needs the diagram's standard controller; {scenario.source}: controllers: is empty")
+    standard = load_reference(resolve_resource(scenario.controllers[0], "controllers", Path(scenario.source)))
+    variant = load_variant(path)
+    merged = merge_variant(standard, variant, str(path))
+    return merged, {t.joint for t in variant.trajectories} | set(config.free.roles)
 
 
 def cmd_report(args: argparse.Namespace) -> int:
@@ -167,7 +244,17 @@ def cmd_envelope(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     results = run_envelope(cells, Path(args.cache), args.workers)
     summary = summarize(results)
-    summary.update({"diagram": args.diagram, "baseline": args.baseline, "seeds": args.seeds, "duration": args.duration, "quick": args.quick, "cells": len(cells), "wall_time": time.perf_counter() - t0})
+    summary.update(
+        {
+            "diagram": args.diagram,
+            "baseline": args.baseline,
+            "seeds": args.seeds,
+            "duration": args.duration,
+            "quick": args.quick,
+            "cells": len(cells),
+            "wall_time": time.perf_counter() - t0,
+        }
+    )
     summary["results"] = results
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -319,7 +406,15 @@ def main(argv: list[str] | None = None) -> int:
 
     logging.getLogger("drake").addFilter(_DropKnownNoise())
     args = build_parser().parse_args(argv)
-    handlers = {"run": cmd_run, "graph": cmd_graph, "blocks": cmd_blocks, "bench": cmd_bench, "envelope": cmd_envelope, "optimize": cmd_optimize, "report": cmd_report}
+    handlers = {
+        "run": cmd_run,
+        "graph": cmd_graph,
+        "blocks": cmd_blocks,
+        "bench": cmd_bench,
+        "envelope": cmd_envelope,
+        "optimize": cmd_optimize,
+        "report": cmd_report,
+    }
     try:
         return handlers[args.command](args)
     except ConfigError as e:

@@ -71,7 +71,9 @@ class Telemetry(LeafSystem):
 
     optional_inputs = frozenset(OPTIONAL_VECTOR_INPUTS)
 
-    def __init__(self, plant: MultibodyPlant, model: CharacterModel, period: float, fall_height: float, vector_sizes: dict[str, int]) -> None:
+    def __init__(
+        self, plant: MultibodyPlant, model: CharacterModel, period: float, fall_height: float, vector_sizes: dict[str, int]
+    ) -> None:
         super().__init__()
         self.set_name("telemetry")
         self._plant = plant
@@ -91,11 +93,15 @@ class Telemetry(LeafSystem):
         foot_names = set(model.spec.feet)
         self._banned_bodies = {b.index() for n, b in model.bodies.items() if n not in foot_names}
         self._world = plant.world_body().index()
-        self._ball_pitch = np.array([model.position_slice(j.name).start + 1 for j in model.spec.joints if j.type == "ball"], dtype=int)
+        balls = [j for j in model.spec.joints if j.type == "ball"]
+        self._ball_pitch = np.array([model.position_slice(j.name).start + 1 for j in balls], dtype=int)
+        self._ball_names = [j.name for j in balls]
         self._instances = [model.instance]
         nq = plant.num_positions()
         first_joint = min(model.velocity_slice(j.name).start for j in model.spec.joints)
         self._joint_v = slice(nq + first_joint, nq + first_joint + model.spec.num_joint_dofs)
+        first_q = min(model.position_slice(j.name).start for j in model.spec.joints)
+        self._joint_q = slice(first_q, first_q + model.spec.num_joint_dofs)
         self.status = RunStatus()
         self.rows: dict[str, list] = {}
 
@@ -124,14 +130,18 @@ class Telemetry(LeafSystem):
         self._log("pelvis", X_pelvis.translation().copy())
         self._log("heading", heading)
         self._log("feet", np.array([plant.EvalBodyPoseInWorld(pc, f).translation() for f in self._feet]))
+        self._log("joint_positions", x[self._joint_q].copy())
         self._log("joint_velocities", x[self._joint_v].copy())
         for name, port in self._vector_inputs.items():
             if port.HasValue(context):
                 self._log(name, port.Eval(context).copy())
         if self._ball_pitch.size:
-            worst = float(np.max(np.abs(x[self._ball_pitch])))
-            if worst > math.pi / 2 - SINGULAR_PITCH_MARGIN:
-                return self._end(t, "diverged", f"a ball joint reached pitch {worst:.2f} rad, near its singularity")
+            pitches = np.abs(x[self._ball_pitch])
+            k = int(np.argmax(pitches))
+            if pitches[k] > math.pi / 2 - SINGULAR_PITCH_MARGIN:
+                return self._end(
+                    t, "diverged", f"ball joint {self._ball_names[k]} reached pitch {pitches[k]:.2f} rad, near its singularity"
+                )
         if X_pelvis.translation()[2] < self._fall_height:
             return self._end(t, "fell", f"pelvis at {X_pelvis.translation()[2]:.2f} m, below {self._fall_height} m")
         contacts: ContactResults = self._contacts.Eval(context)

@@ -14,6 +14,7 @@ import numpy as np
 import yaml
 
 from hydrowalk.control.reference import ROLES, ReferenceController
+from hydrowalk.control.reference_set import ReferenceVariant
 from hydrowalk.errors import ConfigError
 
 PAPER_ROLES = ["root", "pelvis_torso", "stance_ankle", "swing_ankle", "stance_knee"]
@@ -112,9 +113,33 @@ def reference_to_yaml(ref: ReferenceController, header: str = "") -> str:
     return lines + body
 
 
-def write_reference(ref: ReferenceController, path: Path, header: str = "") -> None:
+def _write_atomically(path: Path, text: str) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text(reference_to_yaml(ref, header))
+    tmp.write_text(text)
     tmp.replace(path)
+
+
+def write_reference(ref: ReferenceController, path: Path, header: str = "") -> None:
+    _write_atomically(path, reference_to_yaml(ref, header))
+
+
+def variant_of(ref: ReferenceController, roles: set[str], speed: float, water_height: float) -> ReferenceVariant:
+    """The roles ``roles`` and the swing foot of a complete reference, as a variant of the standard
+    (what ``!ReferenceCombiner`` reads from ``controllers/walk_v*_h*.yaml``)."""
+    return ReferenceVariant(
+        name=ref.name,
+        description=ref.description,
+        source=ref.source,
+        speed=speed,
+        water_height=water_height,
+        trajectories=[copy.deepcopy(t) for t in ref.trajectories if t.joint in roles],
+        swing_foot=copy.deepcopy(ref.swing_foot),
+    )
+
+
+def write_variant(variant: ReferenceVariant, path: Path, header: str = "") -> None:
+    data = _strip(dataclasses.asdict(variant))
+    body = yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=200)
+    _write_atomically(path, "".join(f"# {line}\n" for line in header.splitlines()) + body)
