@@ -96,7 +96,7 @@ def build_parser() -> argparse.ArgumentParser:
     opt.add_argument("diagram", help="diagram whose walk is optimized (e.g. paper)")
     opt.add_argument("--speed", type=_finite(-3.0, 3.0), required=True, help="target sagittal speed [m/s]")
     opt.add_argument("--water-height", type=_finite(0.0, 3.0), required=True, help="constant water height [m]")
-    opt.add_argument("--out", required=True, help="reference controller to write (best so far, every generation)")
+    opt.add_argument("--out", help="reference controller to write (best so far, every generation); required unless --score")
     opt.add_argument("--config", help="optimization config YAML (schema: hydrowalk.optimize.gait_problem.OptimizationConfig)")
     opt.add_argument("--start", help="starting reference (name or path); default: the config's, else the diagram's first controller")
     opt.add_argument("--set", action="append", default=[], metavar="YAML", help="overlay on the optimization config, e.g. 'cma: {seed: 3}'")
@@ -104,6 +104,7 @@ def build_parser() -> argparse.ArgumentParser:
     opt.add_argument("--resume", action="store_true", help="continue from the work dir's checkpoint")
     opt.add_argument("--workers", type=int, help="process-pool workers (default: all cores)")
     opt.add_argument("--serial", action="store_true", help="evaluate in this process (debugging)")
+    opt.add_argument("--score", action="store_true", help="only score the starting reference on eq. (2) (print JSON; writes nothing)")
     opt.add_argument("--dask", metavar="tcp://HOST:PORT", help="run the evaluations on a Dask scheduler")
     return parser
 
@@ -133,6 +134,8 @@ def cmd_optimize(args: argparse.Namespace) -> int:
         for text in args.set:
             data = merge(data, parse_yaml(text, f"--set {text!r}") or {})
         config = load_typed(OptimizationConfig, data, "--set")
+    if not args.out and not args.score:
+        raise ConfigError("hydrowalk optimize: --out: required (the reference file to write), unless --score")
     overlays = [f"target: {{sagittal_speed: {args.speed!r}}}"]
     scenario = load_scenario(args.diagram, overlays)
     start_name = args.start or config.start_reference or (scenario.controllers[0] if scenario.controllers else "")
@@ -152,6 +155,12 @@ def cmd_optimize(args: argparse.Namespace) -> int:
         start_yaml,
         config_yaml,
     )
+    if args.score:
+        from hydrowalk.optimize.problems import evaluate
+
+        fitness, details = evaluate(spec, x0)
+        print(json.dumps({"reference": str(start_path), "speed": args.speed, "water_height": args.water_height, "fitness": fitness, "details": details}))
+        return EXIT_OK
     out = Path(args.out)
     work = Path(args.work_dir or out.parent / "logs" / out.stem)
     command = (
