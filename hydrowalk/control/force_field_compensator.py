@@ -25,11 +25,12 @@ import dataclasses
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, LeafSystem
 
+from hydrowalk._jit import njit
 from hydrowalk.build_context import BuildContext
 from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
 from hydrowalk.control.gravity_compensator import STANCE_CHAINS, chain_matrices
 from hydrowalk.control.sensors import SensorLayout
-from hydrowalk.control.skeleton import GRAVITY, Skeleton, cross
+from hydrowalk.control.skeleton import GRAVITY, Skeleton, cross, joint_positions_kernel, torque_to_generalized_kernel
 from hydrowalk.errors import ConfigError
 from hydrowalk.registry import REGISTRY
 
@@ -84,6 +85,8 @@ class ForceFieldCompensatorSystem(LeafSystem):
         # ``liquid_bodies`` maps its rows onto ours when given.
         names = liquid_bodies or sk.body_names
         self._rows = np.array([names.index(n) for n in sk.body_names], dtype=int)
+        self._same_rows = len(names) == sk.n_bodies and bool(np.all(self._rows == np.arange(sk.n_bodies)))
+        self._no_buoyancy = np.zeros((sk.n_bodies, 3))
         nb = len(names)
         self._sl = SensorLayout(sk.n_bodies)
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
@@ -126,6 +129,29 @@ class ForceFieldCompensatorSystem(LeafSystem):
     ) -> np.ndarray:
         """World joint torques (n_joints, 3): body rotations R, COMs p, buoyancy forces and centres, drag
         forces and their torques about each body's parent joint (all (n_bodies, 3))."""
+        if drag is None or drag_torque is None or self._cfg.drag_gain <= 0:
+            sk = self.skeleton
+            tau = np.empty((sk.n_joints, 3))
+            has_buoyancy = buoyancy is not None and center is not None
+            b = np.ascontiguousarray(buoyancy, dtype=float) if has_buoyancy else self._no_buoyancy
+            c = np.ascontiguousarray(center, dtype=float) if has_buoyancy else self._no_buoyancy
+            force_field_torques(
+                R, p, self._C[stance], self._W, b, c, self._cfg.buoyancy_gain, has_buoyancy, sk.parent, sk.pos_in_parent, tau
+            )
+            return tau
+        return self.joint_torques_numpy(R, p, stance, buoyancy, center, drag, drag_torque)
+
+    def joint_torques_numpy(
+        self,
+        R: np.ndarray,
+        p: np.ndarray,
+        stance: int,
+        buoyancy: np.ndarray | None = None,
+        center: np.ndarray | None = None,
+        drag: np.ndarray | None = None,
+        drag_torque: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """``joint_torques`` in batched numpy: the path with drag, and the reference of the kernel (tests)."""
         sk, C = self.skeleton, self._C[stance]
         pj = sk.joint_positions_world(R, p)
         A = C @ cross(p, self._W)
@@ -144,19 +170,74 @@ class ForceFieldCompensatorSystem(LeafSystem):
 
     def _calc(self, context: Context, output: BasicVector) -> None:
         sv = self._sl.unpack(self._sensors.Eval(context))
-        stance = round(self._phase.Eval(context)[0])
+        stance = round(float(self._phase.Eval(context)[0]))
         buoyancy = center = None
         if self._buoyancy.HasValue(context) and self._center.HasValue(context):
-            buoyancy = self._buoyancy.Eval(context).reshape(-1, 3)[self._rows]
-            center = self._center.Eval(context).reshape(-1, 3)[self._rows]
+            buoyancy = self._buoyancy.Eval(context).reshape(-1, 3)
+            center = self._center.Eval(context).reshape(-1, 3)
+            if not self._same_rows:
+                buoyancy, center = buoyancy[self._rows], center[self._rows]
         drag = drag_torque = None
         if self._cfg.drag_gain > 0 and self._drag.HasValue(context) and self._drag_torque.HasValue(context):
             drag = self._drag.Eval(context).reshape(-1, 3)[self._rows]
             drag_torque = self._drag_torque.Eval(context).reshape(-1, 3)[self._rows]
         tau = self.joint_torques(sv.R, sv.p, stance, buoyancy, center, drag, drag_torque)
-        out = np.zeros(self.skeleton.nv)
-        out[6:] = self.skeleton.torque_to_generalized(sv.R, tau)
+        sk = self.skeleton
+        out = np.zeros(sk.nv)
+        torque_to_generalized_kernel(sv.R, tau, sk.dof_body, sk.dof_axis, sk.dof_joint, out[6:])
         output.SetFromVector(out)
+
+
+@njit
+def force_field_torques(
+    R: np.ndarray,
+    p: np.ndarray,
+    C: np.ndarray,
+    W: np.ndarray,
+    buoyancy: np.ndarray,
+    center: np.ndarray,
+    buoyancy_gain: float,
+    has_buoyancy: bool,
+    parent: np.ndarray,
+    pos_in_parent: np.ndarray,
+    tau: np.ndarray,
+) -> None:
+    """``tau`` (n_joints, 3) = sum_i C_ji [(p_i - p_j) x W_i + (b_i - p_j) x F_B,i], F_B = -gain x buoyancy (no drag)."""
+    n_joints, n_bodies = C.shape
+    pj = np.empty((n_joints, 3))
+    joint_positions_kernel(R, p, parent, pos_in_parent, pj)
+    moment = np.empty((n_bodies, 3))  # per body: p x W (+ b x F_B)
+    force = np.empty((n_bodies, 3))  # per body: W (+ F_B)
+    for i in range(n_bodies):
+        x, f = p[i], W[i]
+        moment[i, 0] = x[1] * f[2] - x[2] * f[1]
+        moment[i, 1] = x[2] * f[0] - x[0] * f[2]
+        moment[i, 2] = x[0] * f[1] - x[1] * f[0]
+        force[i, 0], force[i, 1], force[i, 2] = f[0], f[1], f[2]
+        if has_buoyancy:
+            b = center[i]
+            f0, f1, f2 = -buoyancy_gain * buoyancy[i, 0], -buoyancy_gain * buoyancy[i, 1], -buoyancy_gain * buoyancy[i, 2]
+            moment[i, 0] += b[1] * f2 - b[2] * f1
+            moment[i, 1] += b[2] * f0 - b[0] * f2
+            moment[i, 2] += b[0] * f1 - b[1] * f0
+            force[i, 0] += f0
+            force[i, 1] += f1
+            force[i, 2] += f2
+    for j in range(n_joints):
+        A0 = A1 = A2 = B0 = B1 = B2 = 0.0
+        for i in range(n_bodies):
+            c = C[j, i]
+            if c != 0.0:
+                A0 += c * moment[i, 0]
+                A1 += c * moment[i, 1]
+                A2 += c * moment[i, 2]
+                B0 += c * force[i, 0]
+                B1 += c * force[i, 1]
+                B2 += c * force[i, 2]
+        x = pj[j]
+        tau[j, 0] = A0 - (x[1] * B2 - x[2] * B1)
+        tau[j, 1] = A1 - (x[2] * B0 - x[0] * B2)
+        tau[j, 2] = A2 - (x[0] * B1 - x[1] * B0)
 
 
 def make_force_field_compensator(config: ForceFieldCompensator, ctx: BuildContext) -> ForceFieldCompensatorSystem:

@@ -29,16 +29,17 @@ falling latch, running sum and count of the step's COM velocity, the planned vel
 """
 
 import dataclasses
+import math
 
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
 
 from hydrowalk.build_context import BuildContext
 from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
-from hydrowalk.control.linear_ipm import SWING_FOOT_TARGET_SIZE, ipm_step
-from hydrowalk.control.reference import CompiledReference, scenario_reference
+from hydrowalk.control.linear_ipm import SWING_FOOT_TARGET_SIZE
+from hydrowalk.control.reference import CompiledReference, ReferenceStack, scenario_reference
 from hydrowalk.control.sensors import SensorLayout
-from hydrowalk.control.skeleton import Skeleton, clamp, heading_of, yaw_matrix
+from hydrowalk.control.skeleton import GRAVITY, Skeleton, clamp
 from hydrowalk.errors import ConfigError
 from hydrowalk.registry import REGISTRY
 
@@ -119,6 +120,8 @@ class ImmersedIpmSystem(LeafSystem):
         self._cfg = config
         self._ref = reference
         self._T = reference.step_time
+        self._profile = ReferenceStack([reference])
+        self._one = np.ones(1)
         self._feet = (sk.b("l_foot"), sk.b("r_foot"))
         self._ankles = (sk.j("l_ankle"), sk.j("r_ankle"))
         foot = model.spec.body("l_foot")
@@ -154,8 +157,9 @@ class ImmersedIpmSystem(LeafSystem):
 
     @staticmethod
     def heading_velocity(sv, root_body: int) -> np.ndarray:
-        Rh = yaw_matrix(heading_of(sv.R[root_body]))
-        return (Rh.T @ sv.com_velocity)[:2]
+        c, s = _heading_cos_sin(sv.R[root_body])
+        v = sv.com_velocity
+        return np.array([c * v[0] + s * v[1], -s * v[0] + c * v[1]])
 
     def next_state(self, x: np.ndarray, sensors: np.ndarray, gait_phase: np.ndarray, target: np.ndarray) -> np.ndarray:
         """The state after one update: on a step event, lift-off and Delta_s <- Delta_s + beta (V - V_d)."""
@@ -168,7 +172,7 @@ class ImmersedIpmSystem(LeafSystem):
                 mean_v = x[_VSUM] / x[_COUNT]
                 delta = x[_DELTA] + cfg.beta * (mean_v - target[:2])
                 x[_DELTA] = np.minimum(np.maximum(delta, -cfg.max_offset), cfg.max_offset)
-            x[_LIFT] = self.ankle_position(sv, 1 - round(gait_phase[0]))
+            x[_LIFT] = self.ankle_position(sv, 1 - round(float(gait_phase[0])))
             x[_PLANNED] = v if cfg.rising_velocity == "lift_off" else target[:2]
             x[_VALID] = 1.0
             x[_FALLING] = 0.0
@@ -195,55 +199,64 @@ class ImmersedIpmSystem(LeafSystem):
     ) -> np.ndarray:
         """World position of the placement target on the floor: IPM of the measured velocity
         (``use_ipm``) or of the user's planned velocity (``planned``, heading frame; V_d when None), - alpha V_d + Delta_s."""
+        cs = _heading_cos_sin(sv.R[self.skeleton.root_body])
+        foot_z = float(sv.p[self._feet[stance]][2])
+        x, y = self._placement_xy(cs, foot_z, stance, target.tolist(), com.tolist(), velocity.tolist(), delta.tolist(), use_ipm, planned)
+        return np.array([x, y, 0.0])
+
+    def _placement_xy(self, cs, foot_z: float, stance: int, target, com, velocity, delta, use_ipm: bool, planned) -> tuple[float, float]:
+        """``placement`` on floats (lists): its x and y, with the heading's (cos, sin) ``cs``."""
         cfg = self._cfg
-        Rh = yaw_matrix(heading_of(sv.R[self.skeleton.root_body]))
-        h = max(float(com[2] - sv.p[self._feet[stance]][2]), 0.1)
-        v = (Rh.T @ velocity)[:2] if use_ipm else np.asarray(target[:2] if planned is None else planned, float)
-        d = ipm_step(v, h)
-        sag = cfg.sagittal_gain * d[0] - cfg.alpha * target[0] + delta[0]
-        cor = cfg.coronal_gain * d[1] - cfg.alpha_coronal * target[1] + delta[1]
+        c, s = cs
+        h = max(com[2] - foot_z, 0.1)
+        if use_ipm:
+            # Rh^T v with Rh = Rz(heading).
+            v0, v1 = c * velocity[0] + s * velocity[1], -s * velocity[0] + c * velocity[1]
+        else:
+            v0, v1 = (target[0], target[1]) if planned is None else (float(planned[0]), float(planned[1]))
+        sag = cfg.sagittal_gain * _ipm_offset(v0, h) - cfg.alpha * target[0] + delta[0]
+        cor = cfg.coronal_gain * _ipm_offset(v1, h) - cfg.alpha_coronal * target[1] + delta[1]
         outward = -1.0 if stance == 0 else 1.0
         cor = cor + outward * 0.5 * target[2]
         sag = clamp(sag, *cfg.sagittal_limits)
-        cor_out = clamp(outward * cor, *cfg.coronal_limits)
-        offset = Rh @ np.array([sag, outward * cor_out, 0.0])
-        return np.array([com[0] + offset[0], com[1] + offset[1], 0.0])
+        cor = outward * clamp(outward * cor, *cfg.coronal_limits)
+        return com[0] + (c * sag - s * cor), com[1] + (s * sag + c * cor)
 
     def swing_profile(self, phi: float) -> np.ndarray:
-        dphi = 1e-3 / self._T
-        phis = np.array([phi, min(phi + dphi, 1.0)])
-        h = np.array([self._ref.swing_height.catmull_rom(p)[0] for p in phis])
-        s = np.array([self._ref.swing_horizontal.catmull_rom(p)[0] for p in phis])
-        return np.array([h[0], s[0], h[1], s[1]])
+        return self._profile.blend_swing(self._one, phi, min(phi + 1e-3 / self._T, 1.0))
 
     def evaluate(
         self, sensors: np.ndarray, gait_phase: np.ndarray, target: np.ndarray, x: np.ndarray, recovery: bool, profile: np.ndarray | None
     ) -> tuple[np.ndarray, bool]:
         """(swing_foot_target, whether the IPM drives it) for state ``x``."""
         sv = self._sl.unpack(sensors)
-        stance = round(gait_phase[0])
-        phi = clamp(gait_phase[1], 0.0, 1.0)
-        lift_off, planned = x[_LIFT], x[_PLANNED]
-        if x[_VALID] < 0.5 or gait_phase[3] > 0.5:
-            lift_off = self.ankle_position(sv, 1 - stance)
-            planned = self.heading_velocity(sv, self.skeleton.root_body) if self._cfg.rising_velocity == "lift_off" else target[:2]
-        use_ipm = bool(recovery or x[_FALLING] > 0.5 or self.falling_now(sv, gait_phase[1]))
-        onset = x[_ONSET] if x[_FALLING] > 0.5 else gait_phase[1]
-        blend = 1.0 if recovery or self._cfg.handover <= 0 else clamp((gait_phase[1] - onset) / self._cfg.handover, 0.0, 1.0)
-        if profile is None:
-            profile = self.swing_profile(phi)
+        cfg = self._cfg
+        stance = round(float(gait_phase[0]))
+        phase = float(gait_phase[1])
+        phi = clamp(phase, 0.0, 1.0)
+        xs = x.tolist()
+        lift_off, planned = xs[_LIFT], xs[_PLANNED]
+        if xs[_VALID] < 0.5 or gait_phase[3] > 0.5:
+            lift_off = self.ankle_position(sv, 1 - stance).tolist()
+            planned = self.heading_velocity(sv, self.skeleton.root_body) if cfg.rising_velocity == "lift_off" else target[:2]
+        use_ipm = bool(recovery or xs[_FALLING] > 0.5 or self.falling_now(sv, phase))
+        onset = xs[_ONSET] if xs[_FALLING] > 0.5 else phase
+        blend = 1.0 if recovery or cfg.handover <= 0 else clamp((phase - onset) / cfg.handover, 0.0, 1.0)
+        profile = (self.swing_profile(phi) if profile is None else profile).tolist()
+        cs = _heading_cos_sin(sv.R[self.skeleton.root_body])
+        foot_z = float(sv.p[self._feet[stance]][2])
+        tg, com, vel, delta = target.tolist(), sv.com.tolist(), sv.com_velocity.tolist(), xs[_DELTA]
         dt = 1e-3
         positions = []
-        for k, com in enumerate((sv.com, sv.com + sv.com_velocity * dt)):
-            P = self.placement(sv, stance, target, com, sv.com_velocity, x[_DELTA], False, planned)
+        for k, at in enumerate((com, [com[i] + vel[i] * dt for i in range(3)])):
+            px, py = self._placement_xy(cs, foot_z, stance, tg, at, vel, delta, False, planned)
             if use_ipm:
-                P = P + blend * (self.placement(sv, stance, target, com, sv.com_velocity, x[_DELTA], True) - P)
+                ix, iy = self._placement_xy(cs, foot_z, stance, tg, at, vel, delta, True, None)
+                px, py = px + blend * (ix - px), py + blend * (iy - py)
             h, s = profile[2 * k], profile[2 * k + 1]
-            xy = (1.0 - s) * lift_off[:2] + s * P[:2]
-            positions.append(np.array([xy[0], xy[1], self._rest_height + h]))
-        out = np.zeros(SWING_FOOT_TARGET_SIZE)
-        out[:3] = positions[0]
-        out[3:] = (positions[1] - positions[0]) / dt
+            positions.append(((1.0 - s) * lift_off[0] + s * px, (1.0 - s) * lift_off[1] + s * py, self._rest_height + h))
+        (x0, y0, z0), (x1, y1, z1) = positions
+        out = np.array([x0, y0, z0, (x1 - x0) / dt, (y1 - y0) / dt, (z1 - z0) / dt])
         return out, use_ipm
 
     # --- Drake callbacks ---------------------------------------------------------------
@@ -265,9 +278,22 @@ class ImmersedIpmSystem(LeafSystem):
     def _calc_state(self, context: Context, output: BasicVector) -> None:
         recovery, _ = self._inputs(context)
         x = context.get_discrete_state(0).get_value()
-        sv = self._sl.unpack(self._sensors.Eval(context))
-        falling = recovery or x[_FALLING] > 0.5 or self.falling_now(sv, self._phase.Eval(context)[1])
+        falling = recovery or x[_FALLING] > 0.5
+        if not falling:
+            vz = self._sensors.Eval(context)[self._sl.com_velocity.start + 2]
+            falling = bool(vz < -self._cfg.falling_speed and self._phase.Eval(context)[1] >= self._cfg.min_falling_phase)
         output.SetFromVector([1.0 if falling else 0.0, x[4], x[5]])
+
+
+def _heading_cos_sin(R: np.ndarray) -> tuple[float, float]:
+    """cos and sin of the heading (yaw) of rotation ``R``."""
+    yaw = math.atan2(R[1, 0], R[0, 0])
+    return math.cos(yaw), math.sin(yaw)
+
+
+def _ipm_offset(v: float, h: float) -> float:
+    """``linear_ipm.ipm_step`` for one component: v sqrt(h/g + v^2/(4 g^2))."""
+    return v * math.sqrt(h / GRAVITY + v * v / (4.0 * GRAVITY * GRAVITY))
 
 
 def make_immersed_ipm(config: ImmersedIpm, ctx: BuildContext) -> ImmersedIpmSystem:

@@ -41,14 +41,16 @@ is Drake discrete state, updated on the gait_phase step event.
 """
 
 import dataclasses
+import math
 
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
 
+from hydrowalk._jit import njit
 from hydrowalk.build_context import BuildContext
 from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
 from hydrowalk.control.sensors import SensorLayout
-from hydrowalk.control.skeleton import Skeleton, clamp, cross, heading_of, yaw_matrix
+from hydrowalk.control.skeleton import Skeleton, clamp, joint_positions_kernel, torque_to_generalized_kernel
 from hydrowalk.errors import ConfigError
 from hydrowalk.registry import REGISTRY
 
@@ -181,6 +183,7 @@ class LearnedVelocityTunerSystem(LeafSystem):
         for side in ("l", "r"):
             ankle, knee, hip = sk.j(f"{side}_ankle"), sk.j(f"{side}_knee"), sk.j(f"{side}_hip")
             self._legs.append((ankle, knee, hip, sk.child[knee], sk.child[hip], sk.child[ankle]))
+        self._leg_array = np.array(self._legs, dtype=np.int64)
         self._back = sk.j("pelvis_torso")
         self._torso = sk.child[self._back]
         self._pelvis = sk.root_body
@@ -201,11 +204,19 @@ class LearnedVelocityTunerSystem(LeafSystem):
     # --- learning ----------------------------------------------------------------------
     def mirrored(self, sv, stance: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Heading rotation, COM velocity and COM - stance foot (sagittal, coronal), coronal mirrored for right stance."""
-        Rh = yaw_matrix(heading_of(sv.R[self._pelvis]))
-        v = (Rh.T @ sv.com_velocity)[:2]
-        d = (Rh.T @ (sv.com - sv.p[self._legs[stance][5]]))[:2]
+        c, s, v0, v1, d0, d1 = self._mirrored(sv, stance)
+        return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]), np.array([v0, v1]), np.array([d0, d1])
+
+    def _mirrored(self, sv, stance: int) -> tuple[float, float, float, float, float, float]:
+        """``mirrored`` as floats: cos and sin of the heading, v (2) and d (2)."""
+        R = sv.R[self._pelvis]
+        yaw = math.atan2(R[1, 0], R[0, 0])
+        c, s = math.cos(yaw), math.sin(yaw)
+        vel, com, foot = sv.com_velocity.tolist(), sv.com.tolist(), sv.p[self._legs[stance][5]].tolist()
+        dx, dy = com[0] - foot[0], com[1] - foot[1]
         sign = 1.0 if stance == 0 else -1.0
-        return Rh, np.array([v[0], sign * v[1]]), np.array([d[0], sign * d[1]])
+        # Rh^T x with Rh = Rz(yaw): [c x0 + s x1, -s x0 + c x1].
+        return c, s, c * vel[0] + s * vel[1], sign * (-s * vel[0] + c * vel[1]), c * dx + s * dy, sign * (-s * dx + c * dy)
 
     @staticmethod
     def mirrored_target(target: np.ndarray, stance: int) -> np.ndarray:
@@ -251,7 +262,8 @@ class LearnedVelocityTunerSystem(LeafSystem):
         x[S.step_count] = 0.0
         return x
 
-    def record(self, x: np.ndarray, v: np.ndarray, phi: float) -> np.ndarray:
+    def record(self, x: np.ndarray, v, phi: float) -> np.ndarray:
+        """``x`` with the COM velocity ``v`` (sagittal, coronal) added to its key point's bin and the step's sum."""
         S, k = self.state_layout, self._k
         x = x.copy()
         i = round(clamp(phi, 0.0, 1.0) * (k - 1))
@@ -264,16 +276,15 @@ class LearnedVelocityTunerSystem(LeafSystem):
 
     def next_state(self, x: np.ndarray, sensors: np.ndarray, gait_phase: np.ndarray, target: np.ndarray) -> np.ndarray:
         S = self.state_layout
-        stance = round(gait_phase[0])
+        stance = round(float(gait_phase[0]))
         if x[S.valid] < 0.5:
             x = np.zeros_like(x)
             self.reset_curves(x, target, stance)
             x[S.valid] = 1.0
         elif gait_phase[3] > 0.5:
             x = self.end_of_step(x, target, 1 - stance)
-        sv = self._sl.unpack(sensors)
-        _, v, _ = self.mirrored(sv, stance)
-        return self.record(x, v, gait_phase[1])
+        _, _, v0, v1, _, _ = self._mirrored(self._sl.unpack(sensors), stance)
+        return self.record(x, (v0, v1), gait_phase[1])
 
     # --- force and torques -------------------------------------------------------------
     def target_velocity(self, x: np.ndarray, phi: float, target: np.ndarray, stance: int) -> np.ndarray:
@@ -285,22 +296,33 @@ class LearnedVelocityTunerSystem(LeafSystem):
 
     def force(self, sv, gait_phase: np.ndarray, target: np.ndarray, x: np.ndarray) -> np.ndarray:
         cfg, sk = self._cfg, self.skeleton
-        stance = round(gait_phase[0])
+        stance = round(float(gait_phase[0]))
         if sv.foot_force[stance] < cfg.min_contact_force:
             return np.zeros(3)
-        Rh, v, d = self.mirrored(sv, stance)
-        vt = self.target_velocity(x, gait_phase[1], target, stance)
-        a_sag = cfg.kv_sagittal * (vt[0] - v[0])
-        a_cor = cfg.kd_coronal * (-d[1]) + cfg.kv_coronal * (vt[1] - v[1])
+        c, s, v0, v1, _, d1 = self._mirrored(sv, stance)
+        vt0, vt1 = self._target_velocity(x, float(gait_phase[1]), target, stance)
+        a_sag = cfg.kv_sagittal * (vt0 - v0)
+        a_cor = cfg.kd_coronal * (-d1) + cfg.kv_coronal * (vt1 - v1)
         sign = 1.0 if stance == 0 else -1.0
-        f = np.array(
-            [
-                clamp(a_sag * sk.total_mass, -cfg.max_sagittal, cfg.max_sagittal),
-                sign * clamp(a_cor * sk.total_mass, -cfg.max_coronal, cfg.max_coronal),
-                0.0,
-            ]
-        )
-        return Rh @ f
+        f0 = clamp(a_sag * sk.total_mass, -cfg.max_sagittal, cfg.max_sagittal)
+        f1 = sign * clamp(a_cor * sk.total_mass, -cfg.max_coronal, cfg.max_coronal)
+        return np.array([c * f0 - s * f1, s * f0 + c * f1, 0.0])
+
+    def _target_velocity(self, x: np.ndarray, phi: float, target: np.ndarray, stance: int) -> tuple[float, float]:
+        """``target_velocity`` as two floats (Catmull-Rom of both curves written out)."""
+        S, k = self.state_layout, self._k
+        if x[S.valid] < 0.5:
+            return float(target[0]), (1.0 if stance == 0 else -1.0) * float(target[1])
+        t = clamp(phi, 0.0, 1.0) * (k - 1)
+        i = min(int(t), k - 2)
+        s = t - i
+        curves, offset = x[S.curves].tolist(), x[S.offset].tolist()
+        out = []
+        for row in (0, k):
+            p0, p1, p2, p3 = curves[row + max(i - 1, 0)], curves[row + i], curves[row + i + 1], curves[row + min(i + 2, k - 1)]
+            m1, m2 = 0.5 * (p2 - p0), 0.5 * (p3 - p1)
+            out.append(p1 + s * (m1 + s * (-3 * p1 - 2 * m1 + 3 * p2 - m2 + s * (2 * p1 + m1 - 2 * p2 + m2))))
+        return out[0] + offset[0], out[1] + offset[1]
 
     def levers(self, sv, stance: int) -> tuple[np.ndarray, np.ndarray]:
         """Mass-weighted levers r_j (world) of chain 1 (ankle, knee, hip) and chain 2 (back)."""
@@ -318,36 +340,15 @@ class LearnedVelocityTunerSystem(LeafSystem):
 
     def joint_torques(self, sv, gait_phase: np.ndarray, F: np.ndarray) -> np.ndarray:
         cfg, sk = self._cfg, self.skeleton
-        stance = round(gait_phase[0])
+        stance = round(float(gait_phase[0]))
         tau = np.zeros((sk.n_joints, 3))
-        if not np.any(F):
+        if not (F[0] != 0.0 or F[1] != 0.0 or F[2] != 0.0):
             return tau
-        ankle, knee, hip, _, _, foot = self._legs[stance]
-        r1, r2 = self.levers(sv, stance)
-        t1 = -cross(r1, np.broadcast_to(F, r1.shape))
-        # The stance ankle's share, filtered as ``!VirtualForce`` does (Cartwheel-3d's IKVMC):
-        # pitch only while the toes touch, 0.2 < phi < 0.8 and the foot is not pitching fast;
-        # roll not against the foot's roll rate and not while it rolls fast.
-        R_f = sv.R[foot]
-        local = R_f.T @ t1[0]
-        w_local = R_f.T @ sv.w[foot]
-        phi = gait_phase[1]
-        toe = sv.heel_toe_force[2 * stance + 1] > cfg.toe_force
-        if not toe or phi < 0.2 or phi > 0.8 or abs(w_local[1]) > 1.0:
-            local[1] = 0.0
-        if (w_local[0] < -0.2 and local[0] > 0) or (w_local[0] > 0.2 and local[0] < 0) or abs(w_local[0]) > 1.0:
-            local[0] = 0.0
-        heel = sv.heel_toe_force[2 * stance]
-        if local[1] > 0 and heel < cfg.min_heel_share * max(float(sv.foot_force[stance]), 1e-9):
-            local[1] = 0.0
-        local[0] = clamp(local[0], -cfg.max_ankle_roll, cfg.max_ankle_roll)
-        local[1] = clamp(local[1], -cfg.max_ankle_pitch, cfg.max_ankle_pitch)
-        tau[ankle] = R_f @ local
-        tau[knee] = t1[1]
-        tau[hip] = t1[2]
-        tau[self._back] = cross(r2, F)
-        if cfg.back_reaction_at_hip:
-            tau[hip] -= tau[self._back]
+        velocity_joint_torques(
+            sv.R, sv.p, sv.w, sv.foot_force, sv.heel_toe_force, np.ascontiguousarray(F, dtype=float), stance, float(gait_phase[1]),
+            self._leg_array[stance], self._back, self._torso, self._pelvis, sk.masses, self._M, sk.parent, sk.pos_in_parent,
+            cfg.toe_force, cfg.min_heel_share, cfg.max_ankle_roll, cfg.max_ankle_pitch, cfg.back_reaction_at_hip, tau,
+        )  # fmt: skip
         return tau
 
     # --- Drake callbacks ---------------------------------------------------------------
@@ -363,8 +364,10 @@ class LearnedVelocityTunerSystem(LeafSystem):
 
     def _calc_torque(self, context: Context, output: BasicVector) -> None:
         sv, gp, F = self._force_now(context)
-        out = np.zeros(self.skeleton.nv)
-        out[6:] = self.skeleton.torque_to_generalized(sv.R, self.joint_torques(sv, gp, F))
+        sk = self.skeleton
+        out = np.zeros(sk.nv)
+        if F[0] != 0.0 or F[1] != 0.0 or F[2] != 0.0:
+            torque_to_generalized_kernel(sv.R, self.joint_torques(sv, gp, F), sk.dof_body, sk.dof_axis, sk.dof_joint, out[6:])
         output.SetFromVector(out)
 
     def _calc_force(self, context: Context, output: BasicVector) -> None:
@@ -377,6 +380,87 @@ class LearnedVelocityTunerSystem(LeafSystem):
         x = context.get_discrete_state(0).get_value()
         S = self.state_layout
         output.SetFromVector(np.concatenate([x[S.curves], x[S.offset], x[S.delta]]))
+
+
+@njit
+def velocity_joint_torques(
+    R: np.ndarray,
+    p: np.ndarray,
+    w: np.ndarray,
+    foot_force: np.ndarray,
+    heel_toe_force: np.ndarray,
+    F: np.ndarray,
+    stance: int,
+    phi: float,
+    leg: np.ndarray,
+    back: int,
+    torso: int,
+    pelvis: int,
+    masses: np.ndarray,
+    M: float,
+    parent: np.ndarray,
+    pos_in_parent: np.ndarray,
+    toe_force: float,
+    min_heel_share: float,
+    max_ankle_roll: float,
+    max_ankle_pitch: float,
+    back_reaction_at_hip: bool,
+    tau: np.ndarray,
+) -> None:
+    """``tau`` (n_joints, 3, zeroed): ``LearnedVelocityTunerSystem.joint_torques`` for the virtual force F;
+    ``leg`` = (ankle, knee, hip, shank, thigh, foot) of the stance leg."""
+    ankle, knee, hip, shank, thigh, foot = leg[0], leg[1], leg[2], leg[3], leg[4], leg[5]
+    pj = np.empty((parent.shape[0], 3))
+    joint_positions_kernel(R, p, parent, pos_in_parent, pj)
+    # Chain 1 levers (``levers``): the ankle moves shank, thigh and pelvis, the knee thigh and pelvis, the hip the pelvis.
+    joints = (ankle, knee, hip)
+    t1 = np.zeros((3, 3))
+    cum = np.zeros(3)
+    mass = 0.0
+    for i, b in ((2, pelvis), (1, thigh), (0, shank)):
+        mass += masses[b]
+        for a in range(3):
+            cum[a] += masses[b] * p[b, a]
+        j = joints[i]
+        r0 = (cum[0] - mass * pj[j, 0]) / M
+        r1 = (cum[1] - mass * pj[j, 1]) / M
+        r2 = (cum[2] - mass * pj[j, 2]) / M
+        t1[i, 0] = -(r1 * F[2] - r2 * F[1])
+        t1[i, 1] = -(r2 * F[0] - r0 * F[2])
+        t1[i, 2] = -(r0 * F[1] - r1 * F[0])
+    # The stance ankle's share, filtered as ``!VirtualForce`` does (Cartwheel-3d's IKVMC):
+    # pitch only while the toes touch, 0.2 < phi < 0.8 and the foot is not pitching fast;
+    # roll not against the foot's roll rate and not while it rolls fast.
+    R_f = R[foot]
+    local = np.empty(3)
+    w_local = np.empty(3)
+    for a in range(3):
+        local[a] = R_f[0, a] * t1[0, 0] + R_f[1, a] * t1[0, 1] + R_f[2, a] * t1[0, 2]
+        w_local[a] = R_f[0, a] * w[foot, 0] + R_f[1, a] * w[foot, 1] + R_f[2, a] * w[foot, 2]
+    toe = heel_toe_force[2 * stance + 1] > toe_force
+    if not toe or phi < 0.2 or phi > 0.8 or abs(w_local[1]) > 1.0:
+        local[1] = 0.0
+    if (w_local[0] < -0.2 and local[0] > 0) or (w_local[0] > 0.2 and local[0] < 0) or abs(w_local[0]) > 1.0:
+        local[0] = 0.0
+    heel = heel_toe_force[2 * stance]
+    if local[1] > 0 and heel < min_heel_share * max(foot_force[stance], 1e-9):
+        local[1] = 0.0
+    local[0] = min(max(local[0], -max_ankle_roll), max_ankle_roll)
+    local[1] = min(max(local[1], -max_ankle_pitch), max_ankle_pitch)
+    mt = masses[torso]
+    r0 = mt * (p[torso, 0] - pj[back, 0]) / M
+    r1 = mt * (p[torso, 1] - pj[back, 1]) / M
+    r2 = mt * (p[torso, 2] - pj[back, 2]) / M
+    for a in range(3):
+        tau[ankle, a] = R_f[a, 0] * local[0] + R_f[a, 1] * local[1] + R_f[a, 2] * local[2]
+        tau[knee, a] = t1[1, a]
+        tau[hip, a] = t1[2, a]
+    tau[back, 0] = r1 * F[2] - r2 * F[1]
+    tau[back, 1] = r2 * F[0] - r0 * F[2]
+    tau[back, 2] = r0 * F[1] - r1 * F[0]
+    if back_reaction_at_hip:
+        for a in range(3):
+            tau[hip, a] -= tau[back, a]
 
 
 def make_learned_velocity_tuner(config: LearnedVelocityTuner, ctx: BuildContext) -> LearnedVelocityTunerSystem:

@@ -27,13 +27,14 @@ import dataclasses
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, LeafSystem
 
+from hydrowalk._jit import njit
 from hydrowalk.build_context import BuildContext
 from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
 from hydrowalk.control.pose_targets import JointTargetLayout
 from hydrowalk.control.reference import CompiledReference, Gains, scenario_reference
-from hydrowalk.control.rotations import rotation_log
+from hydrowalk.control.rotations import matmul3, matmul3_nt, rotation_log3
 from hydrowalk.control.sensors import SensorLayout
-from hydrowalk.control.skeleton import Skeleton, clamp
+from hydrowalk.control.skeleton import Skeleton, q_to_rotations_kernel, torque_to_generalized_kernel
 from hydrowalk.registry import REGISTRY
 
 SWING_LEG_TARGET_SIZE = 9
@@ -90,11 +91,9 @@ class PdTrackingSystem(LeafSystem):
         self._root_kp, self._root_kd, self._root_scale = root.kp * s, root.kd * s, np.asarray(root.scale, float)
         self._hips = np.array([sk.j("l_hip"), sk.j("r_hip")], dtype=int)
         self._knees = np.array([sk.j("l_knee"), sk.j("r_knee")], dtype=int)
-        # incidence[j, k] = 1 when DOF k belongs to joint j.
-        self._incidence = np.zeros((sk.n_joints, sk.n_dofs))
-        self._incidence[sk.dof_joint, np.arange(sk.n_dofs)] = 1.0
         self._hip_dofs = np.array([np.flatnonzero(sk.dof_joint == h) for h in self._hips])
         self._knee_dofs = np.array([np.flatnonzero(sk.dof_joint == k) for k in self._knees])
+        self._no_swing = np.zeros(SWING_LEG_TARGET_SIZE)
         self._sl = SensorLayout(sk.n_bodies)
         self._tl = JointTargetLayout(sk.n_dofs, sk.n_joints)
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
@@ -110,64 +109,143 @@ class PdTrackingSystem(LeafSystem):
 
     def joint_torques(self, sensors: np.ndarray, gait_phase: np.ndarray, targets: np.ndarray, swing: np.ndarray | None) -> np.ndarray:
         """World-frame joint torques (14, 3) including the root make-up at the hips."""
-        sk, L = self.skeleton, self._tl
-        sv = self._sl.unpack(sensors)
-        stance = round(gait_phase[0])
-        q_d = targets[L.q].copy()
-        v_d = targets[L.v].copy()
-        character = targets[L.character].copy()
-        if swing is not None and swing[0] > 0.5:
-            hip, knee = self._hip_dofs[1 - stance], self._knee_dofs[1 - stance]
-            q_d[hip], q_d[knee] = swing[1:4], swing[4]
-            v_d[hip], v_d[knee] = swing[5:8], swing[8]
-            character[self._hips[1 - stance]] = 0.0
-            character[self._knees[1 - stance]] = 0.0
-        R, w = sv.R, sv.w
-        R_P, R_C = R[sk.parent], R[sk.child]
-        R_D = R_P @ sk.q_to_rotations(q_d)
-        err = rotation_log(R_D @ np.transpose(R_C, (0, 2, 1)))
-        axes = sk.dof_axes_world(R)
-        w_rel_d = self._incidence @ (axes * v_d[:, None])
-        w_ref = np.where(character[:, None] > 0.5, 0.0, w[sk.parent] + w_rel_d)
-        tau_world = self._kp[:, None] * err - self._kd[:, None] * (w[sk.child] - w_ref)
-        tau_child = np.einsum("jba,jb->ja", R_C, tau_world) * self._scale
-        tau = np.einsum("jab,jb->ja", R_C, tau_child) * (targets[L.strength] * targets[L.active])[:, None]
-        # Root: the torque the pelvis should feel, made up by the two hips.
-        pelvis = sk.root_body
-        R_pel = R[pelvis]
-        R_root = targets[L.root].reshape(3, 3)
-        e_root = rotation_log((R_root @ R_pel.T)[None])[0]
-        t_root = R_pel @ (self._root_scale * (R_pel.T @ (self._root_kp * e_root - self._root_kd * w[pelvis])))
-        forces = sv.foot_force
-        total = forces[0] + forces[1]
-        stance_hip, swing_hip = self._hips[stance], self._hips[1 - stance]
-        tau[stance_hip] = 0.0
-        if total > self._cfg.min_contact_force:
-            ratio = clamp(forces[stance] / total, 0.0, 1.0)
-            makeup = -tau[sk.root_children].sum(axis=0) - t_root
-            tau[stance_hip] = ratio * makeup
-            tau[swing_hip] = tau[swing_hip] + (1.0 - ratio) * makeup
-        if self._cfg.yaw_grip > 0 or self._cfg.yaw_grip_flat > 0:
-            # Vertical torque reaches the sole through the stance leg (knee and ankle axes are
-            # horizontal): bound it to what the sole's friction can hold.
-            axis = np.array([0.0, 0.0, 1.0])
-            twist = float(tau[stance_hip] @ axis)
-            load = max(float(forces[stance]), 0.0)
-            heel, front = sv.heel_toe_force[2 * stance], sv.heel_toe_force[2 * stance + 1]
-            flat = min(heel, front) > self._cfg.grip_share * load
-            grip = self._cfg.yaw_grip_flat if flat else self._cfg.yaw_grip
-            bound = grip * load
-            if grip > 0 and abs(twist) > bound:
-                tau[stance_hip] = tau[stance_hip] - (twist - np.sign(twist) * bound) * axis
+        return self._joint_torques(self._sl.unpack(sensors), round(float(gait_phase[0])), targets, swing)
+
+    def _joint_torques(self, sv, stance: int, targets: np.ndarray, swing: np.ndarray | None) -> np.ndarray:
+        sk, cfg = self.skeleton, self._cfg
+        tau = np.empty((sk.n_joints, 3))
+        pd_joint_torques(
+            sv.R, sv.w, sv.foot_force, sv.heel_toe_force, targets, self._no_swing if swing is None else swing, stance,
+            sk.parent, sk.child, sk.joint_code, sk.dof_offset, sk.R_PF, sk.joint_axis, sk.dof_joint, sk.dof_body, sk.dof_axis,
+            self._kp, self._kd, self._scale, self._root_kp, self._root_kd, self._root_scale, sk.root_body, sk.root_children,
+            self._hips, self._hip_dofs, self._knees, self._knee_dofs,
+            cfg.min_contact_force, cfg.yaw_grip, cfg.yaw_grip_flat, cfg.grip_share, tau,
+        )  # fmt: skip
         return tau
 
     def _calc(self, context: Context, output: BasicVector) -> None:
         swing = self._swing.Eval(context) if self._swing.HasValue(context) else None
-        tau = self.joint_torques(self._sensors.Eval(context), self._phase.Eval(context), self._targets.Eval(context), swing)
+        sv = self._sl.unpack(self._sensors.Eval(context))
+        tau = self._joint_torques(sv, round(float(self._phase.Eval(context)[0])), self._targets.Eval(context), swing)
         sk = self.skeleton
         out = np.zeros(sk.nv)
-        out[6:] = sk.torque_to_generalized(self._sl.unpack(self._sensors.Eval(context)).R, tau)
+        torque_to_generalized_kernel(sv.R, tau, sk.dof_body, sk.dof_axis, sk.dof_joint, out[6:])
         output.SetFromVector(out)
+
+
+@njit
+def pd_joint_torques(
+    R: np.ndarray,
+    w: np.ndarray,
+    foot_force: np.ndarray,
+    heel_toe_force: np.ndarray,
+    targets: np.ndarray,
+    swing: np.ndarray,
+    stance: int,
+    parent: np.ndarray,
+    child: np.ndarray,
+    code: np.ndarray,
+    offset: np.ndarray,
+    R_PF: np.ndarray,
+    joint_axis: np.ndarray,
+    dof_joint: np.ndarray,
+    dof_body: np.ndarray,
+    dof_axis: np.ndarray,
+    kp: np.ndarray,
+    kd: np.ndarray,
+    scale: np.ndarray,
+    root_kp: float,
+    root_kd: float,
+    root_scale: np.ndarray,
+    pelvis: int,
+    root_children: np.ndarray,
+    hips: np.ndarray,
+    hip_dofs: np.ndarray,
+    knees: np.ndarray,
+    knee_dofs: np.ndarray,
+    min_contact_force: float,
+    yaw_grip: float,
+    yaw_grip_flat: float,
+    grip_share: float,
+    tau: np.ndarray,
+) -> None:
+    """``tau`` (n_joints, 3): the PD torques of ``PdTrackingSystem`` (module docstring) in world."""
+    n_joints, n_dofs = parent.shape[0], dof_joint.shape[0]
+    o_char, o_strength, o_active, o_root = 2 * n_dofs, 2 * n_dofs + n_joints, 2 * n_dofs + 2 * n_joints, 2 * n_dofs + 3 * n_joints
+    q_d = targets[:n_dofs].copy()
+    v_d = targets[n_dofs : 2 * n_dofs].copy()
+    character = targets[o_char : o_char + n_joints].copy()
+    if swing[0] > 0.5:
+        side = 1 - stance
+        for a in range(3):
+            q_d[hip_dofs[side, a]] = swing[1 + a]
+            v_d[hip_dofs[side, a]] = swing[5 + a]
+        q_d[knee_dofs[side, 0]] = swing[4]
+        v_d[knee_dofs[side, 0]] = swing[8]
+        character[hips[side]] = 0.0
+        character[knees[side]] = 0.0
+    R_rel = np.empty((n_joints, 3, 3))
+    q_to_rotations_kernel(q_d, code, offset, R_PF, joint_axis, R_rel)
+    # Desired relative angular velocity of each joint: sum over its DOFs of (world axis) x v_d.
+    w_rel_d = np.zeros((n_joints, 3))
+    for k in range(n_dofs):
+        b, j = dof_body[k], dof_joint[k]
+        for a in range(3):
+            axis = R[b, a, 0] * dof_axis[k, 0] + R[b, a, 1] * dof_axis[k, 1] + R[b, a, 2] * dof_axis[k, 2]
+            w_rel_d[j, a] += axis * v_d[k]
+    R_D = np.empty((3, 3))
+    E = np.empty((3, 3))
+    err = np.empty(3)
+    t_world = np.empty(3)
+    t_child = np.empty(3)
+    for j in range(n_joints):
+        P, C = parent[j], child[j]
+        matmul3(R[P], R_rel[j], R_D)
+        matmul3_nt(R_D, R[C], E)
+        rotation_log3(E, err)
+        for a in range(3):
+            w_ref = 0.0 if character[j] > 0.5 else w[P, a] + w_rel_d[j, a]
+            t_world[a] = kp[j] * err[a] - kd[j] * (w[C, a] - w_ref)
+        for a in range(3):
+            t_child[a] = (R[C, 0, a] * t_world[0] + R[C, 1, a] * t_world[1] + R[C, 2, a] * t_world[2]) * scale[j, a]
+        gain = targets[o_strength + j] * targets[o_active + j]
+        for a in range(3):
+            tau[j, a] = (R[C, a, 0] * t_child[0] + R[C, a, 1] * t_child[1] + R[C, a, 2] * t_child[2]) * gain
+    # Root: the torque the pelvis should feel, made up by the two hips.
+    R_pel = R[pelvis]
+    R_root = targets[o_root : o_root + 9].reshape(3, 3)
+    matmul3_nt(R_root, R_pel, E)
+    e_root = np.empty(3)
+    rotation_log3(E, e_root)
+    for a in range(3):
+        t_world[a] = root_kp * e_root[a] - root_kd * w[pelvis, a]
+    for a in range(3):
+        t_child[a] = root_scale[a] * (R_pel[0, a] * t_world[0] + R_pel[1, a] * t_world[1] + R_pel[2, a] * t_world[2])
+    t_root = np.empty(3)
+    for a in range(3):
+        t_root[a] = R_pel[a, 0] * t_child[0] + R_pel[a, 1] * t_child[1] + R_pel[a, 2] * t_child[2]
+    total = foot_force[0] + foot_force[1]
+    stance_hip, swing_hip = hips[stance], hips[1 - stance]
+    tau[stance_hip] = 0.0
+    if total > min_contact_force:
+        ratio = min(max(foot_force[stance] / total, 0.0), 1.0)
+        for a in range(3):
+            acc = 0.0
+            for j in root_children:
+                acc += tau[j, a]
+            makeup = -acc - t_root[a]
+            tau[stance_hip, a] = ratio * makeup
+            tau[swing_hip, a] = tau[swing_hip, a] + (1.0 - ratio) * makeup
+    if yaw_grip > 0 or yaw_grip_flat > 0:
+        # Vertical torque reaches the sole through the stance leg (knee and ankle axes are
+        # horizontal): bound it to what the sole's friction can hold.
+        twist = tau[stance_hip, 2]
+        load = max(foot_force[stance], 0.0)
+        heel, front = heel_toe_force[2 * stance], heel_toe_force[2 * stance + 1]
+        grip = yaw_grip_flat if min(heel, front) > grip_share * load else yaw_grip
+        bound = grip * load
+        if grip > 0 and abs(twist) > bound:
+            tau[stance_hip, 2] = tau[stance_hip, 2] - (twist - np.sign(twist) * bound)
 
 
 def make_pd_tracking(config: PdTracking, ctx: BuildContext) -> PdTrackingSystem:

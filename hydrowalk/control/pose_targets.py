@@ -17,16 +17,18 @@ that keeps the walk straight.
 """
 
 import dataclasses
+import math
 
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, LeafSystem
 
+from hydrowalk._jit import njit
 from hydrowalk.build_context import BuildContext
 from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
-from hydrowalk.control.reference import ROLES, CompiledReference, mirror_rotations, role_joint, scenario_reference
-from hydrowalk.control.reference_set import compose_role_rotations
+from hydrowalk.control.reference import ROLES, CompiledReference, role_joint, scenario_reference
+from hydrowalk.control.rotations import matmul3, matmul3_tn
 from hydrowalk.control.sensors import SensorLayout
-from hydrowalk.control.skeleton import Skeleton, clamp, heading_of, yaw_matrix
+from hydrowalk.control.skeleton import Skeleton, clamp, rotations_to_q_kernel, yaw_matrix
 from hydrowalk.registry import REGISTRY
 
 
@@ -58,13 +60,17 @@ def stance_frame(sv, skeleton: Skeleton, stance: int) -> tuple[np.ndarray, np.nd
     right stance their coronal components are negated, so that left-stance reference
     data apply unchanged (the mirror image of the right-stance situation).
     """
-    yaw = heading_of(sv.R[skeleton.root_body])
-    Rh = yaw_matrix(yaw)
-    foot = skeleton.foot_bodies[stance]
-    d = Rh.T @ (sv.com - sv.p[foot])
-    v = Rh.T @ sv.com_velocity
+    R = sv.R[skeleton.root_body]
+    yaw = math.atan2(R[1, 0], R[0, 0])
+    c, s = math.cos(yaw), math.sin(yaw)
+    foot = sv.p[skeleton.foot_bodies[stance]].tolist()
+    com, vel = sv.com.tolist(), sv.com_velocity.tolist()
+    dx, dy, dz = com[0] - foot[0], com[1] - foot[1], com[2] - foot[2]
     sign = 1.0 if stance == 0 else -1.0
-    return Rh, np.array([d[0], sign * d[1], d[2]]), np.array([v[0], sign * v[1], v[2]]), yaw
+    # Rh^T x with Rh = Rz(yaw), written out (Rh^T x = [c x0 + s x1, -s x0 + c x1, x2]).
+    d = np.array([c * dx + s * dy, sign * (-s * dx + c * dy), dz])
+    v = np.array([c * vel[0] + s * vel[1], sign * (-s * vel[0] + c * vel[1]), vel[2]])
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]), d, v, yaw
 
 
 @dataclasses.dataclass
@@ -106,6 +112,8 @@ class PoseTargetsSystem(LeafSystem):
         self._roles = np.array([ROLES.index(r) for r in ROLES[1:]], dtype=int)
         self._role_joint = np.array([[sk.j(role_joint(r, s)) for r in ROLES[1:]] for s in (0, 1)], dtype=int)
         self._stance_hip = np.array([sk.j("l_hip"), sk.j("r_hip")], dtype=int)
+        self._frame = reference.frame.astype(np.int64)
+        self._R_heading = yaw_matrix(self._heading)
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
         self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
         self._angles = self.DeclareVectorInputPort("reference_angles", max(reference.n_components, 1))
@@ -119,38 +127,78 @@ class PoseTargetsSystem(LeafSystem):
     def evaluate(self, sensors: np.ndarray, gait_phase: np.ndarray, angles: np.ndarray | None = None) -> np.ndarray:
         sk, ref, L = self.skeleton, self.reference, self.layout
         sv = self._sl.unpack(sensors)
-        stance = round(gait_phase[0])
+        stance = round(float(gait_phase[0]))
         phi = clamp(gait_phase[1], 0.0, 1.0)
         Rh, d, v, _ = stance_frame(sv, sk, stance)
-        R_roles = ref.role_rotations(phi, d[:2], v[:2]) if angles is None else compose_role_rotations(ref, angles)
-        strength_roles = ref.strengths(phi)
-        if stance == 1:
-            R_roles = mirror_rotations(R_roles)
-        joints = self._role_joint[stance]
-        # Per joint (in joint order): its role's rotation, frame flag and strength.
-        R_target = np.empty((sk.n_joints, 3, 3))
-        R_target[joints] = R_roles[self._roles]
-        character = np.zeros(sk.n_joints)
-        character[joints] = ref.frame[self._roles]
-        strength = np.ones(sk.n_joints)
-        strength[joints] = strength_roles[self._roles]
-        R_parent = sv.R[sk.parent]
-        R_char_rel = np.transpose(R_parent, (0, 2, 1)) @ (Rh[None] @ R_target)
-        R_rel = np.where(character[:, None, None] > 0.5, R_char_rel, R_target)
-        q = sk.clamp_q(sk.rotations_to_q(R_rel))
-        active = np.ones(sk.n_joints)
-        active[self._stance_hip[stance]] = 0.0
+        R_roles = ref.compose(ref.component_angles(phi, d[:2], v[:2]) if angles is None else angles)
         out = np.zeros(L.size)
-        out[L.q] = q
-        out[L.character] = character
-        out[L.strength] = strength
-        out[L.active] = active
-        out[L.root] = (yaw_matrix(self._heading) @ R_roles[0]).ravel()
+        pose_targets_kernel(
+            R_roles, ref.strengths(phi), stance, Rh, sv.R, self._role_joint[stance], self._frame, self._stance_hip[stance],
+            self._R_heading, sk.parent, sk.joint_code, sk.dof_offset, sk.R_PF, sk.joint_axis, sk.lower, sk.upper, out,
+        )  # fmt: skip
         return out
 
     def _calc(self, context: Context, output: BasicVector) -> None:
         angles = self._angles.Eval(context) if self._angles.HasValue(context) else None
         output.SetFromVector(self.evaluate(self._sensors.Eval(context), self._phase.Eval(context), angles))
+
+
+@njit
+def pose_targets_kernel(
+    R_roles: np.ndarray,
+    strength_roles: np.ndarray,
+    stance: int,
+    Rh: np.ndarray,
+    R: np.ndarray,
+    role_joint: np.ndarray,
+    frame: np.ndarray,
+    stance_hip: int,
+    R_heading: np.ndarray,
+    parent: np.ndarray,
+    code: np.ndarray,
+    offset: np.ndarray,
+    R_PF: np.ndarray,
+    axis: np.ndarray,
+    lower: np.ndarray,
+    upper: np.ndarray,
+    out: np.ndarray,
+) -> None:
+    """Fill ``out`` (``JointTargetLayout``, target velocities left 0) from the left-stance role
+    rotations (n_roles, 3, 3), role strengths, heading rotation Rh and body rotations R.
+
+    Role r > 0 drives joint ``role_joint[r - 1]``; for right stance its rotation is mirrored
+    (M R M, M = diag(1, -1, 1): a sign flip of four entries). Character-frame targets become
+    R_P^T Rh R_target relative to the parent's current rotation; q is clamped to the limits.
+    """
+    n_joints, n_dofs = role_joint.shape[0], lower.shape[0]
+    o_char, o_strength, o_active, o_root = 2 * n_dofs, 2 * n_dofs + n_joints, 2 * n_dofs + 2 * n_joints, 2 * n_dofs + 3 * n_joints
+    R_rel = np.empty((n_joints, 3, 3))
+    target = np.empty((3, 3))
+    tmp = np.empty((3, 3))
+    for r in range(1, n_joints + 1):
+        j = role_joint[r - 1]
+        target[:, :] = R_roles[r]
+        if stance == 1:
+            target[0, 1], target[1, 0], target[1, 2], target[2, 1] = -target[0, 1], -target[1, 0], -target[1, 2], -target[2, 1]
+        if frame[r] == 1:
+            matmul3(Rh, target, tmp)
+            matmul3_tn(R[parent[j]], tmp, R_rel[j])
+        else:
+            R_rel[j] = target
+        out[o_char + j] = float(frame[r])
+        out[o_strength + j] = strength_roles[r]
+        out[o_active + j] = 0.0 if j == stance_hip else 1.0
+    q = out[:n_dofs]
+    rotations_to_q_kernel(R_rel, code, offset, R_PF, axis, q)
+    for k in range(n_dofs):
+        q[k] = min(max(q[k], lower[k]), upper[k])
+    target[:, :] = R_roles[0]
+    if stance == 1:
+        target[0, 1], target[1, 0], target[1, 2], target[2, 1] = -target[0, 1], -target[1, 0], -target[1, 2], -target[2, 1]
+    matmul3(R_heading, target, tmp)
+    for a in range(3):
+        for b in range(3):
+            out[o_root + 3 * a + b] = tmp[a, b]
 
 
 def make_pose_targets(config: PoseTargets, ctx: BuildContext) -> PoseTargetsSystem:

@@ -26,7 +26,9 @@ x forward, y left, z up):
 
 ``CompiledReference`` flattens a file into padded numpy arrays so evaluation at a
 phase is vectorized, and so a combiner or optimizer can blend or perturb knot values
-(``knot_values``) without touching the structure.
+(``knot_values``) without touching the structure. ``ReferenceStack`` stacks several
+references of one structure (the combiner's grid) so a weighted blend of all of them
+is one compiled call; scalar-phase evaluation runs in numba kernels.
 """
 
 import dataclasses
@@ -35,6 +37,8 @@ from pathlib import Path
 
 import numpy as np
 
+from hydrowalk._jit import njit
+from hydrowalk.control.rotations import axis_angle_to_matrix3, matmul3
 from hydrowalk.errors import ConfigError
 from hydrowalk.yaml_io import load_typed_file
 
@@ -309,6 +313,10 @@ class KnotTable:
         """Values of every curve at ``t`` (scalar or (n,)): Cartwheel-3d's Catmull-Rom."""
         if len(self.rows) == 0:
             return np.zeros(0)
+        if isinstance(t, (float, int)):
+            out = np.empty(len(self.rows))
+            catmull_rom_rows(self.x, self.coef, self.x0, self.inv_span, float(t), out)
+            return out
         seg, s = self._segment(t)
         c = self.coef[self.rows, seg]
         return c[:, 0] + s * (c[:, 1] + s * (c[:, 2] + s * c[:, 3]))
@@ -317,9 +325,50 @@ class KnotTable:
         """Piecewise-linear values of every curve at ``t``, held outside the knots."""
         if len(self.rows) == 0:
             return np.zeros(0)
+        if isinstance(t, (float, int)):
+            out = np.empty(len(self.rows))
+            linear_rows(self.x, self.lin, self.x0, self.inv_span, float(t), out)
+            return out
         seg, s = self._segment(t)
         c = self.lin[self.rows, seg]
         return c[:, 0] + s * c[:, 1]
+
+
+@njit
+def _segment_of(x: np.ndarray, x0: np.ndarray, inv_span: np.ndarray, i: int, t: float) -> tuple[int, float]:
+    """Segment of curve ``i`` holding ``t`` (the count of its knots <= t) and the parameter s in it."""
+    seg = 0
+    for k in range(x.shape[1]):
+        if x[i, k] <= t:
+            seg += 1
+    return seg, (t - x0[i, seg]) * inv_span[i, seg]
+
+
+@njit
+def catmull_rom_row(x: np.ndarray, coef: np.ndarray, x0: np.ndarray, inv_span: np.ndarray, i: int, t: float) -> float:
+    """``KnotTable.catmull_rom`` of curve ``i`` at scalar ``t`` (the table's arrays passed in)."""
+    seg, s = _segment_of(x, x0, inv_span, i, t)
+    c = coef[i, seg]
+    return c[0] + s * (c[1] + s * (c[2] + s * c[3]))
+
+
+@njit
+def linear_row(x: np.ndarray, lin: np.ndarray, x0: np.ndarray, inv_span: np.ndarray, i: int, t: float) -> float:
+    """``KnotTable.linear`` of curve ``i`` at scalar ``t``."""
+    seg, s = _segment_of(x, x0, inv_span, i, t)
+    return lin[i, seg, 0] + s * lin[i, seg, 1]
+
+
+@njit
+def catmull_rom_rows(x: np.ndarray, coef: np.ndarray, x0: np.ndarray, inv_span: np.ndarray, t: float, out: np.ndarray) -> None:
+    for i in range(x.shape[0]):
+        out[i] = catmull_rom_row(x, coef, x0, inv_span, i, t)
+
+
+@njit
+def linear_rows(x: np.ndarray, lin: np.ndarray, x0: np.ndarray, inv_span: np.ndarray, t: float, out: np.ndarray) -> None:
+    for i in range(x.shape[0]):
+        out[i] = linear_row(x, lin, x0, inv_span, i, t)
 
 
 def catmull_rom(knots: list[list[float]] | np.ndarray, t: float) -> float:
@@ -337,7 +386,11 @@ def mirror_rotations(R: np.ndarray) -> np.ndarray:
 
 
 class CompiledReference:
-    """A reference controller as flat arrays: evaluate all roles at a phase at once."""
+    """A reference controller as flat arrays: evaluate all roles at a phase at once.
+
+    The arrays are fixed at construction (the compiled evaluation keeps its own stack of
+    them): to change knot values, compile a new one from the modified ``ReferenceController``.
+    """
 
     def __init__(self, ref: ReferenceController) -> None:
         from hydrowalk.control.skeleton import axis_angle_to_matrix  # noqa: F401  (import check)
@@ -383,31 +436,147 @@ class CompiledReference:
         self.swing_height = KnotTable([np.asarray(ref.swing_foot.height, float)])
         self.swing_horizontal = KnotTable([np.asarray(ref.swing_foot.horizontal, float)])
 
+        self._stack = ReferenceStack([self])
+        self._one = np.ones(1)
+
     def component_angles(self, phi: float, d: np.ndarray, v: np.ndarray) -> np.ndarray:
         """Angle of every component at phase ``phi`` with left-stance d, v (sagittal, coronal)."""
-        base = self.knots.catmull_rom(phi) * self.v_scale.linear(v[0])
+        return self._stack.blend_angles(self._one, phi, d, v)
+
+    def component_angles_numpy(self, phi: float, d: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """``component_angles`` in batched numpy (the reference of the kernel, for tests)."""
+        base = self.knots.catmull_rom(np.array(phi)) * self.v_scale.linear(np.array(v[0]))
         dd = np.minimum(np.maximum(d[self.fb_axis], self.fb_lim[:, 0]), self.fb_lim[:, 1])
         vv = np.minimum(np.maximum(v[self.fb_axis], self.fb_lim[:, 2]), self.fb_lim[:, 3])
         return base + self.fb[:, 0] * dd + self.fb[:, 1] * vv
 
     def role_rotations(self, phi: float, d: np.ndarray, v: np.ndarray) -> np.ndarray:
         """(n_roles, 3, 3) target rotations of every role, written for left stance."""
-        from hydrowalk.control.skeleton import axis_angle_to_matrix
+        return self.compose(self.component_angles(phi, d, v))
 
-        angles = self.component_angles(phi, d, v)
-        Rc = axis_angle_to_matrix(self.axes * angles[:, None]) if self.n_components else np.zeros((0, 3, 3))
-        Rc = np.concatenate([Rc, np.eye(3)[None]], axis=0)  # index -1 -> identity
-        R = np.broadcast_to(np.eye(3), (len(ROLES), 3, 3)).copy()
-        for k in range(self.comp_slot.shape[1]):
-            R = Rc[self.comp_slot[:, k]] @ R
-        return R
+    def compose(self, angles: np.ndarray) -> np.ndarray:
+        """(n_roles, 3, 3) role rotations from component ``angles``: R = R_n ... R_1 per role."""
+        out = np.empty((len(ROLES), 3, 3))
+        compose_roles(self.axes, np.ascontiguousarray(angles, dtype=float), self.comp_slot, out)
+        return out
 
     def strengths(self, phi: float) -> np.ndarray:
         return self.strength.catmull_rom(phi)
 
     def knot_values(self) -> np.ndarray:
         """All component knot values, flattened in file order (for blending or optimizing)."""
-        return np.concatenate([self.knots.y[i, : self.knots.count[i]] for i in range(self.n_components)]) if self.n_components else np.zeros(0)
+        return (
+            np.concatenate([self.knots.y[i, : self.knots.count[i]] for i in range(self.n_components)]) if self.n_components else np.zeros(0)
+        )
+
+
+class ReferenceStack:
+    """Several compiled references of one structure (a combiner's grid) as one set of padded arrays.
+
+    Row ``k * n_components + c`` of ``knots`` / ``v_scale`` is component c of reference k;
+    rows 2k, 2k + 1 of ``swing`` are reference k's swing-foot height and horizontal curves.
+    A weighted blend of all references is then one kernel call.
+    """
+
+    def __init__(self, refs: list["CompiledReference"]) -> None:
+        n = refs[0].n_components
+        self.n_refs, self.n_components = len(refs), n
+
+        def curves(table: KnotTable) -> list[np.ndarray]:
+            return [np.column_stack([table.x[i, : table.count[i]], table.y[i, : table.count[i]]]) for i in range(len(table.count))]
+
+        self.knots = KnotTable([c for r in refs for c in curves(r.knots)])
+        self.v_scale = KnotTable([c for r in refs for c in curves(r.v_scale)])
+        self.swing = KnotTable([c for r in refs for c in curves(r.swing_height) + curves(r.swing_horizontal)])
+        self.fb = np.ascontiguousarray(np.concatenate([r.fb for r in refs]).reshape(-1, 2))
+        self.fb_axis = np.concatenate([r.fb_axis for r in refs]).astype(np.int64)
+        self.fb_lim = np.ascontiguousarray(np.concatenate([r.fb_lim for r in refs]).reshape(-1, 4))
+
+    def blend_angles(self, weights: np.ndarray, phi: float, d: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """sum_k w_k (component angles of reference k at ``phi`` with left-stance d, v)."""
+        out = np.zeros(self.n_components)
+        k, vs = self.knots, self.v_scale
+        blend_component_angles(
+            weights, float(phi), float(d[0]), float(d[1]), float(v[0]), float(v[1]),
+            k.x, k.coef, k.x0, k.inv_span, vs.x, vs.lin, vs.x0, vs.inv_span, self.fb, self.fb_axis, self.fb_lim, out,
+        )  # fmt: skip
+        return out
+
+    def blend_swing(self, weights: np.ndarray, phi0: float, phi1: float) -> np.ndarray:
+        """sum_k w_k [h_k(phi0), s_k(phi0), h_k(phi1), s_k(phi1)] (swing height h, horizontal fraction s)."""
+        out = np.zeros(4)
+        t = self.swing
+        blend_swing_curves(weights, float(phi0), float(phi1), t.x, t.coef, t.x0, t.inv_span, out)
+        return out
+
+
+@njit
+def blend_component_angles(
+    weights: np.ndarray,
+    phi: float,
+    d0: float,
+    d1: float,
+    v0: float,
+    v1: float,
+    kx: np.ndarray,
+    kcoef: np.ndarray,
+    kx0: np.ndarray,
+    kinv: np.ndarray,
+    vx: np.ndarray,
+    vlin: np.ndarray,
+    vx0: np.ndarray,
+    vinv: np.ndarray,
+    fb: np.ndarray,
+    fb_axis: np.ndarray,
+    fb_lim: np.ndarray,
+    out: np.ndarray,
+) -> None:
+    """``out`` += sum over references k with w_k > 0 of w_k (base angle x v-scale + cd d + cv v), per component."""
+    n = out.shape[0]
+    for k in range(weights.shape[0]):
+        if not weights[k] > 0.0:
+            continue
+        for c in range(n):
+            i = k * n + c
+            base = catmull_rom_row(kx, kcoef, kx0, kinv, i, phi) * linear_row(vx, vlin, vx0, vinv, i, v0)
+            d = d0 if fb_axis[i] == 0 else d1
+            v = v0 if fb_axis[i] == 0 else v1
+            dd = min(max(d, fb_lim[i, 0]), fb_lim[i, 1])
+            vv = min(max(v, fb_lim[i, 2]), fb_lim[i, 3])
+            out[c] += weights[k] * (base + fb[i, 0] * dd + fb[i, 1] * vv)
+
+
+@njit
+def blend_swing_curves(
+    weights: np.ndarray, phi0: float, phi1: float, x: np.ndarray, coef: np.ndarray, x0: np.ndarray, inv_span: np.ndarray, out: np.ndarray
+) -> None:
+    for k in range(weights.shape[0]):
+        if not weights[k] > 0.0:
+            continue
+        w = weights[k]
+        out[0] += w * catmull_rom_row(x, coef, x0, inv_span, 2 * k, phi0)
+        out[1] += w * catmull_rom_row(x, coef, x0, inv_span, 2 * k + 1, phi0)
+        out[2] += w * catmull_rom_row(x, coef, x0, inv_span, 2 * k, phi1)
+        out[3] += w * catmull_rom_row(x, coef, x0, inv_span, 2 * k + 1, phi1)
+
+
+@njit
+def compose_roles(axes: np.ndarray, angles: np.ndarray, comp_slot: np.ndarray, out: np.ndarray) -> None:
+    """``out`` (n_roles, 3, 3): per role the product R_n ... R_1 of its components' rotations
+    (``comp_slot[role, k]`` = k-th component, -1 = none), each about ``axes[c]`` by ``angles[c]``."""
+    Rc = np.empty((max(axes.shape[0], 1), 3, 3))
+    for c in range(axes.shape[0]):
+        axis_angle_to_matrix3(axes[c, 0] * angles[c], axes[c, 1] * angles[c], axes[c, 2] * angles[c], Rc[c])
+    tmp = np.empty((3, 3))
+    for r in range(comp_slot.shape[0]):
+        R = out[r]
+        R[:, :] = 0.0
+        R[0, 0] = R[1, 1] = R[2, 2] = 1.0
+        for k in range(comp_slot.shape[1]):
+            c = comp_slot[r, k]
+            if c >= 0:
+                matmul3(Rc[c], R, tmp)
+                R[:, :] = tmp
 
 
 def scenario_reference_path(ctx, index: int = 0, override: str = "") -> Path:
@@ -419,7 +588,9 @@ def scenario_reference_path(ctx, index: int = 0, override: str = "") -> Path:
         return resolve_resource(override, "controllers", relative_to=source)
     names = list(getattr(ctx.scenario, "controllers", []) or [])
     if len(names) <= index:
-        raise ConfigError(f"{ctx.source}: blocks.{ctx.slot}: needs a reference controller; list one under 'controllers:' (e.g. bip_walk_simbicon)")
+        raise ConfigError(
+            f"{ctx.source}: blocks.{ctx.slot}: needs a reference controller; list one under 'controllers:' (e.g. bip_walk_simbicon)"
+        )
     return resolve_resource(names[index], "controllers", relative_to=source)
 
 

@@ -30,7 +30,7 @@ from hydrowalk.build_context import BuildContext
 from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
 from hydrowalk.control.immersed_ipm import SWING_FOOT_REFERENCE_SIZE
 from hydrowalk.control.pose_targets import stance_frame
-from hydrowalk.control.reference import CompiledReference, scenario_reference
+from hydrowalk.control.reference import CompiledReference, ReferenceStack, scenario_reference
 from hydrowalk.control.reference_set import ReferenceGrid, find_variant_files, grid_weights, load_grid
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import Skeleton, clamp
@@ -76,6 +76,7 @@ class BlendedReferenceSystem(LeafSystem):
         self.grid = grid
         self._flat = [c for row in grid.compiled for c in row]
         self._n = len(self._flat)
+        self._stack = ReferenceStack(self._flat)
         self._T = standard.step_time
         self._sl = SensorLayout(sk.n_bodies)
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
@@ -111,24 +112,14 @@ class BlendedReferenceSystem(LeafSystem):
 
     def blend_angles(self, weights: np.ndarray, sensors: np.ndarray, gait_phase: np.ndarray) -> np.ndarray:
         sv = self._sl.unpack(sensors)
-        stance = round(gait_phase[0])
+        stance = round(float(gait_phase[0]))
         phi = clamp(gait_phase[1], 0.0, 1.0)
         _, d, v, _ = stance_frame(sv, self.skeleton, stance)
-        out = np.zeros(self.standard.n_components)
-        for k in np.flatnonzero(weights > 0.0):
-            out += weights[k] * self._flat[k].component_angles(phi, d[:2], v[:2])
-        return out
+        return self._stack.blend_angles(weights, phi, d, v)
 
     def blend_swing(self, weights: np.ndarray, gait_phase: np.ndarray) -> np.ndarray:
         phi = clamp(gait_phase[1], 0.0, 1.0)
-        phis = np.array([phi, min(phi + 1e-3 / self._T, 1.0)])
-        out = np.zeros(SWING_FOOT_REFERENCE_SIZE)
-        for k in np.flatnonzero(weights > 0.0):
-            ref = self._flat[k]
-            h = ref.swing_height.catmull_rom(phis[0])[0], ref.swing_height.catmull_rom(phis[1])[0]
-            s = ref.swing_horizontal.catmull_rom(phis[0])[0], ref.swing_horizontal.catmull_rom(phis[1])[0]
-            out += weights[k] * np.array([h[0], s[0], h[1], s[1]])
-        return out
+        return self._stack.blend_swing(weights, phi, min(phi + 1e-3 / self._T, 1.0))
 
     def _calc_angles(self, context: Context, output: BasicVector) -> None:
         w = self.current_weights(context)

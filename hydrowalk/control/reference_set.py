@@ -174,12 +174,4 @@ def grid_weights(speed: float, height: float, speeds: np.ndarray, heights: np.nd
 def compose_role_rotations(ref: CompiledReference, angles: np.ndarray) -> np.ndarray:
     """(n_roles, 3, 3) left-stance role rotations from component ``angles`` (the composition of
     ``CompiledReference.role_rotations``, with the angles given instead of evaluated)."""
-    from hydrowalk.control.reference import ROLES
-    from hydrowalk.control.skeleton import axis_angle_to_matrix
-
-    Rc = axis_angle_to_matrix(ref.axes * angles[:, None]) if ref.n_components else np.zeros((0, 3, 3))
-    Rc = np.concatenate([Rc, np.eye(3)[None]], axis=0)
-    R = np.broadcast_to(np.eye(3), (len(ROLES), 3, 3)).copy()
-    for k in range(ref.comp_slot.shape[1]):
-        R = Rc[ref.comp_slot[:, k]] @ R
-    return R
+    return ref.compose(angles)

@@ -28,6 +28,7 @@ from pydrake.multibody.plant import ContactResults
 from pydrake.multibody.tree import BodyIndex
 from pydrake.systems.framework import BasicVector, Context, LeafSystem
 
+from hydrowalk._jit import njit
 from hydrowalk.build_context import BuildContext
 from hydrowalk.control.skeleton import Skeleton
 from hydrowalk.registry import REGISTRY
@@ -60,14 +61,14 @@ class SensorLayout:
     def unpack(self, x: np.ndarray) -> "SensorView":
         n = self.n
         return SensorView(
-            R=x[self.rotations].reshape(n, 3, 3),
-            p=x[self.positions].reshape(n, 3),
-            w=x[self.angular_velocities].reshape(n, 3),
-            v=x[self.linear_velocities].reshape(n, 3),
-            com=x[self.com],
-            com_velocity=x[self.com_velocity],
-            foot_force=x[self.foot_force],
-            heel_toe_force=x[self.heel_toe_force],
+            x[self.rotations].reshape(n, 3, 3),
+            x[self.positions].reshape(n, 3),
+            x[self.angular_velocities].reshape(n, 3),
+            x[self.linear_velocities].reshape(n, 3),
+            x[self.com],
+            x[self.com_velocity],
+            x[self.foot_force],
+            x[self.heel_toe_force],
         )
 
     def pack(self, view: "SensorView") -> np.ndarray:
@@ -83,7 +84,7 @@ class SensorLayout:
         return x
 
 
-@dataclasses.dataclass
+@dataclasses.dataclass(slots=True)
 class SensorView:
     R: np.ndarray
     p: np.ndarray
@@ -149,42 +150,56 @@ class CharacterSensorsSystem(LeafSystem):
         # One pybind call per body and port (the ports hold lists of Drake objects).
         M = np.array([poses[i].GetAsMatrix34() for i in self._idx])
         C = np.array([vels[i].get_coeffs() for i in self._idx])
-        R, p = M[:, :, :3], M[:, :, 3]
-        w, v = C[:, :3], C[:, 3:]
-        com = self._masses @ p
-        com_v = self._masses @ v
-        foot = np.zeros(2)
-        heel_toe = np.zeros(4)
+        forces = [0.0] * 6  # foot_force (left, right), then heel_toe_force
+        foot_poses: dict[int, list] = {}  # side -> [R | p] of its foot, as nested lists (read lazily)
         contacts: ContactResults = self._contacts.Eval(context)
         for c in range(contacts.num_point_pair_contacts()):
             info = contacts.point_pair_contact_info(c)
-            a, b = int(info.bodyA_index()), int(info.bodyB_index())
-            f = info.contact_force()  # on B, world
-            if b in self._side:
-                side, fz = self._side[b], f[2]
-                body = b
-            elif a in self._side:
-                side, fz = self._side[a], -f[2]
-                body = a
-            else:
-                continue
-            foot[side] += fz
+            body, sign = int(info.bodyB_index()), 1.0  # the force is on B, world
+            if body not in self._side:
+                body, sign = int(info.bodyA_index()), -1.0
+                if body not in self._side:
+                    continue
+            side = self._side[body]
+            fz = sign * float(info.contact_force()[2])
+            forces[side] += fz
             if self._is_toe[body]:
-                heel_toe[2 * side + 1] += fz
+                forces[2 + 2 * side + 1] += fz
             else:
-                fi = self._foot_index[side]
-                local = R[fi].T @ (info.contact_point() - p[fi])
-                heel_toe[2 * side + (0 if local[0] < self._split else 1)] += fz
-        out = output.get_mutable_value()
-        L = self.layout
-        out[L.rotations] = R.ravel()
-        out[L.positions] = p.ravel()
-        out[L.angular_velocities] = w.ravel()
-        out[L.linear_velocities] = v.ravel()
-        out[L.com] = com
-        out[L.com_velocity] = com_v
-        out[L.foot_force] = foot
-        out[L.heel_toe_force] = heel_toe
+                # x of the contact point in the foot frame: R[:, 0] . (point - origin).
+                if side not in foot_poses:
+                    foot_poses[side] = M[self._foot_index[side]].tolist()
+                F = foot_poses[side]
+                pt = info.contact_point().tolist()
+                local_x = F[0][0] * (pt[0] - F[0][3]) + F[1][0] * (pt[1] - F[1][3]) + F[2][0] * (pt[2] - F[2][3])
+                forces[2 + 2 * side + (0 if local_x < self._split else 1)] += fz
+        pack_sensors(M, C, self._masses, np.array(forces), output.get_mutable_value())
+
+
+@njit
+def pack_sensors(M: np.ndarray, C: np.ndarray, masses: np.ndarray, forces: np.ndarray, out: np.ndarray) -> None:
+    """``out`` = the sensors vector (``SensorLayout``) from body poses M (n, 3, 4) = [R | p], spatial
+    velocities C (n, 6) = [w | v], mass fractions and the 6 foot forces."""
+    n = M.shape[0]
+    o_p, o_w, o_v = 9 * n, 12 * n, 15 * n
+    o_com = 18 * n
+    for i in range(n):
+        for a in range(3):
+            for b in range(3):
+                out[9 * i + 3 * a + b] = M[i, a, b]
+            out[o_p + 3 * i + a] = M[i, a, 3]
+            out[o_w + 3 * i + a] = C[i, a]
+            out[o_v + 3 * i + a] = C[i, 3 + a]
+    for a in range(3):
+        com = 0.0
+        com_v = 0.0
+        for i in range(n):
+            com += masses[i] * M[i, a, 3]
+            com_v += masses[i] * C[i, 3 + a]
+        out[o_com + a] = com
+        out[o_com + 3 + a] = com_v
+    for k in range(6):
+        out[o_com + 6 + k] = forces[k]
 
 
 def make_character_sensors(config: CharacterSensors, ctx: BuildContext) -> CharacterSensorsSystem:

@@ -1,8 +1,9 @@
 """Precomputed index arrays and batched kinematics of the character for the walking blocks.
 
 ``Skeleton`` is built once per block from the finalized plant and ``CharacterModel``.
-Every per-step operation here is vectorized numpy over fixed arrays: no Python loop
-over joints or bodies.
+The per-step operations run as numba kernels over its fixed index arrays (module end;
+the blocks' own kernels call them too); ``*_numpy`` methods keep the batched numpy
+versions as their references (tests/test_control_fast_paths.py).
 
 Conventions
 -----------
@@ -19,13 +20,18 @@ Conventions
 - The *relative rotation* of a joint is R_PC = R_WP^T R_WC (child in parent frame).
 """
 
+import math
+
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 
-from hydrowalk.control.rotations import matrix_to_rpy, rpy_to_matrix
+from hydrowalk._jit import njit
+from hydrowalk.control.rotations import axis_angle_to_matrix3, matmul3, matrix_to_rpy, matrix_to_rpy3, rpy_to_matrix, rpy_to_matrix3
 from hydrowalk.model.plant import CharacterModel
 
 GRAVITY = 9.81
+BALL, UNIVERSAL, HINGE = 0, 1, 2
+"""Joint type codes of ``Skeleton.joint_code`` (the kernels below branch on them)."""
 
 
 def axis_angle_to_matrix(w: np.ndarray) -> np.ndarray:
@@ -147,7 +153,11 @@ class Skeleton:
         self.subtree = subtree
         self.root_body = self.body_index[spec.root]
         self.root_children = np.array([j for j in range(self.n_joints) if self.parent[j] == self.root_body], dtype=int)
-
+        # For the kernels: type code and (hinges) axis of every joint, in joint order.
+        codes = {"ball": BALL, "universal": UNIVERSAL, "revolute": HINGE}
+        self.joint_code = np.array([codes[t] for t in self.joint_types], dtype=np.int64)
+        self.joint_axis = np.zeros((self.n_joints, 3))
+        self.joint_axis[self.hinge] = self.hinge_axis
 
     # --- names ---------------------------------------------------------------------
     def j(self, name: str) -> int:
@@ -159,12 +169,15 @@ class Skeleton:
     # --- batched kinematics ----------------------------------------------------------
     def joint_positions_world(self, R: np.ndarray, p: np.ndarray) -> np.ndarray:
         """(14, 3) world positions of the joint centres from body rotations and COM positions."""
-        return p[self.parent] + np.einsum("jab,jb->ja", R[self.parent], self.pos_in_parent)
+        out = np.empty((self.n_joints, 3))
+        joint_positions_kernel(R, p, self.parent, self.pos_in_parent, out)
+        return out
 
     def torque_to_generalized(self, R: np.ndarray, tau_world: np.ndarray) -> np.ndarray:
         """Joint torques (14, 3) in world -> generalized forces of the joint DOFs (28,)."""
-        axes = np.einsum("kab,kb->ka", R[self.dof_body], self.dof_axis)
-        return np.einsum("ka,ka->k", axes, tau_world[self.dof_joint])
+        out = np.empty(self.n_dofs)
+        torque_to_generalized_kernel(R, np.ascontiguousarray(tau_world, dtype=float), self.dof_body, self.dof_axis, self.dof_joint, out)
+        return out
 
     def dof_axes_world(self, R: np.ndarray) -> np.ndarray:
         """(28, 3) world direction of each joint DOF's axis."""
@@ -177,6 +190,18 @@ class Skeleton:
     def rotations_to_q(self, R_rel: np.ndarray) -> np.ndarray:
         """Joint relative rotations (14, 3, 3) -> joint coordinates (28,). Universal joints are
         decomposed as R_FM = Rx(a) Ry(b); hinges take the rotation-vector component on their axis."""
+        q = np.empty(self.n_dofs)
+        rotations_to_q_kernel(np.ascontiguousarray(R_rel, dtype=float), self.joint_code, self.dof_offset, self.R_PF, self.joint_axis, q)
+        return q
+
+    def q_to_rotations(self, q: np.ndarray) -> np.ndarray:
+        """Joint coordinates (28,) -> relative rotations R_PC (14, 3, 3)."""
+        out = np.empty((self.n_joints, 3, 3))
+        q_to_rotations_kernel(np.ascontiguousarray(q, dtype=float), self.joint_code, self.dof_offset, self.R_PF, self.joint_axis, out)
+        return out
+
+    def rotations_to_q_numpy(self, R_rel: np.ndarray) -> np.ndarray:
+        """``rotations_to_q`` in batched numpy (the reference of the kernel, for tests)."""
         q = np.zeros(self.n_dofs)
         if self.ball.size:
             F = self.R_PF[self.ball]
@@ -191,13 +216,15 @@ class Skeleton:
             # Pure rotation about the hinge axis a: sin = vee(R - R^T) / 2 . a, cos = (trace - 1) / 2.
             Rh = R_rel[self.hinge]
             a = self.hinge_axis
-            sin = 0.5 * ((Rh[:, 2, 1] - Rh[:, 1, 2]) * a[:, 0] + (Rh[:, 0, 2] - Rh[:, 2, 0]) * a[:, 1] + (Rh[:, 1, 0] - Rh[:, 0, 1]) * a[:, 2])
+            sin = 0.5 * (
+                (Rh[:, 2, 1] - Rh[:, 1, 2]) * a[:, 0] + (Rh[:, 0, 2] - Rh[:, 2, 0]) * a[:, 1] + (Rh[:, 1, 0] - Rh[:, 0, 1]) * a[:, 2]
+            )
             cos = 0.5 * (Rh[:, 0, 0] + Rh[:, 1, 1] + Rh[:, 2, 2] - 1.0)
             q[self.hinge_q] = np.arctan2(sin, cos)
         return q
 
-    def q_to_rotations(self, q: np.ndarray) -> np.ndarray:
-        """Joint coordinates (28,) -> relative rotations R_PC (14, 3, 3)."""
+    def q_to_rotations_numpy(self, q: np.ndarray) -> np.ndarray:
+        """``q_to_rotations`` in batched numpy (the reference of the kernel, for tests)."""
         out = np.empty((self.n_joints, 3, 3))
         if self.ball.size:
             F = self.R_PF[self.ball]
@@ -217,3 +244,91 @@ class Skeleton:
 
     def clamp_q(self, q: np.ndarray) -> np.ndarray:
         return clip(q, self.lower, self.upper)
+
+
+# --- kernels (numba) -------------------------------------------------------------------
+# The skeleton's per-tick kinematics with its index arrays passed in, so that the blocks'
+# own kernels can call them too.
+
+
+@njit
+def joint_positions_kernel(R: np.ndarray, p: np.ndarray, parent: np.ndarray, pos_in_parent: np.ndarray, out: np.ndarray) -> None:
+    """``out`` (n_joints, 3) = world joint centres p_P + R_P r_P."""
+    for j in range(parent.shape[0]):
+        b = parent[j]
+        for a in range(3):
+            out[j, a] = p[b, a] + (R[b, a, 0] * pos_in_parent[j, 0] + R[b, a, 1] * pos_in_parent[j, 1] + R[b, a, 2] * pos_in_parent[j, 2])
+
+
+@njit
+def torque_to_generalized_kernel(
+    R: np.ndarray, tau: np.ndarray, dof_body: np.ndarray, dof_axis: np.ndarray, dof_joint: np.ndarray, out: np.ndarray
+) -> None:
+    """``out`` (n_dofs,) = world axis of each DOF . world torque of its joint."""
+    for k in range(dof_body.shape[0]):
+        b, j = dof_body[k], dof_joint[k]
+        acc = 0.0
+        for a in range(3):
+            axis = R[b, a, 0] * dof_axis[k, 0] + R[b, a, 1] * dof_axis[k, 1] + R[b, a, 2] * dof_axis[k, 2]
+            acc += axis * tau[j, a]
+        out[k] = acc
+
+
+@njit
+def _conjugate(F: np.ndarray, M: np.ndarray, out: np.ndarray) -> None:
+    """``out`` = F M F^T."""
+    tmp = np.empty((3, 3))
+    matmul3(F, M, tmp)
+    for i in range(3):
+        for j in range(3):
+            out[i, j] = tmp[i, 0] * F[j, 0] + tmp[i, 1] * F[j, 1] + tmp[i, 2] * F[j, 2]
+
+
+@njit
+def rotations_to_q_kernel(
+    R_rel: np.ndarray, code: np.ndarray, offset: np.ndarray, R_PF: np.ndarray, axis: np.ndarray, q: np.ndarray
+) -> None:
+    """``q`` (n_dofs,) = joint coordinates of the relative rotations R_rel (n_joints, 3, 3)."""
+    R_FM = np.empty((3, 3))
+    tmp = np.empty((3, 3))
+    rpy = np.empty(3)
+    for j in range(code.shape[0]):
+        o = offset[j]
+        if code[j] == HINGE:
+            R = R_rel[j]
+            a = axis[j]
+            sin = 0.5 * ((R[2, 1] - R[1, 2]) * a[0] + (R[0, 2] - R[2, 0]) * a[1] + (R[1, 0] - R[0, 1]) * a[2])
+            cos = 0.5 * (R[0, 0] + R[1, 1] + R[2, 2] - 1.0)
+            q[o] = math.atan2(sin, cos)
+            continue
+        F = R_PF[j]
+        # R_FM = F^T R_rel F
+        for r in range(3):
+            for c in range(3):
+                tmp[r, c] = F[0, r] * R_rel[j, 0, c] + F[1, r] * R_rel[j, 1, c] + F[2, r] * R_rel[j, 2, c]
+        matmul3(tmp, F, R_FM)
+        if code[j] == BALL:
+            matrix_to_rpy3(R_FM, rpy)
+            q[o], q[o + 1], q[o + 2] = rpy[0], rpy[1], rpy[2]
+        else:
+            q[o] = math.atan2(R_FM[2, 1], R_FM[1, 1])
+            q[o + 1] = math.atan2(R_FM[0, 2], R_FM[0, 0])
+
+
+@njit
+def q_to_rotations_kernel(q: np.ndarray, code: np.ndarray, offset: np.ndarray, R_PF: np.ndarray, axis: np.ndarray, out: np.ndarray) -> None:
+    """``out`` (n_joints, 3, 3) = relative rotations R_PC of the joint coordinates ``q``."""
+    R_FM = np.empty((3, 3))
+    for j in range(code.shape[0]):
+        o = offset[j]
+        if code[j] == HINGE:
+            axis_angle_to_matrix3(axis[j, 0] * q[o], axis[j, 1] * q[o], axis[j, 2] * q[o], out[j])
+            continue
+        if code[j] == BALL:
+            rpy_to_matrix3(q[o], q[o + 1], q[o + 2], R_FM)
+        else:
+            ca, sa, cb, sb = math.cos(q[o]), math.sin(q[o]), math.cos(q[o + 1]), math.sin(q[o + 1])
+            R_FM[0, 0], R_FM[0, 1], R_FM[0, 2] = cb, 0.0, sb
+            R_FM[1, 0], R_FM[1, 1], R_FM[1, 2] = sa * sb, ca, -sa * cb
+            R_FM[2, 0], R_FM[2, 1], R_FM[2, 2] = -ca * sb, sa, ca * cb
+        _conjugate(R_PF[j], R_FM, out[j])

@@ -23,13 +23,14 @@ import math
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, LeafSystem
 
+from hydrowalk._jit import njit
 from hydrowalk.build_context import BuildContext
 from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
 from hydrowalk.control.linear_ipm import SWING_FOOT_TARGET_SIZE
 from hydrowalk.control.pd_tracking import SWING_LEG_TARGET_SIZE
-from hydrowalk.control.rotations import matrix_to_rpy, rotation_log
+from hydrowalk.control.rotations import matmul3, matmul3_nt, matmul3_tn, matrix_to_rpy3, rotation_log3
 from hydrowalk.control.sensors import SensorLayout
-from hydrowalk.control.skeleton import Skeleton, clamp, clip, cross
+from hydrowalk.control.skeleton import Skeleton
 from hydrowalk.registry import REGISTRY
 
 
@@ -57,27 +58,143 @@ def two_link_ik(
     ``thigh`` = hip-to-knee and ``shank`` = knee-to-ankle vectors in their body frames
     (zero pose: y components zero). Returns (R_W_thigh, knee angle).
     """
-    L1 = math.sqrt(float(thigh @ thigh))
-    L2 = math.sqrt(float(shank @ shank))
-    r_vec = target - hip
-    r = math.sqrt(float(r_vec @ r_vec))
-    d = r_vec / r if r > 1e-9 else np.array([0.0, 0.0, -1.0])
-    r = clamp(r, max(min_reach * (L1 + L2), abs(L1 - L2) + 1e-6), max_reach * (L1 + L2))
+    R = np.empty((3, 3))
+    f = lambda x: np.ascontiguousarray(x, dtype=float)  # noqa: E731
+    knee = two_link_ik_kernel(f(hip), f(target), f(normal), f(thigh), f(shank), float(min_reach), float(max_reach), R)
+    return R, knee
+
+
+@njit
+def two_link_ik_kernel(
+    hip: np.ndarray,
+    target: np.ndarray,
+    normal: np.ndarray,
+    thigh: np.ndarray,
+    shank: np.ndarray,
+    min_reach: float,
+    max_reach: float,
+    R: np.ndarray,
+) -> float:
+    """``two_link_ik``: writes R_W_thigh into ``R`` (3, 3) and returns the knee angle."""
+    L1 = math.sqrt(thigh[0] * thigh[0] + thigh[1] * thigh[1] + thigh[2] * thigh[2])
+    L2 = math.sqrt(shank[0] * shank[0] + shank[1] * shank[1] + shank[2] * shank[2])
+    r0, r1, r2 = target[0] - hip[0], target[1] - hip[1], target[2] - hip[2]
+    r = math.sqrt(r0 * r0 + r1 * r1 + r2 * r2)
+    if r > 1e-9:
+        d0, d1, d2 = r0 / r, r1 / r, r2 / r
+    else:
+        d0, d1, d2 = 0.0, 0.0, -1.0
+    r = min(max(r, max(min_reach * (L1 + L2), abs(L1 - L2) + 1e-6)), max_reach * (L1 + L2))
     # Knee: |t + Ry(theta) s| = r with t = thigh, s = shank (both in the sagittal x-z plane).
     # |t + Ry s|^2 = L1^2 + L2^2 + 2 L1 L2 cos(theta - delta)  (t along -z).
     delta = math.atan2(shank[0], -shank[2]) - math.atan2(thigh[0], -thigh[2])
-    c = clamp((r * r - L1 * L1 - L2 * L2) / (2 * L1 * L2), -1.0, 1.0)
-    knee = float(delta + math.acos(c))
-    ck, sk_ = math.cos(knee), math.sin(knee)
-    Ry = np.array([[ck, 0.0, sk_], [0.0, 1.0, 0.0], [-sk_, 0.0, ck]])
-    a = thigh + Ry @ shank  # hip-to-ankle in the thigh frame (y = 0)
-    a_hat = np.array([a[0], a[2]]) / math.hypot(a[0], a[2])
-    n = normal - float(normal @ d) * d
-    n /= math.sqrt(float(n @ n))
-    q = cross(n, d)
-    e1 = a_hat[0] * d + a_hat[1] * q
-    e3 = a_hat[1] * d - a_hat[0] * q
-    return np.column_stack([e1, n, e3]), knee
+    c = min(max((r * r - L1 * L1 - L2 * L2) / (2 * L1 * L2), -1.0), 1.0)
+    knee = delta + math.acos(c)
+    ck, sk = math.cos(knee), math.sin(knee)
+    # a = thigh + Ry(knee) shank: hip-to-ankle in the thigh frame (y = 0).
+    a0 = thigh[0] + (ck * shank[0] + sk * shank[2])
+    a2 = thigh[2] + (-sk * shank[0] + ck * shank[2])
+    h = math.hypot(a0, a2)
+    ah0, ah1 = a0 / h, a2 / h
+    nd = normal[0] * d0 + normal[1] * d1 + normal[2] * d2
+    n0, n1, n2 = normal[0] - nd * d0, normal[1] - nd * d1, normal[2] - nd * d2
+    nn = math.sqrt(n0 * n0 + n1 * n1 + n2 * n2)
+    n0, n1, n2 = n0 / nn, n1 / nn, n2 / nn
+    q0, q1, q2 = n1 * d2 - n2 * d1, n2 * d0 - n0 * d2, n0 * d1 - n1 * d0
+    R[0, 0], R[1, 0], R[2, 0] = ah0 * d0 + ah1 * q0, ah0 * d1 + ah1 * q1, ah0 * d2 + ah1 * q2
+    R[0, 1], R[1, 1], R[2, 1] = n0, n1, n2
+    R[0, 2], R[1, 2], R[2, 2] = ah1 * d0 - ah0 * q0, ah1 * d1 - ah0 * q1, ah1 * d2 - ah0 * q2
+    return knee
+
+
+@njit
+def _solve(
+    R_p: np.ndarray,
+    hip: np.ndarray,
+    target: np.ndarray,
+    thigh: np.ndarray,
+    shank: np.ndarray,
+    F: np.ndarray,
+    hip_lower: np.ndarray,
+    hip_upper: np.ndarray,
+    knee_lower: float,
+    knee_upper: float,
+    min_reach: float,
+    max_reach: float,
+    rpy: np.ndarray,
+    R_rel: np.ndarray,
+) -> float:
+    """Clamped hip rpy (joint frame F) into ``rpy``, the thigh's rotation relative to the pelvis into ``R_rel``;
+    returns the clamped knee angle."""
+    R_thigh = np.empty((3, 3))
+    normal = np.empty(3)
+    normal[:] = R_p[:, 1]
+    knee = two_link_ik_kernel(hip, target, normal, thigh, shank, min_reach, max_reach, R_thigh)
+    matmul3_tn(R_p, R_thigh, R_rel)
+    tmp = np.empty((3, 3))
+    R_FM = np.empty((3, 3))
+    matmul3_tn(F, R_rel, tmp)
+    matmul3(tmp, F, R_FM)
+    matrix_to_rpy3(R_FM, rpy)
+    for a in range(3):
+        rpy[a] = min(max(rpy[a], hip_lower[a]), hip_upper[a])
+    return min(max(knee, knee_lower), knee_upper)
+
+
+@njit
+def swing_ik_kernel(
+    R_p: np.ndarray,
+    p_p: np.ndarray,
+    v_p: np.ndarray,
+    w_p: np.ndarray,
+    hip_offset: np.ndarray,
+    foot_target: np.ndarray,
+    thigh: np.ndarray,
+    shank: np.ndarray,
+    F: np.ndarray,
+    hip_lower: np.ndarray,
+    hip_upper: np.ndarray,
+    knee_lower: float,
+    knee_upper: float,
+    min_reach: float,
+    max_reach: float,
+    dt: float,
+    max_rate: float,
+    out: np.ndarray,
+) -> None:
+    """``out`` = swing_leg_targets for the pelvis pose (R_p, p_p, v_p, w_p) and the hip at ``hip_offset`` in the pelvis."""
+    arm = np.empty(3)
+    hip = np.empty(3)
+    for a in range(3):
+        arm[a] = R_p[a, 0] * hip_offset[0] + R_p[a, 1] * hip_offset[1] + R_p[a, 2] * hip_offset[2]
+        hip[a] = p_p[a] + arm[a]
+    rpy = np.empty(3)
+    R_rel = np.empty((3, 3))
+    knee = _solve(
+        R_p, hip, foot_target[:3].copy(), thigh, shank, F, hip_lower, hip_upper, knee_lower, knee_upper, min_reach, max_reach, rpy, R_rel
+    )
+    # Desired velocities: the target moved by its velocity relative to the hip.
+    hip_velocity = np.empty(3)
+    hip_velocity[0] = v_p[0] + (w_p[1] * arm[2] - w_p[2] * arm[1])
+    hip_velocity[1] = v_p[1] + (w_p[2] * arm[0] - w_p[0] * arm[2])
+    hip_velocity[2] = v_p[2] + (w_p[0] * arm[1] - w_p[1] * arm[0])
+    ahead = np.empty(3)
+    for a in range(3):
+        ahead[a] = foot_target[a] + (foot_target[3 + a] - hip_velocity[a]) * dt
+    rpy2 = np.empty(3)
+    R_rel2 = np.empty((3, 3))
+    knee2 = _solve(R_p, hip, ahead, thigh, shank, F, hip_lower, hip_upper, knee_lower, knee_upper, min_reach, max_reach, rpy2, R_rel2)
+    E = np.empty((3, 3))
+    matmul3_nt(R_rel2, R_rel, E)
+    w_rel = np.empty(3)
+    rotation_log3(E, w_rel)
+    out[0] = 1.0
+    out[1:4] = rpy
+    out[4] = knee
+    for a in range(3):
+        w_F = F[0, a] * (w_rel[0] / dt) + F[1, a] * (w_rel[1] / dt) + F[2, a] * (w_rel[2] / dt)
+        out[5 + a] = min(max(w_F, -max_rate), max_rate)
+    out[8] = min(max((knee2 - knee) / dt, -max_rate), max_rate)
 
 
 class SwingIkSystem(LeafSystem):
@@ -106,6 +223,7 @@ class SwingIkSystem(LeafSystem):
         self._F = sk.R_PF[self._hips[0]]
         self._hip_q = [np.flatnonzero(sk.dof_joint == h) for h in self._hips]
         self._knee_q = [np.flatnonzero(sk.dof_joint == sk.j(n))[0] for n in ("l_knee", "r_knee")]
+        self._hip_offset = [np.ascontiguousarray(sk.pos_in_parent[h]) for h in self._hips]
         self._sl = SensorLayout(sk.n_bodies)
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
         self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
@@ -117,41 +235,19 @@ class SwingIkSystem(LeafSystem):
             prerequisites_of_calc={self._sensors.ticket(), self._phase.ticket(), self._target.ticket()},
         )
 
-    def solve(self, R_pelvis: np.ndarray, hip_world: np.ndarray, target: np.ndarray, side: int) -> tuple[np.ndarray, float, np.ndarray]:
-        """Hip joint coordinates (clamped), knee angle and the thigh's relative rotation."""
-        cfg, sk = self._cfg, self.skeleton
-        R_thigh, knee = two_link_ik(hip_world, target, R_pelvis[:, 1], self._thigh, self._shank, cfg.min_reach, cfg.max_reach)
-        R_rel = R_pelvis.T @ R_thigh
-        rpy = matrix_to_rpy((self._F.T @ R_rel @ self._F)[None])[0]
-        qs = self._hip_q[side]
-        rpy = clip(rpy, sk.lower[qs], sk.upper[qs])
-        kq = self._knee_q[side]
-        knee = clamp(knee, sk.lower[kq], sk.upper[kq])
-        return rpy, knee, R_rel
-
     def evaluate(self, sensors: np.ndarray, gait_phase: np.ndarray, foot_target: np.ndarray) -> np.ndarray:
         sk, cfg = self.skeleton, self._cfg
         out = np.zeros(SWING_LEG_TARGET_SIZE)
         if gait_phase[1] < cfg.start_phase:
             return out
         sv = self._sl.unpack(sensors)
-        swing = 1 - round(gait_phase[0])
-        hip_j = self._hips[swing]
+        swing = 1 - round(float(gait_phase[0]))
         pelvis = sk.root_body
-        R_p = sv.R[pelvis]
-        hip_world = sv.p[pelvis] + R_p @ sk.pos_in_parent[hip_j]
-        rpy, knee, R_rel = self.solve(R_p, hip_world, foot_target[:3], swing)
-        # Desired velocities: the target moved by its velocity relative to the hip.
-        hip_velocity = sv.v[pelvis] + cross(sv.w[pelvis], R_p @ sk.pos_in_parent[hip_j])
-        ahead = foot_target[:3] + (foot_target[3:] - hip_velocity) * cfg.dt
-        _, knee2, R_rel2 = self.solve(R_p, hip_world, ahead, swing)
-        w_rel_parent = rotation_log((R_rel2 @ R_rel.T)[None])[0] / cfg.dt
-        w_F = clip(self._F.T @ w_rel_parent, -cfg.max_rate, cfg.max_rate)
-        out[0] = 1.0
-        out[1:4] = rpy
-        out[4] = knee
-        out[5:8] = w_F
-        out[8] = clamp((knee2 - knee) / cfg.dt, -cfg.max_rate, cfg.max_rate)
+        qs, kq = self._hip_q[swing], self._knee_q[swing]
+        swing_ik_kernel(
+            sv.R[pelvis], sv.p[pelvis], sv.v[pelvis], sv.w[pelvis], self._hip_offset[swing], foot_target, self._thigh, self._shank,
+            self._F, sk.lower[qs], sk.upper[qs], sk.lower[kq], sk.upper[kq], cfg.min_reach, cfg.max_reach, cfg.dt, cfg.max_rate, out,
+        )  # fmt: skip
         return out
 
     def _calc(self, context: Context, output: BasicVector) -> None:

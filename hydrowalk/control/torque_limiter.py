@@ -15,6 +15,7 @@ import dataclasses
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
 
+from hydrowalk._jit import njit
 from hydrowalk.build_context import BuildContext
 from hydrowalk.registry import REGISTRY
 
@@ -63,18 +64,21 @@ class TorqueLimiterSystem(LeafSystem):
             self.DeclareVectorOutputPort("saturation", nv, self._sat_direct, prerequisites_of_calc=tickets)
 
     def limited(self, context: Context) -> tuple[np.ndarray, np.ndarray]:
+        """(clamped torque sum, 1 where the sum hit its limit) of the current inputs."""
+        both = self._limited_both(context)
+        return both[: self._nv], both[self._nv :]
+
+    def _limited_both(self, context: Context) -> np.ndarray:
         total = np.zeros(self._nv)
         for port in self._inputs:
             if port.HasValue(context):
                 total += port.Eval(context)
-        clamped = np.minimum(np.maximum(total, -self._limits), self._limits)
-        clamped[:6] = 0.0
-        saturated = (np.abs(total) >= self._limits) & (self._limits > 0)
-        return clamped, saturated.astype(float)
+        out = np.empty(2 * self._nv)
+        limit_torques(total, self._limits, out)
+        return out
 
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
-        tau, sat = self.limited(context)
-        discrete_state.set_value(0, np.concatenate([tau, sat]))
+        discrete_state.set_value(0, self._limited_both(context))
 
     def _out_latched(self, context: Context, output: BasicVector) -> None:
         output.SetFromVector(context.get_discrete_state(0).get_value()[: self._nv])
@@ -87,6 +91,15 @@ class TorqueLimiterSystem(LeafSystem):
 
     def _sat_direct(self, context: Context, output: BasicVector) -> None:
         output.SetFromVector(self.limited(context)[1])
+
+
+@njit
+def limit_torques(total: np.ndarray, limits: np.ndarray, out: np.ndarray) -> None:
+    """``out`` = [total clamped to +-limits (floating base 0), 1 where |total| >= limit > 0]."""
+    nv = total.shape[0]
+    for k in range(nv):
+        out[k] = 0.0 if k < 6 else min(max(total[k], -limits[k]), limits[k])
+        out[nv + k] = 1.0 if abs(total[k]) >= limits[k] and limits[k] > 0 else 0.0
 
 
 def make_torque_limiter(config: TorqueLimiter, ctx: BuildContext) -> TorqueLimiterSystem:
