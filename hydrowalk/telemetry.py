@@ -28,6 +28,7 @@ OPTIONAL_VECTOR_INPUTS: dict[str, str] = {
     "drag_power": "total drag power [W]",
     "surface_height_at_root": "liquid height under the pelvis [m]",
     "target": "targets: sagittal speed, coronal speed, step width [m/s, m/s, m]",
+    "speed_offset": "step-integral speed offsets of !VirtualForce: sagittal, coronal [m/s]",
     "gait_phase": "stance (0 left, 1 right), phase, step index, step event",
     "recovery": "1 while a recovery step is running",
     "learned_velocity_curves": "learned target-velocity key points (sagittal, coronal), offsets K_off, Delta_avg [m/s]",

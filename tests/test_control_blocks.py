@@ -12,7 +12,7 @@ from hydrowalk.control.pd_tracking import PdTracking, PdTrackingSystem
 from hydrowalk.control.pose_targets import PoseTargets, PoseTargetsSystem
 from hydrowalk.control.reference import MIRROR, CompiledReference, load_reference
 from hydrowalk.control.sensors import SensorLayout, sensors_from_plant
-from hydrowalk.control.skeleton import GRAVITY
+from hydrowalk.control.skeleton import GRAVITY, heading_of, yaw_matrix
 from hydrowalk.control.swing_ik import SwingIk, SwingIkSystem, two_link_ik
 from hydrowalk.control.torque_limiter import TorqueLimiter, TorqueLimiterSystem
 from hydrowalk.control.virtual_force import VirtualForce, VirtualForceSystem
@@ -246,6 +246,30 @@ def test_virtual_force_is_bounded_and_pushes_towards_the_target_speed(bip):
     assert np.all(tau[[sk.j("r_hip"), sk.j("r_knee"), sk.j("r_ankle")]] == 0)
 
 
+def test_virtual_force_step_integral_moves_the_offset_by_the_step_mean_error(bip):
+    """offset += k (V_d - mean step velocity) at each step end, per axis, bounded; sums restart."""
+    plant, model, sk = bip
+    cfg = VirtualForce(step_integral_sagittal=0.5, step_integral_coronal=0.2, max_offset_sagittal=0.3, max_offset_coronal=0.25)
+    vf = VirtualForceSystem(plant, model, cfg)
+    ctx = posed(plant, model)
+    sv = SensorLayout(sk.n_bodies).unpack(sensors_from_plant(plant, ctx, sk, foot_force=(700.0, 0.0)))
+    Rh = yaw_matrix(heading_of(sv.R[sk.root_body]))
+    target = np.array([0.6, 0.05, 0.1])
+    x = np.zeros(5)
+    speeds = [0.50, 0.52, 0.54, 0.56]
+    for i, s in enumerate(speeds):
+        sv.com_velocity[:] = Rh @ np.array([s, -0.02, 0.0])
+        x = vf.step_update(x, sv, target, step_event=False)
+        assert x[4] == i + 1
+    sv.com_velocity[:] = Rh @ np.array([0.7, 0.0, 0.0])
+    x = vf.step_update(x, sv, target, step_event=True)
+    np.testing.assert_allclose(x[:2], [0.5 * (0.6 - np.mean(speeds)), 0.2 * (0.05 + 0.02)], atol=1e-12)
+    np.testing.assert_allclose(x[2:], [0.7, 0.0, 1.0], atol=1e-12)  # the new step starts with this tick
+    x[2:] = [0.0, 0.0, 1.0]
+    x = vf.step_update(x, sv, np.array([5.0, -5.0, 0.1]), step_event=True)
+    assert x[0] == pytest.approx(0.3) and x[1] == pytest.approx(-0.25)  # bounded per axis
+
+
 def test_port_names_are_spelled_as_documented(bip, reference):
     plant, model, _ = bip
     cases = [
@@ -259,7 +283,7 @@ def test_port_names_are_spelled_as_documented(bip, reference):
         ),
         (SwingIkSystem(plant, model, SwingIk()), ["sensors", "gait_phase", "swing_foot_target"], ["swing_leg_targets"]),
         (GravityCompensatorSystem(plant, model, GravityCompensator()), ["sensors", "gait_phase"], ["compensation_torque"]),
-        (VirtualForceSystem(plant, model, VirtualForce()), ["sensors", "gait_phase", "target"], ["velocity_torque", "virtual_force"]),
+        (VirtualForceSystem(plant, model, VirtualForce()), ["sensors", "gait_phase", "target"], ["velocity_torque", "virtual_force", "speed_offset"]),
         (
             TorqueLimiterSystem(34, np.zeros(34), TorqueLimiter()),
             ["pd_torque", "compensation_torque", "velocity_torque"],

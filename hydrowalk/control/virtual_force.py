@@ -21,13 +21,23 @@ vertical); its roll part bounded to +-``max_ankle_roll`` and dropped while the f
 rolls faster than 1 rad/s or is rolled onto its heel or front (found here: the roll
 torque tipped a heel-only sole onto one sphere, which then spun at 10 rad/s).
 
-Output ``velocity_torque`` (generalized forces, size nv).
+Step integral (a departure from Coros 2010, found here): a P law on velocity leaves a
+steady speed error (0.03-0.04 m/s at 0.3 and 0.6 m/s on dry ground) and a coronal bias
+that adds up to a metre of lateral drift a minute. At each step end the mean COM velocity
+of the finished step, in the character frame, moves a speed offset added to the targets,
+
+    offset += k_step (V_d - V_step)       (per axis, bounded by +-max_offset_*)
+
+like the paper's K_off of section 5.4. ``step_integral_* = 0`` is the original law.
+
+Outputs ``velocity_torque`` (generalized forces, size nv), ``virtual_force`` (world [N])
+and ``speed_offset`` ([sagittal, coronal] m/s).
 """
 
 import dataclasses
 
 import numpy as np
-from pydrake.systems.framework import BasicVector, Context, LeafSystem
+from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
 
 from hydrowalk.build_context import BuildContext
 from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
@@ -63,6 +73,17 @@ class VirtualForce:
     """Toe contact force above which the ankle may push in pitch [N]."""
     min_contact_force: float = 20.0
     """No virtual force while the stance foot carries less than this [N]."""
+    step_integral_sagittal: float = 0.3
+    """Step-end gain of the sagittal speed offset [-] (0 = Coros 2010's P law). Default 0.3."""
+    step_integral_coronal: float = 0.3
+    """Step-end gain of the coronal speed offset [-] (0 = Coros 2010's P law). Default 0.3."""
+    max_offset_sagittal: float = 0.06
+    """Bound of the sagittal speed offset [m/s]: it trims a bias; a larger one lets the slow
+    (0.3 m/s) walk stall and fall. Default 0.06."""
+    max_offset_coronal: float = 0.2
+    """Bound of the coronal speed offset [m/s]. Default 0.2."""
+    period: float = 1e-3
+    """Update period of the step averages (match GaitPhase) [s]. Default 1e-3."""
 
 
 class VirtualForceSystem(LeafSystem):
@@ -78,6 +99,7 @@ class VirtualForceSystem(LeafSystem):
         output_ports:
         - velocity_torque
         - virtual_force
+        - speed_offset
     """
 
     def __init__(self, plant, model, config: VirtualForce) -> None:
@@ -96,9 +118,43 @@ class VirtualForceSystem(LeafSystem):
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
         self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
         self._target = self.DeclareVectorInputPort("target", 3)
-        tickets = {self._sensors.ticket(), self._phase.ticket(), self._target.ticket()}
+        # State: speed offsets (sagittal, coronal), the finished-so-far step's velocity sums and tick count.
+        self.DeclareDiscreteState(np.zeros(5))
+        self.DeclarePeriodicDiscreteUpdateEvent(config.period, 0.0, self._update)
+        self._gains = np.array([config.step_integral_sagittal, config.step_integral_coronal])
+        self._bounds = np.array([config.max_offset_sagittal, config.max_offset_coronal])
+        tickets = {self._sensors.ticket(), self._phase.ticket(), self._target.ticket(), self.xd_ticket()}
         self.DeclareVectorOutputPort("velocity_torque", sk.nv, self._calc, prerequisites_of_calc=tickets)
         self.DeclareVectorOutputPort("virtual_force", 3, self._calc_force, prerequisites_of_calc=tickets)
+        self.DeclareVectorOutputPort("speed_offset", 2, self._calc_offset, prerequisites_of_calc={self.xd_ticket()})
+
+    def step_update(self, x: np.ndarray, sv, target: np.ndarray, step_event: bool) -> np.ndarray:
+        """Next state [offset (2), velocity sums (2), ticks] after one controller tick."""
+        v = yaw_matrix(heading_of(sv.R[self.skeleton.root_body])).T @ sv.com_velocity
+        x = x.copy()
+        if step_event and x[4] > 0:
+            mean = x[2:4] / x[4]
+            x[0:2] = np.clip(x[0:2] + self._gains * (target[:2] - mean), -self._bounds, self._bounds)
+            x[2:5] = 0.0
+        x[2:4] += v[:2]
+        x[4] += 1.0
+        return x
+
+    def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
+        if not np.any(self._gains):
+            return
+        x = context.get_discrete_state(0).get_value()
+        sv = self._sl.unpack(self._sensors.Eval(context))
+        event = self._phase.Eval(context)[3] > 0.5
+        discrete_state.set_value(0, self.step_update(x, sv, self._target.Eval(context), event))
+
+    def _targets(self, context: Context) -> np.ndarray:
+        target = np.array(self._target.Eval(context), float)
+        target[:2] += context.get_discrete_state(0).get_value()[0:2]
+        return target
+
+    def _calc_offset(self, context: Context, output: BasicVector) -> None:
+        output.SetFromVector(context.get_discrete_state(0).get_value()[0:2])
 
     def force(self, sv, stance: int, target: np.ndarray) -> np.ndarray:
         """The virtual force at the COM, world frame [N]."""
@@ -165,14 +221,14 @@ class VirtualForceSystem(LeafSystem):
     def _calc(self, context: Context, output: BasicVector) -> None:
         sensors = self._sensors.Eval(context)
         sv = self._sl.unpack(sensors)
-        tau = self.joint_torques(sv, self._phase.Eval(context), self._target.Eval(context))
+        tau = self.joint_torques(sv, self._phase.Eval(context), self._targets(context))
         out = np.zeros(self.skeleton.nv)
         out[6:] = self.skeleton.torque_to_generalized(sv.R, tau)
         output.SetFromVector(out)
 
     def _calc_force(self, context: Context, output: BasicVector) -> None:
         sv = self._sl.unpack(self._sensors.Eval(context))
-        output.SetFromVector(self.force(sv, round(self._phase.Eval(context)[0]), self._target.Eval(context)))
+        output.SetFromVector(self.force(sv, round(self._phase.Eval(context)[0]), self._targets(context)))
 
 
 def make_virtual_force(config: VirtualForce, ctx: BuildContext) -> VirtualForceSystem:

@@ -1,0 +1,156 @@
+"""The issues' acceptance runs (60 s, seeds 0-2), in parallel, cached per run, written to JSON and a table.
+
+Suites:
+  coros2010  issue 4: coros2010.yaml on dry ground at 0.3 / 0.6 / 0.9 m/s, coronal +-0.1 m/s at
+             0.6 m/s, and the 0.3 -> 0.9 -> 0.5 m/s schedule (coros2010_schedule.yaml)
+  heights    issues 5 and 6: paper.yaml at 0.6 m/s in 0, 0.25, 0.5, 0.75 and 1.0 m of water
+
+    .venv/bin/python tools/acceptance.py coros2010 --workers 2
+    .venv/bin/python tools/acceptance.py heights --workers 2
+
+Each finished run is kept in ``--cache`` (delete it after changing the controller); the summary goes
+to bench/results/acceptance_<suite>.{json,md}.
+"""
+
+import argparse
+import json
+import sys
+from concurrent.futures import ProcessPoolExecutor
+from multiprocessing import get_context
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "tools"))
+
+SEEDS = (0, 1, 2)
+KEYS = (
+    "status",
+    "fall_time",
+    "reason",
+    "mean_sagittal_speed",
+    "sagittal_speed_error",
+    "coronal_speed_error",
+    "lateral_drift",
+    "max_swing_foot_height",
+    "recovery_steps",
+    "real_time_factor",
+)
+
+
+def suite_runs(suite: str, duration: float) -> list[dict]:
+    runs = []
+    if suite == "coros2010":
+        for v in (0.3, 0.6, 0.9):
+            runs += [
+                {
+                    "name": f"dry {v} m/s",
+                    "diagram": "coros2010",
+                    "environment": "dry",
+                    "set": [f"target: {{sagittal_speed: {v}}}"],
+                    "seed": s,
+                }
+                for s in SEEDS
+            ]
+        for c in (-0.1, 0.1):
+            runs += [
+                {
+                    "name": f"coronal {c:+} m/s",
+                    "diagram": "coros2010",
+                    "environment": "dry",
+                    "set": [f"target: {{sagittal_speed: 0.6, coronal_speed: {c}}}"],
+                    "seed": s,
+                }
+                for s in SEEDS
+            ]
+        runs += [{"name": "schedule 0.3-0.9-0.5", "diagram": "coros2010_schedule", "environment": "", "set": [], "seed": s} for s in SEEDS]
+    elif suite == "heights":
+        for h in (0.0, 0.25, 0.5, 0.75, 1.0):
+            env = "dry" if h == 0 else f"water_{h}"
+            runs += [
+                {"name": f"water {h} m", "diagram": "paper", "environment": env, "set": ["target: {sagittal_speed: 0.6}"], "seed": s}
+                for s in SEEDS
+            ]
+    else:
+        raise SystemExit(f"acceptance.py: suite {suite!r}; allowed: coros2010, heights")
+    for r in runs:
+        r["duration"] = duration
+    return runs
+
+
+def run_one(run: dict) -> dict:
+    import logging
+
+    from paper_adaptation import step_speeds, steps_to_recover
+
+    from hydrowalk.environment import load_environment
+    from hydrowalk.runner import run_scenario
+    from hydrowalk.scenario import load_scenario, resolve_resource
+
+    logging.getLogger("drake").setLevel(logging.ERROR)
+    sc = load_scenario(run["diagram"], [f"duration: {run['duration']}", f"seed: {run['seed']}", *run["set"]])
+    env_name = run["environment"] or sc.environment
+    env = load_environment(resolve_resource(env_name, "environments", relative_to=Path(sc.source)))
+    res = run_scenario(sc, env, progress=False)
+    m, logs = res.metrics, res.logs
+    out = {k: m.get(k) for k in KEYS}
+    steps = logs["gait_phase"][:, 2] if "gait_phase" in logs else np.zeros(0)
+    strikes = np.flatnonzero(np.diff(steps) > 0)
+    if strikes.size > 2:
+        out["mean_step_time"] = float(np.mean(np.diff(logs["time"][strikes + 1])))
+    out["step_time_T"] = float(res.built.blocks["gait_phase"].step_time) if "gait_phase" in res.built.blocks else None
+    changes = [c.time for c in sc.target.schedule if c.sagittal_speed is not None and c.time > 0]
+    if changes:
+        starts, means, targets = step_speeds(logs)
+        out["steps_to_settle"] = [steps_to_recover(t, starts, means, targets, 0.05) for t in changes]
+    return {**run, "metrics": out}
+
+
+def table(results: list[dict]) -> str:
+    lines = [
+        "| run | seed | status | fall [s] | mean speed [m/s] | speed error | coronal error | drift [m] | step time / T | swing lift [m] | settle steps |",
+        "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---|",
+    ]
+    for r in results:
+        m = r["metrics"]
+        f = lambda x, d=3: "" if x is None else f"{x:.{d}f}"  # noqa: E731
+        ratio = m["mean_step_time"] / m["step_time_T"] if m.get("mean_step_time") and m.get("step_time_T") else None
+        lines.append(
+            f"| {r['name']} | {r['seed']} | {m['status']} | {f(m['fall_time'], 2)} | {f(m['mean_sagittal_speed'])} | {f(m['sagittal_speed_error'])} | "
+            f"{f(m['coronal_speed_error'])} | {f(m['lateral_drift'], 2)} | {f(ratio, 2)} | {f(m['max_swing_foot_height'], 2)} | {m.get('steps_to_settle', '')} |"
+        )
+    return "\n".join(lines)
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("suite", choices=["coros2010", "heights"])
+    ap.add_argument("--duration", type=float, default=60.0)
+    ap.add_argument("--workers", type=int, default=1)
+    ap.add_argument("--cache", default="bench/acceptance_cache")
+    args = ap.parse_args()
+    cache = ROOT / args.cache / args.suite
+    cache.mkdir(parents=True, exist_ok=True)
+    runs = suite_runs(args.suite, args.duration)
+    key = lambda r: f"{r['name']}_{r['seed']}".replace(" ", "_").replace("/", "-")  # noqa: E731
+    todo = [r for r in runs if not (cache / f"{key(r)}.json").exists()]
+    with ProcessPoolExecutor(max_workers=max(1, args.workers), mp_context=get_context("spawn")) as pool:
+        for result in pool.map(run_one, todo):
+            (cache / f"{key(result)}.json").write_text(json.dumps(result, indent=1, default=str))
+            print(
+                f"{result['name']} seed {result['seed']}: {result['metrics']['status']} error {result['metrics']['sagittal_speed_error']}",
+                flush=True,
+            )
+    results = [json.loads((cache / f"{key(r)}.json").read_text()) for r in runs]
+    out = ROOT / "bench" / "results" / f"acceptance_{args.suite}"
+    out.with_suffix(".json").write_text(json.dumps(results, indent=1, default=str) + "\n")
+    md = table(results)
+    out.with_suffix(".md").write_text(md + "\n")
+    print(md)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
