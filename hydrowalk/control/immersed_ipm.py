@@ -36,7 +36,7 @@ from pydrake.systems.framework import BasicVector, Context, DiscreteValues, Leaf
 
 from hydrowalk.build_context import BuildContext
 from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
-from hydrowalk.control.linear_ipm import SWING_FOOT_TARGET_SIZE
+from hydrowalk.control.linear_ipm import SWING_FOOT_TARGET_SIZE, IpmPlacement
 from hydrowalk.control.reference import CompiledReference, ReferenceStack, scenario_reference
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import GRAVITY, Skeleton, clamp
@@ -60,15 +60,9 @@ RISING_VELOCITIES = ("lift_off", "target")
 
 
 @dataclasses.dataclass
-class ImmersedIpm:
+class ImmersedIpm(IpmPlacement):
     """Inverted-pendulum foot placement only while falling, with the adaptive per-step offset (paper 5.2)."""
 
-    reference: str = ""
-    """Reference controller holding the swing-foot trajectory; empty = the scenario's first. Default empty."""
-    alpha: float = 0.05
-    """Sagittal correction: the target moves back by alpha x target speed [s]. Default 0.05."""
-    alpha_coronal: float = 0.05
-    """Coronal correction per coronal target speed [s]. Default 0.05."""
     beta: float = 0.1
     """Offset learning rate: Delta_s += beta (V - V_d) per step [s]. Default 0.1."""
     max_offset: float = 0.09
@@ -83,16 +77,6 @@ class ImmersedIpm:
     (a linear blend; 0 = a jump) [-]. Default 0.1."""
     min_falling_phase: float = 0.0
     """The falling phase cannot start before this phase (the previous step's fall may last past the strike) [-]. Default 0."""
-    sagittal_gain: float = 1.0
-    """Multiplies the IPM's sagittal offset [-]. Default 1."""
-    coronal_gain: float = 1.0
-    """Multiplies the IPM's coronal offset [-]. Default 1."""
-    sagittal_limits: list[float] = dataclasses.field(default_factory=lambda: [-0.3, 0.6])
-    """Bounds of the sagittal offset from the COM [m]. Default [-0.3, 0.6]."""
-    coronal_limits: list[float] = dataclasses.field(default_factory=lambda: [-0.1, 0.35])
-    """Bounds of the outward coronal offset from the COM [m]. Default [-0.1, 0.35]."""
-    period: float = 1e-3
-    """Update period of the state [s] (match GaitPhase). Default 1e-3."""
 
 
 class ImmersedIpmSystem(LeafSystem):

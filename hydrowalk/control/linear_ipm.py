@@ -39,25 +39,30 @@ def ipm_step(v: np.ndarray, h: float, g: float = GRAVITY) -> np.ndarray:
 
 
 @dataclasses.dataclass
-class LinearIpm:
-    """Inverted-pendulum foot placement corrected by -alpha V_d (Coros 2010)."""
+class IpmPlacement:
+    """Settings every inverted-pendulum foot-placement block shares (``!LinearIpm``, ``!ImmersedIpm``)."""
 
     reference: str = ""
-    """Reference controller holding the swing-foot trajectory; empty = the scenario's first."""
+    """Reference controller holding the swing-foot trajectory; empty = the scenario's first. Default empty."""
     alpha: float = 0.05
-    """Sagittal correction: the target moves back by alpha x target speed [s]."""
+    """Sagittal correction: the target moves back by alpha x target speed [s]. Default 0.05."""
     alpha_coronal: float = 0.05
-    """Coronal correction per coronal target speed [s]."""
+    """Coronal correction per coronal target speed [s]. Default 0.05."""
     sagittal_gain: float = 1.0
-    """Multiplies the IPM's sagittal offset (Cartwheel-3d's IKVMC uses 1.1) [-]."""
+    """Multiplies the IPM's sagittal offset (Cartwheel-3d's IKVMC uses 1.1) [-]. Default 1."""
     coronal_gain: float = 1.0
-    """Multiplies the IPM's coronal offset (Cartwheel-3d's IKVMC uses 1.3) [-]."""
+    """Multiplies the IPM's coronal offset (Cartwheel-3d's IKVMC uses 1.3) [-]. Default 1."""
     sagittal_limits: list[float] = dataclasses.field(default_factory=lambda: [-0.3, 0.6])
-    """Bounds of the sagittal offset from the COM [m]."""
+    """Bounds of the sagittal offset from the COM [m]. Default [-0.3, 0.6]."""
     coronal_limits: list[float] = dataclasses.field(default_factory=lambda: [-0.1, 0.35])
-    """Bounds of the outward coronal offset from the COM (positive = away from the stance foot) [m]."""
+    """Bounds of the outward coronal offset from the COM (positive = away from the stance foot) [m]. Default [-0.1, 0.35]."""
     period: float = 1e-3
-    """Update period of the once-per-step state [s] (match GaitPhase)."""
+    """Update period of the once-per-step state [s] (match GaitPhase). Default 1e-3."""
+
+
+@dataclasses.dataclass
+class LinearIpm(IpmPlacement):
+    """Inverted-pendulum foot placement corrected by -alpha V_d (Coros 2010)."""
 
 
 class LinearIpmSystem(LeafSystem):
