@@ -130,3 +130,17 @@ def test_optimize_command_writes_reference_logs_and_plot(tmp_path):
     work = tmp_path / "logs" / "walk_test"
     assert (work / "log.csv").read_text().count("\n") == 3
     assert (work / "convergence.png").exists() and (work / CHECKPOINT).exists()
+
+
+def test_a_staged_run_stops_at_its_budget_and_resumes_to_the_same_end(tmp_path):
+    """stop_after ends an invocation at a generation count; resuming without it finishes the same run."""
+    import dataclasses
+
+    x0 = np.array([0.5, -0.2, 0.1, 0.3])
+    full = optimize(ROSEN, x0, SETTINGS, tmp_path / "full", SerialExecutor(), progress=False)
+    staged = tmp_path / "staged"
+    first = optimize(ROSEN, x0, dataclasses.replace(SETTINGS, stop_after=2), staged, SerialExecutor(), progress=False)
+    assert first.generations == 2 and (staged / "convergence.png").exists()
+    second = optimize(ROSEN, x0, SETTINGS, staged, SerialExecutor(), resume=True, progress=False)
+    assert second.generations == full.generations == 3
+    assert second.best_f == full.best_f and np.array_equal(second.best_x, full.best_x)

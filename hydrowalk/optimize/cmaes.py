@@ -41,6 +41,9 @@ class CmaSettings:
     """IPOP restarts after the first run stops, each doubling the population."""
     seed: int = 1
     """Seed of CMA-ES's sampling; same seed, same run."""
+    stop_after: int = 0
+    """Stop this invocation once this many generations are done in total (0 = run to the end). The
+    checkpoint stays resumable: ``--resume`` with a larger value (or 0) continues the same run."""
     tolfun: float = 1e-9
     """Stop a restart when the fitness range over recent generations is below this."""
 
@@ -99,6 +102,8 @@ def optimize(
         bar = tqdm(total=settings.max_generations * (settings.restarts + 1), initial=state["generation"], unit="gen", desc="cma-es")
     t_start = time.perf_counter() - state["elapsed"]
     while True:
+        if settings.stop_after and state["generation"] >= settings.stop_after:
+            break
         if es.stop():
             if state["restart"] >= settings.restarts:
                 break
