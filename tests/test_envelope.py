@@ -42,6 +42,20 @@ def test_cache_resumes_without_recomputing(tmp_path, monkeypatch):
     assert len(rows) == 1 and rows[0]["runs"] == 2 and rows[0]["fall_rate"] == 0.0
 
 
+def test_a_changed_controller_file_changes_the_cache_folder(tmp_path):
+    """Cells cached by other code or other gaits are not reused: the cache folder is the fingerprint."""
+    gait = tmp_path / "walk.yaml"
+    code = tmp_path / "block.py"
+    gait.write_text("step_time: 0.7\n")
+    code.write_text("x = 1\n")
+    before = envelope.code_fingerprint([code, gait])
+    assert envelope.code_fingerprint([code, gait]) == before
+    gait.write_text("step_time: 0.6\n")
+    assert envelope.code_fingerprint([code, gait]) != before
+    names = {p.name for p in envelope.fingerprint_sources()}
+    assert {"envelope.py", "paper.yaml", "bip_walk_simbicon.yaml", "water_0.5.yaml"} <= names
+
+
 def test_envelope_quick_and_report_run_end_to_end(tmp_path):
     from hydrowalk.cli import main
 

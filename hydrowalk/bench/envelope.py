@@ -4,7 +4,9 @@ Each cell is one run (default 30 s) of a diagram under one condition and seed. C
 in parallel in a process pool (fresh interpreters; each builds its own diagrams), show
 progress, and are cached one JSON file per cell, keyed by the cell's full definition,
 so an interrupted sweep resumes where it stopped and a finished cell is never
-recomputed. A cell passes when the character does not fall and its sagittal speed
+recomputed. The cache lives in a folder named after a fingerprint of the code and the
+YAML it runs (``code_fingerprint``): after a change to a controller, a gait or a block,
+cells are computed afresh instead of being read from a stale run. A cell passes when the character does not fall and its sagittal speed
 error is at most 0.05 m/s (5 % of the target above 1 m/s).
 """
 
@@ -117,7 +119,26 @@ def run_cell(cell: Cell) -> dict:
     return {"cell": dataclasses.asdict(cell), "key": cell.key(), "metrics": metrics, "passed": cell_passes(metrics), "series": series, "cell_wall_time": time.perf_counter() - t0}
 
 
-def run_envelope(cells: list[Cell], cache_dir: Path, workers: int | None = None, progress: bool = True) -> list[dict]:
+def fingerprint_sources() -> list[Path]:
+    """Files whose content decides a cell's result: the package's code and data, and the
+    checkout's diagrams, environments and controllers next to it."""
+    package = Path(__file__).resolve().parents[1]
+    files = [p for p in package.rglob("*") if p.suffix in (".py", ".yaml") and "__pycache__" not in p.parts]
+    for folder in ("diagrams", "environments", "controllers"):
+        files += sorted((package.parent / folder).glob("*.yaml"))
+    return sorted(set(files))
+
+
+def code_fingerprint(files: list[Path] | None = None) -> str:
+    """Short SHA-256 over the names and contents of ``files`` (default ``fingerprint_sources()``)."""
+    h = hashlib.sha256()
+    for path in files if files is not None else fingerprint_sources():
+        h.update(path.name.encode() + b"\0" + path.read_bytes() + b"\0")
+    return h.hexdigest()[:12]
+
+
+def run_envelope(cells: list[Cell], cache_dir: Path, workers: int | None = None, progress: bool = True, fingerprint: str | None = None) -> list[dict]:
+    cache_dir = Path(cache_dir) / (fingerprint or code_fingerprint())
     cache_dir.mkdir(parents=True, exist_ok=True)
     results: dict[str, dict] = {}
     todo = []
