@@ -156,7 +156,12 @@ def _write_logs(out_dir: Path, history: list[dict]) -> None:
         writer.writerows(history)
 
 
+PENALTY_BANDS = ((1e16, 2e16, "falls", "#f4cccc"), (1e15, 1e16, "recovery steps", "#fce5cd"), (1e10, 1.2e11, "speed off", "#fff2cc"))
+"""Fitness ranges of the graded penalty tiers (``objective.penalty``), shaded in the convergence plot."""
+
+
 def plot_convergence(history: list[dict], path: Path) -> None:
+    """Best / median / best-so-far fitness per generation over the penalty tiers, and sigma."""
     if not history:
         return
     import matplotlib
@@ -165,16 +170,21 @@ def plot_convergence(history: list[dict], path: Path) -> None:
     import matplotlib.pyplot as plt
 
     g = [h["generation"] for h in history]
-    fig, ax = plt.subplots(figsize=(7, 3.8), constrained_layout=True)
-    ax.plot(g, [h["best"] for h in history], lw=1, alpha=0.6, label="generation best")
-    ax.plot(g, [h["median"] for h in history], lw=1, alpha=0.6, label="generation median")
-    ax.plot(g, [h["best_so_far"] for h in history], lw=2, color="k", label="best so far")
-    ax.set_yscale("symlog", linthresh=1.0)
-    ax.set_xlabel("generation")
-    ax.set_ylabel("fitness (lower is better)")
-    ax2 = ax.twinx()
-    ax2.plot(g, [h["sigma"] for h in history], color="tab:red", lw=1, ls=":", label="sigma")
-    ax2.set_ylabel("sigma", color="tab:red")
-    ax.legend(loc="upper right", fontsize=8)
+    fig, (ax, ax_s) = plt.subplots(2, 1, figsize=(7.5, 5.0), sharex=True, height_ratios=(3, 1), constrained_layout=True)
+    for lo, hi, label, color in PENALTY_BANDS:
+        ax.axhspan(lo, hi, color=color, zorder=0)
+        ax.text(g[0], lo * 1.5, label, fontsize=8, color="0.35", va="bottom")
+    ax.plot(g, [h["median"] for h in history], lw=1.2, color="tab:orange", marker=".", label="generation median")
+    ax.plot(g, [h["best"] for h in history], lw=1.2, color="tab:blue", marker=".", label="generation best")
+    ax.plot(g, [h["best_so_far"] for h in history], lw=2.2, color="k", label="best so far")
+    ax.set_yscale("log")
+    ax.set_ylabel("eq. (2) fitness (lower is better)")
+    walks = [h["best_so_far"] for h in history if h["best_so_far"] < 1e10]
+    if walks:
+        ax.annotate(f"walks: {walks[-1]:.3g}", (g[-1], walks[-1]), textcoords="offset points", xytext=(-10, 12), ha="right", fontsize=9)
+    ax.legend(loc="center right", fontsize=8)
+    ax_s.plot(g, [h["sigma"] for h in history], color="tab:red", lw=1.2)
+    ax_s.set_ylabel("sigma")
+    ax_s.set_xlabel(f"generation ({history[-1]['evaluations']} evaluations, {history[-1]['wall_time'] / 60:.0f} min)")
     fig.savefig(path, dpi=100)
     plt.close(fig)
