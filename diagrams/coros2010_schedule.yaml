@@ -6,6 +6,7 @@ controllers: [bip_walk_simbicon]
 duration: 60.0
 target:
   sagittal_speed: 0.3
+  max_speed_rate: 0.25  # m/s per s: the 0.6 m/s jump becomes a 2.4 s ramp (a jump fell 1.8 s after the switch)
   schedule:
   - {time: 20.0, sagittal_speed: 0.9}
   - {time: 40.0, sagittal_speed: 0.5}

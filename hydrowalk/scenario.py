@@ -52,6 +52,9 @@ class Target:
     """Lateral distance between the feet [m]."""
     schedule: list[TargetChange] = dataclasses.field(default_factory=list)
     """Step changes over time, in time order."""
+    max_speed_rate: float = 0.0
+    """The commanded speeds follow a schedule change at most this fast (a ramp instead of a jump)
+    [m/s per s]; 0 = jumps. Default 0."""
 
 
 @dataclasses.dataclass
@@ -210,6 +213,7 @@ def validate_scenario(s: Scenario, where: str) -> None:
     finite("target.sagittal_speed", s.target.sagittal_speed, -3.0, 3.0)
     finite("target.coronal_speed", s.target.coronal_speed, -3.0, 3.0)
     finite("target.step_width", s.target.step_width, 0.0, 0.6)
+    finite("target.max_speed_rate", s.target.max_speed_rate, 0.0, 100.0)
     finite("start.joint_noise", s.start.joint_noise, 0.0, 0.2)
     finite("fall.check_period", s.fall.check_period, 1e-4, 1.0)
     models = ("point", "hydroelastic", "hydroelastic_with_fallback")

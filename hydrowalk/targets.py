@@ -7,16 +7,34 @@ from hydrowalk.scenario import Target
 
 
 def target_at(target: Target, t: float) -> np.ndarray:
-    """[sagittal speed, coronal speed, step width] in force at time t."""
+    """[sagittal speed, coronal speed, step width] in force at time t.
+
+    With ``max_speed_rate`` > 0 the two speeds move from their value at each change towards the
+    new one at that rate (the step width still jumps)."""
     value = np.array([target.sagittal_speed, target.coronal_speed, target.step_width])
+    rate = float(target.max_speed_rate)
+    t_last = None
+    goal = value.copy()
     for change in target.schedule:
         if change.time > t:
             break
+        if rate > 0 and t_last is not None:
+            value[:2] = _ramp(value[:2], goal[:2], rate * (change.time - t_last))
         for i, key in enumerate(("sagittal_speed", "coronal_speed", "step_width")):
             v = getattr(change, key)
             if v is not None:
-                value[i] = v
+                goal[i] = v
+        value[2] = goal[2]
+        if rate <= 0:
+            value[:2] = goal[:2]
+        t_last = change.time
+    if rate > 0 and t_last is not None:
+        value[:2] = _ramp(value[:2], goal[:2], rate * (t - t_last))
     return value
+
+
+def _ramp(start: np.ndarray, goal: np.ndarray, reach: float) -> np.ndarray:
+    return start + np.clip(goal - start, -reach, reach)
 
 
 class TargetSource(LeafSystem):
