@@ -60,6 +60,18 @@ def test_walks_20_seconds_in_half_a_metre_of_water_at_0_6_m_s():
     assert m["foot_strikes"] >= 20
 
 
+@pytest.mark.long
+@pytest.mark.parametrize("environment", ["water_0.75", "water_1.0"])
+def test_walks_20_seconds_in_deep_water_with_the_optimized_gaits(environment):
+    """The CMA-ES gaits of controllers/walk_v*_h0.75 / h1.00 (issue 6): above the knee and at hip depth."""
+    from hydrowalk.runner import run_scenario
+
+    scenario = load_scenario("diagrams/paper.yaml", ["duration: 20.0", f"environment: {environment}", "target: {sagittal_speed: 0.6}"])
+    m = run_scenario(scenario, _env(scenario), progress=False).metrics
+    assert m["status"] == "ok", m["reason"]
+    assert abs(m["mean_sagittal_speed"] - 0.6) <= 0.03
+
+
 def test_a_reused_paper_diagram_gives_identical_runs():
     """All learning state (combiner weights, IPM offset, learned curves) lives in the context:
     running the same built diagram twice gives the same metrics."""
