@@ -36,7 +36,7 @@ from pydrake.systems.framework import BasicVector, Context, DiscreteValues, Leaf
 
 from hydrowalk.build_context import BuildContext
 from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
-from hydrowalk.control.linear_ipm import SWING_FOOT_TARGET_SIZE, IpmPlacement
+from hydrowalk.control.linear_ipm import SWING_FOOT_TARGET_SIZE, IpmPlacement, rest_ankle_height
 from hydrowalk.control.reference import CompiledReference, ReferenceStack, scenario_reference
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import GRAVITY, Skeleton, clamp
@@ -108,9 +108,7 @@ class ImmersedIpmSystem(LeafSystem):
         self._one = np.ones(1)
         self._feet = (sk.b("l_foot"), sk.b("r_foot"))
         self._ankles = (sk.j("l_ankle"), sk.j("r_ankle"))
-        foot = model.spec.body("l_foot")
-        lowest = min(s.center[2] - s.radius for s in foot.contact) if foot.contact else -0.033
-        self._rest_height = float(np.asarray(model.spec.joint("l_ankle").position_in_child)[2] - lowest)
+        self._rest_height = rest_ankle_height(model)
         self._sl = SensorLayout(sk.n_bodies)
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
         self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)

@@ -38,6 +38,13 @@ def ipm_step(v: np.ndarray, h: float, g: float = GRAVITY) -> np.ndarray:
     return v * np.sqrt(h / g + v * v / (4.0 * g * g))
 
 
+def rest_ankle_height(model) -> float:
+    """Ankle height above the floor when the foot rests flat (its sole spheres touch z = 0) [m]."""
+    foot = model.spec.body("l_foot")
+    lowest = min(s.center[2] - s.radius for s in foot.contact) if foot.contact else -0.033
+    return float(np.asarray(model.spec.joint("l_ankle").position_in_child)[2] - lowest)
+
+
 @dataclasses.dataclass
 class IpmPlacement:
     """Settings every inverted-pendulum foot-placement block shares (``!LinearIpm``, ``!ImmersedIpm``)."""
@@ -92,10 +99,7 @@ class LinearIpmSystem(LeafSystem):
         self._T = reference.step_time
         self._feet = (sk.b("l_foot"), sk.b("r_foot"))
         self._ankles = (sk.j("l_ankle"), sk.j("r_ankle"))
-        # Ankle height when the foot rests flat: sole spheres touch z = 0.
-        foot = model.spec.body("l_foot")
-        lowest = min(s.center[2] - s.radius for s in foot.contact) if foot.contact else -0.033
-        self._rest_height = float(np.asarray(model.spec.joint("l_ankle").position_in_child)[2] - lowest)
+        self._rest_height = rest_ankle_height(model)
         self._sl = SensorLayout(sk.n_bodies)
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
         self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)

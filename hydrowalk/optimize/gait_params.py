@@ -108,9 +108,13 @@ def reference_to_yaml(ref: ReferenceController, header: str = "") -> str:
     """The reference in the controllers/*.yaml format (floats written exactly)."""
     data = _strip(dataclasses.asdict(ref))
     data.setdefault("swing_foot", dataclasses.asdict(ref.swing_foot))
+    return _yaml_document(data, header)
+
+
+def _yaml_document(data: dict, header: str = "") -> str:
+    """``data`` as YAML (floats written exactly) below ``header`` as comment lines."""
     body = yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=200)
-    lines = "".join(f"# {line}\n" for line in header.splitlines()) if header else ""
-    return lines + body
+    return "".join(f"# {line}\n" for line in header.splitlines()) + body
 
 
 def _write_atomically(path: Path, text: str) -> None:
@@ -140,6 +144,4 @@ def variant_of(ref: ReferenceController, roles: set[str], speed: float, water_he
 
 
 def write_variant(variant: ReferenceVariant, path: Path, header: str = "") -> None:
-    data = _strip(dataclasses.asdict(variant))
-    body = yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=200)
-    _write_atomically(path, "".join(f"# {line}\n" for line in header.splitlines()) + body)
+    _write_atomically(path, _yaml_document(_strip(dataclasses.asdict(variant)), header))
