@@ -18,6 +18,7 @@ from hydrowalk.metrics import compute_metrics, push_metrics
 from hydrowalk.model.poses import set_start_state
 from hydrowalk.pushes import launch, park_balls
 from hydrowalk.scenario import Scenario
+from hydrowalk.targets import target_at
 
 
 @dataclasses.dataclass
@@ -107,6 +108,7 @@ def run_scenario(
         visualizer.PublishRecording()
     logs = built.telemetry.arrays()
     sim_time = float(context.get_time())
+    final_target = target_at(scenario.target, scenario.duration)
     metrics: dict = {
         "status": status,
         "fell": status == "fell",
@@ -115,8 +117,9 @@ def run_scenario(
         "sim_time": sim_time,
         "wall_time": wall,
         "real_time_factor": sim_time / wall if wall > 0 else math.nan,
-        "target_sagittal_speed": scenario.target.sagittal_speed,
-        "target_coronal_speed": scenario.target.coronal_speed,
+        # The targets in force at the end: with a schedule, the speeds the run settled to.
+        "target_sagittal_speed": float(final_target[0]),
+        "target_coronal_speed": float(final_target[1]),
     }
     metrics.update(compute_metrics(logs, scenario.target, scenario.fall.check_period))
     metrics.update(push_metrics(logs, scenario.target, pushes))

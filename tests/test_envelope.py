@@ -2,6 +2,8 @@
 
 import json
 
+import pytest
+
 from hydrowalk.bench import envelope
 from hydrowalk.bench.envelope import Cell, cell_passes, make_cells, run_envelope, summarize
 
@@ -71,3 +73,18 @@ def test_envelope_quick_and_report_run_end_to_end(tmp_path):
     report = (tmp_path / "docs" / "RESULTS.md").read_text()
     assert "| claim | paper | hydrowalk (measured) |" in report and "none passed" in report
     assert (tmp_path / "docs" / "results" / "fall_rate.png").exists()
+
+
+def test_speed_cells_reach_their_target_before_the_measured_half():
+    from hydrowalk.scenario import load_scenario
+    from hydrowalk.targets import target_at
+
+    cells = [c for c in make_cells("paper", None, (0,), 30.0) if c.sweep in ("sagittal", "coronal")]
+    for cell in cells[:: max(1, len(cells) // 12)] + cells[-1:]:
+        labels = dict(cell.labels)
+        scenario = load_scenario(cell.diagram, list(cell.overlays))
+        want = (labels.get("speed", 0.6), labels.get("coronal", 0.0))
+        start = target_at(scenario.target, 0.0)
+        assert start[:2] == pytest.approx((0.6, 0.0))
+        for t in (0.5 * cell.duration, cell.duration):
+            assert target_at(scenario.target, t)[:2] == pytest.approx(want)

@@ -29,6 +29,20 @@ DENSITY_FACTORS = (1.0, 1.5, 2.0)
 VISCOSITY_FACTORS = (1.0, 3.0, 5.0)
 PUSH_SPEEDS = (4.0, 5.4, 6.0, 7.0, 8.0)
 PUSH_DIRECTIONS = ("front", "back", "left", "right")
+APPROACH_SPEED = 0.6
+"""Sagittal and coronal cells start walking at this target [m/s] and then ramp to theirs."""
+APPROACH_TIME = 0.5
+"""When the ramp towards the cell's target starts [s]."""
+APPROACH_RATE = 0.25
+"""How fast the commanded speeds ramp to the cell's targets [m/s per s]."""
+
+
+def approach(sagittal: float, coronal: float = 0.0) -> str:
+    """Target overlay of a speed cell: walk off at APPROACH_SPEED, then ramp to the cell's
+    speeds at APPROACH_RATE (a jump from the start speed to 0.1 or 1.2 m/s tests the start,
+    not the speed). The ramp ends within 3 s, long before the second half the error is taken over."""
+    change = f"{{time: {APPROACH_TIME}, sagittal_speed: {sagittal}, coronal_speed: {coronal}}}"
+    return f"target: {{sagittal_speed: {APPROACH_SPEED}, coronal_speed: 0.0, max_speed_rate: {APPROACH_RATE}, schedule: [{change}]}}"
 
 
 @dataclasses.dataclass(frozen=True)
@@ -71,12 +85,12 @@ def make_cells(diagram: str, baseline: str | None, seeds: tuple[int, ...], durat
     heights = (0.0, 0.5) if quick else HEIGHTS
     for h in heights:
         for v in speeds:
-            add("sagittal", "dry", [f"target: {{sagittal_speed: {v}}}"], [f"liquid: {{height: {h}}}"], {"speed": v, "height": h})
+            add("sagittal", "dry", [approach(v)], [f"liquid: {{height: {h}}}"], {"speed": v, "height": h})
     if quick:
         return cells
     for h in (0.0, 0.5, 1.0):
         for c in CORONAL:
-            add("coronal", "dry", [f"target: {{sagittal_speed: 0.6, coronal_speed: {c}}}"], [f"liquid: {{height: {h}}}"], {"coronal": c, "height": h})
+            add("coronal", "dry", [approach(0.6, c)], [f"liquid: {{height: {h}}}"], {"coronal": c, "height": h})
     for h in (0.5, 0.75):
         for d in DENSITY_FACTORS:
             for mu in VISCOSITY_FACTORS:
