@@ -15,6 +15,14 @@ def test_pass_threshold_is_absolute_below_1_ms_and_relative_above():
     assert not cell_passes({"status": "fell", "target_sagittal_speed": 0.6, "sagittal_speed_error": 0.0})
 
 
+def test_coronal_cells_must_also_hold_the_sideways_target():
+    walked = {"status": "ok", "target_sagittal_speed": 0.6, "sagittal_speed_error": 0.01, "target_coronal_speed": 0.3, "coronal_speed_error": 0.08}
+    assert cell_passes(walked, "sagittal")
+    assert not cell_passes(walked, "coronal")
+    assert cell_passes({**walked, "coronal_speed_error": 0.05}, "coronal")
+    assert not cell_passes({**walked, "coronal_speed_error": None}, "coronal")
+
+
 def test_full_sweep_has_every_condition_of_the_issue():
     cells = make_cells("paper", "coros2010", (0, 1, 2), 30.0)
     by = {}

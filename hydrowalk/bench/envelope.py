@@ -64,14 +64,24 @@ class Cell:
         return hashlib.sha256(json.dumps(dataclasses.asdict(self), sort_keys=True).encode()).hexdigest()[:20]
 
 
-def cell_passes(metrics: dict) -> bool:
+def speed_tolerance(target: float) -> float:
+    """The issue's pass threshold for a speed error at ``target`` [m/s]: 0.05 m/s, 5 % above 1 m/s."""
+    return 0.05 * abs(target) if abs(target) > 1.0 else 0.05
+
+
+def cell_passes(metrics: dict, sweep: str = "sagittal") -> bool:
+    """No fall and the sagittal speed error within ``speed_tolerance``; coronal cells must
+    also hold their sideways target within the same tolerance."""
     if metrics.get("status") != "ok":
         return False
-    target = abs(metrics.get("target_sagittal_speed") or 0.0)
-    error = metrics.get("sagittal_speed_error")
-    if error is None:
-        return False
-    return error <= (0.05 * target if target > 1.0 else 0.05)
+    checks = [("sagittal_speed_error", "target_sagittal_speed")]
+    if sweep == "coronal":
+        checks.append(("coronal_speed_error", "target_coronal_speed"))
+    for error_key, target_key in checks:
+        error = metrics.get(error_key)
+        if error is None or not error <= speed_tolerance(metrics.get(target_key) or 0.0):
+            return False
+    return True
 
 
 def make_cells(diagram: str, baseline: str | None, seeds: tuple[int, ...], duration: float, quick: bool = False) -> list[Cell]:
@@ -130,7 +140,7 @@ def run_cell(cell: Cell) -> dict:
     except Exception as e:
         metrics = {"status": "error", "fell": False, "reason": f"{type(e).__name__}: {e}", "traceback": traceback.format_exc(limit=3)}
         series = {}
-    return {"cell": dataclasses.asdict(cell), "key": cell.key(), "metrics": metrics, "passed": cell_passes(metrics), "series": series, "cell_wall_time": time.perf_counter() - t0}
+    return {"cell": dataclasses.asdict(cell), "key": cell.key(), "metrics": metrics, "passed": cell_passes(metrics, cell.sweep), "series": series, "cell_wall_time": time.perf_counter() - t0}
 
 
 def fingerprint_sources() -> list[Path]:
@@ -185,7 +195,9 @@ def run_envelope(cells: list[Cell], cache_dir: Path, workers: int | None = None,
 
 
 def summarize(results: list[dict]) -> dict:
-    """Group seeds of the same condition: fall rate, mean speed error, recovery steps."""
+    """Group seeds of the same condition: fall rate, mean speed error, recovery steps, push
+    response. Pass/fail is judged again from each cell's metrics with ``cell_passes``, so a
+    summary of cached cells always applies the current rule."""
     groups: dict[tuple, list[dict]] = {}
     for r in results:
         c = r["cell"]
@@ -196,6 +208,7 @@ def summarize(results: list[dict]) -> dict:
         ms = [r["metrics"] for r in rs]
         errors = [m.get("sagittal_speed_error") for m in ms if m.get("sagittal_speed_error") is not None]
         coronal = [m.get("coronal_speed_error") for m in ms if m.get("coronal_speed_error") is not None]
+        deviations = [m["max_speed_deviation_after_push"] for m in ms if m.get("max_speed_deviation_after_push") is not None]
         rows.append(
             {
                 "sweep": sweep,
@@ -203,11 +216,14 @@ def summarize(results: list[dict]) -> dict:
                 **dict(json.loads(labels)),
                 "runs": len(rs),
                 "fall_rate": float(np.mean([m.get("status") != "ok" for m in ms])),
-                "passed_all": all(r["passed"] for r in rs),
+                "passed_all": all(cell_passes(m, sweep) for m in ms),
+                "seeds_passed": sum(cell_passes(m, sweep) for m in ms),
                 "sagittal_speed_error": float(np.mean(errors)) if errors else None,
                 "coronal_speed_error": float(np.mean(coronal)) if coronal else None,
                 "recovery_steps": float(np.mean([m.get("recovery_steps") or 0 for m in ms])),
                 "fall_times": [m.get("fall_time") for m in ms],
+                "max_speed_deviation_after_push": float(np.mean(deviations)) if deviations else None,
+                "steps_to_recover": [m.get("steps_to_recover") for m in ms] if sweep == "push" else None,
                 "statuses": [m.get("status") for m in ms],
             }
         )

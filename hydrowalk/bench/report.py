@@ -19,6 +19,8 @@ PAPER_CLAIMS = [
     ("5 kg ball pushes", "up to 6 m/s", "push"),
     ("Real time with water at the hips", "≥ 27 fps (about real time)", "realtime"),
 ]
+HEIGHT_CLAIM = ("Sagittal speed range in {h:g} m of water", "0.2–0.8 m/s")
+"""The paper's speed range holds at every water height: one row per measured height."""
 KNEE = 0.5
 """Water heights at or below this count as 'below the knee' (the Bip's knee is at about 0.5 m) [m]."""
 
@@ -39,7 +41,7 @@ def _contiguous(values: list[float], ok: list[float]) -> bool:
     return idx == list(range(idx[0], idx[-1] + 1))
 
 
-def heatmap(rows: list[dict], value: str, path: Path, title: str, fmt: str, vmax: float | None = None) -> None:
+def heatmap(rows: list[dict], value: str, path: Path, title: str, fmt: str, vmax: float | None = None, xlabel: str = "target sagittal speed [m/s]") -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -56,7 +58,7 @@ def heatmap(rows: list[dict], value: str, path: Path, title: str, fmt: str, vmax
     im = ax.imshow(grid, origin="lower", aspect="auto", cmap="RdYlGn_r", vmin=0.0, vmax=vmax)
     ax.set_xticks(range(len(speeds)), [f"{s:g}" for s in speeds])
     ax.set_yticks(range(len(heights)), [f"{h:g}" for h in heights])
-    ax.set_xlabel("target sagittal speed [m/s]")
+    ax.set_xlabel(xlabel)
     ax.set_ylabel("water height [m]")
     ax.set_title(title, fontsize=10)
     for i in range(len(heights)):
@@ -108,7 +110,12 @@ def write_report(results_dir: Path, docs_dir: Path) -> Path:
     lines.append("`hydrowalk bench && hydrowalk envelope && hydrowalk report`. Failures stay in as failures.")
     lines.append("A cell passes when the character does not fall and |mean sagittal speed − target| ≤ 0.05 m/s (≤ 5 % above 1 m/s), over all seeds.")
     lines.append("")
-    rows = env["rows"] if env else []
+    if env and env.get("results"):
+        from hydrowalk.bench.envelope import summarize
+
+        rows = summarize(env["results"])["rows"]
+    else:
+        rows = env["rows"] if env else []
     sag = [r for r in rows if r["sweep"] == "sagittal"]
     cor = [{**r, "speed": r["coronal"]} for r in rows if r["sweep"] == "coronal"]
     liquid = [r for r in rows if r["sweep"] == "liquid"]
@@ -126,7 +133,9 @@ def write_report(results_dir: Path, docs_dir: Path) -> Path:
         "realtime": _realtime(perf),
     }
     lines += ["| claim | paper | hydrowalk (measured) |", "|---|---|---|"]
-    lines += [f"| {name} | {paper} | {measured[key]} |" for name, paper, key in PAPER_CLAIMS]
+    lines += [f"| {name} | {paper} | {measured[key]} |" for name, paper, key in PAPER_CLAIMS[:2]]
+    lines += [f"| {HEIGHT_CLAIM[0].format(h=h)} | {HEIGHT_CLAIM[1]} | {_passing_range(sag, 'speed', [h])} |" for h in heights]
+    lines += [f"| {name} | {paper} | {measured[key]} |" for name, paper, key in PAPER_CLAIMS[2:]]
     lines.append("")
     if env:
         lines.append(f"Envelope: diagram `{env['diagram']}`, {env['cells']} runs of {env['duration']:g} s, seeds {env['seeds']}, wall time {env['wall_time'] / 60:.1f} min{' (quick subset)' if env.get('quick') else ''}.")
@@ -135,6 +144,22 @@ def write_report(results_dir: Path, docs_dir: Path) -> Path:
         heatmap(sag, "fall_rate", fig_dir / "fall_rate.png", "fall rate (sagittal sweep)", ".2f", 1.0)
         heatmap(sag, "sagittal_speed_error", fig_dir / "speed_error.png", "mean |speed error| [m/s]", ".2f", 0.2)
         lines += ["![fall rate](results/fall_rate.png) ![speed error](results/speed_error.png)", ""]
+        lines += _grid_table(sag, "speed", "Sagittal sweep", "target [m/s]")
+    if cor:
+        heatmap(cor, "fall_rate", fig_dir / "coronal_fall_rate.png", "fall rate (coronal sweep at 0.6 m/s)", ".2f", 1.0, "target coronal speed [m/s]")
+        lines += ["![coronal fall rate](results/coronal_fall_rate.png)", ""]
+        lines += _grid_table(cor, "speed", "Coronal sweep at 0.6 m/s (passing needs both speed errors ≤ 0.05 m/s)", "coronal target [m/s]", coronal=True)
+    if liquid:
+        lines += ["## Liquid density and viscosity at 0.6 m/s", "", "| water [m] | density | viscosity | fall rate | speed error [m/s] | pass | statuses (fall times) |", "|---:|---:|---:|---:|---:|---|---|"]
+        for r in sorted(liquid, key=lambda r: (r["height"], r["density"], r["viscosity"])):
+            lines.append(f"| {r['height']:g} | ×{r['density']:g} | ×{r['viscosity']:g} | {r['fall_rate']:.2f} | {_num(r['sagittal_speed_error'])} | {'✓' if r['passed_all'] else '✗'} | {_statuses(r)} |")
+        lines.append("")
+    if push:
+        lines += ["## 5 kg ball pushes at 0.6 m/s (impact at half time)", "", "| water [m] | ball speed [m/s] | from | fall rate | max speed deviation [m/s] | steps to recover (per seed) | pass |", "|---:|---:|---|---:|---:|---|---|"]
+        for r in sorted(push, key=lambda r: (r["height"], r["push_speed"], r["direction"])):
+            steps = ", ".join("—" if s is None else str(s) for s in (r.get("steps_to_recover") or []))
+            lines.append(f"| {r['height']:g} | {r['push_speed']:g} | {r['direction']} | {r['fall_rate']:.2f} | {_num(r.get('max_speed_deviation_after_push'))} | {steps} | {'✓' if r['passed_all'] else '✗'} |")
+        lines += ["", "Steps to recover: steps after the impact until one whose mean speed is back within 0.05 m/s of target; — = not recovered before the run ended or fell.", ""]
     if env and push_curves(env.get("results", []), fig_dir / "push_5.4.png"):
         lines += ["![push recovery](results/push_5.4.png)", ""]
     if ramp:
@@ -150,6 +175,35 @@ def write_report(results_dir: Path, docs_dir: Path) -> Path:
     out = docs_dir / "RESULTS.md"
     out.write_text("\n".join(lines) + "\n")
     return out
+
+
+def _num(v: float | None, fmt: str = ".3f") -> str:
+    return "—" if v is None else format(v, fmt)
+
+
+def _statuses(row: dict) -> str:
+    return ", ".join(s if t is None else f"{s} {t:.1f} s" for s, t in zip(row["statuses"], row["fall_times"], strict=True))
+
+
+def _grid_table(rows: list[dict], key: str, title: str, header: str, coronal: bool = False) -> list[str]:
+    """Condition × water height: seeds passed / run, and the mean speed error."""
+    values = sorted({r[key] for r in rows})
+    heights = sorted({r["height"] for r in rows})
+    by = {(r[key], r["height"]): r for r in rows}
+    out = [f"### {title}", "", "Each cell: seeds passed / run, mean sagittal" + (" / coronal" if coronal else "") + " speed error [m/s].", ""]
+    out += [f"| water [m] \\ {header} | " + " | ".join(f"{v:g}" for v in values) + " |", "|---" * (len(values) + 1) + "|"]
+    for h in heights:
+        cells = []
+        for v in values:
+            r = by.get((v, h))
+            if r is None:
+                cells.append("")
+                continue
+            passed = r.get("seeds_passed", r["runs"] if r["passed_all"] else 0)
+            err = _num(r["sagittal_speed_error"], ".2f") + (f" / {_num(r['coronal_speed_error'], '.2f')}" if coronal else "")
+            cells.append(f"{'✓' if r['passed_all'] else '✗'} {passed}/{r['runs']}, {err}")
+        out.append(f"| {h:g} | " + " | ".join(cells) + " |")
+    return [*out, ""]
 
 
 def _push_limit(rows: list[dict]) -> str:

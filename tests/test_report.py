@@ -1,0 +1,50 @@
+"""``hydrowalk report`` on a synthetic full sweep: the claims table and the per-sweep tables
+say what the cell metrics say."""
+
+import dataclasses
+import json
+
+from hydrowalk.bench.envelope import make_cells
+from hydrowalk.bench.report import write_report
+
+
+def _metrics(cell) -> dict:
+    labels = dict(cell.labels)
+    speed, height = labels.get("speed", 0.6), labels.get("height", 0.0)
+    # Walks from 0.3 to 0.8 m/s at every height, to 1.0 m/s in 0.25 m or less; seed 2 of
+    # the 0.9 m/s dry cell falls; coronal holds |c| <= 0.1 except for a 0.2 error at 0.3.
+    fell = not (0.3 <= speed <= (1.0 if height <= 0.25 else 0.8)) or (speed == 0.9 and height == 0.0 and cell.seed == 2)
+    coronal = labels.get("coronal", 0.0)
+    push_fell = cell.sweep == "push" and labels["push_speed"] >= 7.0
+    status = "fell" if fell or push_fell else "ok"
+    return {
+        "status": status,
+        "fall_time": 3.0 if status == "fell" else None,
+        "target_sagittal_speed": speed,
+        "target_coronal_speed": coronal,
+        "sagittal_speed_error": 0.01,
+        "coronal_speed_error": 0.2 if abs(coronal) >= 0.3 else 0.01,
+        "recovery_steps": 0,
+        "max_speed_deviation_after_push": 0.4 if cell.sweep == "push" else None,
+        "steps_to_recover": 2 if cell.sweep == "push" and status == "ok" else None,
+    }
+
+
+def test_report_of_a_synthetic_full_sweep(tmp_path):
+    cells = make_cells("paper", "coros2010", (0, 1, 2), 30.0)
+    results = [{"cell": dataclasses.asdict(c), "metrics": _metrics(c), "series": {}} for c in cells]
+    results_dir = tmp_path / "results"
+    results_dir.mkdir()
+    envelope = {"diagram": "paper", "cells": len(cells), "duration": 30.0, "seeds": [0, 1, 2], "wall_time": 60.0, "quick": False, "rows": [], "results": results}
+    (results_dir / "envelope.json").write_text(json.dumps(envelope))
+    text = write_report(results_dir, tmp_path / "docs").read_text()
+    assert "| Sagittal speed range, any water height | 0.2–0.8 m/s | 0.3 to 0.8 m/s |" in text
+    # 0.9 m/s fails dry (one seed fell), so below the knee the range stops at 0.8 and has a gap at 0.9.
+    assert "| Sagittal speed range in 0.25 m of water | 0.2–0.8 m/s | 0.3 to 1 m/s |" in text
+    assert "| Sagittal speed range in 0 m of water | 0.2–0.8 m/s | 0.3 to 1 m/s (with gaps) |" in text
+    assert "| Coronal speed range, any water height (at 0.6 m/s) | −0.1 to 0.1 m/s | -0.2 to 0.2 m/s |" in text
+    assert "0 m: no fall up to 6 m/s (all directions)" in text
+    assert "| 0 | ✗ 2/3, 0.01 |" not in text  # the grid row starts with the 0.1 m/s column
+    dry_row = next(line for line in text.splitlines() if line.startswith("| 0 | ✗ 0/3, 0.01 | ✗ 0/3, 0.01 | ✓ 3/3"))
+    assert "✗ 2/3, 0.01" in dry_row
+    assert (tmp_path / "docs" / "results" / "coronal_fall_rate.png").stat().st_size > 0
