@@ -242,7 +242,7 @@ def cmd_report(args: argparse.Namespace) -> int:
 
 
 def cmd_envelope(args: argparse.Namespace) -> int:
-    from hydrowalk.bench.envelope import make_cells, run_envelope, summarize
+    from hydrowalk.bench.envelope import code_fingerprint, make_cells, run_envelope, source_commit, summarize
     from hydrowalk.scenario import resolve_resource
 
     for name in filter(None, [args.diagram, args.baseline]):
@@ -262,6 +262,8 @@ def cmd_envelope(args: argparse.Namespace) -> int:
             "quick": args.quick,
             "cells": len(cells),
             "wall_time": time.perf_counter() - t0,
+            "code_fingerprint": code_fingerprint(),
+            "commit": source_commit(),
         }
     )
     summary["results"] = results

@@ -161,6 +161,20 @@ def code_fingerprint(files: list[Path] | None = None) -> str:
     return h.hexdigest()[:12]
 
 
+def source_commit() -> str | None:
+    """Short git commit of the checkout the package runs from (with "+changes" when the
+    tracked files differ from it); None outside a git checkout."""
+    import subprocess
+
+    root = Path(__file__).resolve().parents[2]
+    try:
+        commit = subprocess.run(["git", "-C", str(root), "rev-parse", "--short", "HEAD"], capture_output=True, text=True, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"], capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    return commit + ("+changes" if dirty else "")
+
+
 def run_envelope(cells: list[Cell], cache_dir: Path, workers: int | None = None, progress: bool = True, fingerprint: str | None = None) -> list[dict]:
     cache_dir = Path(cache_dir) / (fingerprint or code_fingerprint())
     cache_dir.mkdir(parents=True, exist_ok=True)
