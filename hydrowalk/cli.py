@@ -29,9 +29,25 @@ def _finite(low: float = -math.inf, high: float = math.inf):
     return parse
 
 
+def _count(low: int, high: int):
+    """argparse type: an integer in [low, high] (worker, cell and seed counts)."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+        if not low <= value <= high:
+            raise argparse.ArgumentTypeError(f"{text} must be an integer in [{low}, {high}]")
+        return value
+
+    return parse
+
+
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> None:  # one line, exit 2
-        print(f"hydrowalk: error: {message} (see 'hydrowalk {self.prog.split()[-1]} --help')", file=sys.stderr)
+        command = self.prog.split()[1:]
+        print(f"hydrowalk: error: {message} (see 'hydrowalk {' '.join([*command, '--help'])}')", file=sys.stderr)
         raise SystemExit(EXIT_BAD_INPUT)
 
 
@@ -48,7 +64,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--water-height", type=_finite(0.0, 3.0), help="constant water height above the floor [m] (replaces a profile)")
     run.add_argument("--density", type=_finite(0.0, 1e5), help="liquid density [kg/m^3]")
     run.add_argument("--viscosity", type=_finite(0.0, 1e3), help="viscosity factor mu (water 1)")
-    run.add_argument("--seed", type=int, help="seed of the start-state perturbation")
+    run.add_argument("--seed", type=_count(0, 2**31 - 1), help="seed of the start-state perturbation")
     run.add_argument(
         "--set",
         action="append",
@@ -81,11 +97,11 @@ def build_parser() -> argparse.ArgumentParser:
     env = sub.add_parser("envelope", help="capability sweep against the paper's section 8.2 (parallel, cached, resumable)")
     env.add_argument("--diagram", default="paper", help="diagram to sweep (default: paper)")
     env.add_argument("--baseline", default="coros2010", help="baseline diagram for the pool-ramp ablation ('' for none)")
-    env.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2], help="seeds per condition")
+    env.add_argument("--seeds", type=_count(0, 2**31 - 1), nargs="+", default=[0, 1, 2], help="seeds per condition")
     env.add_argument("--duration", type=_finite(0.01, 600.0), default=30.0, help="simulated time per cell [s]")
     env.add_argument("--quick", action="store_true", help="a small subset (sagittal 0.3/0.6/0.9 m/s in 0 and 0.5 m)")
-    env.add_argument("--workers", type=int, help="parallel workers (default: all cores)")
-    env.add_argument("--max-cells", type=int, help="only the first N cells (smoke runs)")
+    env.add_argument("--workers", type=_count(1, 1024), help="parallel workers (default: all cores)")
+    env.add_argument("--max-cells", type=_count(1, 10**6), help="only the first N cells (smoke runs)")
     env.add_argument("--cache", default="bench/envelope_cache", help="folder of finished cells (delete to recompute)")
     env.add_argument("--out", default="bench/results/envelope.json", help="summary JSON")
     rep = sub.add_parser("report", help="write docs/RESULTS.md and its figures from bench/results/*.json")
@@ -102,7 +118,7 @@ def build_parser() -> argparse.ArgumentParser:
     opt.add_argument("--set", action="append", default=[], metavar="YAML", help="overlay on the optimization config, e.g. 'cma: {seed: 3}'")
     opt.add_argument("--work-dir", help="checkpoint, logs and plot (default: controllers/logs/<out name>)")
     opt.add_argument("--resume", action="store_true", help="continue from the work dir's checkpoint")
-    opt.add_argument("--workers", type=int, help="process-pool workers (default: all cores)")
+    opt.add_argument("--workers", type=_count(1, 1024), help="process-pool workers (default: all cores)")
     opt.add_argument("--serial", action="store_true", help="evaluate in this process (debugging)")
     opt.add_argument("--score", action="store_true", help="only score the starting reference on eq. (2) (print JSON; writes nothing)")
     opt.add_argument("--dask", metavar="tcp://HOST:PORT", help="run the evaluations on a Dask scheduler")

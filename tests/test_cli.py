@@ -22,6 +22,11 @@ from tests.test_run import METRIC_KEYS
         (["run", "standing", "--set", "blocks: {controller: !Standing {}}"], ["!Standing", "!StandingPd"]),
         (["graph", "standing", "--out", "out/x.pdf"], ["--out", ".pdf", ".svg"]),
         (["frobnicate"], ["invalid choice", "run"]),
+        (["envelope", "--workers", "0"], ["--workers", "integer in [1,", "hydrowalk envelope --help"]),
+        (["envelope", "--seeds", "0", "-1"], ["--seeds", "-1"]),
+        (["optimize", "paper", "--speed", "0.6", "--water-height", "0", "--workers", "two"], ["--workers", "'two' is not an integer"]),
+        (["run", "standing", "--seed", "-2"], ["--seed", "-2"]),
+        (["report", "--results", "no_results_here"], ["no_results_here", "performance.json", "hydrowalk bench"]),
     ],
 )
 def test_bad_input_is_one_line_and_exit_2(argv, needles, capsys, tmp_path, monkeypatch):

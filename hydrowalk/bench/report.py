@@ -9,6 +9,8 @@ from pathlib import Path
 
 import numpy as np
 
+from hydrowalk.errors import ConfigError
+
 PAPER_CLAIMS = [
     ("Sagittal speed range, any water height", "0.2–0.8 m/s", "sagittal"),
     ("Sagittal speed range, water below the knee", "up to 1.0 m/s", "sagittal_knee"),
@@ -101,6 +103,8 @@ def push_curves(results: list[dict], path: Path, speed: float = 5.4) -> bool:
 
 def write_report(results_dir: Path, docs_dir: Path) -> Path:
     perf_path, env_path = results_dir / "performance.json", results_dir / "envelope.json"
+    if not perf_path.exists() and not env_path.exists():
+        raise ConfigError(f"{results_dir}: neither performance.json nor envelope.json is there; run 'hydrowalk bench' and 'hydrowalk envelope' first, or pass --results FOLDER")
     perf = json.loads(perf_path.read_text()) if perf_path.exists() else None
     env = json.loads(env_path.read_text()) if env_path.exists() else None
     fig_dir = docs_dir / "results"
