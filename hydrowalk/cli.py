@@ -103,7 +103,11 @@ def build_parser() -> argparse.ArgumentParser:
     env.add_argument("--workers", type=_count(1, 1024), help="parallel workers (default: all cores)")
     env.add_argument("--max-cells", type=_count(1, 10**6), help="only the first N cells (smoke runs)")
     env.add_argument("--cache", default="bench/envelope_cache", help="folder of finished cells (delete to recompute)")
-    env.add_argument("--out", default="bench/results/envelope.json", help="summary JSON")
+    env.add_argument(
+        "--out",
+        help="summary JSON (default: bench/results/envelope.json for the full sweep, envelope_quick.json with --quick,"
+        " envelope_partial.json with --max-cells, so a smoke run never replaces the full sweep's results)",
+    )
     rep = sub.add_parser("report", help="write docs/RESULTS.md and its figures from bench/results/*.json")
     rep.add_argument("--results", default="bench/results", help="folder of performance.json and envelope.json")
     rep.add_argument("--docs", default="docs", help="where RESULTS.md and results/*.png go")
@@ -283,7 +287,8 @@ def cmd_envelope(args: argparse.Namespace) -> int:
         }
     )
     summary["results"] = results
-    out = Path(args.out)
+    default_name = "envelope_partial.json" if args.max_cells else "envelope_quick.json" if args.quick else "envelope.json"
+    out = Path(args.out or Path("bench/results") / default_name)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(summary, indent=1) + "\n")
     passed = sum(r["passed"] for r in results)

@@ -96,3 +96,16 @@ def test_speed_cells_reach_their_target_before_the_measured_half():
         assert start[:2] == pytest.approx((0.6, 0.0))
         for t in (0.5 * cell.duration, cell.duration):
             assert target_at(scenario.target, t)[:2] == pytest.approx(want)
+
+
+def test_a_smoke_run_never_replaces_the_full_sweep_results(tmp_path, monkeypatch):
+    from hydrowalk.cli import main
+
+    monkeypatch.chdir(tmp_path)
+    full = tmp_path / "bench" / "results" / "envelope.json"
+    full.parent.mkdir(parents=True)
+    full.write_text("{}")
+    argv = ["envelope", "--diagram", "standing", "--baseline", "", "--quick", "--seeds", "0", "--duration", "0.1", "--max-cells", "1", "--workers", "1"]
+    assert main(argv) == 0
+    assert full.read_text() == "{}"
+    assert json.loads((full.parent / "envelope_partial.json").read_text())["cells"] == 1

@@ -1,7 +1,8 @@
 """``hydrowalk report``: docs/RESULTS.md and its figures from the bench JSON files.
 
 Every number in the report comes from ``bench/results/performance.json`` and
-``bench/results/envelope.json``; cells that failed stay in as failures.
+``bench/results/envelope.json`` (the full sweep; ``envelope_quick.json`` when there is no
+full sweep); cells that failed stay in as failures.
 """
 
 import json
@@ -103,8 +104,13 @@ def push_curves(results: list[dict], path: Path, speed: float = 5.4) -> bool:
 
 def write_report(results_dir: Path, docs_dir: Path) -> Path:
     perf_path, env_path = results_dir / "performance.json", results_dir / "envelope.json"
+    if not env_path.exists():
+        env_path = results_dir / "envelope_quick.json"  # the full sweep's file wins when both are there
     if not perf_path.exists() and not env_path.exists():
-        raise ConfigError(f"{results_dir}: neither performance.json nor envelope.json is there; run 'hydrowalk bench' and 'hydrowalk envelope' first, or pass --results FOLDER")
+        raise ConfigError(
+            f"{results_dir}: none of performance.json, envelope.json, envelope_quick.json is there;"
+            " run 'hydrowalk bench' and 'hydrowalk envelope' first, or pass --results FOLDER"
+        )
     perf = json.loads(perf_path.read_text()) if perf_path.exists() else None
     env = json.loads(env_path.read_text()) if env_path.exists() else None
     fig_dir = docs_dir / "results"
