@@ -181,7 +181,8 @@ def write_report(results_dir: Path, docs_dir: Path) -> Path:
     if env and push_curves(env.get("results", []), fig_dir / "push_5.4.png"):
         lines += ["![push recovery](results/push_5.4.png)", ""]
     if ramp:
-        lines += ["## Water-to-dry transition on the pool ramp (ablation)", "", "| diagram | fall rate | speed error [m/s] | recovery steps | statuses |", "|---|---:|---:|---:|---|"]
+        lines += ["## Water-to-dry transition on the pool ramp (ablation)", "",
+                  "Each paper block swapped back to its Coros 2010 baseline, per water height: [PAPER.md](PAPER.md) (ablation table). Here the whole stacks on the pool ramp:", "", "| diagram | fall rate | speed error [m/s] | recovery steps | statuses |", "|---|---:|---:|---:|---|"]
         for r in ramp:
             err = "—" if r["sagittal_speed_error"] is None else f"{r['sagittal_speed_error']:.3f}"
             lines.append(f"| {r['diagram']} | {r['fall_rate']:.2f} | {err} | {r['recovery_steps']:.1f} | {', '.join(r['statuses'])} |")
