@@ -345,7 +345,8 @@ def velocity_numpy(system: LearnedVelocityTunerSystem, sv, gait_phase, target, x
     v = (Rh.T @ sv.com_velocity)[:2] * [1.0, sign]
     d = (Rh.T @ (sv.com - sv.p[system._legs[stance][5]]))[:2] * [1.0, sign]
     S = system.state_layout
-    vt = catmull_rom_uniform(x[S.curves].reshape(2, system._k), gait_phase[1]) + x[S.offset]
+    # The coronal curve is relative to the stance-mirrored coronal target.
+    vt = catmull_rom_uniform(x[S.curves].reshape(2, system._k), gait_phase[1]) + x[S.offset] + [0.0, sign * target[1]]
     f0 = np.clip(cfg.kv_sagittal * (vt[0] - v[0]) * sk.total_mass, -cfg.max_sagittal, cfg.max_sagittal)
     f1 = sign * np.clip((cfg.kd_coronal * -d[1] + cfg.kv_coronal * (vt[1] - v[1])) * sk.total_mass, -cfg.max_coronal, cfg.max_coronal)
     F = Rh @ np.array([f0, f1, 0.0])

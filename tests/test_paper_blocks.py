@@ -509,3 +509,39 @@ def test_drag_compensation_option_matches_inverse_dynamics_with_the_drag_applied
     leg = sk.subtree[sk.j("l_hip")]
     outside = np.array([not leg[sk.child[j]] for j in sk.dof_joint])
     np.testing.assert_allclose(gen[outside], tau_id[outside], atol=1e-8)
+
+
+def test_tuner_learns_one_sway_curve_for_both_stances_while_walking_sideways(bip):
+    """Walking sideways at the coronal target V_c, with the same mirror-symmetric sway in
+    both stances: the coronal curve settles to the sway (relative to the target), no step is
+    a recovery step, and the target velocity it commands is V_c plus the sway in world terms."""
+    plant, model, sk = bip
+    cfg = LearnedVelocityTuner(recovery_threshold=0.1, coronal_recovery_threshold=0.1, max_sagittal=1e4, max_coronal=1e4)
+    system = LearnedVelocityTunerSystem(plant, model, cfg)
+    S, k = system.state_layout, 11
+    layout = SensorLayout(sk.n_bodies)
+    sv = layout.unpack(sensors_from_plant(plant, posed(plant, model), sk, foot_force=(700.0, 700.0)))
+    v_c = 0.15
+    target = np.array([0.6, v_c, 0.1])
+    phases = np.linspace(0.0, 1.0, k)
+    sway = 0.08 * np.cos(np.pi * phases)  # in the stance-mirrored frame: + towards the stance side
+    R = sv.R[system._pelvis]
+    heading = np.arctan2(R[1, 0], R[0, 0])
+    c, s = np.cos(heading), np.sin(heading)
+    x = np.zeros(S.size)
+    recoveries = []
+    for step in range(12):
+        stance = step % 2
+        sign = 1.0 if stance == 0 else -1.0
+        for phi, w in zip(phases, sway, strict=True):
+            lateral = v_c + sign * w  # world-frame sideways COM velocity in the character frame
+            sv.com_velocity[:] = [0.6 * c - lateral * s, 0.6 * s + lateral * c, 0.0]
+            x = system.next_state(x, layout.pack(sv), np.array([stance, phi, 0.0, 0.0]), target)
+        x = system.next_state(x, layout.pack(sv), np.array([1 - stance, 0.0, 1.0, 1.0]), target)
+        recoveries.append(x[S.recovery])
+    assert recoveries == [0.0] * 12
+    np.testing.assert_allclose(x[S.curves][k:], sway, atol=0.02)
+    for stance in (0, 1):
+        sign = 1.0 if stance == 0 else -1.0
+        # Mid-step the sway is 0: both stances command the sideways target itself.
+        assert sign * system.target_velocity(x, 0.5, target, stance)[1] == pytest.approx(v_c, abs=0.02)

@@ -15,7 +15,12 @@ the paper's three changes:
 3. *Learned intra-step target velocity.* Per axis (sagittal, coronal in the stance-mirrored
    character frame, so that both stances share one curve) a curve of ``key_points`` (paper:
    k = 11) values at uniformly spaced phases, Catmull-Rom in between; the target velocity at
-   phase phi is curve(phi) + K_off. During a step the COM velocity is recorded per key point
+   phase phi is curve(phi) + K_off. The coronal curve holds the velocity *relative to the
+   mirrored coronal target* (its target velocity is curve(phi) + K_off + V_d, mirrored): the
+   sway pattern is mirror-symmetric, a sideways walk is not, so a curve of absolute values
+   shared by both stances was pulled to +V_d and -V_d on alternate steps and a coronal target
+   of 0.1 m/s set off recovery steps. (With V_d = 0 both forms are the same numbers.)
+   During a step the COM velocity is recorded per key point
    (mean of the ticks nearest to each); at the step end, with f_obs the observed curve and
    Delta_avg = mean_i |f_obs(i) - f(i)| over the observed key points:
    - Delta_avg <= threshold: f(i) <- f(i) + clip(f_obs(i) - f(i), -Delta_avg, Delta_avg)
@@ -35,7 +40,7 @@ foot's load (found for ``!VirtualForce``: the sole otherwise rolls onto its toes
 
 Outputs ``velocity_torque`` (generalized forces, nv), ``virtual_force`` (world, 3),
 ``recovery`` (1 during a recovery step: the name telemetry logs and counts) and
-``learned_velocity_curves`` = [sagittal key points (k), coronal key points (k),
+``learned_velocity_curves`` = [sagittal key points (k), coronal key points relative to the target (k),
 K_off sagittal, K_off coronal, Delta_avg sagittal, Delta_avg coronal]. All learning state
 is Drake discrete state, updated on the gait_phase step event.
 """
@@ -224,8 +229,7 @@ class LearnedVelocityTunerSystem(LeafSystem):
 
     def reset_curves(self, x: np.ndarray, target: np.ndarray, stance: int) -> None:
         S, k = self.state_layout, self._k
-        vd = self.mirrored_target(target, stance)
-        x[S.curves] = np.repeat(vd, k)
+        x[S.curves] = np.concatenate([np.full(k, float(target[0])), np.zeros(k)])
         x[S.offset] = 0.0
 
     def end_of_step(self, x: np.ndarray, target: np.ndarray, stance: int) -> np.ndarray:
@@ -235,12 +239,14 @@ class LearnedVelocityTunerSystem(LeafSystem):
         counts = x[S.bin_count]
         seen = counts > 0
         observed = x[S.bin_sum].reshape(2, k) / np.where(seen, counts, 1.0)[None]
+        vd = self.mirrored_target(target, stance)
+        # The coronal curve is learned relative to the (mirrored) coronal target, see the module docstring.
+        observed[1] -= vd[1]
         curves = x[S.curves].reshape(2, k)
         new = np.empty_like(curves)
         deltas = np.zeros(2)
         for a in range(2):
             new[a], deltas[a] = learn_step(curves[a], observed[a], seen)
-        vd = self.mirrored_target(target, stance)
         if x[S.step_count] > 0:
             v_obs = x[S.step_sum] / x[S.step_count]
             x[S.offset] = np.minimum(np.maximum(x[S.offset] + (vd - v_obs) * self._evo, -self._offset_bound), self._offset_bound)
@@ -288,11 +294,12 @@ class LearnedVelocityTunerSystem(LeafSystem):
 
     # --- force and torques -------------------------------------------------------------
     def target_velocity(self, x: np.ndarray, phi: float, target: np.ndarray, stance: int) -> np.ndarray:
-        """Learned target velocity (mirrored frame) at ``phi``: curve(phi) + K_off."""
+        """Learned target velocity (mirrored frame) at ``phi``: curve(phi) + K_off (+ the mirrored coronal target)."""
         S, k = self.state_layout, self._k
+        vd = self.mirrored_target(target, stance)
         if x[S.valid] < 0.5:
-            return self.mirrored_target(target, stance)
-        return catmull_rom_uniform(x[S.curves].reshape(2, k), phi) + x[S.offset]
+            return vd
+        return catmull_rom_uniform(x[S.curves].reshape(2, k), phi) + x[S.offset] + np.array([0.0, vd[1]])
 
     def force(self, sv, gait_phase: np.ndarray, target: np.ndarray, x: np.ndarray) -> np.ndarray:
         cfg, sk = self._cfg, self.skeleton
@@ -311,8 +318,9 @@ class LearnedVelocityTunerSystem(LeafSystem):
     def _target_velocity(self, x: np.ndarray, phi: float, target: np.ndarray, stance: int) -> tuple[float, float]:
         """``target_velocity`` as two floats (Catmull-Rom of both curves written out)."""
         S, k = self.state_layout, self._k
+        coronal = (1.0 if stance == 0 else -1.0) * float(target[1])
         if x[S.valid] < 0.5:
-            return float(target[0]), (1.0 if stance == 0 else -1.0) * float(target[1])
+            return float(target[0]), coronal
         t = clamp(phi, 0.0, 1.0) * (k - 1)
         i = min(int(t), k - 2)
         s = t - i
@@ -322,7 +330,7 @@ class LearnedVelocityTunerSystem(LeafSystem):
             p0, p1, p2, p3 = curves[row + max(i - 1, 0)], curves[row + i], curves[row + i + 1], curves[row + min(i + 2, k - 1)]
             m1, m2 = 0.5 * (p2 - p0), 0.5 * (p3 - p1)
             out.append(p1 + s * (m1 + s * (-3 * p1 - 2 * m1 + 3 * p2 - m2 + s * (2 * p1 + m1 - 2 * p2 + m2))))
-        return out[0] + offset[0], out[1] + offset[1]
+        return out[0] + offset[0], out[1] + offset[1] + coronal
 
     def levers(self, sv, stance: int) -> tuple[np.ndarray, np.ndarray]:
         """Mass-weighted levers r_j (world) of chain 1 (ankle, knee, hip) and chain 2 (back)."""
