@@ -157,7 +157,7 @@ def write_report(results_dir: Path, docs_dir: Path) -> Path:
         quick = " (quick subset)" if env.get("quick") else ""
         code = f", code at commit {env['commit']} (fingerprint {env.get('code_fingerprint')})" if env.get("commit") else ""
         lines.append(f"Envelope: diagram `{env['diagram']}`, {env['cells']} runs of {env['duration']:g} s, seeds {env['seeds']}, wall time {env['wall_time'] / 60:.1f} min{quick}{code}.")
-        lines += [f"{note}" for note in env.get("notes", [])]
+        lines += list(env.get("notes", []))
         lines.append("")
     if sag:
         heatmap(sag, "fall_rate", fig_dir / "fall_rate.png", "fall rate (sagittal sweep)", ".2f", 1.0)
