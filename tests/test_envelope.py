@@ -109,3 +109,18 @@ def test_a_smoke_run_never_replaces_the_full_sweep_results(tmp_path, monkeypatch
     assert main(argv) == 0
     assert full.read_text() == "{}"
     assert json.loads((full.parent / "envelope_partial.json").read_text())["cells"] == 1
+
+
+def test_liquid_cells_start_in_water_and_switch_to_their_liquid():
+    from hydrowalk.environment import load_environment
+    from hydrowalk.scenario import resolve_resource
+
+    cells = [c for c in make_cells("paper", None, (0,), 30.0) if c.sweep == "liquid"]
+    assert len(cells) == 18
+    for cell in cells:
+        labels = dict(cell.labels)
+        liquid = load_environment(resolve_resource(cell.environment, "environments"), list(cell.environment_overlays)).liquid
+        assert (liquid.height, liquid.density, liquid.viscosity) == (labels["height"], 1000.0, 1.0)
+        [change] = liquid.schedule
+        assert change.time == envelope.LIQUID_SWITCH_TIME < 0.5 * cell.duration
+        assert (change.density, change.viscosity) == (1000.0 * labels["density"], labels["viscosity"])

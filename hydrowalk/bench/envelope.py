@@ -37,6 +37,12 @@ APPROACH_RATE = 0.25
 """How fast the commanded speeds ramp to the cell's targets [m/s per s]."""
 
 
+LIQUID_SWITCH_TIME = 3.0
+"""Liquid cells start in water and switch to their density and viscosity at this time [s]
+(from the start, a mid-stride start state made for water meets the thicker liquid within a
+step: every such run fell in 1.0-2.1 s, which measured the start, not the liquid)."""
+
+
 def approach(sagittal: float, coronal: float = 0.0) -> str:
     """Target overlay of a speed cell: walk off at APPROACH_SPEED, then ramp to the cell's
     speeds at APPROACH_RATE (a jump from the start speed to 0.1 or 1.2 m/s tests the start,
@@ -104,7 +110,8 @@ def make_cells(diagram: str, baseline: str | None, seeds: tuple[int, ...], durat
     for h in (0.5, 0.75):
         for d in DENSITY_FACTORS:
             for mu in VISCOSITY_FACTORS:
-                add("liquid", "dry", ["target: {sagittal_speed: 0.6}"], [f"liquid: {{height: {h}, density: {1000.0 * d}, viscosity: {mu}}}"], {"height": h, "density": d, "viscosity": mu})
+                change = f"{{time: {LIQUID_SWITCH_TIME}, density: {1000.0 * d}, viscosity: {mu}}}"
+                add("liquid", "dry", ["target: {sagittal_speed: 0.6}"], [f"liquid: {{height: {h}, schedule: [{change}]}}"], {"height": h, "density": d, "viscosity": mu})
     for h in (0.0, 0.5):
         for s in PUSH_SPEEDS:
             for direction in PUSH_DIRECTIONS:
