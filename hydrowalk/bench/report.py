@@ -74,6 +74,9 @@ def heatmap(rows: list[dict], value: str, path: Path, title: str, fmt: str, vmax
 
 
 def push_curves(results: list[dict], path: Path, speed: float = 5.4) -> bool:
+    """The paper's figure 4 (bottom) redone: sagittal speed minus target after a 5 kg ball,
+    one panel per water height, one colour per direction the ball came from, a cross where a
+    run fell."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -82,21 +85,36 @@ def push_curves(results: list[dict], path: Path, speed: float = 5.4) -> bool:
     chosen = [r for r in results if r["cell"]["sweep"] == "push" and dict(map(tuple, r["cell"]["labels"])).get("push_speed") == speed and r.get("series")]
     if not chosen:
         return False
-    fig, ax = plt.subplots(figsize=(8, 3.6), constrained_layout=True)
-    for r in chosen:
-        labels = dict(map(tuple, r["cell"]["labels"]))
-        pushes = r["metrics"].get("pushes") or [{}]
-        t0 = pushes[0].get("predicted_arrival", 0.0)
-        t = np.asarray(r["series"]["time"]) - t0
-        dev = np.asarray(r["series"]["sagittal_speed"]) - r["metrics"]["target_sagittal_speed"]
-        ax.plot(t, dev, lw=1, label=f"{labels['direction']}, {labels['height']:g} m, seed {r['cell']['seed']}" + (" (fell)" if r["metrics"].get("fell") else ""))
-    ax.axvline(0.0, color="k", lw=0.8)
-    ax.axhspan(-0.05, 0.05, color="tab:green", alpha=0.15, label="±0.05 m/s")
-    ax.set_xlim(-2, 12)
-    ax.set_xlabel("time after impact [s]")
-    ax.set_ylabel("sagittal speed − target [m/s]")
-    ax.set_title(f"5 kg ball at {speed} m/s (paper figure 4, bottom)", fontsize=10)
-    ax.legend(fontsize=6, ncol=2, loc="lower right")
+    heights = sorted({dict(map(tuple, r["cell"]["labels"]))["height"] for r in chosen})
+    colours = {"front": "tab:blue", "back": "tab:orange", "left": "tab:green", "right": "tab:red"}
+    fig, axes = plt.subplots(1, len(heights), figsize=(5.2 * len(heights), 3.6), sharey=True, constrained_layout=True, squeeze=False)
+    for ax, h in zip(axes[0], heights, strict=True):
+        fallen = {d: 0 for d in colours}
+        runs = {d: 0 for d in colours}
+        for r in chosen:
+            labels = dict(map(tuple, r["cell"]["labels"]))
+            if labels["height"] != h:
+                continue
+            pushes = r["metrics"].get("pushes") or [{}]
+            t = np.asarray(r["series"]["time"]) - pushes[0].get("predicted_arrival", 0.0)
+            dev = np.asarray(r["series"]["sagittal_speed"]) - r["metrics"]["target_sagittal_speed"]
+            colour = colours[labels["direction"]]
+            ax.plot(t, dev, lw=0.9, color=colour, alpha=0.8)
+            runs[labels["direction"]] += 1
+            if r["metrics"].get("status") != "ok":
+                fallen[labels["direction"]] += 1
+                ax.plot(t[-1], dev[-1], "x", color=colour, ms=7, mew=2)
+        for d, colour in colours.items():
+            if runs[d]:
+                ax.plot([], [], color=colour, label=f"from {d}: {runs[d] - fallen[d]}/{runs[d]} stood")
+        ax.axvline(0.0, color="k", lw=0.8)
+        ax.axhspan(-0.05, 0.05, color="tab:green", alpha=0.15)
+        ax.set_xlim(-2, 12)
+        ax.set_xlabel("time after impact [s]")
+        ax.set_title(f"{h:g} m of water", fontsize=10)
+        ax.legend(fontsize=7, loc="lower right")
+    axes[0][0].set_ylabel("sagittal speed − target [m/s]")
+    fig.suptitle(f"5 kg ball at {speed:g} m/s, walking at 0.6 m/s (paper figure 4, bottom); × = fell, band = ±0.05 m/s", fontsize=10)
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return True
