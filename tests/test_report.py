@@ -43,7 +43,7 @@ def test_report_of_a_synthetic_full_sweep(tmp_path):
     assert "| Sagittal speed range in 0.25 m of water | 0.2–0.8 m/s | 0.3 to 1 m/s |" in text
     assert "| Sagittal speed range in 0 m of water | 0.2–0.8 m/s | 0.3 to 1 m/s (with gaps) |" in text
     assert "| Coronal speed range, any water height (at 0.6 m/s) | −0.1 to 0.1 m/s | -0.2 to 0.2 m/s |" in text
-    assert "0 m: no fall up to 6 m/s (all directions)" in text
+    assert "0 m, no fall at (m/s): back 4/5.4/6, front 4/5.4/6, left 4/5.4/6, right 4/5.4/6" in text
     assert "| 0 | ✗ 2/3, 0.01 |" not in text  # the grid row starts with the 0.1 m/s column
     dry_row = next(line for line in text.splitlines() if line.startswith("| 0 | ✗ 0/3, 0.01 | ✗ 0/3, 0.01 | ✓ 3/3"))
     assert "✗ 2/3, 0.01" in dry_row

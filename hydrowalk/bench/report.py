@@ -179,7 +179,7 @@ def write_report(results_dir: Path, docs_dir: Path) -> Path:
         lines.append("")
     if sag:
         heatmap(sag, "fall_rate", fig_dir / "fall_rate.png", "fall rate (sagittal sweep)", ".2f", 1.0)
-        heatmap(sag, "sagittal_speed_error", fig_dir / "speed_error.png", "mean |speed error| [m/s]", ".2f", 0.2)
+        heatmap(sag, "sagittal_speed_error", fig_dir / "speed_error.png", "mean |speed error| [m/s] (a run that fell: until its fall)", ".2f", 0.2)
         lines += ["![fall rate](results/fall_rate.png) ![speed error](results/speed_error.png)", ""]
         lines += _grid_table(sag, "speed", "Sagittal sweep", "target [m/s]")
     if cor:
@@ -245,13 +245,17 @@ def _grid_table(rows: list[dict], key: str, title: str, header: str, coronal: bo
 
 
 def _push_limit(rows: list[dict]) -> str:
+    """Per water height: the ball speeds that no seed fell to, per direction the ball came from."""
     if not rows:
         return "not measured"
     parts = []
     for h in sorted({r["height"] for r in rows}):
-        ok = [r["push_speed"] for r in rows if r["height"] == h]
-        passing = sorted({s for s in ok if all(x["passed_all"] or x["fall_rate"] == 0 for x in rows if x["height"] == h and x["push_speed"] == s)})
-        parts.append(f"{h:g} m: " + (f"no fall up to {max(passing):g} m/s (all directions)" if passing else "falls at every speed"))
+        here = [r for r in rows if r["height"] == h]
+        by_direction = []
+        for d in sorted({r["direction"] for r in here}):
+            stood = sorted(r["push_speed"] for r in here if r["direction"] == d and r["fall_rate"] == 0)
+            by_direction.append(f"{d} " + ("/".join(f"{v:g}" for v in stood) if stood else "none"))
+        parts.append(f"{h:g} m, no fall at (m/s): " + ", ".join(by_direction))
     return "; ".join(parts)
 
 
