@@ -43,7 +43,17 @@ def _screenshot(html: Path, out: Path) -> None:
         f"--user-data-dir={tempfile.mkdtemp()}", "--enable-unsafe-swiftshader", "--use-angle=swiftshader",
         "--window-size=1024,768", "--virtual-time-budget=8000", f"--screenshot={out}",
     ]
-    subprocess.run([CHROMIUM, *flags, html.as_uri()], check=True, timeout=120, capture_output=True)
+    # Headless Chromium now and then hangs on exit after writing the screenshot (seen once on
+    # a loaded machine): keep a screenshot it wrote, else try once more.
+    for attempt in range(2):
+        try:
+            subprocess.run([CHROMIUM, *flags, html.as_uri()], check=True, timeout=120, capture_output=True)
+            return
+        except subprocess.TimeoutExpired:
+            if out.exists() and out.stat().st_size > 0:
+                return
+            if attempt == 1:
+                raise
 
 
 def test_real_browser_shows_the_character(replay, tmp_path):
