@@ -291,7 +291,7 @@ def cmd_envelope(args: argparse.Namespace) -> int:
     out = Path(args.out or Path("bench/results") / default_name)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(summary, indent=1) + "\n")
-    passed = sum(r["passed"] for r in results)
+    passed = sum(row["seeds_passed"] for row in summary["rows"])  # judged by today's rule, cached cells too
     print(f"{passed}/{len(results)} cells passed; wrote {out}", file=sys.stderr)
     return EXIT_OK
 

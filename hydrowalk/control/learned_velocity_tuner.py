@@ -227,7 +227,7 @@ class LearnedVelocityTunerSystem(LeafSystem):
     def mirrored_target(target: np.ndarray, stance: int) -> np.ndarray:
         return np.array([target[0], (1.0 if stance == 0 else -1.0) * target[1]])
 
-    def reset_curves(self, x: np.ndarray, target: np.ndarray, stance: int) -> None:
+    def reset_curves(self, x: np.ndarray, target: np.ndarray) -> None:
         S, k = self.state_layout, self._k
         x[S.curves] = np.concatenate([np.full(k, float(target[0])), np.zeros(k)])
         x[S.offset] = 0.0
@@ -259,7 +259,7 @@ class LearnedVelocityTunerSystem(LeafSystem):
             x[S.recovery] = 1.0
             x[S.recovery_count] += 1.0
             if x[S.recovery_count] > cfg.max_recovery_steps:
-                self.reset_curves(x, target, stance)
+                self.reset_curves(x, target)
                 x[S.recovery] = 0.0
                 x[S.recovery_count] = 0.0
         x[S.bin_sum] = 0.0
@@ -285,7 +285,7 @@ class LearnedVelocityTunerSystem(LeafSystem):
         stance = round(float(gait_phase[0]))
         if x[S.valid] < 0.5:
             x = np.zeros_like(x)
-            self.reset_curves(x, target, stance)
+            self.reset_curves(x, target)
             x[S.valid] = 1.0
         elif gait_phase[3] > 0.5:
             x = self.end_of_step(x, target, 1 - stance)
