@@ -47,6 +47,7 @@ _BUILTIN_MODULES = (
     "hydrowalk.control.reference_combiner",
     "hydrowalk.control.single_reference",
     "hydrowalk.control.learned_velocity_tuner",
+    "hydrowalk.control.weight_shift_start",
     "hydrowalk.liquid.liquid_forces",
 )
 

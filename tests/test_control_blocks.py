@@ -61,7 +61,7 @@ def test_gait_phase_swaps_stance_on_a_strike_and_not_before_the_minimum_phase():
     ctx = system.CreateDefaultContext()
     sensors = np.zeros(layout.size)
     sensors[layout.foot_force] = [600.0, 0.0]
-    port = system.get_input_port()
+    port = system.GetInputPort("sensors")
     port.FixValue(ctx, sensors)
     out = step_gait_phase(system, ctx, 0.1)
     assert out[0] == 0 and out[2] == 0 and out[3] == 0
@@ -273,7 +273,7 @@ def test_virtual_force_step_integral_moves_the_offset_by_the_step_mean_error(bip
 def test_port_names_are_spelled_as_documented(bip, reference):
     plant, model, _ = bip
     cases = [
-        (GaitPhaseSystem(15, GaitPhase(), 0.7), ["sensors"], ["gait_phase"]),
+        (GaitPhaseSystem(15, GaitPhase(), 0.7), ["sensors", "start_weight"], ["gait_phase"]),
         (PoseTargetsSystem(plant, model, PoseTargets(), reference), ["sensors", "gait_phase", "reference_angles"], ["joint_targets"]),
         (PdTrackingSystem(plant, model, PdTracking(), reference.ref.gains), ["sensors", "gait_phase", "joint_targets", "swing_leg_targets"], ["pd_torque"]),
         (
@@ -286,7 +286,7 @@ def test_port_names_are_spelled_as_documented(bip, reference):
         (VirtualForceSystem(plant, model, VirtualForce()), ["sensors", "gait_phase", "target"], ["velocity_torque", "virtual_force", "speed_offset"]),
         (
             TorqueLimiterSystem(34, np.zeros(34), TorqueLimiter()),
-            ["pd_torque", "compensation_torque", "velocity_torque"],
+            ["pd_torque", "compensation_torque", "velocity_torque", "start_torque", "start_weight"],
             ["applied_generalized_force", "saturation"],
         ),
     ]

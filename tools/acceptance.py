@@ -130,10 +130,18 @@ def main() -> int:
     ap.add_argument("--duration", type=float, default=60.0)
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--cache", default="bench/acceptance_cache")
+    ap.add_argument("--set", action="append", default=[], metavar="YAML", help="overlay applied to every run (a trial; results go to --tag)")
+    ap.add_argument("--only", default="", metavar="TEXT", help="run only the runs whose name contains TEXT")
+    ap.add_argument("--tag", default="", help="name of this trial: cache and results get the suffix _TAG")
     args = ap.parse_args()
-    cache = ROOT / args.cache / args.suite
+    if args.set and not args.tag:
+        raise SystemExit("acceptance.py: --set needs --tag NAME, so a trial never overwrites the shipped results")
+    suffix = f"_{args.tag}" if args.tag else ""
+    cache = ROOT / args.cache / f"{args.suite}{suffix}"
     cache.mkdir(parents=True, exist_ok=True)
-    runs = suite_runs(args.suite, args.duration)
+    runs = [r for r in suite_runs(args.suite, args.duration) if args.only in r["name"]]
+    for r in runs:
+        r["set"] = [*r["set"], *args.set]
     key = lambda r: f"{r['name']}_{r['seed']}".replace(" ", "_").replace("/", "-")  # noqa: E731
     todo = [r for r in runs if not (cache / f"{key(r)}.json").exists()]
     with ProcessPoolExecutor(max_workers=max(1, args.workers), mp_context=get_context("spawn")) as pool:
@@ -144,7 +152,7 @@ def main() -> int:
                 flush=True,
             )
     results = [json.loads((cache / f"{key(r)}.json").read_text()) for r in runs]
-    out = ROOT / "bench" / "results" / f"acceptance_{args.suite}"
+    out = ROOT / "bench" / "results" / f"acceptance_{args.suite}{suffix}"
     out.with_suffix(".json").write_text(json.dumps(results, indent=1, default=str) + "\n")
     md = table(results)
     out.with_suffix(".md").write_text(md + "\n")

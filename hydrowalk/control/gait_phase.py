@@ -52,9 +52,12 @@ class GaitPhaseSystem(LeafSystem):
         name: GaitPhase
         input_ports:
         - sensors
+        - start_weight (optional)
         output_ports:
         - gait_phase
     """
+
+    optional_inputs = frozenset({"start_weight"})
 
     def __init__(self, n_bodies: int, config: GaitPhase, step_time: float) -> None:
         super().__init__()
@@ -62,6 +65,8 @@ class GaitPhaseSystem(LeafSystem):
         self._cfg = config
         self._layout = SensorLayout(n_bodies)
         self._sensors = self.DeclareVectorInputPort("sensors", self._layout.size)
+        # From a gait-initiation block: the step clock is held while it is in full control.
+        self._start_weight = self.DeclareVectorInputPort("start_weight", 1)
         # State: stance, time of the last strike, step index, event flag.
         t0 = -config.start_phase * self._T
         self._xd = self.DeclareDiscreteState(np.array([float(config.start_stance), t0, 0.0, 0.0]))
@@ -77,6 +82,9 @@ class GaitPhaseSystem(LeafSystem):
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
         stance, t_start, step, _ = context.get_discrete_state(0).get_value()
         t = context.get_time()
+        if self._start_weight.HasValue(context) and self._start_weight.Eval(context)[0] >= 1.0:
+            discrete_state.set_value(0, np.array([stance, t - self._cfg.start_phase * self._T, step, 0.0]))
+            return
         phi = (t - t_start) / self._T
         force = self._sensors.Eval(context)[self._layout.foot_force]
         swing_force = force[1 - int(stance)]

@@ -104,16 +104,28 @@ class StandingPdController(LeafSystem):
             "applied_generalized_force", self._nv, self._calc, prerequisites_of_calc={self._state.ticket()}
         )
 
-    def _calc(self, context: Context, output: BasicVector) -> None:
-        x = self._state.Eval(context)
-        q, v = x[: self._nq], x[self._nq :]
+    @property
+    def limits(self) -> np.ndarray:
+        """Per-velocity torque limits [N m] (0 on the floating base)."""
+        return self._limits
+
+    def split(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(ball joints' rpy (n, 3), the other joints' coordinates) of generalized positions q."""
+        return q[self._ball_q], q[self._scalar_q]
+
+    def torque(self, q: np.ndarray, v: np.ndarray, R_target: np.ndarray, scalar_target: np.ndarray) -> np.ndarray:
+        """Clamped PD generalized forces towards ball-joint rotations R_target and scalar targets."""
         tau = np.zeros(self._nv)
         if len(self._ball_q):
             R = rpy_to_matrix(q[self._ball_q])
-            error = rotation_log(self._R_target @ np.transpose(R, (0, 2, 1)))
+            error = rotation_log(R_target @ np.transpose(R, (0, 2, 1)))
             tau[self._ball_v] = self._ball_kp * error - self._ball_kd * v[self._ball_v]
-        tau[self._scalar_v] = self._scalar_kp * (self._scalar_target - q[self._scalar_q]) - self._scalar_kd * v[self._scalar_v]
-        output.SetFromVector(np.clip(tau, -self._limits, self._limits))
+        tau[self._scalar_v] = self._scalar_kp * (scalar_target - q[self._scalar_q]) - self._scalar_kd * v[self._scalar_v]
+        return np.clip(tau, -self._limits, self._limits)
+
+    def _calc(self, context: Context, output: BasicVector) -> None:
+        x = self._state.Eval(context)
+        output.SetFromVector(self.torque(x[: self._nq], x[self._nq :], self._R_target, self._scalar_target))
 
 
 def _stability_capped(plant, q: np.ndarray, kp: np.ndarray, kd: np.ndarray, fraction: float) -> tuple[np.ndarray, np.ndarray]:

@@ -1,7 +1,9 @@
 """``!TorqueLimiter``: sum the torque contributions, clamp to the effort limits, hold at 1 kHz.
 
 Inputs ``pd_torque``, ``compensation_torque`` and ``velocity_torque`` (generalized
-forces, size nv; the last two optional) are summed and clamped per joint DOF to the
+forces, size nv; the last two optional) are summed (and, with a gait-initiation block,
+blended with its ``start_torque`` by its ``start_weight`` w: (1 - w) sum + w start)
+and clamped per joint DOF to the
 character's effort limits (hips and knees 200 N m, others 100 N m: bip.yaml). The
 result is latched every ``period`` seconds (a zero-order hold in discrete state), so
 the controller blocks upstream are evaluated once per period, not once per plant
@@ -40,19 +42,24 @@ class TorqueLimiterSystem(LeafSystem):
         - pd_torque
         - compensation_torque (optional)
         - velocity_torque (optional)
+        - start_torque (optional)
+        - start_weight (optional)
         output_ports:
         - applied_generalized_force
         - saturation
     """
 
-    optional_inputs = frozenset({"compensation_torque", "velocity_torque"})
+    optional_inputs = frozenset({"compensation_torque", "velocity_torque", "start_torque", "start_weight"})
 
     def __init__(self, nv: int, limits: np.ndarray, config: TorqueLimiter) -> None:
         super().__init__()
         self._nv = nv
         self._limits = np.asarray(limits, float) * config.limit_scale
         self._inputs = [self.DeclareVectorInputPort(n, nv) for n in ("pd_torque", "compensation_torque", "velocity_torque")]
-        tickets = {p.ticket() for p in self._inputs}
+        # From a gait-initiation block: total = (1 - w) (walking torques) + w start_torque.
+        self._start_torque = self.DeclareVectorInputPort("start_torque", nv)
+        self._start_weight = self.DeclareVectorInputPort("start_weight", 1)
+        tickets = {p.ticket() for p in (*self._inputs, self._start_torque, self._start_weight)}
         self._period = config.period
         if config.period > 0:
             self._xd = self.DeclareDiscreteState(2 * nv)
@@ -73,6 +80,11 @@ class TorqueLimiterSystem(LeafSystem):
         for port in self._inputs:
             if port.HasValue(context):
                 total += port.Eval(context)
+        if self._start_weight.HasValue(context):
+            w = float(self._start_weight.Eval(context)[0])
+            if w > 0.0:
+                total *= 1.0 - w
+                total += w * self._start_torque.Eval(context)
         out = np.empty(2 * self._nv)
         limit_torques(total, self._limits, out)
         return out
