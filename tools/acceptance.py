@@ -9,7 +9,8 @@ Suites:
     .venv/bin/python tools/acceptance.py heights --workers 2
 
 Each finished run is kept in ``--cache`` (delete it after changing the controller); the summary goes
-to bench/results/acceptance_<suite>.{json,md}.
+to bench/results/acceptance_<suite>.{json,md}. A trial (``--set`` overlays with ``--tag NAME``, and
+``--only TEXT`` to run a subset) has its own cache and goes to bench/results/trials/.
 """
 
 import argparse
@@ -152,10 +153,11 @@ def main() -> int:
                 flush=True,
             )
     results = [json.loads((cache / f"{key(r)}.json").read_text()) for r in runs]
-    out = ROOT / "bench" / "results" / f"acceptance_{args.suite}{suffix}"
-    out.with_suffix(".json").write_text(json.dumps(results, indent=1, default=str) + "\n")
+    # A trial (--tag) goes to bench/results/trials/; a tag may hold a dot, so no with_suffix.
+    out = ROOT / "bench" / "results" / ("trials" if args.tag else "") / f"acceptance_{args.suite}{suffix}"
+    out.parent.joinpath(out.name + ".json").write_text(json.dumps(results, indent=1, default=str) + "\n")
     md = table(results)
-    out.with_suffix(".md").write_text(md + "\n")
+    out.parent.joinpath(out.name + ".md").write_text(md + "\n")
     print(md)
     return 0
 
