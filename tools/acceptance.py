@@ -4,9 +4,12 @@ Suites:
   coros2010  issue 4: coros2010.yaml on dry ground at 0.3 / 0.6 / 0.9 m/s, coronal +-0.1 m/s at
              0.6 m/s, and the 0.3 -> 0.9 -> 0.5 m/s schedule (coros2010_schedule.yaml)
   heights    issues 5 and 6: paper.yaml at 0.6 m/s in 0, 0.25, 0.5, 0.75 and 1.0 m of water
+  start      issue 4 item 10: walking off from standing still, coros2010_start.yaml (dry) and
+             paper_start.yaml (0.5 m of water)
 
     .venv/bin/python tools/acceptance.py coros2010 --workers 2
     .venv/bin/python tools/acceptance.py heights --workers 2
+    .venv/bin/python tools/acceptance.py start
 
 Each finished run is kept in ``--cache`` (delete it after changing the controller); the summary goes
 to bench/results/acceptance_<suite>.{json,md}. A trial (``--set`` overlays with ``--tag NAME``, and
@@ -74,8 +77,11 @@ def suite_runs(suite: str, duration: float) -> list[dict]:
                 {"name": f"water {h} m", "diagram": "paper", "environment": env, "set": ["target: {sagittal_speed: 0.6}"], "seed": s}
                 for s in SEEDS
             ]
+    elif suite == "start":
+        for diagram in ("coros2010_start", "paper_start"):
+            runs += [{"name": f"{diagram} from standing", "diagram": diagram, "environment": "", "set": [], "seed": s} for s in SEEDS]
     else:
-        raise SystemExit(f"acceptance.py: suite {suite!r}; allowed: coros2010, heights")
+        raise SystemExit(f"acceptance.py: suite {suite!r}; allowed: coros2010, heights, start")
     for r in runs:
         r["duration"] = duration
     return runs
@@ -127,7 +133,7 @@ def table(results: list[dict]) -> str:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("suite", choices=["coros2010", "heights"])
+    ap.add_argument("suite", choices=["coros2010", "heights", "start"])
     ap.add_argument("--duration", type=float, default=60.0)
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--cache", default="bench/acceptance_cache")

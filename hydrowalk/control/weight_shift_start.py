@@ -89,7 +89,9 @@ class ShiftedPose:
     """Achieved forward COM move [m]."""
 
 
-def weight_shifted_pose(model: CharacterModel, pose: str, stance: int, share: float, forward: float) -> ShiftedPose:
+def weight_shifted_pose(
+    model: CharacterModel, pose: str, stance: int, share: float, forward: float, where: str = "!WeightShiftStart"
+) -> ShiftedPose:
     """Feet and pelvis orientation as in ``pose``, the COM moved ``share`` of the way over
     the ``stance`` foot (0 left, 1 right) and ``forward`` ahead: inverse kinematics on a
     private plant (two solves: the COM follows the pelvis with a gain below one)."""
@@ -122,7 +124,7 @@ def weight_shifted_pose(model: CharacterModel, pose: str, stance: int, share: fl
         result = Solve(ik.prog(), q0)
         if not result.is_success():
             raise ConfigError(
-                f"!WeightShiftStart: no pose puts the centre of mass {share} of the way over the stance foot with the feet in place; lower weight_share"
+                f"{where}.weight_share: {share}: no pose puts the centre of mass that far over the stance foot with both feet in place; lower it"
             )
         return result.GetSolution(q)
 
@@ -162,7 +164,7 @@ class WeightShiftStartSystem(LeafSystem):
         self._pd = StandingPdController(plant, model, StandingPd(config.pose, config.gains, config.stability_limit), where)
         self._nq = plant.num_positions()
         q_stand = pose_positions(plant, model, config.pose)
-        self.shifted = [weight_shifted_pose(model, config.pose, side, config.weight_share, config.forward_shift) for side in (0, 1)]
+        self.shifted = [weight_shifted_pose(model, config.pose, side, config.weight_share, config.forward_shift, where) for side in (0, 1)]
         self._ball_from, self._scalar_from = self._pd.split(q_stand)
         self._to = [self._pd.split(self._padded(s.q, q_stand)) for s in self.shifted]
         self._state = self.DeclareVectorInputPort("state", plant.num_positions() + plant.num_velocities())
