@@ -141,8 +141,8 @@ def main() -> int:
     ap.add_argument("--only", default="", metavar="TEXT", help="run only the runs whose name contains TEXT")
     ap.add_argument("--tag", default="", help="name of this trial: cache and results get the suffix _TAG")
     args = ap.parse_args()
-    if args.set and not args.tag:
-        raise SystemExit("acceptance.py: --set needs --tag NAME, so a trial never overwrites the shipped results")
+    if (args.set or args.only) and not args.tag:
+        raise SystemExit("acceptance.py: --set and --only need --tag NAME, so a trial or a subset never overwrites the shipped results")
     suffix = f"_{args.tag}" if args.tag else ""
     cache = ROOT / args.cache / f"{args.suite}{suffix}"
     cache.mkdir(parents=True, exist_ok=True)

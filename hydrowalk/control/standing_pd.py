@@ -41,27 +41,19 @@ class StandingPd:
     gains are capped at this fraction [-]; 0 disables the cap."""
 
 
-class StandingPdController(LeafSystem):
-    """Joint PD towards a fixed pose, clamped to the effort limits.
+class JointPd:
+    """Joint-space PD towards a pose of the character, clamped to the effort limits: the
+    gains and index arrays of ``!StandingPd``, without ports, so a start or pose block can
+    drive it towards moving targets.
 
     Ball joints use the rotation error log(R_target R^T) in the joint frame and the
     relative angular velocity (Drake's BallRpyJoint velocities); 1- and 2-DOF joints
     a plain per-coordinate PD.
-
-    .. pydrake_system::
-
-        name: StandingPdController
-        input_ports:
-        - state
-        output_ports:
-        - applied_generalized_force
     """
 
     def __init__(self, plant, model: CharacterModel, config: StandingPd, where: str = "StandingPd") -> None:
-        super().__init__()
         if config.pose not in POSES:
             raise ConfigError(f"{where}.pose: {config.pose!r}; allowed: {', '.join(POSES)}")
-        self._nq = plant.num_positions()
         self._nv = plant.num_velocities()
         q_target = pose_positions(plant, model, config.pose)
         ball_q, ball_v, scalar_q, scalar_v = [], [], [], []
@@ -96,22 +88,17 @@ class StandingPdController(LeafSystem):
         self._ball_kp, self._ball_kd = kp[bv], kd[bv]
         self._scalar_kp, self._scalar_kd = kp[sv], kd[sv]
         self.kp, self.kd = kp, kd
-        self._R_target = rpy_to_matrix(q_target[self._ball_q]) if len(ball_q) else np.zeros((0, 3, 3))
-        self._scalar_target = q_target[self._scalar_q]
+        self.R_target, self.scalar_target = self.targets(q_target)
         self._limits = model.effort_limits(self._nv)
-        self._state = self.DeclareVectorInputPort("state", self._nq + self._nv)
-        self.DeclareVectorOutputPort(
-            "applied_generalized_force", self._nv, self._calc, prerequisites_of_calc={self._state.ticket()}
-        )
-
-    @property
-    def limits(self) -> np.ndarray:
-        """Per-velocity torque limits [N m] (0 on the floating base)."""
-        return self._limits
 
     def split(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(ball joints' rpy (n, 3), the other joints' coordinates) of generalized positions q."""
         return q[self._ball_q], q[self._scalar_q]
+
+    def targets(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(ball-joint rotations, scalar targets) that hold generalized positions q."""
+        ball, scalar = self.split(q)
+        return (rpy_to_matrix(ball) if len(ball) else np.zeros((0, 3, 3))), scalar
 
     def torque(self, q: np.ndarray, v: np.ndarray, R_target: np.ndarray, scalar_target: np.ndarray) -> np.ndarray:
         """Clamped PD generalized forces towards ball-joint rotations R_target and scalar targets."""
@@ -123,9 +110,31 @@ class StandingPdController(LeafSystem):
         tau[self._scalar_v] = self._scalar_kp * (scalar_target - q[self._scalar_q]) - self._scalar_kd * v[self._scalar_v]
         return np.clip(tau, -self._limits, self._limits)
 
+
+class StandingPdController(LeafSystem):
+    """Joint PD towards a fixed pose (``JointPd``), clamped to the effort limits.
+
+    .. pydrake_system::
+
+        name: StandingPdController
+        input_ports:
+        - state
+        output_ports:
+        - applied_generalized_force
+    """
+
+    def __init__(self, plant, model: CharacterModel, config: StandingPd, where: str = "StandingPd") -> None:
+        super().__init__()
+        self.pd = JointPd(plant, model, config, where)
+        self.kp, self.kd = self.pd.kp, self.pd.kd
+        self._nq = plant.num_positions()
+        nv = plant.num_velocities()
+        self._state = self.DeclareVectorInputPort("state", self._nq + nv)
+        self.DeclareVectorOutputPort("applied_generalized_force", nv, self._calc, prerequisites_of_calc={self._state.ticket()})
+
     def _calc(self, context: Context, output: BasicVector) -> None:
         x = self._state.Eval(context)
-        output.SetFromVector(self.torque(x[: self._nq], x[self._nq :], self._R_target, self._scalar_target))
+        output.SetFromVector(self.pd.torque(x[: self._nq], x[self._nq :], self.pd.R_target, self.pd.scalar_target))
 
 
 def _stability_capped(plant, q: np.ndarray, kp: np.ndarray, kd: np.ndarray, fraction: float) -> tuple[np.ndarray, np.ndarray]:

@@ -44,7 +44,7 @@ from pydrake.systems.framework import BasicVector, Context, LeafSystem
 from hydrowalk.build_context import BuildContext
 from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
 from hydrowalk.control.rotations import rpy_to_matrix
-from hydrowalk.control.standing_pd import DEFAULT_GAINS, StandingPd, StandingPdController
+from hydrowalk.control.standing_pd import DEFAULT_GAINS, JointPd, StandingPd
 from hydrowalk.errors import ConfigError
 from hydrowalk.model.plant import CharacterModel, add_character
 from hydrowalk.model.poses import pose_positions
@@ -161,7 +161,7 @@ class WeightShiftStartSystem(LeafSystem):
             raise ConfigError(f"{where}.forward_shift: {config.forward_shift!r}; allowed: -0.1 to 0.1 m")
         self._cfg = config
         # The PD core and its capped gains are !StandingPd's, built on the standing pose.
-        self._pd = StandingPdController(plant, model, StandingPd(config.pose, config.gains, config.stability_limit), where)
+        self._pd = JointPd(plant, model, StandingPd(config.pose, config.gains, config.stability_limit), where)
         self._nq = plant.num_positions()
         q_stand = pose_positions(plant, model, config.pose)
         self.shifted = [weight_shifted_pose(model, config.pose, side, config.weight_share, config.forward_shift, where) for side in (0, 1)]
