@@ -3,9 +3,11 @@
 A desired COM acceleration along the character frame's axes,
 
     a_sagittal = kv_sagittal (V_d,sagittal - v_sagittal)
-    a_coronal  = kd_coronal (-d_coronal) + kv_coronal (V_d,coronal - v_coronal)
+    a_coronal  = kd_coronal (d_des - d_coronal) + kv_coronal (V_d,coronal - v_coronal)
 
-(d the COM relative to the stance foot, as Cartwheel-3d's IKVMC controller does),
+(d the COM relative to the stance foot, as Cartwheel-3d's IKVMC controller does; d_des =
+``coronal_com_offset`` x half the target step width towards the swing side, Cartwheel-3d's
+comOffsetCoronal while its walk is not in "panic"),
 times the body mass and clamped to +-``max_sagittal`` / +-``max_coronal``, is
 realised through J^T on the stance leg (ankle, knee, hip) and the back
 (pelvis_torso): each joint gets r x F with r the mass-weighted lever arm of the
@@ -56,6 +58,12 @@ class VirtualForce:
     """Coronal speed gain [1/s]."""
     kd_coronal: float = 20.0
     """Coronal position gain on the COM offset from the stance foot [1/s^2]."""
+    coronal_com_offset: float = 0.0
+    """Where the coronal position term wants the COM: this share of half the target step width
+    from the stance foot towards the swing side [-]. 0 pulls the COM over the stance foot; 1 is
+    Cartwheel-3d's comOffsetCoronal (found here: at 0.3 m/s, 0 with kd_coronal 20 saturated the
+    coronal force and rolled the sole; with 1 the walk's 6-step lateral sway fell from 0.29 to
+    0.09 m/s rms). Default 0."""
     max_sagittal: float = 60.0
     """Bound of the sagittal force [N]."""
     max_coronal: float = 100.0
@@ -166,7 +174,9 @@ class VirtualForceSystem(LeafSystem):
         d = Rh.T @ (sv.com - sv.p[foot])
         v = Rh.T @ sv.com_velocity
         a_sag = cfg.kv_sagittal * (target[0] - v[0])
-        a_cor = cfg.kd_coronal * (-d[1]) + cfg.kv_coronal * (target[1] - v[1])
+        toward_swing = -1.0 if stance == 0 else 1.0
+        d_des = toward_swing * 0.5 * target[2] * cfg.coronal_com_offset
+        a_cor = cfg.kd_coronal * (d_des - d[1]) + cfg.kv_coronal * (target[1] - v[1])
         f = np.array(
             [clamp(a_sag * sk.total_mass, -cfg.max_sagittal, cfg.max_sagittal), clamp(a_cor * sk.total_mass, -cfg.max_coronal, cfg.max_coronal), 0.0]
         )
