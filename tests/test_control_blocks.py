@@ -246,6 +246,27 @@ def test_virtual_force_is_bounded_and_pushes_towards_the_target_speed(bip):
     assert np.all(tau[[sk.j("r_hip"), sk.j("r_knee"), sk.j("r_ankle")]] == 0)
 
 
+def test_virtual_force_coronal_position_term_aims_half_a_step_width_towards_the_swing_side(bip):
+    """a_cor = kd (d_des - d) + kv (V_d - v): zero force with the COM at d_des, mirrored per stance."""
+    plant, model, sk = bip
+    kd, share, width = 20.0, 1.0, 0.14
+    vf = VirtualForceSystem(plant, model, VirtualForce(kd_coronal=kd, kv_coronal=0.0, coronal_com_offset=share, max_coronal=1e6))
+    ctx = posed(plant, model)
+    sv = SensorLayout(sk.n_bodies).unpack(sensors_from_plant(plant, ctx, sk, foot_force=(700.0, 700.0)))
+    Rh = yaw_matrix(heading_of(sv.R[sk.root_body]))
+    target = np.array([0.0, 0.0, width])
+    sv.com_velocity[:] = 0.0
+    for stance, foot, toward_swing in ((0, "l_foot", -1.0), (1, "r_foot", 1.0)):
+        d_des = toward_swing * share * width / 2
+        for d in (d_des, d_des + 0.03, d_des - 0.05):
+            sv.com[:] = sv.p[sk.b(foot)] + Rh @ np.array([0.0, d, 0.0])
+            F = Rh.T @ vf.force(sv, stance, target)
+            assert F[1] == pytest.approx(kd * (d_des - d) * sk.total_mass, abs=1e-9)
+    plain = VirtualForceSystem(plant, model, VirtualForce(kd_coronal=kd, kv_coronal=0.0, max_coronal=1e6))
+    sv.com[:] = sv.p[sk.b("l_foot")] + Rh @ np.array([0.0, -0.07, 0.0])
+    assert (Rh.T @ plain.force(sv, 0, target))[1] == pytest.approx(kd * 0.07 * sk.total_mass)  # default 0: over the stance foot
+
+
 def test_virtual_force_step_integral_moves_the_offset_by_the_step_mean_error(bip):
     """offset += k (V_d - mean step velocity) at each step end, per axis, bounded; sums restart."""
     plant, model, sk = bip
