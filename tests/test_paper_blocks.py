@@ -545,3 +545,24 @@ def test_tuner_learns_one_sway_curve_for_both_stances_while_walking_sideways(bip
         sign = 1.0 if stance == 0 else -1.0
         # Mid-step the sway is 0: both stances command the sideways target itself.
         assert sign * system.target_velocity(x, 0.5, target, stance)[1] == pytest.approx(v_c, abs=0.02)
+
+
+def test_tuner_coronal_position_term_aims_half_a_step_width_towards_the_swing_side(bip):
+    """As !VirtualForce: the coronal force is kd (d_des - d) M, d_des mirrored per stance (swing side)."""
+    from hydrowalk.control.skeleton import heading_of, yaw_matrix
+
+    plant, model, sk = bip
+    kd, share, width = 20.0, 1.0, 0.14
+    cfg = LearnedVelocityTuner(kd_coronal=kd, kv_coronal=0.0, coronal_com_offset=share, max_coronal=1e6)
+    system = LearnedVelocityTunerSystem(plant, model, cfg)
+    x = np.zeros(system.state_layout.size)  # not yet valid: the constant target
+    sv = SensorLayout(sk.n_bodies).unpack(sensors_from_plant(plant, posed(plant, model), sk, foot_force=(700.0, 700.0)))
+    Rh = yaw_matrix(heading_of(sv.R[sk.root_body]))
+    sv.com_velocity[:] = 0.0
+    target = np.array([0.0, 0.0, width])
+    for stance, foot, toward_swing in ((0, "l_foot", -1.0), (1, "r_foot", 1.0)):
+        d_des = toward_swing * share * width / 2
+        for d in (d_des, d_des + 0.04):
+            sv.com[:] = sv.p[sk.b(foot)] + Rh @ np.array([0.0, d, 0.0])
+            F = Rh.T @ system.force(sv, np.array([stance, 0.5, 0.0, 0.0]), target, x)
+            assert F[1] == pytest.approx(kd * (d_des - d) * sk.total_mass, abs=1e-9)

@@ -32,7 +32,7 @@ the paper's three changes:
      after more than ``max_recovery_steps`` recovery steps in a row the curves are reset to
      the constant target (K_off 0) and learning starts again.
 
-The force: a = kv (v_target(phi) - v) sagittal, kd (-d) + kv (v_target(phi) - v) coronal
+The force: a = kv (v_target(phi) - v) sagittal, kd (d_des - d) + kv (v_target(phi) - v) coronal
 (d the COM relative to the stance foot, as ``!VirtualForce``), times the body mass and
 bounded. The stance ankle's share is bounded (``max_ankle_roll``, ``max_ankle_pitch``) and
 its toes-down push dropped while the heel carries less than ``min_heel_share`` of the
@@ -85,6 +85,9 @@ class LearnedVelocityTuner:
     """Coronal speed gain [1/s]. Default 9."""
     kd_coronal: float = 20.0
     """Coronal position gain on the COM offset from the stance foot [1/s^2]. Default 20."""
+    coronal_com_offset: float = 0.0
+    """Where the coronal position term wants the COM: this share of half the target step width
+    from the stance foot towards the swing side [-] (as ``!VirtualForce``'s). Default 0 (over the stance foot)."""
     max_sagittal: float = 60.0
     """Bound of the sagittal force [N]. Default 60."""
     max_coronal: float = 100.0
@@ -309,7 +312,9 @@ class LearnedVelocityTunerSystem(LeafSystem):
         c, s, v0, v1, _, d1 = self._mirrored(sv, stance)
         vt0, vt1 = self._target_velocity(x, float(gait_phase[1]), target, stance)
         a_sag = cfg.kv_sagittal * (vt0 - v0)
-        a_cor = cfg.kd_coronal * (-d1) + cfg.kv_coronal * (vt1 - v1)
+        # Mirrored frame: the swing side is -y in either stance.
+        d_des = -0.5 * float(target[2]) * cfg.coronal_com_offset
+        a_cor = cfg.kd_coronal * (d_des - d1) + cfg.kv_coronal * (vt1 - v1)
         sign = 1.0 if stance == 0 else -1.0
         f0 = clamp(a_sag * sk.total_mass, -cfg.max_sagittal, cfg.max_sagittal)
         f1 = sign * clamp(a_cor * sk.total_mass, -cfg.max_coronal, cfg.max_coronal)
