@@ -167,6 +167,7 @@ def cmd_optimize(args: argparse.Namespace) -> int:
     lo, hi = bounds(start, config.free)
     config_yaml = dump_yaml(dataclasses.asdict(config))
     start_yaml = reference_to_yaml(start) if variant_roles is not None else start_path.read_text()
+    partner_yaml = _blend_partner(config, scenario, args.speed)
     spec = make_spec(
         str(scenario.source),
         overlays,
@@ -174,6 +175,7 @@ def cmd_optimize(args: argparse.Namespace) -> int:
         [f"liquid: {{height: {args.water_height!r}, profile: []}}"],
         start_yaml,
         config_yaml,
+        partner_yaml,
     )
     if args.score:
         from hydrowalk.optimize.problems import evaluate
@@ -230,6 +232,29 @@ def cmd_optimize(args: argparse.Namespace) -> int:
         file=sys.stderr,
     )
     return EXIT_OK
+
+
+def _blend_partner(config, scenario, speed: float) -> str:
+    """The blend check's partner variant as text (checked here, so a typo fails before any run)."""
+    blend = config.blend
+    if not blend.partner:
+        if blend.speeds:
+            raise ConfigError("optimization config: blend.speeds: needs blend.partner (the neighbouring speed's variant file)")
+        return ""
+    from hydrowalk.control.reference_set import load_variant
+    from hydrowalk.scenario import resolve_resource
+
+    path = resolve_resource(blend.partner, "controllers", Path(scenario.source))
+    partner = load_variant(path)
+    if not blend.speeds:
+        raise ConfigError(f"optimization config: blend.speeds: empty; allowed: target speeds between {speed} and {partner.speed} m/s")
+    low, high = sorted((float(speed), float(partner.speed)))
+    if low == high:
+        raise ConfigError(f"optimization config: blend.partner: {path} has speed {partner.speed}, the speed being optimized; allowed: a neighbouring grid speed")
+    for v in blend.speeds:
+        if not low <= v <= high:
+            raise ConfigError(f"optimization config: blend.speeds: {v} outside [{low}, {high}]; allowed: speeds between the two gaits'")
+    return path.read_text()
 
 
 def _start_reference(path: Path, scenario, config) -> tuple:

@@ -7,6 +7,14 @@ diagram is rebuilt per candidate — about 0.1 s against 10 s of simulation — 
 reference trajectories are compiled into the pose-target block at build time), and
 scores eq. (2) over the evaluation window: ``settle_steps`` foot strikes to settle,
 then ``evaluation_time`` seconds.
+
+Blend check (``blend``, a departure from the paper found here): eq. (2) scores one gait at
+one speed, but ``!ReferenceCombiner`` walks the speeds between grid points on a square-law
+mix of two gaits. Optima that each walked at their own speed ran away and fell when blended
+(docs/OPTIMIZATION.md). With a ``blend.partner`` (the neighbouring speed's variant at the
+same height) each candidate is also run in the diagram with the combiner over the two of
+them, at every ``blend.speeds`` target, and those eq. (2) scores (graded penalties and all)
+are added to its own.
 """
 
 import dataclasses
@@ -17,7 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from hydrowalk.optimize.cmaes import CmaSettings
-from hydrowalk.optimize.gait_params import FreeKnots, with_parameters, write_reference
+from hydrowalk.optimize.gait_params import FreeKnots, variant_of, with_parameters, write_reference, write_variant
 from hydrowalk.optimize.objective import (
     WEIGHT_PRESETS,
     ObjectiveWeights,
@@ -28,6 +36,17 @@ from hydrowalk.optimize.objective import (
     penalty,
 )
 from hydrowalk.optimize.problems import ProblemSpec, problem_kind
+
+
+@dataclasses.dataclass
+class BlendCheck:
+    """Score the candidate blended with its neighbouring grid gait too (see the module docstring)."""
+
+    partner: str = ""
+    """Variant file (``controllers/walk_v*_h*.yaml`` format) of the neighbouring speed at this
+    height; empty = no blend check. Default empty."""
+    speeds: list[float] = dataclasses.field(default_factory=list)
+    """Target speeds between the two gaits' speeds at which the blend is scored [m/s]. Default none."""
 
 
 @dataclasses.dataclass
@@ -48,6 +67,8 @@ class OptimizationConfig:
     """Length of the evaluation window (paper: 5 s) [s]."""
     start_reference: str = ""
     """Starting reference controller (name or path); empty = the diagram's first controller."""
+    blend: BlendCheck = dataclasses.field(default_factory=BlendCheck)
+    """Also score the candidate blended with the neighbouring speed's gait. Default off."""
 
 
 def evaluation_window(time: np.ndarray, gait_phase: np.ndarray | None, settle_steps: int, max_settle_time: float) -> float:
@@ -117,7 +138,15 @@ def gait_fitness(logs: dict, metrics: dict, config: OptimizationConfig, joint_sl
     return motion + extra, details
 
 
-def make_spec(diagram: str, overlays: list[str], environment: str, environment_overlays: list[str], reference_yaml: str, config_yaml: str) -> ProblemSpec:
+def make_spec(
+    diagram: str,
+    overlays: list[str],
+    environment: str,
+    environment_overlays: list[str],
+    reference_yaml: str,
+    config_yaml: str,
+    partner_yaml: str = "",
+) -> ProblemSpec:
     payload = (
         ("diagram", diagram),
         ("overlays", "\n---\n".join(overlays)),
@@ -125,6 +154,7 @@ def make_spec(diagram: str, overlays: list[str], environment: str, environment_o
         ("environment_overlays", "\n---\n".join(environment_overlays)),
         ("reference", reference_yaml),
         ("config", config_yaml),
+        ("blend_partner", partner_yaml),
     )
     return ProblemSpec("gait", payload)
 
@@ -151,17 +181,48 @@ def _gait(spec: ProblemSpec):
     environment = load_environment(resolve_resource(spec.get("environment"), "environments"), split(spec.get("environment_overlays")))
     target_speed = scenario.target.sagittal_speed
 
-    def evaluate(x: np.ndarray) -> tuple[float, dict]:
-        candidate = scratch / "candidate.yaml"
-        write_reference(with_parameters(base, config.free, x), candidate)
-        scenario.controllers = [str(candidate), *scenario.controllers[1:]]
-        result = run_scenario(scenario, environment, progress=False)
+    standard = list(scenario.controllers)
+    blends = []
+    partner = None
+    if (spec.get("blend_partner") or "").strip() and config.blend.speeds:
+        from hydrowalk.control.reference_set import load_variant
+
+        blend_dir = scratch / "blend"
+        (blend_dir / "controllers").mkdir(parents=True)
+        (blend_dir / "controllers" / "blend_partner.yaml").write_text(spec.get("blend_partner"))
+        partner = load_variant(blend_dir / "controllers" / "blend_partner.yaml")
+        for speed in config.blend.speeds:
+            blended = load_scenario(
+                spec.get("diagram"),
+                [*overlays, f"target: {{sagittal_speed: {float(speed)!r}}}", "blocks: {combiner: !ReferenceCombiner {pattern: 'blend_*'}}"],
+            )
+            blended.controllers = standard
+            blended.source = str(blend_dir / "blend_diagram.yaml")  # type: ignore[attr-defined]  # the combiner's variants: blend_dir/controllers
+            blends.append((float(speed), blended))
+
+    def score(result, speed: float) -> tuple[float, dict]:
         model = result.built.model
         slices, masses = [], []
         for j in model.spec.joints:
             vs = model.velocity_slice(j.name)
             slices.append(slice(vs.start - 6, vs.stop - 6))
             masses.append(model.spec.body(j.child).mass)
-        return gait_fitness(result.logs, result.metrics, config, slices, np.asarray(masses), target_speed)
+        return gait_fitness(result.logs, result.metrics, config, slices, np.asarray(masses), speed)
+
+    def evaluate(x: np.ndarray) -> tuple[float, dict]:
+        candidate = scratch / "candidate.yaml"
+        reference = with_parameters(base, config.free, x)
+        write_reference(reference, candidate)
+        scenario.controllers = [str(candidate), *standard[1:]]
+        fitness, details = score(run_scenario(scenario, environment, progress=False), target_speed)
+        if blends:
+            roles = {t.joint for t in reference.trajectories}
+            write_variant(variant_of(reference, roles, target_speed, partner.water_height), scratch / "blend" / "controllers" / "blend_candidate.yaml")
+            details["blend"] = []
+            for speed, blended in blends:
+                f, d = score(run_scenario(blended, environment, progress=False), speed)
+                fitness += f
+                details["blend"].append({"speed": speed, "fitness": f, **{k: d[k] for k in ("status", "fall_time", "speed_error") if k in d}})
+        return fitness, details
 
     return evaluate
