@@ -25,6 +25,15 @@ from tests.test_run import METRIC_KEYS
         (["envelope", "--workers", "0"], ["--workers", "integer in [1,", "hydrowalk envelope --help"]),
         (["envelope", "--seeds", "0", "-1"], ["--seeds", "-1"]),
         (["optimize", "paper", "--speed", "0.6", "--water-height", "0", "--workers", "two"], ["--workers", "'two' is not an integer"]),
+        (
+            ["optimize", "paper_optimize", "--start", "walk_v0.3_h0.50", "--speed", "0.3", "--water-height", "0.5", "--score",
+             "--set", "blend: {partner: walk_v0.7_h0.50, speeds: [0.9]}"],
+            ["blend.speeds", "0.9", "[0.3, 0.7]"],
+        ),
+        (
+            ["optimize", "paper_optimize", "--speed", "0.3", "--water-height", "0.5", "--score", "--set", "blend: {speeds: [0.5]}"],
+            ["blend.speeds", "needs blend.partner"],
+        ),
         (["run", "standing", "--seed", "-2"], ["--seed", "-2"]),
         (["report", "--results", "no_results_here"], ["no_results_here", "performance.json", "hydrowalk bench"]),
     ],

@@ -144,3 +144,49 @@ def test_a_staged_run_stops_at_its_budget_and_resumes_to_the_same_end(tmp_path):
     second = optimize(ROSEN, x0, SETTINGS, staged, SerialExecutor(), resume=True, progress=False)
     assert second.generations == full.generations == 3
     assert second.best_f == full.best_f and np.array_equal(second.best_x, full.best_x)
+
+
+def test_blend_check_adds_the_blended_walks_scores_and_blends_candidate_with_partner(monkeypatch):
+    """The candidate's own eq. (2) score plus one per blend speed, each from a run whose combiner
+    holds exactly the candidate (at its speed) and the partner (at the partner's speed)."""
+    import dataclasses
+
+    import hydrowalk.runner as runner
+    from hydrowalk.control.reference import load_reference
+    from hydrowalk.control.reference_set import load_variant, merge_variant
+    from hydrowalk.optimize.gait_params import FreeKnots, parameter_vector, reference_to_yaml
+    from hydrowalk.optimize.gait_problem import BlendCheck, OptimizationConfig, make_spec
+    from hydrowalk.scenario import resolve_resource
+    from hydrowalk.yaml_io import dump_yaml
+
+    root = Path(__file__).resolve().parents[1] / "controllers"
+    start = merge_variant(load_reference(root / "bip_walk_simbicon.yaml"), load_variant(root / "walk_v0.3_h0.50.yaml"), "start")
+    short = dict(settle_steps=1, max_settle_time=0.4, evaluation_time=0.2)
+    partner = (root / "walk_v0.7_h0.50.yaml").read_text()
+    seen = []
+    real_run = runner.run_scenario
+
+    def recording_run(scenario, environment, **kw):
+        result = real_run(scenario, environment, **kw)
+        combiner = result.built.blocks["combiner"]
+        seen.append((scenario.target.sagittal_speed, list(combiner.grid.speeds), combiner.weights_for(scenario.target.sagittal_speed, 0.5)))
+        return result
+
+    monkeypatch.setattr(runner, "run_scenario", recording_run)
+
+    def run(config):
+        spec = make_spec(
+            str(resolve_resource("paper_optimize", "diagrams")), ["target: {sagittal_speed: 0.3}"], "water_0.5",
+            ["liquid: {height: 0.5, profile: []}"], reference_to_yaml(start), dump_yaml(dataclasses.asdict(config)), partner,
+        )
+        return evaluate(spec, parameter_vector(start, FreeKnots()))
+
+    alone, _ = run(OptimizationConfig(**short))
+    total, details = run(OptimizationConfig(**short, blend=BlendCheck(partner="x", speeds=[0.45, 0.6])))
+    assert [b["speed"] for b in details["blend"]] == [0.45, 0.6]
+    assert total == pytest.approx(alone + sum(b["fitness"] for b in details["blend"]), rel=1e-12)
+    assert seen[0][1] == [0.0] and seen[1][1] == [0.0]  # the candidate alone (!SingleReference)
+    for (speed, grid, weights), expected in zip(seen[2:], (0.45, 0.6), strict=True):
+        assert speed == expected and grid == [0.3, 0.7]
+        r = ((expected - 0.3) / 0.4) ** 2
+        np.testing.assert_allclose(weights, [1 - r, r], atol=1e-12)
