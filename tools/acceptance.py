@@ -17,6 +17,7 @@ to bench/results/acceptance_<suite>.{json,md}. A trial (``--set`` overlays with 
 """
 
 import argparse
+import dataclasses
 import json
 import sys
 from concurrent.futures import ProcessPoolExecutor
@@ -112,13 +113,19 @@ def run_one(run: dict) -> dict:
     if changes:
         starts, means, targets = step_speeds(logs)
         out["steps_to_settle"] = [steps_to_recover(t, starts, means, targets, 0.05) for t in changes]
+        # Against the schedule's own value (no ramp): what "settles within 5 steps of each switch" asks.
+        from hydrowalk.targets import target_at
+
+        jump = dataclasses.replace(sc.target, max_speed_rate=0.0)
+        scheduled = np.array([target_at(jump, float(t0))[0] for t0 in starts])
+        out["steps_to_scheduled"] = [steps_to_recover(t, starts, means, scheduled, 0.05) for t in changes]
     return {**run, "metrics": out}
 
 
 def table(results: list[dict]) -> str:
     lines = [
-        "| run | seed | status | fall [s] | mean speed [m/s] | speed error | coronal error | drift [m] | step time / T | swing lift [m] | settle steps |",
-        "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---|",
+        "| run | seed | status | fall [s] | mean speed [m/s] | speed error | coronal error | drift [m] | step time / T | swing lift [m] | settle steps (ramped target) | settle steps (scheduled target) |",
+        "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---|---|",
     ]
     for r in results:
         m = r["metrics"]
@@ -126,7 +133,7 @@ def table(results: list[dict]) -> str:
         ratio = m["mean_step_time"] / m["step_time_T"] if m.get("mean_step_time") and m.get("step_time_T") else None
         lines.append(
             f"| {r['name']} | {r['seed']} | {m['status']} | {f(m['fall_time'], 2)} | {f(m['mean_sagittal_speed'])} | {f(m['sagittal_speed_error'])} | "
-            f"{f(m['coronal_speed_error'])} | {f(m['lateral_drift'], 2)} | {f(ratio, 2)} | {f(m['max_swing_foot_height'], 2)} | {m.get('steps_to_settle', '')} |"
+            f"{f(m['coronal_speed_error'])} | {f(m['lateral_drift'], 2)} | {f(ratio, 2)} | {f(m['max_swing_foot_height'], 2)} | {m.get('steps_to_settle', '')} | {m.get('steps_to_scheduled', '')} |"
         )
     return "\n".join(lines)
 
