@@ -19,5 +19,5 @@ blocks:
   swing_ik: !SwingIk {}
   pd: !PdTracking {}
   compensator: !GravityCompensator {}
-  velocity_controller: !VirtualForce {kd_coronal: 5.0}
+  velocity_controller: !VirtualForce {}
   torque_limiter: !TorqueLimiter {}

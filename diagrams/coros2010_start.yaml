@@ -23,6 +23,6 @@ blocks:
   swing_ik: !SwingIk {}
   pd: !PdTracking {}
   compensator: !GravityCompensator {}
-  velocity_controller: !VirtualForce {kd_coronal: 10.0}  # 5 (coros2010.yaml) held 1/3 starts: docs/CONTROL.md
+  velocity_controller: !VirtualForce {}
   torque_limiter: !TorqueLimiter {}
   liquid: !LiquidForces {}

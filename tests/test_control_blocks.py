@@ -262,9 +262,9 @@ def test_virtual_force_coronal_position_term_aims_half_a_step_width_towards_the_
             sv.com[:] = sv.p[sk.b(foot)] + Rh @ np.array([0.0, d, 0.0])
             F = Rh.T @ vf.force(sv, stance, target)
             assert F[1] == pytest.approx(kd * (d_des - d) * sk.total_mass, abs=1e-9)
-    plain = VirtualForceSystem(plant, model, VirtualForce(kd_coronal=kd, kv_coronal=0.0, max_coronal=1e6))
+    plain = VirtualForceSystem(plant, model, VirtualForce(kd_coronal=kd, kv_coronal=0.0, coronal_com_offset=0.0, max_coronal=1e6))
     sv.com[:] = sv.p[sk.b("l_foot")] + Rh @ np.array([0.0, -0.07, 0.0])
-    assert (Rh.T @ plain.force(sv, 0, target))[1] == pytest.approx(kd * 0.07 * sk.total_mass)  # default 0: over the stance foot
+    assert (Rh.T @ plain.force(sv, 0, target))[1] == pytest.approx(kd * 0.07 * sk.total_mass)  # 0: over the stance foot
 
 
 def test_virtual_force_step_integral_moves_the_offset_by_the_step_mean_error(bip):

@@ -58,12 +58,12 @@ class VirtualForce:
     """Coronal speed gain [1/s]."""
     kd_coronal: float = 20.0
     """Coronal position gain on the COM offset from the stance foot [1/s^2]."""
-    coronal_com_offset: float = 0.0
+    coronal_com_offset: float = 1.0
     """Where the coronal position term wants the COM: this share of half the target step width
-    from the stance foot towards the swing side [-]. 0 pulls the COM over the stance foot; 1 is
-    Cartwheel-3d's comOffsetCoronal (found here: at 0.3 m/s, 0 with kd_coronal 20 saturated the
-    coronal force and rolled the sole; with 1 the walk's 6-step lateral sway fell from 0.29 to
-    0.09 m/s rms). Default 0."""
+    from the stance foot towards the swing side [-]. 1 is Cartwheel-3d's comOffsetCoronal; 0
+    pulls the COM over the stance foot (found here: at 0.3 m/s, 0 with kd_coronal 20 saturated
+    the coronal force and swayed the walk laterally over 6-step cycles at 0.29 m/s rms; 1 brought
+    that to 0.09 m/s, docs/CONTROL.md cause 10). Default 1."""
     max_sagittal: float = 60.0
     """Bound of the sagittal force [N]."""
     max_coronal: float = 100.0
