@@ -6,7 +6,7 @@ controllers: [bip_walk_simbicon]
 duration: 60.0
 target:
   sagittal_speed: 0.3
-  max_speed_rate: 0.1  # m/s per s: the 0.6 m/s jump becomes a 6 s ramp (a jump fell 0.7-1.8 s after the switch; 0.25 and 0.5 m/s^2 held 1/3 runs, 0.1 2/3)
+  max_speed_rate: 0.25  # m/s per s: the 0.6 m/s jump becomes a 2.4 s ramp (3/3 runs settle within 4 steps of the scheduled speed; docs/CONTROL.md)
   schedule:
   - {time: 20.0, sagittal_speed: 0.9}
   - {time: 40.0, sagittal_speed: 0.5}
