@@ -566,3 +566,31 @@ def test_tuner_coronal_position_term_aims_half_a_step_width_towards_the_swing_si
             sv.com[:] = sv.p[sk.b(foot)] + Rh @ np.array([0.0, d, 0.0])
             F = Rh.T @ system.force(sv, np.array([stance, 0.5, 0.0, 0.0]), target, x)
             assert F[1] == pytest.approx(kd * (d_des - d) * sk.total_mass, abs=1e-9)
+
+
+def test_relative_sagittal_curve_equals_the_absolute_one_at_a_constant_target_and_follows_a_new_one(bip):
+    """sagittal_relative_to_target: the same target velocities while V_d is constant; a new V_d
+    moves the whole target curve by the change at once (the absolute curve keeps its old values)."""
+    plant, model, sk = bip
+    layout = SensorLayout(sk.n_bodies)
+    sv = layout.unpack(sensors_from_plant(plant, posed(plant, model), sk, foot_force=(700.0, 0.0)))
+    systems = [
+        LearnedVelocityTunerSystem(plant, model, LearnedVelocityTuner(sagittal_relative_to_target=rel, max_sagittal=1e4, max_coronal=1e4))
+        for rel in (False, True)
+    ]
+    S = systems[0].state_layout
+    target = np.array([0.7, 0.0, 0.1])
+    speeds = [0.66, 0.71, 0.74, 0.69]
+    states = [system.next_state(np.zeros(S.size), layout.pack(sv), np.array([0.0, 0.0, 0.0, 0.0]), target) for system in systems]
+    for i, v in enumerate(speeds):
+        sv.com_velocity[:] = [v, 0.02 * (-1) ** i, 0.0]
+        states = [_tuner_step(system, x, layout.pack(sv), i % 2, target) for system, x in zip(systems, states, strict=True)]
+    phases = np.linspace(0.0, 1.0, 7)
+    a, r = ([np.array(system._target_velocity(x, p, target, 0)) for p in phases] for system, x in zip(systems, states, strict=True))
+    np.testing.assert_allclose(a, r, atol=1e-12)
+    slower = np.array([0.4, 0.0, 0.1])
+    a2 = np.array([systems[0]._target_velocity(states[0], p, slower, 0) for p in phases])
+    r2 = np.array([systems[1]._target_velocity(states[1], p, slower, 0) for p in phases])
+    np.testing.assert_allclose(a2, a, atol=1e-12)
+    np.testing.assert_allclose(r2[:, 0], np.array(r)[:, 0] - 0.3, atol=1e-12)
+    np.testing.assert_allclose(r2, [systems[1].target_velocity(states[1], p, slower, 0) for p in phases], atol=1e-12)

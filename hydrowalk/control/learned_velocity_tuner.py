@@ -40,7 +40,8 @@ foot's load (found for ``!VirtualForce``: the sole otherwise rolls onto its toes
 
 Outputs ``velocity_torque`` (generalized forces, nv), ``virtual_force`` (world, 3),
 ``recovery`` (1 during a recovery step: the name telemetry logs and counts) and
-``learned_velocity_curves`` = [sagittal key points (k), coronal key points relative to the target (k),
+``learned_velocity_curves`` = [sagittal key points (k; relative to the target with
+``sagittal_relative_to_target``), coronal key points relative to the target (k),
 K_off sagittal, K_off coronal, Delta_avg sagittal, Delta_avg coronal]. All learning state
 is Drake discrete state, updated on the gait_phase step event.
 """
@@ -74,6 +75,11 @@ class LearnedVelocityTuner:
     """Delta_avg above this on the sagittal axis starts recovery steps [m/s]. Default 0.25."""
     coronal_recovery_threshold: float = 0.25
     """The same on the coronal axis [m/s]. Default 0.25."""
+    sagittal_relative_to_target: bool = False
+    """Hold the sagittal curve relative to the target speed, as the coronal one (the target velocity
+    is then V_d + curve(phi) + K_off): a new target speed moves the whole curve at once instead of
+    waiting for eq. (1) to relearn it with K_off bounded by the force (found here: 0.7 -> 0.4 m/s
+    took 9 steps). With a constant target both forms give the same numbers. Default false (the paper's)."""
     max_recovery_steps: int = 5
     """More recovery steps in a row than this reset the curves to the constant target [-]. Default 5 (paper)."""
     max_offset: float = 0.5
@@ -232,7 +238,8 @@ class LearnedVelocityTunerSystem(LeafSystem):
 
     def reset_curves(self, x: np.ndarray, target: np.ndarray) -> None:
         S, k = self.state_layout, self._k
-        x[S.curves] = np.concatenate([np.full(k, float(target[0])), np.zeros(k)])
+        sagittal = 0.0 if self._cfg.sagittal_relative_to_target else float(target[0])
+        x[S.curves] = np.concatenate([np.full(k, sagittal), np.zeros(k)])
         x[S.offset] = 0.0
 
     def end_of_step(self, x: np.ndarray, target: np.ndarray, stance: int) -> np.ndarray:
@@ -245,6 +252,8 @@ class LearnedVelocityTunerSystem(LeafSystem):
         vd = self.mirrored_target(target, stance)
         # The coronal curve is learned relative to the (mirrored) coronal target, see the module docstring.
         observed[1] -= vd[1]
+        if cfg.sagittal_relative_to_target:
+            observed[0] -= vd[0]
         curves = x[S.curves].reshape(2, k)
         new = np.empty_like(curves)
         deltas = np.zeros(2)
@@ -302,7 +311,8 @@ class LearnedVelocityTunerSystem(LeafSystem):
         vd = self.mirrored_target(target, stance)
         if x[S.valid] < 0.5:
             return vd
-        return catmull_rom_uniform(x[S.curves].reshape(2, k), phi) + x[S.offset] + np.array([0.0, vd[1]])
+        relative = np.array([vd[0] if self._cfg.sagittal_relative_to_target else 0.0, vd[1]])
+        return catmull_rom_uniform(x[S.curves].reshape(2, k), phi) + x[S.offset] + relative
 
     def force(self, sv, gait_phase: np.ndarray, target: np.ndarray, x: np.ndarray) -> np.ndarray:
         cfg, sk = self._cfg, self.skeleton
@@ -335,7 +345,8 @@ class LearnedVelocityTunerSystem(LeafSystem):
             p0, p1, p2, p3 = curves[row + max(i - 1, 0)], curves[row + i], curves[row + i + 1], curves[row + min(i + 2, k - 1)]
             m1, m2 = 0.5 * (p2 - p0), 0.5 * (p3 - p1)
             out.append(p1 + s * (m1 + s * (-3 * p1 - 2 * m1 + 3 * p2 - m2 + s * (2 * p1 + m1 - 2 * p2 + m2))))
-        return out[0] + offset[0], out[1] + offset[1] + coronal
+        sagittal = float(target[0]) if self._cfg.sagittal_relative_to_target else 0.0
+        return out[0] + offset[0] + sagittal, out[1] + offset[1] + coronal
 
     def levers(self, sv, stance: int) -> tuple[np.ndarray, np.ndarray]:
         """Mass-weighted levers r_j (world) of chain 1 (ankle, knee, hip) and chain 2 (back)."""
