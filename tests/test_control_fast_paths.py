@@ -345,10 +345,11 @@ def velocity_numpy(system: LearnedVelocityTunerSystem, sv, gait_phase, target, x
     v = (Rh.T @ sv.com_velocity)[:2] * [1.0, sign]
     d = (Rh.T @ (sv.com - sv.p[system._legs[stance][5]]))[:2] * [1.0, sign]
     S = system.state_layout
-    # The coronal curve is relative to the stance-mirrored coronal target.
-    vt = catmull_rom_uniform(x[S.curves].reshape(2, system._k), gait_phase[1]) + x[S.offset] + [0.0, sign * target[1]]
+    # Both curves are relative to the (stance-mirrored) target; the COM is wanted half a step width inside the stance foot.
+    vt = catmull_rom_uniform(x[S.curves].reshape(2, system._k), gait_phase[1]) + x[S.offset] + [target[0], sign * target[1]]
+    d_des = -0.5 * target[2] * cfg.coronal_com_offset
     f0 = np.clip(cfg.kv_sagittal * (vt[0] - v[0]) * sk.total_mass, -cfg.max_sagittal, cfg.max_sagittal)
-    f1 = sign * np.clip((cfg.kd_coronal * -d[1] + cfg.kv_coronal * (vt[1] - v[1])) * sk.total_mass, -cfg.max_coronal, cfg.max_coronal)
+    f1 = sign * np.clip((cfg.kd_coronal * (d_des - d[1]) + cfg.kv_coronal * (vt[1] - v[1])) * sk.total_mass, -cfg.max_coronal, cfg.max_coronal)
     F = Rh @ np.array([f0, f1, 0.0])
     ankle, knee, hip, _, _, foot = system._legs[stance]
     r1, r2 = system.levers(sv, stance)
@@ -382,7 +383,7 @@ def test_velocity_tuner_compensator_and_ipm_match_their_numpy_versions(bip, refe
         sv = SensorLayout(sk.n_bodies).unpack(sensors)
         stance = trial % 2
         gait_phase = np.array([stance, rng.uniform(0, 1), 0, 0])
-        target = np.array([0.6, rng.normal(0, 0.1), 0.0])
+        target = np.array([0.6, rng.normal(0, 0.1), 0.12])
         x = np.zeros(S.size)
         x[S.curves] = rng.normal(0.6, 0.2, 2 * tuner._k)
         x[S.offset] = rng.normal(0, 0.1, 2)

@@ -373,7 +373,10 @@ def _tuner_step(system, x, sensors, stance, target, k=11):
 
 def test_tuner_offsets_evolve_per_axis_and_recovery_triggers_then_resets(bip):
     plant, model, sk = bip
-    cfg = LearnedVelocityTuner(recovery_threshold=0.1, coronal_recovery_threshold=0.1, max_sagittal=1e4, max_coronal=1e4)
+    # The paper's literal form: the sagittal curve holds absolute speeds.
+    cfg = LearnedVelocityTuner(
+        recovery_threshold=0.1, coronal_recovery_threshold=0.1, max_sagittal=1e4, max_coronal=1e4, sagittal_relative_to_target=False
+    )
     system = LearnedVelocityTunerSystem(plant, model, cfg)
     S = system.state_layout
     layout = SensorLayout(sk.n_bodies)

@@ -75,11 +75,12 @@ class LearnedVelocityTuner:
     """Delta_avg above this on the sagittal axis starts recovery steps [m/s]. Default 0.25."""
     coronal_recovery_threshold: float = 0.25
     """The same on the coronal axis [m/s]. Default 0.25."""
-    sagittal_relative_to_target: bool = False
+    sagittal_relative_to_target: bool = True
     """Hold the sagittal curve relative to the target speed, as the coronal one (the target velocity
     is then V_d + curve(phi) + K_off): a new target speed moves the whole curve at once instead of
     waiting for eq. (1) to relearn it with K_off bounded by the force (found here: 0.7 -> 0.4 m/s
-    took 9 steps). With a constant target both forms give the same numbers. Default false (the paper's)."""
+    took 9 steps, now 2). With a constant target both forms give the same numbers. Default true (false: the
+    paper's literal curve of absolute speeds)."""
     max_recovery_steps: int = 5
     """More recovery steps in a row than this reset the curves to the constant target [-]. Default 5 (paper)."""
     max_offset: float = 0.5
@@ -91,9 +92,9 @@ class LearnedVelocityTuner:
     """Coronal speed gain [1/s]. Default 9."""
     kd_coronal: float = 20.0
     """Coronal position gain on the COM offset from the stance foot [1/s^2]. Default 20."""
-    coronal_com_offset: float = 0.0
+    coronal_com_offset: float = 1.0
     """Where the coronal position term wants the COM: this share of half the target step width
-    from the stance foot towards the swing side [-] (as ``!VirtualForce``'s). Default 0 (over the stance foot)."""
+    from the stance foot towards the swing side [-] (as ``!VirtualForce``'s; 0 = over the stance foot). Default 1."""
     max_sagittal: float = 60.0
     """Bound of the sagittal force [N]. Default 60."""
     max_coronal: float = 100.0
