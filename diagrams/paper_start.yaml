@@ -22,6 +22,6 @@ blocks:
   swing_ik: !SwingIk {}
   pd: !PdTracking {}
   compensator: !ForceFieldCompensator {}
-  velocity_controller: !LearnedVelocityTuner {coronal_com_offset: 0.0}  # the COM target over the stance foot: with 1 (the default) 2 of 3 starts diverged at 27-28 s (docs/PAPER.md cause 11)
+  velocity_controller: !LearnedVelocityTuner {}
   torque_limiter: !TorqueLimiter {}
   liquid: !LiquidForces {}

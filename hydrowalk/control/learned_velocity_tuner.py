@@ -92,9 +92,11 @@ class LearnedVelocityTuner:
     """Coronal speed gain [1/s]. Default 9."""
     kd_coronal: float = 20.0
     """Coronal position gain on the COM offset from the stance foot [1/s^2]. Default 20."""
-    coronal_com_offset: float = 1.0
+    coronal_com_offset: float = 0.0
     """Where the coronal position term wants the COM: this share of half the target step width
-    from the stance foot towards the swing side [-] (as ``!VirtualForce``'s; 0 = over the stance foot). Default 1."""
+    from the stance foot towards the swing side [-] (as ``!VirtualForce``'s; 0 = over the stance
+    foot). Default 0: the grid's gaits were optimized with it; 1 lost 2 of 3 runs at 0.75 m and
+    2 of 3 starts from standing in 0.5 m (docs/PAPER.md cause 11)."""
     max_sagittal: float = 60.0
     """Bound of the sagittal force [N]. Default 60."""
     max_coronal: float = 100.0
