@@ -91,7 +91,7 @@ def suite_runs(suite: str, duration: float) -> list[dict]:
 def run_one(run: dict) -> dict:
     import logging
 
-    from paper_adaptation import step_speeds, steps_to_recover
+    from paper_adaptation import step_speeds, steps_to_recover, steps_to_stay
 
     from hydrowalk.environment import load_environment
     from hydrowalk.runner import run_scenario
@@ -119,13 +119,14 @@ def run_one(run: dict) -> dict:
         jump = dataclasses.replace(sc.target, max_speed_rate=0.0)
         scheduled = np.array([target_at(jump, float(t0))[0] for t0 in starts])
         out["steps_to_scheduled"] = [steps_to_recover(t, starts, means, scheduled, 0.05) for t in changes]
+        out["steps_to_stay"] = [steps_to_stay(t, starts, means, scheduled, 0.05) for t in changes]
     return {**run, "metrics": out}
 
 
 def table(results: list[dict]) -> str:
     lines = [
-        "| run | seed | status | fall [s] | mean speed [m/s] | speed error | coronal error | drift [m] | step time / T | swing lift [m] | settle steps (ramped target) | settle steps (scheduled target) |",
-        "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---|---|",
+        "| run | seed | status | fall [s] | mean speed [m/s] | speed error | coronal error | drift [m] | step time / T | swing lift [m] | settle steps (ramped target) | settle steps (scheduled target) | steps until 5 in a row are within (scheduled) |",
+        "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---|---|---|",
     ]
     for r in results:
         m = r["metrics"]
@@ -133,7 +134,7 @@ def table(results: list[dict]) -> str:
         ratio = m["mean_step_time"] / m["step_time_T"] if m.get("mean_step_time") and m.get("step_time_T") else None
         lines.append(
             f"| {r['name']} | {r['seed']} | {m['status']} | {f(m['fall_time'], 2)} | {f(m['mean_sagittal_speed'])} | {f(m['sagittal_speed_error'])} | "
-            f"{f(m['coronal_speed_error'])} | {f(m['lateral_drift'], 2)} | {f(ratio, 2)} | {f(m['max_swing_foot_height'], 2)} | {m.get('steps_to_settle', '')} | {m.get('steps_to_scheduled', '')} |"
+            f"{f(m['coronal_speed_error'])} | {f(m['lateral_drift'], 2)} | {f(ratio, 2)} | {f(m['max_swing_foot_height'], 2)} | {m.get('steps_to_settle', '')} | {m.get('steps_to_scheduled', '')} | {m.get('steps_to_stay', '')} |"
         )
     return "\n".join(lines)
 

@@ -47,6 +47,18 @@ def steps_to_recover(change: float, starts: np.ndarray, means: np.ndarray, targe
     return None
 
 
+def steps_to_stay(change: float, starts: np.ndarray, means: np.ndarray, targets: np.ndarray, tol: float, hold: int = 5) -> int | None:
+    """Steps after the one containing ``change`` until a run of ``hold`` steps in a row has its mean
+    speed within ``tol`` of the target (counted to the first of them): settling that a passing
+    overshoot does not count as."""
+    idx = np.flatnonzero(starts > change)
+    inside = np.abs(means[idx] - targets[idx]) <= tol
+    for k in range(len(idx) - hold + 1):
+        if inside[k : k + hold].all():
+            return k + 1
+    return None
+
+
 def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("diagram")
