@@ -85,10 +85,6 @@ class VirtualForce:
     """Step-end gain of the sagittal speed offset [-] (0 = Coros 2010's P law). Default 0.3."""
     step_integral_coronal: float = 0.3
     """Step-end gain of the coronal speed offset [-] (0 = Coros 2010's P law). Default 0.3."""
-    sagittal_integral_band: float = 0.0
-    """The sagittal offset moves only after steps whose mean sagittal velocity is within this of
-    the target [m/s]; 0 = always. A speed ramp's lag is not a bias: integrated, it winds the
-    offset up and the walk overshoots the new speed (found here). Default 0."""
     max_offset_sagittal: float = 0.06
     """Bound of the sagittal speed offset [m/s]: it trims a bias; a larger one lets the slow
     (0.3 m/s) walk stall and fall. Default 0.06."""
@@ -145,11 +141,8 @@ class VirtualForceSystem(LeafSystem):
         v = yaw_matrix(heading_of(sv.R[self.skeleton.root_body])).T @ sv.com_velocity
         x = x.copy()
         if step_event and x[4] > 0:
-            error = target[:2] - x[2:4] / x[4]
-            band = self._cfg.sagittal_integral_band
-            if band > 0 and abs(error[0]) > band:
-                error[0] = 0.0
-            x[0:2] = np.clip(x[0:2] + self._gains * error, -self._bounds, self._bounds)
+            mean = x[2:4] / x[4]
+            x[0:2] = np.clip(x[0:2] + self._gains * (target[:2] - mean), -self._bounds, self._bounds)
             x[2:5] = 0.0
         x[2:4] += v[:2]
         x[4] += 1.0
