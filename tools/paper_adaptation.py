@@ -3,7 +3,8 @@
 Runs a diagram (with optional ``--set`` overlays), then reports per change time (target-speed
 changes of the scenario, liquid schedule changes of the environment, or ``--at`` times) how many
 steps after it the step-averaged sagittal COM speed first comes back within ``--tolerance``
-(0.05 m/s) of the target in force, besides the usual metrics. On a ramp, ``--at`` may give the
+(0.05 m/s) of the target in force (``steps_to_recover``) and until 5 steps in a row are
+(``steps_to_stay``), besides the usual metrics. On a ramp, ``--at`` may give the
 times at which the pelvis crosses ``--x`` positions instead.
 
     .venv/bin/python tools/paper_adaptation.py diagrams/paper_schedule.yaml --out out/paper/adapt_schedule.json
@@ -91,7 +92,13 @@ def main() -> int:
                 changes.append((f"x={x} m", float(logs["time"][hit[0]])))
     starts, means, targets = step_speeds(logs)
     m["changes"] = [
-        {"change": name, "time": t, "steps_to_recover": steps_to_recover(t, starts, means, targets, args.tolerance)} for name, t in changes
+        {
+            "change": name,
+            "time": t,
+            "steps_to_recover": steps_to_recover(t, starts, means, targets, args.tolerance),
+            "steps_to_stay": steps_to_stay(t, starts, means, targets, args.tolerance),
+        }
+        for name, t in changes
     ]
     m["step_speeds"] = [
         [round(float(a), 3), round(float(b), 4), round(float(c), 3)] for a, b, c in zip(starts, means, targets, strict=True)
