@@ -33,7 +33,7 @@ the paper's three changes:
      the constant target (K_off 0) and learning starts again.
 
 The force: a = kv (v_target(phi) - v) sagittal, kd (d_des - d) + kv (v_target(phi) - v) coronal
-(d the COM relative to the stance foot, as ``!VirtualForce``), times the body mass and
+(d the COM relative to the stance foot and d_des from ``coronal_com_offset``, as ``!VirtualForce``), times the body mass and
 bounded. The stance ankle's share is bounded (``max_ankle_roll``, ``max_ankle_pitch``) and
 its toes-down push dropped while the heel carries less than ``min_heel_share`` of the
 foot's load (found for ``!VirtualForce``: the sole otherwise rolls onto its toes and spins).
