@@ -45,6 +45,8 @@ class ReferenceCombiner:
     """Variant files: controllers/<pattern>.yaml (shell pattern on the file stem). Default walk_v*_h*."""
     reference: str = ""
     """The standard controller the variants modify; empty = the scenario's first ``controllers`` entry. Default empty."""
+    directory: str = ""
+    """Folder holding the variant files; empty = ``controllers/`` beside the diagram, else the shipped ones. Default empty."""
     period: float = 1e-3
     """Update period of the weights' state [s] (match GaitPhase). Default 1e-3."""
 
@@ -138,10 +140,13 @@ def make_reference_combiner(config: ReferenceCombiner, ctx: BuildContext) -> Ble
 
     where = f"{ctx.source}: blocks.{ctx.slot}"
     standard_ref = scenario_reference(ctx, override=config.reference)
-    source_dir = Path(getattr(ctx.scenario, "source", "") or ".").parent / "controllers"
-    files = find_variant_files(config.pattern, source_dir if source_dir.is_dir() else None)
-    if not files:
-        files = find_variant_files(config.pattern)
+    if config.directory:
+        files = find_variant_files(config.pattern, Path(config.directory))
+    else:
+        source_dir = Path(getattr(ctx.scenario, "source", "") or ".").parent / "controllers"
+        files = find_variant_files(config.pattern, source_dir if source_dir.is_dir() else None)
+        if not files:
+            files = find_variant_files(config.pattern)
     grid = load_grid(standard_ref, files, f"{where}.pattern {config.pattern!r}")
     return BlendedReferenceSystem(ctx.plant, ctx.model, CompiledReference(standard_ref), grid, config.period)
 

@@ -188,16 +188,13 @@ def _gait(spec: ProblemSpec):
         from hydrowalk.control.reference_set import load_variant
 
         blend_dir = scratch / "blend"
-        (blend_dir / "controllers").mkdir(parents=True)
-        (blend_dir / "controllers" / "blend_partner.yaml").write_text(spec.get("blend_partner"))
-        partner = load_variant(blend_dir / "controllers" / "blend_partner.yaml")
+        blend_dir.mkdir()
+        (blend_dir / "blend_partner.yaml").write_text(spec.get("blend_partner"))
+        partner = load_variant(blend_dir / "blend_partner.yaml")
+        combiner = f"blocks: {{combiner: !ReferenceCombiner {{pattern: 'blend_*', directory: {str(blend_dir)!r}}}}}"
         for speed in config.blend.speeds:
-            blended = load_scenario(
-                spec.get("diagram"),
-                [*overlays, f"target: {{sagittal_speed: {float(speed)!r}}}", "blocks: {combiner: !ReferenceCombiner {pattern: 'blend_*'}}"],
-            )
+            blended = load_scenario(spec.get("diagram"), [*overlays, f"target: {{sagittal_speed: {float(speed)!r}}}", combiner])
             blended.controllers = standard
-            blended.source = str(blend_dir / "blend_diagram.yaml")  # type: ignore[attr-defined]  # the combiner's variants: blend_dir/controllers
             blends.append((float(speed), blended))
 
     def score(result, speed: float) -> tuple[float, dict]:
@@ -217,7 +214,7 @@ def _gait(spec: ProblemSpec):
         fitness, details = score(run_scenario(scenario, environment, progress=False), target_speed)
         if blends:
             roles = {t.joint for t in reference.trajectories}
-            write_variant(variant_of(reference, roles, target_speed, partner.water_height), scratch / "blend" / "controllers" / "blend_candidate.yaml")
+            write_variant(variant_of(reference, roles, target_speed, partner.water_height), scratch / "blend" / "blend_candidate.yaml")
             details["blend"] = []
             for speed, blended in blends:
                 f, d = score(run_scenario(blended, environment, progress=False), speed)
