@@ -28,7 +28,12 @@ steady speed error (0.03-0.04 m/s at 0.3 and 0.6 m/s on dry ground) and a corona
 that adds up to a metre of lateral drift a minute. At each step end the mean COM velocity
 of the finished step, in the character frame, moves a speed offset added to the targets,
 
-    offset += k_step (V_d - V_step)       (per axis, bounded by +-max_offset_*)
+    offset += k_step (mean V_d - V_step)       (per axis, bounded by +-max_offset_*)
+
+with the target averaged over the same ticks as the velocity (found here: against the target at
+the step end, a 0.25 m/s^2 ramp read as a 0.07 m/s lag every step, wound the offset from -0.04
+to +0.045 m/s over the ramp from 0.3 to 0.9 m/s and made the speed overshoot to 0.97 m/s;
+docs/CONTROL.md cause 12)
 
 like the paper's K_off of section 5.4. ``step_integral_* = 0`` is the original law.
 
@@ -126,8 +131,8 @@ class VirtualForceSystem(LeafSystem):
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
         self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
         self._target = self.DeclareVectorInputPort("target", 3)
-        # State: speed offsets (sagittal, coronal), the finished-so-far step's velocity sums and tick count.
-        self.DeclareDiscreteState(np.zeros(5))
+        # State: speed offsets (sagittal, coronal), the running step's velocity sums, target sums and tick count.
+        self.DeclareDiscreteState(np.zeros(7))
         self.DeclarePeriodicDiscreteUpdateEvent(config.period, 0.0, self._update)
         self._gains = np.array([config.step_integral_sagittal, config.step_integral_coronal])
         self._bounds = np.array([config.max_offset_sagittal, config.max_offset_coronal])
@@ -137,15 +142,16 @@ class VirtualForceSystem(LeafSystem):
         self.DeclareVectorOutputPort("speed_offset", 2, self._calc_offset, prerequisites_of_calc={self.xd_ticket()})
 
     def step_update(self, x: np.ndarray, sv, target: np.ndarray, step_event: bool) -> np.ndarray:
-        """Next state [offset (2), velocity sums (2), ticks] after one controller tick."""
+        """Next state [offset (2), velocity sums (2), target sums (2), ticks] after one controller tick."""
         v = yaw_matrix(heading_of(sv.R[self.skeleton.root_body])).T @ sv.com_velocity
         x = x.copy()
-        if step_event and x[4] > 0:
-            mean = x[2:4] / x[4]
-            x[0:2] = np.clip(x[0:2] + self._gains * (target[:2] - mean), -self._bounds, self._bounds)
-            x[2:5] = 0.0
+        if step_event and x[6] > 0:
+            error = (x[4:6] - x[2:4]) / x[6]
+            x[0:2] = np.clip(x[0:2] + self._gains * error, -self._bounds, self._bounds)
+            x[2:7] = 0.0
         x[2:4] += v[:2]
-        x[4] += 1.0
+        x[4:6] += target[:2]
+        x[6] += 1.0
         return x
 
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
