@@ -1,5 +1,6 @@
 """Run metrics from telemetry arrays: pure functions, unit-tested on synthetic logs."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -70,9 +71,9 @@ def max_swing_foot_height(feet: np.ndarray | None) -> float:
     return float(max(0.0, np.max(feet[:, :, 2]) - FOOT_REST_HEIGHT))
 
 
-def compute_metrics(logs: dict[str, np.ndarray], target: Target, period: float) -> dict[str, float | int]:
+def compute_metrics(logs: dict[str, np.ndarray], target: Target, period: float) -> dict:
     time = logs.get("time", np.zeros(0))
-    out: dict[str, float | int] = {}
+    out: dict = {}
     out.update(speed_errors(time, logs.get("com_velocity", np.zeros((0, 3))), logs.get("heading", np.zeros(0)), target))
     out["foot_strikes"] = foot_strikes(logs.get("gait_phase"))
     out["recovery_steps"] = count_rising_edges(logs.get("recovery"))
@@ -81,6 +82,77 @@ def compute_metrics(logs: dict[str, np.ndarray], target: Target, period: float) 
     com = logs.get("com")
     out["lateral_drift"] = float(com[-1, 1] - com[0, 1]) if com is not None and len(com) else 0.0
     out["distance"] = float(com[-1, 0] - com[0, 0]) if com is not None and len(com) else 0.0
+    out["schedule_settling"] = schedule_settling(logs, target)
+    return out
+
+
+SETTLE_TOLERANCE = 0.05
+"""A step has settled to a speed once its mean sagittal speed is within this of it [m/s]."""
+SETTLE_HOLD = 5
+"""Steps in a row within SETTLE_TOLERANCE that count as settled (a passing overshoot does not)."""
+
+
+def step_mean_speeds(logs: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(start time, mean sagittal COM speed, mean logged sagittal target) of every logged step.
+
+    Steps are the runs of equal step index in ``gait_phase[:, 2]``; empty arrays without a gait phase."""
+    gait = logs.get("gait_phase")
+    time = logs.get("time", np.zeros(0))
+    if gait is None or len(gait) == 0 or len(gait) != len(time):
+        return np.zeros(0), np.zeros(0), np.zeros(0)
+    sag, _ = character_frame_velocity(logs["com_velocity"], logs["heading"])
+    target = logs["target"][:, 0] if "target" in logs else np.zeros_like(time)
+    steps = np.asarray(gait)[:, 2]
+    edges = np.concatenate(([0], np.flatnonzero(np.diff(steps) != 0) + 1, [len(steps)]))
+    counts = np.diff(edges)
+    starts = time[edges[:-1]]
+    means = np.add.reduceat(sag, edges[:-1]) / counts
+    targets = np.add.reduceat(target, edges[:-1]) / counts
+    return starts, means, targets
+
+
+def steps_to_within(change: float, starts: np.ndarray, means: np.ndarray, goal: np.ndarray, tol: float = SETTLE_TOLERANCE) -> int | None:
+    """Steps after the one containing ``change`` until the first whose mean speed is within ``tol`` of
+    ``goal`` (1 = the first whole step after it); None if none is."""
+    inside = np.flatnonzero(np.abs(means[starts > change] - goal[starts > change]) <= tol)
+    return int(inside[0] + 1) if inside.size else None
+
+
+def steps_to_settle(
+    change: float, starts: np.ndarray, means: np.ndarray, goal: np.ndarray, tol: float = SETTLE_TOLERANCE, hold: int = SETTLE_HOLD
+) -> int | None:
+    """Like ``steps_to_within`` but counted to the first of ``hold`` steps in a row within ``tol``."""
+    after = starts > change
+    inside = (np.abs(means[after] - goal[after]) <= tol).astype(int)
+    if inside.size < hold:
+        return None
+    runs = np.convolve(inside, np.ones(hold, int), mode="valid")
+    full = np.flatnonzero(runs == hold)
+    return int(full[0] + 1) if full.size else None
+
+
+def schedule_settling(logs: dict[str, np.ndarray], target: Target) -> list[dict]:
+    """Per sagittal-speed change of the schedule inside the run: the steps until the step speed is
+    first within SETTLE_TOLERANCE of the *scheduled* speed (not the ramped command) and until
+    SETTLE_HOLD steps in a row are; None where it does not happen before the run ends."""
+    starts, means, _ = step_mean_speeds(logs)
+    time = logs.get("time", np.zeros(0))
+    if starts.size == 0:
+        return []
+    jump = dataclasses.replace(target, max_speed_rate=0.0)
+    scheduled = np.array([target_at(jump, float(t))[0] for t in starts])
+    out = []
+    for change in target.schedule:
+        if change.sagittal_speed is None or change.time <= 0.0 or change.time > time[-1]:
+            continue
+        out.append(
+            {
+                "time": float(change.time),
+                "sagittal_speed": float(change.sagittal_speed),
+                "steps_to_within": steps_to_within(change.time, starts, means, scheduled),
+                "steps_to_settle": steps_to_settle(change.time, starts, means, scheduled),
+            }
+        )
     return out
 
 

@@ -17,7 +17,6 @@ to bench/results/acceptance_<suite>.{json,md}. A trial (``--set`` overlays with 
 """
 
 import argparse
-import dataclasses
 import json
 import sys
 from concurrent.futures import ProcessPoolExecutor
@@ -91,9 +90,8 @@ def suite_runs(suite: str, duration: float) -> list[dict]:
 def run_one(run: dict) -> dict:
     import logging
 
-    from paper_adaptation import step_speeds, steps_to_recover, steps_to_stay
-
     from hydrowalk.environment import load_environment
+    from hydrowalk.metrics import step_mean_speeds, steps_to_within
     from hydrowalk.runner import run_scenario
     from hydrowalk.scenario import load_scenario, resolve_resource
 
@@ -111,21 +109,17 @@ def run_one(run: dict) -> dict:
     out["step_time_T"] = float(res.built.blocks["gait_phase"].step_time) if "gait_phase" in res.built.blocks else None
     changes = [c.time for c in sc.target.schedule if c.sagittal_speed is not None and c.time > 0]
     if changes:
-        starts, means, targets = step_speeds(logs)
-        out["steps_to_settle"] = [steps_to_recover(t, starts, means, targets, 0.05) for t in changes]
+        starts, means, targets = step_mean_speeds(logs)
+        out["steps_to_settle"] = [steps_to_within(t, starts, means, targets) for t in changes]
         # Against the schedule's own value (no ramp): what "settles within 5 steps of each switch" asks.
-        from hydrowalk.targets import target_at
-
-        jump = dataclasses.replace(sc.target, max_speed_rate=0.0)
-        scheduled = np.array([target_at(jump, float(t0))[0] for t0 in starts])
-        out["steps_to_scheduled"] = [steps_to_recover(t, starts, means, scheduled, 0.05) for t in changes]
-        out["steps_to_stay"] = [steps_to_stay(t, starts, means, scheduled, 0.05) for t in changes]
+        out["steps_to_scheduled"] = [c["steps_to_within"] for c in m["schedule_settling"]]
+        out["steps_to_stay"] = [c["steps_to_settle"] for c in m["schedule_settling"]]
     return {**run, "metrics": out}
 
 
 def table(results: list[dict]) -> str:
     lines = [
-        "| run | seed | status | fall [s] | mean speed [m/s] | speed error | coronal error | drift [m] | step time / T | swing lift [m] | settle steps (ramped target) | settle steps (scheduled target) | steps until 5 in a row are within (scheduled) |",
+        "| run | seed | status | fall [s] | mean speed [m/s] | speed error | coronal error | drift [m] | step time / T | swing lift [m] | first step within 0.05 m/s (ramped target) | first step within 0.05 m/s (scheduled speed) | first of 5 steps in a row within (scheduled) |",
         "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---|---|---|",
     ]
     for r in results:

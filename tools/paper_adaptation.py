@@ -22,44 +22,6 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 
-def step_speeds(logs: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(step start times, mean sagittal speed per step, target per step) from telemetry logs."""
-    from hydrowalk.metrics import character_frame_velocity
-
-    t = logs["time"]
-    sag, _ = character_frame_velocity(logs["com_velocity"], logs["heading"])
-    steps = logs["gait_phase"][:, 2]
-    target = logs["target"][:, 0] if "target" in logs else np.zeros_like(t)
-    starts, means, targets = [], [], []
-    for s in np.unique(steps):
-        m = steps == s
-        starts.append(t[m][0])
-        means.append(float(np.mean(sag[m])))
-        targets.append(float(np.mean(target[m])))
-    return np.array(starts), np.array(means), np.array(targets)
-
-
-def steps_to_recover(change: float, starts: np.ndarray, means: np.ndarray, targets: np.ndarray, tol: float) -> int | None:
-    """Steps after the one containing ``change`` until a step's mean speed is within ``tol`` of its target."""
-    idx = np.flatnonzero(starts > change)
-    for k, i in enumerate(idx):
-        if abs(means[i] - targets[i]) <= tol:
-            return k + 1
-    return None
-
-
-def steps_to_stay(change: float, starts: np.ndarray, means: np.ndarray, targets: np.ndarray, tol: float, hold: int = 5) -> int | None:
-    """Steps after the one containing ``change`` until a run of ``hold`` steps in a row has its mean
-    speed within ``tol`` of the target (counted to the first of them): settling that a passing
-    overshoot does not count as."""
-    idx = np.flatnonzero(starts > change)
-    inside = np.abs(means[idx] - targets[idx]) <= tol
-    for k in range(len(idx) - hold + 1):
-        if inside[k : k + hold].all():
-            return k + 1
-    return None
-
-
 def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("diagram")
@@ -72,6 +34,7 @@ def main() -> int:
     args = ap.parse_args()
 
     from hydrowalk.environment import load_environment
+    from hydrowalk.metrics import step_mean_speeds, steps_to_settle, steps_to_within
     from hydrowalk.runner import run_scenario
     from hydrowalk.scenario import load_scenario, resolve_resource
 
@@ -90,13 +53,13 @@ def main() -> int:
             hit = np.flatnonzero(px >= x)
             if hit.size:
                 changes.append((f"x={x} m", float(logs["time"][hit[0]])))
-    starts, means, targets = step_speeds(logs)
+    starts, means, targets = step_mean_speeds(logs)
     m["changes"] = [
         {
             "change": name,
             "time": t,
-            "steps_to_recover": steps_to_recover(t, starts, means, targets, args.tolerance),
-            "steps_to_stay": steps_to_stay(t, starts, means, targets, args.tolerance),
+            "steps_to_recover": steps_to_within(t, starts, means, targets, args.tolerance),
+            "steps_to_stay": steps_to_settle(t, starts, means, targets, args.tolerance),
         }
         for name, t in changes
     ]
