@@ -33,7 +33,7 @@ of the finished step, in the character frame, moves a speed offset added to the 
 with the target averaged over the same ticks as the velocity (found here: against the target at
 the step end, a 0.25 m/s^2 ramp read as a 0.07 m/s lag every step, wound the offset from -0.04
 to +0.045 m/s over the ramp from 0.3 to 0.9 m/s and made the speed overshoot to 0.97 m/s;
-docs/CONTROL.md cause 12)
+docs/CONTROL.md cause 11)
 
 like the paper's K_off of section 5.4. ``step_integral_* = 0`` is the original law.
 
