@@ -413,6 +413,27 @@ def test_tuner_offsets_evolve_per_axis_and_recovery_triggers_then_resets(bip):
     assert system.GetOutputPort("learned_velocity_curves").size() == 2 * 11 + 4
 
 
+def test_tuner_compares_each_tick_with_its_own_target_on_a_ramp(bip):
+    """A walk that follows a ramping target exactly learns nothing: K_off stays 0 and the relative
+    curve stays 0 (against the step-end target the ramp would read as a 0.25 m/s lag); a walk
+    0.02 m/s behind the ramp moves K_off by exactly 0.02 K_evo."""
+    plant, model, sk = bip
+    system = LearnedVelocityTunerSystem(plant, model, LearnedVelocityTuner(max_sagittal=1e4, max_coronal=1e4))
+    S = system.state_layout
+    layout = SensorLayout(sk.n_bodies)
+    sv = layout.unpack(sensors_from_plant(plant, posed(plant, model), sk, foot_force=(700.0, 0.0)))
+    for lag, expected in ((0.0, 0.0), (0.02, 0.02 * 1.0)):
+        ramp = 0.3 + 0.025 * np.arange(11)
+        x = np.zeros(S.size)  # the first tick initialises: curves 0 (relative), K_off 0
+        for i, phi in enumerate(np.linspace(0.0, 1.0, 11)):
+            sv.com_velocity[:] = [ramp[i] - lag, 0.0, 0.0]
+            x = system.next_state(x, layout.pack(sv), np.array([0.0, phi, 0.0, 0.0]), np.array([ramp[i], 0.0, 0.1]))
+        x = system.next_state(x, layout.pack(sv), np.array([1.0, 0.0, 1.0, 1.0]), np.array([ramp[-1], 0.0, 0.1]))
+        assert x[S.offset][0] == pytest.approx(expected, abs=1e-12)
+        np.testing.assert_allclose(x[S.curves][:11], -lag, atol=1e-12)  # eq. (1) moves all the way (|diff| = Delta_avg)
+        assert x[S.recovery] == 0.0
+
+
 def test_mass_weighted_jacobian_against_finite_differences(bip):
     """Generalized forces of the tuner = d(chain's mass-weighted COM)/dq . F with the stance foot fixed."""
     plant, model, sk = bip

@@ -26,7 +26,8 @@ the paper's three changes:
    - Delta_avg <= threshold: f(i) <- f(i) + clip(f_obs(i) - f(i), -Delta_avg, Delta_avg)
      (eq. 1: each move limited to Delta_avg so it converges without oscillation);
    - always: K_off <- K_off + (V_d - V_obs) K_evo (K_evo 1.0 sagittal, 0.2 coronal;
-     V_obs the step's mean velocity), bounded where the force saturates (anti-windup);
+     V_d and V_obs the step's mean target and velocity, over the same ticks), bounded where
+     the force saturates (anti-windup);
    - Delta_avg > threshold (either axis): a recovery step (the ``recovery`` output is 1 for
      the next step: ``!ImmersedIpm`` then places the foot by the IPM for the whole step);
      after more than ``max_recovery_steps`` recovery steps in a row the curves are reset to
@@ -134,6 +135,7 @@ class StateLayout:
         self.bin_sum = take(2 * k)
         self.bin_count = take(k)
         self.step_sum = take(2)
+        self.step_target_sum = take(2)
         self.step_count = o
         o += 1
         self.recovery = o
@@ -251,20 +253,16 @@ class LearnedVelocityTunerSystem(LeafSystem):
         x = x.copy()
         counts = x[S.bin_count]
         seen = counts > 0
+        # The bins hold velocities already relative to the target of their tick (see ``record``).
         observed = x[S.bin_sum].reshape(2, k) / np.where(seen, counts, 1.0)[None]
-        vd = self.mirrored_target(target, stance)
-        # The coronal curve is learned relative to the (mirrored) coronal target, see the module docstring.
-        observed[1] -= vd[1]
-        if cfg.sagittal_relative_to_target:
-            observed[0] -= vd[0]
         curves = x[S.curves].reshape(2, k)
         new = np.empty_like(curves)
         deltas = np.zeros(2)
         for a in range(2):
             new[a], deltas[a] = learn_step(curves[a], observed[a], seen)
         if x[S.step_count] > 0:
-            v_obs = x[S.step_sum] / x[S.step_count]
-            x[S.offset] = np.minimum(np.maximum(x[S.offset] + (vd - v_obs) * self._evo, -self._offset_bound), self._offset_bound)
+            error = (x[S.step_target_sum] - x[S.step_sum]) / x[S.step_count]
+            x[S.offset] = np.minimum(np.maximum(x[S.offset] + error * self._evo, -self._offset_bound), self._offset_bound)
         x[S.delta] = deltas
         if np.all(deltas <= self._thr):
             x[S.curves] = new.ravel()
@@ -280,18 +278,24 @@ class LearnedVelocityTunerSystem(LeafSystem):
         x[S.bin_sum] = 0.0
         x[S.bin_count] = 0.0
         x[S.step_sum] = 0.0
+        x[S.step_target_sum] = 0.0
         x[S.step_count] = 0.0
         return x
 
-    def record(self, x: np.ndarray, v, phi: float) -> np.ndarray:
-        """``x`` with the COM velocity ``v`` (sagittal, coronal) added to its key point's bin and the step's sum."""
+    def record(self, x: np.ndarray, v, phi: float, vd: np.ndarray) -> np.ndarray:
+        """``x`` with the COM velocity ``v`` (sagittal, coronal; mirrored frame) added to its key point's
+        bin, relative to this tick's mirrored target ``vd`` on the axes whose curve is relative, and
+        ``v`` and ``vd`` added to the step's sums. Taking the target per tick, not at the step end,
+        keeps a ramping target from reading as a lag (docs/CONTROL.md cause 11, the same fault in
+        ``!VirtualForce``)."""
         S, k = self.state_layout, self._k
         x = x.copy()
         i = round(clamp(phi, 0.0, 1.0) * (k - 1))
-        x[S.bin_sum.start + i] += v[0]
-        x[S.bin_sum.start + k + i] += v[1]
+        x[S.bin_sum.start + i] += v[0] - (vd[0] if self._cfg.sagittal_relative_to_target else 0.0)
+        x[S.bin_sum.start + k + i] += v[1] - vd[1]
         x[S.bin_count.start + i] += 1.0
         x[S.step_sum] += v
+        x[S.step_target_sum] += vd
         x[S.step_count] += 1.0
         return x
 
@@ -305,7 +309,7 @@ class LearnedVelocityTunerSystem(LeafSystem):
         elif gait_phase[3] > 0.5:
             x = self.end_of_step(x, target, 1 - stance)
         _, _, v0, v1, _, _ = self._mirrored(self._sl.unpack(sensors), stance)
-        return self.record(x, (v0, v1), gait_phase[1])
+        return self.record(x, (v0, v1), gait_phase[1], self.mirrored_target(target, stance))
 
     # --- force and torques -------------------------------------------------------------
     def target_velocity(self, x: np.ndarray, phi: float, target: np.ndarray, stance: int) -> np.ndarray:
