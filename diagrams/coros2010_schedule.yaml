@@ -6,7 +6,7 @@ controllers: [bip_walk_simbicon]
 duration: 60.0
 target:
   sagittal_speed: 0.3
-  max_speed_rate: 0.25  # m/s per s: the 0.6 m/s jump becomes a 2.4 s ramp (3/3 runs settle within 4 steps of the scheduled speed; docs/CONTROL.md)
+  max_speed_rate: 0.25  # m/s per s: the 0.6 m/s jump becomes a 2.4 s ramp (3/3 runs: 5 steps in a row within 0.05 m/s of the scheduled speed from the 4th step after the switch; docs/CONTROL.md)
   schedule:
   - {time: 20.0, sagittal_speed: 0.9}
   - {time: 40.0, sagittal_speed: 0.5}

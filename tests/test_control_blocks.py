@@ -268,24 +268,32 @@ def test_virtual_force_coronal_position_term_aims_half_a_step_width_towards_the_
 
 
 def test_virtual_force_step_integral_moves_the_offset_by_the_step_mean_error(bip):
-    """offset += k (mean V_d - mean V) over the step's ticks at each step end, per axis, bounded; sums restart."""
+    """offset += k (mean V_d - mean V) over the step's ticks at each step end after the first, per
+    axis, bounded; sums restart."""
     plant, model, sk = bip
     cfg = VirtualForce(step_integral_sagittal=0.5, step_integral_coronal=0.2, max_offset_sagittal=0.3, max_offset_coronal=0.25)
     vf = VirtualForceSystem(plant, model, cfg)
     ctx = posed(plant, model)
     sv = SensorLayout(sk.n_bodies).unpack(sensors_from_plant(plant, ctx, sk, foot_force=(700.0, 0.0)))
     Rh = yaw_matrix(heading_of(sv.R[sk.root_body]))
-    x = np.zeros(7)
     speeds = [0.50, 0.52, 0.54, 0.56]
     targets = [0.50, 0.55, 0.60, 0.65]  # a ramp: the step's mean target, not its last value, is what it walked against
-    for i, (s, tg) in enumerate(zip(speeds, targets, strict=True)):
-        sv.com_velocity[:] = Rh @ np.array([s, -0.02, 0.0])
-        x = vf.step_update(x, sv, np.array([tg, 0.05, 0.1]), step_event=False)
-        assert x[6] == i + 1
-    sv.com_velocity[:] = Rh @ np.array([0.7, 0.0, 0.0])
-    x = vf.step_update(x, sv, np.array([0.9, 0.0, 0.1]), step_event=True)
+
+    def one_step(x: np.ndarray) -> np.ndarray:
+        for i, (s, tg) in enumerate(zip(speeds, targets, strict=True)):
+            sv.com_velocity[:] = Rh @ np.array([s, -0.02, 0.0])
+            x = vf.step_update(x, sv, np.array([tg, 0.05, 0.1]), step_event=False)
+            assert x[6] == i + 1
+        sv.com_velocity[:] = Rh @ np.array([0.7, 0.0, 0.0])
+        return vf.step_update(x, sv, np.array([0.9, 0.0, 0.1]), step_event=True)
+
+    x = one_step(np.zeros(8))  # the first step (partial, or the weight shift from standing) is not learned from
+    np.testing.assert_array_equal(x[:2], [0.0, 0.0])
+    np.testing.assert_allclose(x[2:], [0.7, 0.0, 0.9, 0.0, 1.0, 1.0], atol=1e-12)
+    x[2:7] = 0.0
+    x = one_step(x)
     np.testing.assert_allclose(x[:2], [0.5 * (np.mean(targets) - np.mean(speeds)), 0.2 * (0.05 + 0.02)], atol=1e-12)
-    np.testing.assert_allclose(x[2:], [0.7, 0.0, 0.9, 0.0, 1.0], atol=1e-12)  # the new step starts with this tick
+    np.testing.assert_allclose(x[2:], [0.7, 0.0, 0.9, 0.0, 1.0, 2.0], atol=1e-12)  # the new step starts with this tick
     x = vf.step_update(x, sv, np.array([5.0, -5.0, 0.1]), step_event=False)
     x = vf.step_update(x, sv, np.array([5.0, -5.0, 0.1]), step_event=True)
     assert x[0] == pytest.approx(0.3) and x[1] == pytest.approx(-0.25)  # bounded per axis

@@ -131,8 +131,9 @@ class VirtualForceSystem(LeafSystem):
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
         self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
         self._target = self.DeclareVectorInputPort("target", 3)
-        # State: speed offsets (sagittal, coronal), the running step's velocity sums, target sums and tick count.
-        self.DeclareDiscreteState(np.zeros(7))
+        # State: speed offsets (sagittal, coronal), the running step's velocity sums, target sums and
+        # tick count, and the number of steps ended so far.
+        self.DeclareDiscreteState(np.zeros(8))
         self.DeclarePeriodicDiscreteUpdateEvent(config.period, 0.0, self._update)
         self._gains = np.array([config.step_integral_sagittal, config.step_integral_coronal])
         self._bounds = np.array([config.max_offset_sagittal, config.max_offset_coronal])
@@ -142,13 +143,19 @@ class VirtualForceSystem(LeafSystem):
         self.DeclareVectorOutputPort("speed_offset", 2, self._calc_offset, prerequisites_of_calc={self.xd_ticket()})
 
     def step_update(self, x: np.ndarray, sv, target: np.ndarray, step_event: bool) -> np.ndarray:
-        """Next state [offset (2), velocity sums (2), target sums (2), ticks] after one controller tick."""
+        """Next state [offset (2), velocity sums (2), target sums (2), ticks, steps ended] after one
+        controller tick. The first step is not learned from: it is partial (the run starts inside a
+        step) or the weight shift from standing, where the COM moves towards the stance foot while
+        the target is still 0 (found here: learning from it set the offset to -0.06 m/s and the
+        start from standing fell at 4.6 s)."""
         v = yaw_matrix(heading_of(sv.R[self.skeleton.root_body])).T @ sv.com_velocity
         x = x.copy()
         if step_event and x[6] > 0:
-            error = (x[4:6] - x[2:4]) / x[6]
-            x[0:2] = np.clip(x[0:2] + self._gains * error, -self._bounds, self._bounds)
+            if x[7] > 0:
+                error = (x[4:6] - x[2:4]) / x[6]
+                x[0:2] = np.clip(x[0:2] + self._gains * error, -self._bounds, self._bounds)
             x[2:7] = 0.0
+            x[7] += 1.0
         x[2:4] += v[:2]
         x[4:6] += target[:2]
         x[6] += 1.0
