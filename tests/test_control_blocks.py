@@ -268,8 +268,8 @@ def test_virtual_force_coronal_position_term_aims_half_a_step_width_towards_the_
 
 
 def test_virtual_force_step_integral_moves_the_offset_by_the_step_mean_error(bip):
-    """offset += k (mean V_d - mean V) over the step's ticks at each step end after the first, per
-    axis, bounded; sums restart."""
+    """offset += k (mean V_d - mean V) over the step's ticks at each step end, per axis, bounded;
+    sums restart; a step during which the start block held the walk is not learned from."""
     plant, model, sk = bip
     cfg = VirtualForce(step_integral_sagittal=0.5, step_integral_coronal=0.2, max_offset_sagittal=0.3, max_offset_coronal=0.25)
     vf = VirtualForceSystem(plant, model, cfg)
@@ -279,24 +279,32 @@ def test_virtual_force_step_integral_moves_the_offset_by_the_step_mean_error(bip
     speeds = [0.50, 0.52, 0.54, 0.56]
     targets = [0.50, 0.55, 0.60, 0.65]  # a ramp: the step's mean target, not its last value, is what it walked against
 
-    def one_step(x: np.ndarray) -> np.ndarray:
-        for i, (s, tg) in enumerate(zip(speeds, targets, strict=True)):
+    def one_step(x: np.ndarray, starting: tuple[bool, ...] = (False,) * 4) -> np.ndarray:
+        for i, (s, tg, st) in enumerate(zip(speeds, targets, starting, strict=True)):
             sv.com_velocity[:] = Rh @ np.array([s, -0.02, 0.0])
-            x = vf.step_update(x, sv, np.array([tg, 0.05, 0.1]), step_event=False)
+            x = vf.step_update(x, sv, np.array([tg, 0.05, 0.1]), step_event=False, starting=st)
             assert x[6] == i + 1
         sv.com_velocity[:] = Rh @ np.array([0.7, 0.0, 0.0])
         return vf.step_update(x, sv, np.array([0.9, 0.0, 0.1]), step_event=True)
 
-    x = one_step(np.zeros(8))  # the first step (partial, or the weight shift from standing) is not learned from
+    x = one_step(np.zeros(8), starting=(True, True, False, False))  # the weight shift from standing: not learned from
     np.testing.assert_array_equal(x[:2], [0.0, 0.0])
-    np.testing.assert_allclose(x[2:], [0.7, 0.0, 0.9, 0.0, 1.0, 1.0], atol=1e-12)
+    np.testing.assert_allclose(x[2:], [0.7, 0.0, 0.9, 0.0, 1.0, 0.0], atol=1e-12)  # the flag clears with the new step
     x[2:7] = 0.0
     x = one_step(x)
     np.testing.assert_allclose(x[:2], [0.5 * (np.mean(targets) - np.mean(speeds)), 0.2 * (0.05 + 0.02)], atol=1e-12)
-    np.testing.assert_allclose(x[2:], [0.7, 0.0, 0.9, 0.0, 1.0, 2.0], atol=1e-12)  # the new step starts with this tick
+    np.testing.assert_allclose(x[2:], [0.7, 0.0, 0.9, 0.0, 1.0, 0.0], atol=1e-12)  # the new step starts with this tick
     x = vf.step_update(x, sv, np.array([5.0, -5.0, 0.1]), step_event=False)
     x = vf.step_update(x, sv, np.array([5.0, -5.0, 0.1]), step_event=True)
     assert x[0] == pytest.approx(0.3) and x[1] == pytest.approx(-0.25)  # bounded per axis
+    # Through the Drake port: a fixed start_weight > 0 sets the flag on the tick's update.
+    context = vf.CreateDefaultContext()
+    vf.GetInputPort("sensors").FixValue(context, SensorLayout(sk.n_bodies).pack(sv))
+    vf.GetInputPort("gait_phase").FixValue(context, np.array([0.0, 0.3, 0.0, 0.0]))
+    vf.GetInputPort("target").FixValue(context, np.array([0.6, 0.0, 0.1]))
+    vf.GetInputPort("start_weight").FixValue(context, np.array([0.4]))
+    state = vf.EvalUniquePeriodicDiscreteUpdate(context).get_vector().CopyToVector()
+    assert state[6] == 1.0 and state[7] == 1.0
 
 
 def test_port_names_are_spelled_as_documented(bip, reference):
@@ -312,7 +320,7 @@ def test_port_names_are_spelled_as_documented(bip, reference):
         ),
         (SwingIkSystem(plant, model, SwingIk()), ["sensors", "gait_phase", "swing_foot_target"], ["swing_leg_targets"]),
         (GravityCompensatorSystem(plant, model, GravityCompensator()), ["sensors", "gait_phase"], ["compensation_torque"]),
-        (VirtualForceSystem(plant, model, VirtualForce()), ["sensors", "gait_phase", "target"], ["velocity_torque", "virtual_force", "speed_offset"]),
+        (VirtualForceSystem(plant, model, VirtualForce()), ["sensors", "gait_phase", "target", "start_weight"], ["velocity_torque", "virtual_force", "speed_offset"]),
         (
             TorqueLimiterSystem(34, np.zeros(34), TorqueLimiter()),
             ["pd_torque", "compensation_torque", "velocity_torque", "start_torque", "start_weight"],

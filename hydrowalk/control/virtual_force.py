@@ -109,11 +109,14 @@ class VirtualForceSystem(LeafSystem):
         - sensors
         - gait_phase
         - target
+        - start_weight (optional)
         output_ports:
         - velocity_torque
         - virtual_force
         - speed_offset
     """
+
+    optional_inputs = frozenset({"start_weight"})
 
     def __init__(self, plant, model, config: VirtualForce) -> None:
         super().__init__()
@@ -131,8 +134,9 @@ class VirtualForceSystem(LeafSystem):
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
         self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
         self._target = self.DeclareVectorInputPort("target", 3)
+        self._start_weight = self.DeclareVectorInputPort("start_weight", 1)
         # State: speed offsets (sagittal, coronal), the running step's velocity sums, target sums and
-        # tick count, and the number of steps ended so far.
+        # tick count, and 1 if the start block held the walk during the running step.
         self.DeclareDiscreteState(np.zeros(8))
         self.DeclarePeriodicDiscreteUpdateEvent(config.period, 0.0, self._update)
         self._gains = np.array([config.step_integral_sagittal, config.step_integral_coronal])
@@ -142,23 +146,24 @@ class VirtualForceSystem(LeafSystem):
         self.DeclareVectorOutputPort("virtual_force", 3, self._calc_force, prerequisites_of_calc=tickets)
         self.DeclareVectorOutputPort("speed_offset", 2, self._calc_offset, prerequisites_of_calc={self.xd_ticket()})
 
-    def step_update(self, x: np.ndarray, sv, target: np.ndarray, step_event: bool) -> np.ndarray:
-        """Next state [offset (2), velocity sums (2), target sums (2), ticks, steps ended] after one
-        controller tick. The first step is not learned from: it is partial (the run starts inside a
-        step) or the weight shift from standing, where the COM moves towards the stance foot while
-        the target is still 0 (found here: learning from it set the offset to -0.06 m/s and the
-        start from standing fell at 4.6 s)."""
+    def step_update(self, x: np.ndarray, sv, target: np.ndarray, step_event: bool, starting: bool = False) -> np.ndarray:
+        """Next state [offset (2), velocity sums (2), target sums (2), ticks, start flag] after one
+        controller tick. A step during which the start block held the walk (``starting``: its
+        ``start_weight`` > 0) is not learned from: in the weight shift from standing the COM moves
+        while the target is still 0 (found here: learning from it set the offset to -0.06 m/s and
+        ``coros2010_start`` fell at 4.6 s in 3 of 3 runs)."""
         v = yaw_matrix(heading_of(sv.R[self.skeleton.root_body])).T @ sv.com_velocity
         x = x.copy()
         if step_event and x[6] > 0:
-            if x[7] > 0:
+            if x[7] == 0:
                 error = (x[4:6] - x[2:4]) / x[6]
                 x[0:2] = np.clip(x[0:2] + self._gains * error, -self._bounds, self._bounds)
-            x[2:7] = 0.0
-            x[7] += 1.0
+            x[2:8] = 0.0
         x[2:4] += v[:2]
         x[4:6] += target[:2]
         x[6] += 1.0
+        if starting:
+            x[7] = 1.0
         return x
 
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
@@ -167,7 +172,8 @@ class VirtualForceSystem(LeafSystem):
         x = context.get_discrete_state(0).get_value()
         sv = self._sl.unpack(self._sensors.Eval(context))
         event = self._phase.Eval(context)[3] > 0.5
-        discrete_state.set_value(0, self.step_update(x, sv, self._target.Eval(context), event))
+        starting = self._start_weight.HasValue(context) and self._start_weight.Eval(context)[0] > 0.0
+        discrete_state.set_value(0, self.step_update(x, sv, self._target.Eval(context), event, starting))
 
     def _targets(self, context: Context) -> np.ndarray:
         target = np.array(self._target.Eval(context), float)
