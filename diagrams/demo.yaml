@@ -15,7 +15,7 @@ blocks:
   foot_placement: !ImmersedIpm {alpha: 0.15, beta: 0.03}
   swing_ik: !SwingIk {}
   pd: !PdTracking {}
-  compensator: !ForceFieldCompensator {drag_gain: 0.5}  # half the swing leg's drag fed forward: an extension (docs/PAPER.md cause 12)
+  compensator: !ForceFieldCompensator {drag_gain: 0.75, drag_baseline: 1000.0}  # the swing leg's drag beyond water's, 3/4 fed forward: an extension (docs/PAPER.md cause 12)
   velocity_controller: !LearnedVelocityTuner {}
   torque_limiter: !TorqueLimiter {}
   liquid: !LiquidForces {}

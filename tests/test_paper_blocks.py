@@ -535,6 +535,54 @@ def test_drag_compensation_option_matches_inverse_dynamics_with_the_drag_applied
     np.testing.assert_allclose(gen[outside], tau_id[outside], atol=1e-8)
 
 
+def test_drag_baseline_compensates_only_the_drag_beyond_the_baseline_liquid(bip):
+    """drag_baseline B: the share max(0, 1 - B / (rho mu)) of the measured drag, through the ports:
+    water (rho mu = B) gives exactly the no-drag torques, 3x viscosity two thirds of the full-drag
+    torques' drag part, and no liquid_state (or no baseline) the documented fallbacks."""
+    plant, model, sk = bip
+    ctx = posed(plant, model)
+    rng = np.random.default_rng(5)
+    nb = sk.n_bodies
+    drag = rng.normal(0, 20, (nb, 3))
+    drag_torque = rng.normal(0, 5, (nb, 3))
+    cfg = ForceFieldCompensator(drag_gain=0.75, drag_baseline=1000.0)
+    system = ForceFieldCompensatorSystem(plant, model, cfg)
+    assert system.drag_share(None) == 0.0
+    assert system.drag_share(np.array([0.5, 1000.0, 1.0])) == 0.0
+    assert system.drag_share(np.array([0.5, 1000.0, 3.0])) == pytest.approx(2.0 / 3.0)
+    assert system.drag_share(np.array([0.5, 1500.0, 3.0])) == pytest.approx(1.0 - 1.0 / 4.5)
+    assert system.drag_share(np.array([0.0, 0.0, 1.0])) == 0.0  # dry: nothing to compensate
+    assert ForceFieldCompensatorSystem(plant, model, ForceFieldCompensator(drag_gain=0.75)).drag_share(None) == 1.0
+    assert ForceFieldCompensatorSystem(plant, model, ForceFieldCompensator(drag_baseline=1000.0)).drag_share(np.array([0.5, 1e3, 3.0])) == 0.0
+
+    def torque(liquid_state: np.ndarray | None, drag_scale: float) -> np.ndarray:
+        context = system.CreateDefaultContext()
+        system.GetInputPort("sensors").FixValue(context, sensors_from_plant(plant, ctx, sk, foot_force=(700.0, 0.0)))
+        system.GetInputPort("gait_phase").FixValue(context, np.array([0.0, 0.4, 0.0, 0.0]))
+        system.GetInputPort("drag_force").FixValue(context, (drag_scale * drag).ravel())
+        system.GetInputPort("drag_torque_about_parent").FixValue(context, (drag_scale * drag_torque).ravel())
+        if liquid_state is not None:
+            system.GetInputPort("liquid_state").FixValue(context, liquid_state)
+        return system.GetOutputPort("compensation_torque").Eval(context)
+
+    plain = ForceFieldCompensatorSystem(plant, model, ForceFieldCompensator())
+    context = plain.CreateDefaultContext()
+    plain.GetInputPort("sensors").FixValue(context, sensors_from_plant(plant, ctx, sk, foot_force=(700.0, 0.0)))
+    plain.GetInputPort("gait_phase").FixValue(context, np.array([0.0, 0.4, 0.0, 0.0]))
+    no_drag = plain.GetOutputPort("compensation_torque").Eval(context)
+    np.testing.assert_array_equal(torque(np.array([0.5, 1000.0, 1.0]), 1.0), no_drag)
+    full = ForceFieldCompensatorSystem(plant, model, ForceFieldCompensator(drag_gain=0.75))
+    context = full.CreateDefaultContext()
+    full.GetInputPort("sensors").FixValue(context, sensors_from_plant(plant, ctx, sk, foot_force=(700.0, 0.0)))
+    full.GetInputPort("gait_phase").FixValue(context, np.array([0.0, 0.4, 0.0, 0.0]))
+    full.GetInputPort("drag_force").FixValue(context, drag.ravel())
+    full.GetInputPort("drag_torque_about_parent").FixValue(context, drag_torque.ravel())
+    with_drag = full.GetOutputPort("compensation_torque").Eval(context)
+    # linear in the drag: two thirds of the drag part at 3x viscosity
+    np.testing.assert_allclose(torque(np.array([0.5, 1000.0, 3.0]), 1.0) - no_drag, (with_drag - no_drag) * 2.0 / 3.0, atol=1e-9)
+    assert np.abs(with_drag - no_drag).max() > 1.0  # the drag part is not trivially zero
+
+
 def test_tuner_learns_one_sway_curve_for_both_stances_while_walking_sideways(bip):
     """Walking sideways at the coronal target V_c, with the same mirror-symmetric sway in
     both stances: the coronal curve settles to the sway (relative to the target), no step is

@@ -21,6 +21,7 @@ baseline, so swapping the tag is the whole ablation.
 """
 
 import dataclasses
+import math
 
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, LeafSystem
@@ -53,6 +54,11 @@ class ForceFieldCompensator:
     an extension, see docs/PAPER.md."""
     drag_bodies: str = "swing_leg"
     """Bodies whose drag is compensated (with drag_gain > 0): swing_leg or all. Default swing_leg."""
+    drag_baseline: float = 0.0
+    """Density x viscosity factor of the liquid whose drag the reference gaits already carry
+    [kg/m^3] (water: 1000): only the drag beyond it is compensated, the share
+    max(0, 1 - baseline / (rho mu)) of the measured drag, with rho and mu from the liquid block's
+    ``liquid_state``. 0 compensates all of it. Default 0."""
 
 
 class ForceFieldCompensatorSystem(LeafSystem):
@@ -68,11 +74,12 @@ class ForceFieldCompensatorSystem(LeafSystem):
         - buoyancy_center (optional)
         - drag_force (optional)
         - drag_torque_about_parent (optional)
+        - liquid_state (optional)
         output_ports:
         - compensation_torque
     """
 
-    optional_inputs = frozenset({"buoyancy_force", "buoyancy_center", "drag_force", "drag_torque_about_parent"})
+    optional_inputs = frozenset({"buoyancy_force", "buoyancy_center", "drag_force", "drag_torque_about_parent", "liquid_state"})
 
     def __init__(self, plant, model, config: ForceFieldCompensator, liquid_bodies: list[str] | None = None) -> None:
         super().__init__()
@@ -95,6 +102,7 @@ class ForceFieldCompensatorSystem(LeafSystem):
         self._center = self.DeclareVectorInputPort("buoyancy_center", 3 * nb)
         self._drag = self.DeclareVectorInputPort("drag_force", 3 * nb)
         self._drag_torque = self.DeclareVectorInputPort("drag_torque_about_parent", 3 * nb)
+        self._liquid_state = self.DeclareVectorInputPort("liquid_state", 3)
         # Parent joint of each body (the one whose child it is); the root's drag torque is about its origin.
         self._parent_joint = np.full(sk.n_bodies, -1, dtype=int)
         self._parent_joint[sk.child] = np.arange(sk.n_joints)
@@ -114,6 +122,7 @@ class ForceFieldCompensatorSystem(LeafSystem):
                 self._center.ticket(),
                 self._drag.ticket(),
                 self._drag_torque.ticket(),
+                self._liquid_state.ticket(),
             },
         )
 
@@ -168,6 +177,19 @@ class ForceFieldCompensatorSystem(LeafSystem):
             B = B + C @ Fd
         return A - cross(pj, B)
 
+    def drag_share(self, liquid_state: np.ndarray | None) -> float:
+        """Share of the measured drag that ``drag_gain`` applies to: 1 without a baseline, else the
+        part beyond the baseline liquid's drag (0 without the liquid's state to compare with)."""
+        if self._cfg.drag_gain <= 0:
+            return 0.0
+        baseline = self._cfg.drag_baseline
+        if baseline <= 0:
+            return 1.0
+        if liquid_state is None:
+            return 0.0
+        product = float(liquid_state[1]) * float(liquid_state[2])
+        return max(0.0, 1.0 - baseline / product) if product > 0 else 0.0
+
     def _calc(self, context: Context, output: BasicVector) -> None:
         sv = self._sl.unpack(self._sensors.Eval(context))
         stance = round(float(self._phase.Eval(context)[0]))
@@ -178,9 +200,10 @@ class ForceFieldCompensatorSystem(LeafSystem):
             if not self._same_rows:
                 buoyancy, center = buoyancy[self._rows], center[self._rows]
         drag = drag_torque = None
-        if self._cfg.drag_gain > 0 and self._drag.HasValue(context) and self._drag_torque.HasValue(context):
-            drag = self._drag.Eval(context).reshape(-1, 3)[self._rows]
-            drag_torque = self._drag_torque.Eval(context).reshape(-1, 3)[self._rows]
+        share = self.drag_share(self._liquid_state.Eval(context) if self._liquid_state.HasValue(context) else None)
+        if share > 0 and self._drag.HasValue(context) and self._drag_torque.HasValue(context):
+            drag = share * self._drag.Eval(context).reshape(-1, 3)[self._rows]
+            drag_torque = share * self._drag_torque.Eval(context).reshape(-1, 3)[self._rows]
         tau = self.joint_torques(sv.R, sv.p, stance, buoyancy, center, drag, drag_torque)
         sk = self.skeleton
         out = np.zeros(sk.nv)
@@ -250,6 +273,8 @@ def make_force_field_compensator(config: ForceFieldCompensator, ctx: BuildContex
         raise ConfigError(
             f"{where}: gain {config.gain}, buoyancy_gain {config.buoyancy_gain}, drag_gain {config.drag_gain}; allowed: 0 to 2"
         )
+    if not (math.isfinite(config.drag_baseline) and 0.0 <= config.drag_baseline <= 1e5):
+        raise ConfigError(f"{where}.drag_baseline: {config.drag_baseline!r}; allowed: 0 to 1e5 kg/m^3 (water: 1000)")
     return ForceFieldCompensatorSystem(ctx.plant, ctx.model, config, [b.name for b in ctx.model.spec.bodies])
 
 
