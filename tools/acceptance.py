@@ -19,8 +19,6 @@ to bench/results/acceptance_<suite>.{json,md}. A trial (``--set`` overlays with 
 import argparse
 import json
 import sys
-from concurrent.futures import ProcessPoolExecutor
-from multiprocessing import get_context
 from pathlib import Path
 
 import numpy as np
@@ -153,7 +151,9 @@ def main() -> int:
         r["set"] = [*r["set"], *args.set]
     key = lambda r: f"{r['name']}_{r['seed']}".replace(" ", "_").replace("/", "-")  # noqa: E731
     todo = [r for r in runs if not (cache / f"{key(r)}.json").exists()]
-    with ProcessPoolExecutor(max_workers=max(1, args.workers), mp_context=get_context("spawn")) as pool:
+    from hydrowalk.process_pool import process_pool
+
+    with process_pool(max(1, args.workers)) as pool:
         for result in pool.map(run_one, todo):
             (cache / f"{key(result)}.json").write_text(json.dumps(result, indent=1, default=str))
             print(

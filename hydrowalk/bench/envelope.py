@@ -14,7 +14,6 @@ import concurrent.futures
 import dataclasses
 import hashlib
 import json
-import multiprocessing
 import os
 import time
 import traceback
@@ -199,8 +198,9 @@ def run_envelope(cells: list[Cell], cache_dir: Path, workers: int | None = None,
 
         bar = tqdm(total=len(cells), initial=len(cells) - len(todo), unit="cell", desc="envelope")
     if todo:
-        ctx = multiprocessing.get_context("spawn")
-        with concurrent.futures.ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1, mp_context=ctx) as pool:
+        from hydrowalk.process_pool import process_pool
+
+        with process_pool(workers) as pool:
             futures = {pool.submit(run_cell, c): c for c in todo}
             for future in concurrent.futures.as_completed(futures):
                 out = future.result()

@@ -5,7 +5,6 @@ All three are ``concurrent.futures.Executor``s mapping ``problems.evaluate`` ove
 """
 
 import concurrent.futures
-import os
 from typing import Any
 
 from hydrowalk.errors import ConfigError
@@ -37,8 +36,7 @@ def make_executor(kind: str = "process", workers: int | None = None, dask_addres
     if kind == "serial":
         return SerialExecutor()
     if kind == "process":
-        import multiprocessing
+        from hydrowalk.process_pool import process_pool
 
-        # Fresh interpreters: forking a process that already holds Drake and Meshcat threads is unsafe.
-        return concurrent.futures.ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1, mp_context=multiprocessing.get_context("spawn"))
+        return process_pool(workers)
     raise ConfigError(f"executor: unknown kind {kind!r}; allowed: serial, process, dask")
