@@ -114,7 +114,8 @@ def step_mean_speeds(logs: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarra
 def steps_to_within(change: float, starts: np.ndarray, means: np.ndarray, goal: np.ndarray, tol: float = SETTLE_TOLERANCE) -> int | None:
     """Steps after the one containing ``change`` until the first whose mean speed is within ``tol`` of
     ``goal`` (1 = the first whole step after it); None if none is."""
-    inside = np.flatnonzero(np.abs(means[starts > change] - goal[starts > change]) <= tol)
+    after = starts > change
+    inside = np.flatnonzero(np.abs(means[after] - goal[after]) <= tol)
     return int(inside[0] + 1) if inside.size else None
 
 

@@ -555,31 +555,22 @@ def test_drag_baseline_compensates_only_the_drag_beyond_the_baseline_liquid(bip)
     assert ForceFieldCompensatorSystem(plant, model, ForceFieldCompensator(drag_gain=0.75)).drag_share(None) == 1.0
     assert ForceFieldCompensatorSystem(plant, model, ForceFieldCompensator(drag_baseline=1000.0)).drag_share(np.array([0.5, 1e3, 3.0])) == 0.0
 
-    def torque(liquid_state: np.ndarray | None, drag_scale: float) -> np.ndarray:
-        context = system.CreateDefaultContext()
-        system.GetInputPort("sensors").FixValue(context, sensors_from_plant(plant, ctx, sk, foot_force=(700.0, 0.0)))
-        system.GetInputPort("gait_phase").FixValue(context, np.array([0.0, 0.4, 0.0, 0.0]))
-        system.GetInputPort("drag_force").FixValue(context, (drag_scale * drag).ravel())
-        system.GetInputPort("drag_torque_about_parent").FixValue(context, (drag_scale * drag_torque).ravel())
+    def torque(block: ForceFieldCompensatorSystem, liquid_state: np.ndarray | None = None, with_drag: bool = True) -> np.ndarray:
+        context = block.CreateDefaultContext()
+        block.GetInputPort("sensors").FixValue(context, sensors_from_plant(plant, ctx, sk, foot_force=(700.0, 0.0)))
+        block.GetInputPort("gait_phase").FixValue(context, np.array([0.0, 0.4, 0.0, 0.0]))
+        if with_drag:
+            block.GetInputPort("drag_force").FixValue(context, drag.ravel())
+            block.GetInputPort("drag_torque_about_parent").FixValue(context, drag_torque.ravel())
         if liquid_state is not None:
-            system.GetInputPort("liquid_state").FixValue(context, liquid_state)
-        return system.GetOutputPort("compensation_torque").Eval(context)
+            block.GetInputPort("liquid_state").FixValue(context, liquid_state)
+        return block.GetOutputPort("compensation_torque").Eval(context)
 
-    plain = ForceFieldCompensatorSystem(plant, model, ForceFieldCompensator())
-    context = plain.CreateDefaultContext()
-    plain.GetInputPort("sensors").FixValue(context, sensors_from_plant(plant, ctx, sk, foot_force=(700.0, 0.0)))
-    plain.GetInputPort("gait_phase").FixValue(context, np.array([0.0, 0.4, 0.0, 0.0]))
-    no_drag = plain.GetOutputPort("compensation_torque").Eval(context)
-    np.testing.assert_array_equal(torque(np.array([0.5, 1000.0, 1.0]), 1.0), no_drag)
-    full = ForceFieldCompensatorSystem(plant, model, ForceFieldCompensator(drag_gain=0.75))
-    context = full.CreateDefaultContext()
-    full.GetInputPort("sensors").FixValue(context, sensors_from_plant(plant, ctx, sk, foot_force=(700.0, 0.0)))
-    full.GetInputPort("gait_phase").FixValue(context, np.array([0.0, 0.4, 0.0, 0.0]))
-    full.GetInputPort("drag_force").FixValue(context, drag.ravel())
-    full.GetInputPort("drag_torque_about_parent").FixValue(context, drag_torque.ravel())
-    with_drag = full.GetOutputPort("compensation_torque").Eval(context)
+    no_drag = torque(ForceFieldCompensatorSystem(plant, model, ForceFieldCompensator()), with_drag=False)
+    np.testing.assert_array_equal(torque(system, np.array([0.5, 1000.0, 1.0])), no_drag)
+    with_drag = torque(ForceFieldCompensatorSystem(plant, model, ForceFieldCompensator(drag_gain=0.75)))
     # linear in the drag: two thirds of the drag part at 3x viscosity
-    np.testing.assert_allclose(torque(np.array([0.5, 1000.0, 3.0]), 1.0) - no_drag, (with_drag - no_drag) * 2.0 / 3.0, atol=1e-9)
+    np.testing.assert_allclose(torque(system, np.array([0.5, 1000.0, 3.0])) - no_drag, (with_drag - no_drag) * 2.0 / 3.0, atol=1e-9)
     assert np.abs(with_drag - no_drag).max() > 1.0  # the drag part is not trivially zero
 
 

@@ -200,7 +200,10 @@ class ForceFieldCompensatorSystem(LeafSystem):
             if not self._same_rows:
                 buoyancy, center = buoyancy[self._rows], center[self._rows]
         drag = drag_torque = None
-        share = self.drag_share(self._liquid_state.Eval(context) if self._liquid_state.HasValue(context) else None)
+        share = 0.0
+        if self._cfg.drag_gain > 0:  # the liquid's state is read only when a baseline needs it
+            needs_state = self._cfg.drag_baseline > 0 and self._liquid_state.HasValue(context)
+            share = self.drag_share(self._liquid_state.Eval(context) if needs_state else None)
         if share > 0 and self._drag.HasValue(context) and self._drag_torque.HasValue(context):
             drag = share * self._drag.Eval(context).reshape(-1, 3)[self._rows]
             drag_torque = share * self._drag_torque.Eval(context).reshape(-1, 3)[self._rows]
