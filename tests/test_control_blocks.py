@@ -230,6 +230,40 @@ def test_pd_holds_no_torque_at_its_target_and_makes_up_the_root_torque_at_the_hi
     np.testing.assert_allclose(tau[local], 0.0, atol=1e-9)
 
 
+def test_pd_bounds_the_stance_hip_yaw_by_the_sole_friction_it_has(bip, reference):
+    """The stance hip's vertical torque: bounded by yaw_grip x load on heel or front, by
+    yaw_grip_flat x load on a flat foot only while that foot spins faster than grip_spin_rate,
+    otherwise the PD's own make-up torque (what PdTracking without bounds gives)."""
+    plant, model, sk = bip
+    layout = SensorLayout(sk.n_bodies)
+    # A heading target 0.5 rad off the pelvis's: the root make-up asks the stance hip for a large twist.
+    targets_sys = PoseTargetsSystem(plant, model, PoseTargets(heading=0.5), reference)
+    phase = np.array([0.0, 0.3, 0, 0])
+    load = 600.0
+    cfg = PdTracking(yaw_grip=0.02, yaw_grip_flat=0.06, grip_spin_rate=0.5)
+    free = PdTrackingSystem(plant, model, PdTracking(yaw_grip=0.0, yaw_grip_flat=0.0), reference.ref.gains)
+    pd = PdTrackingSystem(plant, model, cfg, reference.ref.gains)
+    hip, foot = sk.j("l_hip"), sk.body_index["l_foot"]
+
+    def twist(system, heel_toe, spin):
+        sv = layout.unpack(sensors_from_plant(plant, posed(plant, model), sk, foot_force=(load, 0.0), heel_toe_force=heel_toe))
+        sv.w[foot, 2] = spin
+        sensors = layout.pack(sv)
+        return system.joint_torques(sensors, phase, targets_sys.evaluate(sensors, phase), None)[hip, 2]
+
+    flat, on_front = (300.0, 300.0, 0.0, 0.0), (20.0, 580.0, 0.0, 0.0)
+    demand = np.sign(twist(free, flat, 0.0))
+    for spin in (0.0, 0.3 * demand, 2.0 * demand, -2.0 * demand):
+        for heel_toe in (flat, on_front):
+            unbounded = twist(free, heel_toe, spin)
+            assert abs(unbounded) > 0.06 * load  # the demand exceeds every bound below
+            if heel_toe is on_front:
+                expected = 0.02 * load
+            else:  # bounded only while the foot spins faster than 0.5 rad/s, either way
+                expected = 0.06 * load if abs(spin) > 0.5 else abs(unbounded)
+            assert twist(pd, heel_toe, spin) == pytest.approx(np.sign(unbounded) * expected, rel=1e-12)
+
+
 def test_virtual_force_is_bounded_and_pushes_towards_the_target_speed(bip):
     plant, model, sk = bip
     vf = VirtualForceSystem(plant, model, VirtualForce())

@@ -259,7 +259,8 @@ def pd_torques_numpy(pd: PdTrackingSystem, sensors, gait_phase, targets, swing) 
     twist = tau[stance_hip][2]
     load = max(forces[stance], 0.0)
     flat = min(sv.heel_toe_force[2 * stance], sv.heel_toe_force[2 * stance + 1]) > cfg.grip_share * load
-    grip = cfg.yaw_grip_flat if flat else cfg.yaw_grip
+    spinning = abs(w[pd._feet[stance]][2]) > cfg.grip_spin_rate
+    grip = (cfg.yaw_grip_flat if spinning else 0.0) if flat else cfg.yaw_grip
     if grip > 0 and abs(twist) > grip * load:
         tau[stance_hip][2] -= twist - np.sign(twist) * grip * load
     return tau

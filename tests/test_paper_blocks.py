@@ -489,6 +489,11 @@ def test_bad_config_is_one_line(bip):
 
     with pytest.raises(ConfigError, match=r"paper.yaml: blocks.velocity_controller.key_points: 1; allowed"):
         make_learned_velocity_tuner(LearnedVelocityTuner(key_points=1), Ctx())
+    from hydrowalk.control.force_field_compensator import make_force_field_compensator
+
+    Ctx.slot = "compensator"
+    with pytest.raises(ConfigError, match=r"paper.yaml: blocks.compensator.drag_stance_yaw: 1.5; allowed: 0 to 1$"):
+        make_force_field_compensator(ForceFieldCompensator(drag_stance_yaw=1.5), Ctx())
 
 
 def test_tuner_offset_stops_where_the_force_saturates(bip):
@@ -572,6 +577,35 @@ def test_drag_baseline_compensates_only_the_drag_beyond_the_baseline_liquid(bip)
     # linear in the drag: two thirds of the drag part at 3x viscosity
     np.testing.assert_allclose(torque(system, np.array([0.5, 1000.0, 3.0])) - no_drag, (with_drag - no_drag) * 2.0 / 3.0, atol=1e-9)
     assert np.abs(with_drag - no_drag).max() > 1.0  # the drag part is not trivially zero
+
+
+@pytest.mark.parametrize("stance", [0, 1])
+def test_drag_stance_yaw_removes_only_the_vertical_drag_torque_of_the_stance_hip(bip, stance):
+    """drag_stance_yaw 0 (the default): the stance hip keeps its gravity-and-buoyancy torque about the vertical and
+    the drag part of its horizontal torques; every other joint gets exactly the full compensation;
+    values between scale the removed part linearly."""
+    plant, model, sk = bip
+    ctx = posed(plant, model)
+    rng = np.random.default_rng(11)
+    drag = rng.normal(0, 40, (sk.n_bodies, 3))
+    drag_torque = rng.normal(0, 5, (sk.n_bodies, 3))
+    sv = SensorLayout(sk.n_bodies).unpack(sensors_from_plant(plant, ctx, sk))
+
+    def world(**kw) -> np.ndarray:
+        block = ForceFieldCompensatorSystem(plant, model, ForceFieldCompensator(**kw))
+        return block.joint_torques(sv.R, sv.p, stance, None, None, drag, drag_torque)
+
+    no_drag = ForceFieldCompensatorSystem(plant, model, ForceFieldCompensator()).joint_torques(sv.R, sv.p, stance)
+    full = world(drag_gain=1.0, drag_stance_yaw=1.0)
+    cut = world(drag_gain=1.0)  # the default keeps none of it
+    half = world(drag_gain=1.0, drag_stance_yaw=0.5)
+    hip = sk.j(("l_hip", "r_hip")[stance])
+    others = np.arange(sk.n_joints) != hip
+    np.testing.assert_array_equal(cut[others], full[others])
+    np.testing.assert_array_equal(cut[hip, :2], full[hip, :2])
+    assert cut[hip, 2] == pytest.approx(no_drag[hip, 2], abs=1e-9)
+    assert abs(full[hip, 2] - no_drag[hip, 2]) > 1.0  # the swing leg's drag has a yaw moment about the stance hip
+    assert half[hip, 2] == pytest.approx(0.5 * (full[hip, 2] + no_drag[hip, 2]), abs=1e-9)
 
 
 def test_tuner_learns_one_sway_curve_for_both_stances_while_walking_sideways(bip):

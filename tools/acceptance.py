@@ -6,10 +6,14 @@ Suites:
   heights    issues 5 and 6: paper.yaml at 0.6 m/s in 0, 0.25, 0.5, 0.75 and 1.0 m of water
   start      issue 4 item 10: walking off from standing still, coros2010_start.yaml (dry) and
              paper_start.yaml (0.5 m of water)
+  liquid     issue 5: paper_liquid.yaml at 0.6 m/s in 0.5 m of water that turns 1.5x denser at 10 s
+             (schedule_density), 3x more viscous at 10 s (schedule_viscosity), or both, at 5 and
+             10 s (schedule_liquid: drag x4.5)
 
     .venv/bin/python tools/acceptance.py coros2010 --workers 2
     .venv/bin/python tools/acceptance.py heights --workers 2
     .venv/bin/python tools/acceptance.py start
+    .venv/bin/python tools/acceptance.py liquid --workers 2
 
 Each finished run is kept in ``--cache`` (delete it after changing the controller); the summary goes
 to bench/results/acceptance_<suite>.{json,md}. A trial (``--set`` overlays with ``--tag NAME``, and
@@ -78,8 +82,11 @@ def suite_runs(suite: str, duration: float) -> list[dict]:
     elif suite == "start":
         for diagram in ("coros2010_start", "paper_start"):
             runs += [{"name": f"{diagram} from standing", "diagram": diagram, "environment": "", "set": [], "seed": s} for s in SEEDS]
+    elif suite == "liquid":
+        for env, what in (("schedule_density", "density x1.5"), ("schedule_viscosity", "viscosity x3"), ("schedule_liquid", "density x1.5 then viscosity x3")):
+            runs += [{"name": f"0.5 m, {what}", "diagram": "paper_liquid", "environment": env, "set": [], "seed": s} for s in SEEDS]
     else:
-        raise SystemExit(f"acceptance.py: suite {suite!r}; allowed: coros2010, heights, start")
+        raise SystemExit(f"acceptance.py: suite {suite!r}; allowed: coros2010, heights, start, liquid")
     for r in runs:
         r["duration"] = duration
     return runs
@@ -89,7 +96,7 @@ def run_one(run: dict) -> dict:
     import logging
 
     from hydrowalk.environment import load_environment
-    from hydrowalk.metrics import step_mean_speeds, steps_to_within
+    from hydrowalk.metrics import step_mean_speeds, steps_to_settle, steps_to_within
     from hydrowalk.runner import run_scenario
     from hydrowalk.scenario import load_scenario, resolve_resource
 
@@ -112,6 +119,11 @@ def run_one(run: dict) -> dict:
         # Against the schedule's own value (no ramp): what "settles within 5 steps of each switch" asks.
         out["steps_to_scheduled"] = [c["steps_to_within"] for c in m["schedule_settling"]]
         out["steps_to_stay"] = [c["steps_to_settle"] for c in m["schedule_settling"]]
+    elif env.liquid.schedule:
+        # A liquid change under a constant target: the ramped and the scheduled speed are the same.
+        starts, means, targets = step_mean_speeds(logs)
+        out["steps_to_settle"] = out["steps_to_scheduled"] = [steps_to_within(c.time, starts, means, targets) for c in env.liquid.schedule]
+        out["steps_to_stay"] = [steps_to_settle(c.time, starts, means, targets) for c in env.liquid.schedule]
     return {**run, "metrics": out}
 
 
@@ -133,7 +145,7 @@ def table(results: list[dict]) -> str:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("suite", choices=["coros2010", "heights", "start"])
+    ap.add_argument("suite", choices=["coros2010", "heights", "start", "liquid"])
     ap.add_argument("--duration", type=float, default=60.0)
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--cache", default="bench/acceptance_cache")

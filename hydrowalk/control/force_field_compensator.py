@@ -59,6 +59,11 @@ class ForceFieldCompensator:
     [kg/m^3] (water: 1000): only the drag beyond it is compensated, the share
     max(0, 1 - baseline / (rho mu)) of the measured drag, with rho and mu from the liquid block's
     ``liquid_state``. 0 compensates all of it. Default 0."""
+    drag_stance_yaw: float = 0.0
+    """Fraction of the vertical (yaw) component of the drag compensation kept on the stance
+    chain's joints [-]. The swing leg's drag has a yaw moment about the stance foot that only
+    the sole's friction could hold; put on the stance hip, it spun the stance leg whenever the
+    foot rolled onto its front (docs/PAPER.md cause 13). Default 0 (none of it)."""
 
 
 class ForceFieldCompensatorSystem(LeafSystem):
@@ -111,6 +116,8 @@ class ForceFieldCompensatorSystem(LeafSystem):
             self._drag_mask = np.ones((2, sk.n_bodies))
         else:
             self._drag_mask = np.array([sk.subtree[sk.j(h)] for h in ("r_hip", "l_hip")], float)
+        # Per stance: joints between the support body and the pelvis (their chain rows hold -1s).
+        self._stance_chain_joints = [np.flatnonzero((self._C[s] < 0).any(axis=1)) for s in range(2)]
         self.DeclareVectorOutputPort(
             "compensation_torque",
             sk.nv,
@@ -173,8 +180,12 @@ class ForceFieldCompensatorSystem(LeafSystem):
             mask = self._drag_mask[stance][:, None]
             Fd = -self._cfg.drag_gain * drag * mask
             pJ = np.where((self._parent_joint >= 0)[:, None], pj[np.maximum(self._parent_joint, 0)], p)
-            A = A + C @ (cross(pJ, Fd) - self._cfg.drag_gain * drag_torque * mask)
-            B = B + C @ Fd
+            A_drag = C @ (cross(pJ, Fd) - self._cfg.drag_gain * drag_torque * mask)
+            B_drag = C @ Fd
+            tau_drag = A_drag - cross(pj, B_drag)
+            chain = self._stance_chain_joints[stance]
+            tau_drag[chain, 2] *= self._cfg.drag_stance_yaw
+            return A - cross(pj, B) + tau_drag
         return A - cross(pj, B)
 
     def drag_share(self, liquid_state: np.ndarray | None) -> float:
@@ -276,6 +287,8 @@ def make_force_field_compensator(config: ForceFieldCompensator, ctx: BuildContex
         raise ConfigError(
             f"{where}: gain {config.gain}, buoyancy_gain {config.buoyancy_gain}, drag_gain {config.drag_gain}; allowed: 0 to 2"
         )
+    if not (math.isfinite(config.drag_stance_yaw) and 0.0 <= config.drag_stance_yaw <= 1.0):
+        raise ConfigError(f"{where}.drag_stance_yaw: {config.drag_stance_yaw!r}; allowed: 0 to 1")
     if not (math.isfinite(config.drag_baseline) and 0.0 <= config.drag_baseline <= 1e5):
         raise ConfigError(f"{where}.drag_baseline: {config.drag_baseline!r}; allowed: 0 to 1e5 kg/m^3 (water: 1000)")
     return ForceFieldCompensatorSystem(ctx.plant, ctx.model, config, [b.name for b in ctx.model.spec.bodies])

@@ -55,9 +55,15 @@ class PdTracking:
     than ``grip_share`` of the load), the stance hip's vertical (yaw) torque is bounded by
     yaw_grip x the stance foot's vertical force: two spheres 3.5 cm either side of the
     sole's middle hold about friction 0.8 x 3.5 cm x load, so the stance foot does not
-    spin [m]; 0 = no bound. (Bounding the flat foot too lets the pelvis yaw wander: worse.)"""
+    spin [m]; 0 = no bound. (See ``yaw_grip_flat`` for the flat foot.)"""
     yaw_grip_flat: float = 0.0
-    """The same bound while heel and front both carry load (four sole spheres) [m]; 0 = no bound."""
+    """The same bound while heel and front both carry load and the stance foot spins faster than
+    ``grip_spin_rate`` [m]; 0 = no bound. The four sole spheres, 7.4 cm from the sole's middle,
+    hold about friction 0.8 x 7.4 cm x load = 0.06 x load: 0.06 held a 3x more viscous liquid
+    but lost the start in 0.75 m of water (docs/PAPER.md cause 13), so it is off by default."""
+    grip_spin_rate: float = 0.5
+    """Vertical angular speed of the stance foot above which it counts as spinning, so that
+    ``yaw_grip_flat`` applies [rad/s]; 0 = whenever the foot is flat."""
     grip_share: float = 0.15
     """Share of the stance foot's load that heel and front must each carry to count as flat [-]."""
 
@@ -90,6 +96,7 @@ class PdTrackingSystem(LeafSystem):
         root = gains["root"]
         self._root_kp, self._root_kd, self._root_scale = root.kp * s, root.kd * s, np.asarray(root.scale, float)
         self._hips = np.array([sk.j("l_hip"), sk.j("r_hip")], dtype=int)
+        self._feet = np.array([sk.body_index["l_foot"], sk.body_index["r_foot"]], dtype=int)
         self._knees = np.array([sk.j("l_knee"), sk.j("r_knee")], dtype=int)
         self._hip_dofs = np.array([np.flatnonzero(sk.dof_joint == h) for h in self._hips])
         self._knee_dofs = np.array([np.flatnonzero(sk.dof_joint == k) for k in self._knees])
@@ -119,7 +126,7 @@ class PdTrackingSystem(LeafSystem):
             sk.parent, sk.child, sk.joint_code, sk.dof_offset, sk.R_PF, sk.joint_axis, sk.dof_joint, sk.dof_body, sk.dof_axis,
             self._kp, self._kd, self._scale, self._root_kp, self._root_kd, self._root_scale, sk.root_body, sk.root_children,
             self._hips, self._hip_dofs, self._knees, self._knee_dofs,
-            cfg.min_contact_force, cfg.yaw_grip, cfg.yaw_grip_flat, cfg.grip_share, tau,
+            cfg.min_contact_force, cfg.yaw_grip, cfg.yaw_grip_flat, cfg.grip_share, self._feet, cfg.grip_spin_rate, tau,
         )  # fmt: skip
         return tau
 
@@ -167,6 +174,8 @@ def pd_joint_torques(
     yaw_grip: float,
     yaw_grip_flat: float,
     grip_share: float,
+    feet: np.ndarray,
+    grip_spin_rate: float,
     tau: np.ndarray,
 ) -> None:
     """``tau`` (n_joints, 3): the PD torques of ``PdTrackingSystem`` (module docstring) in world."""
@@ -242,7 +251,10 @@ def pd_joint_torques(
         twist = tau[stance_hip, 2]
         load = max(foot_force[stance], 0.0)
         heel, front = heel_toe_force[2 * stance], heel_toe_force[2 * stance + 1]
-        grip = yaw_grip_flat if min(heel, front) > grip_share * load else yaw_grip
+        if min(heel, front) > grip_share * load:
+            grip = yaw_grip_flat if abs(w[feet[stance], 2]) > grip_spin_rate else 0.0
+        else:
+            grip = yaw_grip
         bound = grip * load
         if grip > 0 and abs(twist) > bound:
             tau[stance_hip, 2] = tau[stance_hip, 2] - (twist - np.sign(twist) * bound)
