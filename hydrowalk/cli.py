@@ -11,6 +11,7 @@ import sys
 import time
 from pathlib import Path
 
+from hydrowalk.bench.envelope import SWEEP_NAMES
 from hydrowalk.errors import ConfigError
 
 EXIT_OK, EXIT_ERROR, EXIT_BAD_INPUT, EXIT_FELL, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
@@ -102,11 +103,14 @@ def build_parser() -> argparse.ArgumentParser:
     env.add_argument("--quick", action="store_true", help="a small subset (sagittal 0.3/0.6/0.9 m/s in 0 and 0.5 m)")
     env.add_argument("--workers", type=_count(1, 1024), help="parallel workers (default: all cores)")
     env.add_argument("--max-cells", type=_count(1, 10**6), help="only the first N cells (smoke runs)")
+    env.add_argument(
+        "--sweeps", nargs="+", choices=SWEEP_NAMES, help=f"only these sweeps ({', '.join(SWEEP_NAMES)}; default: all)"
+    )
     env.add_argument("--cache", default="bench/envelope_cache", help="folder of finished cells (delete to recompute)")
     env.add_argument(
         "--out",
         help="summary JSON (default: bench/results/envelope.json for the full sweep, envelope_quick.json with --quick,"
-        " envelope_partial.json with --max-cells, so a smoke run never replaces the full sweep's results)",
+        " envelope_partial.json with --max-cells or --sweeps, so a subset never replaces the full sweep's results)",
     )
     rep = sub.add_parser("report", help="write docs/RESULTS.md and its figures from bench/results/*.json")
     rep.add_argument("--results", default="bench/results", help="folder of performance.json and envelope.json")
@@ -218,6 +222,7 @@ def cmd_optimize(args: argparse.Namespace) -> int:
             {
                 "best_f": result.best_f,
                 "best_info": result.best_info,
+                "start_f": result.start_f,
                 "generations": result.generations,
                 "evaluations": result.evaluations,
                 "wall_time": result.wall_time,
@@ -293,6 +298,8 @@ def cmd_envelope(args: argparse.Namespace) -> int:
     for name in filter(None, [args.diagram, args.baseline]):
         resolve_resource(name, "diagrams")
     cells = make_cells(args.diagram, args.baseline or None, tuple(args.seeds), args.duration, args.quick)
+    if args.sweeps:
+        cells = [c for c in cells if c.sweep in args.sweeps]
     if args.max_cells:
         cells = cells[: args.max_cells]
     t0 = time.perf_counter()
@@ -305,6 +312,7 @@ def cmd_envelope(args: argparse.Namespace) -> int:
             "seeds": args.seeds,
             "duration": args.duration,
             "quick": args.quick,
+            "sweeps": args.sweeps or list(SWEEP_NAMES),
             "cells": len(cells),
             "wall_time": time.perf_counter() - t0,
             "code_fingerprint": code_fingerprint(),
@@ -312,7 +320,7 @@ def cmd_envelope(args: argparse.Namespace) -> int:
         }
     )
     summary["results"] = results
-    default_name = "envelope_partial.json" if args.max_cells else "envelope_quick.json" if args.quick else "envelope.json"
+    default_name = "envelope_partial.json" if args.max_cells or args.sweeps else "envelope_quick.json" if args.quick else "envelope.json"
     out = Path(args.out or Path("bench/results") / default_name)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(summary, indent=1) + "\n")

@@ -111,6 +111,19 @@ def test_a_smoke_run_never_replaces_the_full_sweep_results(tmp_path, monkeypatch
     assert json.loads((full.parent / "envelope_partial.json").read_text())["cells"] == 1
 
 
+def test_sweep_names_are_the_sweeps_the_envelope_builds_and_select_a_subset(tmp_path, monkeypatch):
+    from hydrowalk.cli import main
+
+    cells = make_cells("standing", "standing", (0,), 0.1)
+    assert tuple(dict.fromkeys(c.sweep for c in cells)) == envelope.SWEEP_NAMES
+    monkeypatch.chdir(tmp_path)
+    argv = ["envelope", "--diagram", "standing", "--baseline", "", "--seeds", "0", "--duration", "0.05", "--sweeps", "ramp", "--workers", "1"]
+    assert main(argv) == 0
+    summary = json.loads((tmp_path / "bench" / "results" / "envelope_partial.json").read_text())
+    assert summary["sweeps"] == ["ramp"] and summary["cells"] == 1 and [r["cell"]["sweep"] for r in summary["results"]] == ["ramp"]
+    assert not (tmp_path / "bench" / "results" / "envelope.json").exists()
+
+
 def test_liquid_cells_start_in_water_and_switch_to_their_liquid():
     from hydrowalk.environment import load_environment
     from hydrowalk.scenario import resolve_resource

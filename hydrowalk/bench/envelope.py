@@ -21,6 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
+SWEEP_NAMES = ("sagittal", "coronal", "liquid", "push", "ramp")
+"""The sweeps of the full envelope, in the order ``make_cells`` builds them."""
 SPEEDS = tuple(round(0.1 * i, 1) for i in range(1, 13))
 HEIGHTS = (0.0, 0.25, 0.5, 0.75, 1.0)
 CORONAL = (-0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3)
