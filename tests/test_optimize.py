@@ -1,5 +1,6 @@
 """CMA-ES machinery: executors agree, checkpoints resume bit for bit."""
 
+import dataclasses
 import pickle
 from pathlib import Path
 
@@ -29,7 +30,7 @@ def test_resume_after_an_interruption_is_bit_identical(tmp_path):
     class DyingExecutor(SerialExecutor):
         def map(self, fn, *iterables, **kwargs):
             calls["n"] += 1
-            if calls["n"] == 2:  # die in the middle of generation 2
+            if calls["n"] == 3:  # die in the middle of generation 2 (call 1 scores the start)
                 raise Killed
             return super().map(fn, *iterables, **kwargs)
 
@@ -44,6 +45,20 @@ def test_resume_after_an_interruption_is_bit_identical(tmp_path):
     assert [h["best"] for h in resumed.history] == [h["best"] for h in full.history]
     assert (part / "log.csv").read_text().count("\n") == 4
     assert (part / "convergence.png").stat().st_size > 1000
+
+
+def test_the_start_is_scored_once_and_never_beaten_by_a_worse_best(tmp_path):
+    """score_start: the start counts as a candidate, so starting at the optimum keeps the optimum;
+    without it the best is the best sample, worse than that start."""
+    ones = np.ones(3)  # the sphere's minimum, fitness 0
+    settings = CmaSettings(sigma0=0.3, max_generations=2, seed=4, popsize=6)
+    kept = optimize(ProblemSpec("sphere"), ones, settings, tmp_path / "a", SerialExecutor(), progress=False)
+    assert kept.start_f == 0.0 and kept.best_f == 0.0 and np.array_equal(kept.best_x, ones)
+    assert kept.evaluations == 1 + 2 * 6
+    plain = optimize(ProblemSpec("sphere"), ones, dataclasses.replace(settings, score_start=False), tmp_path / "b", SerialExecutor(), progress=False)
+    assert plain.start_f is None and plain.best_f > 0.0 and plain.evaluations == 2 * 6
+    # The start's evaluation does not disturb CMA-ES's samples: both runs drew the same generations.
+    assert [h["best"] for h in kept.history] == [h["best"] for h in plain.history]
 
 
 def test_cma_es_converges_on_a_sphere(tmp_path):

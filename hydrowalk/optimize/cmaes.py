@@ -46,6 +46,9 @@ class CmaSettings:
     checkpoint stays resumable: ``--resume`` with a larger value (or 0) continues the same run."""
     tolfun: float = 1e-9
     """Stop a restart when the fitness range over recent generations is below this."""
+    score_start: bool = True
+    """Evaluate the start vector once before the first generation and count it as a candidate, so
+    the best-so-far (and the reference written) is never worse than the start. Default true."""
 
 
 @dataclasses.dataclass
@@ -57,6 +60,8 @@ class OptimizationResult:
     evaluations: int
     wall_time: float
     history: list[dict]
+    start_f: float | None = None
+    """Fitness of the start vector (``score_start``), None when it was not scored."""
 
 
 def _new_strategy(x0: np.ndarray, settings: CmaSettings, restart: int, popsize: int, bounds: tuple[np.ndarray, np.ndarray] | None) -> cma.CMAEvolutionStrategy:
@@ -95,6 +100,11 @@ def optimize(
     else:
         state = {"restart": 0, "popsize": settings.popsize, "history": [], "best_x": np.asarray(x0, float), "best_f": np.inf, "best_info": {}, "evaluations": 0, "elapsed": 0.0, "generation": 0}
         es = _new_strategy(np.asarray(x0, float), settings, 0, settings.popsize, bounds)
+        if settings.score_start:
+            t0 = time.perf_counter()
+            [(start_f, start_info)] = list(executor.map(evaluate, [spec], [np.asarray(x0, float)]))
+            state.update(best_f=float(start_f), best_info=start_info, start_f=float(start_f), evaluations=1)
+            state["elapsed"] = time.perf_counter() - t0
     bar = None
     if progress:
         from tqdm import tqdm
@@ -144,8 +154,11 @@ def optimize(
             bar.set_postfix_str(f"best {state['best_f']:.4g} sigma {es.sigma:.3g}")
     if bar is not None:
         bar.close()
-    plot_convergence(state["history"], out_dir / "convergence.png")
-    return OptimizationResult(state["best_x"], state["best_f"], state["best_info"], state["generation"], state["evaluations"], state["elapsed"], state["history"])
+    plot_convergence(state["history"], out_dir / "convergence.png", state.get("start_f"))
+    return OptimizationResult(
+        state["best_x"], state["best_f"], state["best_info"], state["generation"], state["evaluations"], state["elapsed"], state["history"],
+        state.get("start_f"),
+    )  # fmt: skip
 
 
 def _write_logs(out_dir: Path, history: list[dict]) -> None:
@@ -160,8 +173,9 @@ PENALTY_BANDS = ((1e16, 2e16, "falls", "#f4cccc"), (1e15, 1e16, "recovery steps"
 """Fitness ranges of the graded penalty tiers (``objective.penalty``), shaded in the convergence plot."""
 
 
-def plot_convergence(history: list[dict], path: Path) -> None:
-    """Best / median / best-so-far fitness per generation over the penalty tiers, and sigma."""
+def plot_convergence(history: list[dict], path: Path, start_f: float | None = None) -> None:
+    """Best / median / best-so-far fitness per generation over the penalty tiers, and sigma (and the
+    start's fitness as a dashed line when it was scored)."""
     if not history:
         return
     import matplotlib
@@ -177,6 +191,8 @@ def plot_convergence(history: list[dict], path: Path) -> None:
     ax.plot(g, [h["median"] for h in history], lw=1.2, color="tab:orange", marker=".", label="generation median")
     ax.plot(g, [h["best"] for h in history], lw=1.2, color="tab:blue", marker=".", label="generation best")
     ax.plot(g, [h["best_so_far"] for h in history], lw=2.2, color="k", label="best so far")
+    if start_f is not None and np.isfinite(start_f):
+        ax.axhline(start_f, color="0.4", lw=1.0, ls="--", label="start")
     ax.set_yscale("log")
     ax.set_ylabel("eq. (2) fitness (lower is better)")
     walks = [h["best_so_far"] for h in history if h["best_so_far"] < 1e10]
