@@ -46,3 +46,12 @@ def test_two_producers_of_one_signal_are_refused(tmp_path):
     with pytest.raises(ConfigError) as info:
         build_diagram(load_scenario(path), Environment(name="dry"))
     assert "applied_generalized_force" in str(info.value) and "blocks.b" in str(info.value)
+
+
+@pytest.mark.parametrize("field, value", [("grip_spin_rate", "-1.0"), ("yaw_grip_flat", ".nan"), ("gain_scale", "0.0")])
+def test_a_pd_field_out_of_range_is_one_line_naming_file_key_and_range(field, value):
+    scenario = load_scenario(ROOT / "diagrams" / "paper.yaml", [f"blocks: {{pd: !PdTracking {{{field}: {value}}}}}"])
+    with pytest.raises(ConfigError) as info:
+        build_diagram(scenario, Environment(name="dry"))
+    message = str(info.value)
+    assert "\n" not in message and "paper.yaml" in message and f"blocks.pd.{field}" in message and "allowed:" in message

@@ -23,6 +23,7 @@ local (parent-relative) ones.
 """
 
 import dataclasses
+import math
 
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, LeafSystem
@@ -35,6 +36,7 @@ from hydrowalk.control.reference import CompiledReference, Gains, scenario_refer
 from hydrowalk.control.rotations import matmul3, matmul3_nt, rotation_log3
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import Skeleton, q_to_rotations_kernel, torque_to_generalized_kernel
+from hydrowalk.errors import ConfigError
 from hydrowalk.registry import REGISTRY
 
 SWING_LEG_TARGET_SIZE = 9
@@ -56,11 +58,11 @@ class PdTracking:
     yaw_grip x the stance foot's vertical force: two spheres 3.5 cm either side of the
     sole's middle hold about friction 0.8 x 3.5 cm x load, so the stance foot does not
     spin [m]; 0 = no bound. (See ``yaw_grip_flat`` for the flat foot.)"""
-    yaw_grip_flat: float = 0.0
+    yaw_grip_flat: float = 0.06
     """The same bound while heel and front both carry load and the stance foot spins faster than
-    ``grip_spin_rate`` [m]; 0 = no bound. The four sole spheres, 7.4 cm from the sole's middle,
-    hold about friction 0.8 x 7.4 cm x load = 0.06 x load: 0.06 held a 3x more viscous liquid
-    but lost the start in 0.75 m of water (docs/PAPER.md cause 13), so it is off by default."""
+    ``grip_spin_rate`` [m]: the four sole spheres, 7.4 cm from the sole's middle, hold about
+    friction 0.8 x 7.4 cm x load; 0 = no bound. Without it a 3x more viscous liquid spun the
+    stance leg (docs/PAPER.md cause 13)."""
     grip_spin_rate: float = 0.5
     """Vertical angular speed of the stance foot above which it counts as spinning, so that
     ``yaw_grip_flat`` applies [rad/s]; 0 = whenever the foot is flat."""
@@ -260,7 +262,22 @@ def pd_joint_torques(
             tau[stance_hip, 2] = tau[stance_hip, 2] - (twist - np.sign(twist) * bound)
 
 
+PD_TRACKING_RANGES = {
+    "gain_scale": (1e-3, 100.0),
+    "min_contact_force": (0.0, 1e4),
+    "yaw_grip": (0.0, 1.0),
+    "yaw_grip_flat": (0.0, 1.0),
+    "grip_share": (0.0, 1.0),
+    "grip_spin_rate": (0.0, 100.0),
+}
+"""Allowed range of each numeric field (units as documented on the field)."""
+
+
 def make_pd_tracking(config: PdTracking, ctx: BuildContext) -> PdTrackingSystem:
+    for key, (lo, hi) in PD_TRACKING_RANGES.items():
+        value = getattr(config, key)
+        if not (math.isfinite(value) and lo <= value <= hi):
+            raise ConfigError(f"{ctx.source}: blocks.{ctx.slot}.{key}: {value!r}; allowed: {lo:g} to {hi:g}")
     ref = scenario_reference(ctx, override=config.reference)
     CompiledReference(ref)
     return PdTrackingSystem(ctx.plant, ctx.model, config, ref.gains)
