@@ -132,6 +132,28 @@ def steps_to_settle(
     return int(full[0] + 1) if full.size else None
 
 
+def settling_after(times: list[float], starts: np.ndarray, means: np.ndarray, goal: np.ndarray) -> list[dict]:
+    """Per change time: ``steps_to_within`` and ``steps_to_settle`` of the step speeds against ``goal``."""
+    return [
+        {
+            "time": float(t),
+            "steps_to_within": steps_to_within(t, starts, means, goal),
+            "steps_to_settle": steps_to_settle(t, starts, means, goal),
+        }
+        for t in times
+    ]
+
+
+def liquid_settling(logs: dict[str, np.ndarray], change_times: list[float]) -> list[dict]:
+    """Per liquid change inside the run: the steps until the step speed is first within
+    SETTLE_TOLERANCE of the commanded speed and until SETTLE_HOLD steps in a row are."""
+    starts, means, targets = step_mean_speeds(logs)
+    time = logs.get("time", np.zeros(0))
+    if starts.size == 0:
+        return []
+    return settling_after([t for t in change_times if 0.0 < t <= time[-1]], starts, means, targets)
+
+
 def schedule_settling(logs: dict[str, np.ndarray], target: Target) -> list[dict]:
     """Per sagittal-speed change of the schedule inside the run: the steps until the step speed is
     first within SETTLE_TOLERANCE of the *scheduled* speed (not the ramped command) and until
@@ -142,19 +164,9 @@ def schedule_settling(logs: dict[str, np.ndarray], target: Target) -> list[dict]
         return []
     jump = dataclasses.replace(target, max_speed_rate=0.0)
     scheduled = np.array([target_at(jump, float(t))[0] for t in starts])
-    out = []
-    for change in target.schedule:
-        if change.sagittal_speed is None or change.time <= 0.0 or change.time > time[-1]:
-            continue
-        out.append(
-            {
-                "time": float(change.time),
-                "sagittal_speed": float(change.sagittal_speed),
-                "steps_to_within": steps_to_within(change.time, starts, means, scheduled),
-                "steps_to_settle": steps_to_settle(change.time, starts, means, scheduled),
-            }
-        )
-    return out
+    changes = [c for c in target.schedule if c.sagittal_speed is not None and 0.0 < c.time <= time[-1]]
+    counts = settling_after([c.time for c in changes], starts, means, scheduled)
+    return [{**row, "sagittal_speed": float(c.sagittal_speed)} for c, row in zip(changes, counts, strict=True)]
 
 
 RECOVERY_TOLERANCE = 0.05

@@ -14,7 +14,7 @@ from pydrake.systems.analysis import Simulator
 import hydrowalk
 from hydrowalk.builder import BuiltDiagram, build_diagram
 from hydrowalk.environment import Environment
-from hydrowalk.metrics import compute_metrics, push_metrics
+from hydrowalk.metrics import compute_metrics, liquid_settling, push_metrics
 from hydrowalk.model.poses import set_start_state
 from hydrowalk.pushes import launch, park_balls
 from hydrowalk.scenario import Scenario
@@ -124,6 +124,7 @@ def run_scenario(
     metrics.update(compute_metrics(logs, scenario.target, scenario.fall.check_period))
     metrics.update(push_metrics(logs, scenario.target, pushes))
     liquid = environment.liquid
+    metrics["liquid_settling"] = liquid_settling(logs, [c.time for c in liquid.schedule])
     metrics.update(
         {
             "water_height": environment_height(environment),

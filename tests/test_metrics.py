@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from hydrowalk.metrics import compute_metrics, schedule_settling, step_mean_speeds, steps_to_settle, steps_to_within
+from hydrowalk.metrics import compute_metrics, liquid_settling, schedule_settling, step_mean_speeds, steps_to_settle, steps_to_within
 from hydrowalk.scenario import Target, TargetChange
 from hydrowalk.targets import target_at
 
@@ -71,3 +71,13 @@ def test_schedule_settling_skips_changes_after_the_run_and_is_in_compute_metrics
     logs = synthetic_logs(5.0, lambda t: 0.6 if t < 1.5 else 0.7)
     metrics = compute_metrics(logs, target, DT)
     assert metrics["schedule_settling"] == [{"time": 1.0, "sagittal_speed": 0.7, "steps_to_within": 1, "steps_to_settle": 1}]
+
+
+def test_liquid_settling_counts_steps_after_each_liquid_change_inside_the_run():
+    # 0.6 m/s target; the speed sags to 0.4 for the two steps after 3.1 s, then comes back.
+    target = Target(sagittal_speed=0.6)
+    logs = synthetic_logs(6.0, lambda t: 0.4 if 3.5 <= t < 4.5 else 0.6, target=target)
+    [row] = liquid_settling(logs, [3.1, 9.0])  # 9 s is after the run: left out
+    # the step starting at 3.0 holds the change; steps 1-2 (3.5, 4.0) are off, step 3 (4.5) is back
+    assert row == {"time": 3.1, "steps_to_within": 3, "steps_to_settle": None}  # only 3 steps remain after 4.5 s
+    assert liquid_settling(logs, []) == []

@@ -96,7 +96,7 @@ def run_one(run: dict) -> dict:
     import logging
 
     from hydrowalk.environment import load_environment
-    from hydrowalk.metrics import step_mean_speeds, steps_to_settle, steps_to_within
+    from hydrowalk.metrics import step_mean_speeds, steps_to_within
     from hydrowalk.runner import run_scenario
     from hydrowalk.scenario import load_scenario, resolve_resource
 
@@ -119,11 +119,10 @@ def run_one(run: dict) -> dict:
         # Against the schedule's own value (no ramp): what "settles within 5 steps of each switch" asks.
         out["steps_to_scheduled"] = [c["steps_to_within"] for c in m["schedule_settling"]]
         out["steps_to_stay"] = [c["steps_to_settle"] for c in m["schedule_settling"]]
-    elif env.liquid.schedule:
+    elif m["liquid_settling"]:
         # A liquid change under a constant target: the ramped and the scheduled speed are the same.
-        starts, means, targets = step_mean_speeds(logs)
-        out["steps_to_settle"] = out["steps_to_scheduled"] = [steps_to_within(c.time, starts, means, targets) for c in env.liquid.schedule]
-        out["steps_to_stay"] = [steps_to_settle(c.time, starts, means, targets) for c in env.liquid.schedule]
+        out["steps_to_settle"] = out["steps_to_scheduled"] = [c["steps_to_within"] for c in m["liquid_settling"]]
+        out["steps_to_stay"] = [c["steps_to_settle"] for c in m["liquid_settling"]]
     return {**run, "metrics": out}
 
 
