@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Time one speed's five-height continuation end to end (issue 6: "wall time to optimize the five
+# heights of one speed on this 2-core machine"): 0 -> 0.25 -> 0.5 -> 0.75 -> 1.0 m, each stage
+# started from the previous stage's optimum (the first from the grid's dry gait), all cores,
+# seed 1, default weights, GENERATIONS per stage. Rerun to continue: a stage resumes from its
+# checkpoint, and a finished stage is skipped. Each stage is committed; the wall times go to
+# bench/results/five_heights_v<SPEED>.json. The optima stay in controllers/logs/five_v<SPEED>_h<H>/
+# (the grid is not changed: docs/OPTIMIZATION.md, "the optima do not blend").
+# Usage: tools/five_heights.sh [SPEED] [GENERATIONS_PER_STAGE] [WORKERS]   (default 0.7 3 2)
+set -eu
+cd "$(dirname "$0")/.."
+SPEED=${1:-0.7}
+GENS=${2:-3}
+WORKERS=${3:-2}
+HW=.venv/bin/hydrowalk
+OUT=bench/results/five_heights_v$SPEED.json
+start=controllers/walk_v${SPEED}_h0.00.yaml
+for h in 0.00 0.25 0.50 0.75 1.00; do
+  logs=controllers/logs/five_v${SPEED}_h$h
+  mkdir -p "$logs"
+  [ -f "$logs/start.yaml" ] || cp "$start" "$logs/start.yaml"
+  resume=""
+  [ -f "$logs/checkpoint.pkl" ] && resume=--resume
+  t0=$(date +%s)
+  $HW optimize paper_optimize --start "$logs/start.yaml" --speed "$SPEED" --water-height "$h" \
+      --out "$logs/optimized.yaml" --work-dir "$logs" --workers "$WORKERS" $resume \
+      --set "cma: {seed: 1, max_generations: 40, stop_after: $GENS}"
+  t1=$(date +%s)
+  echo "{\"height\": $h, \"wall_s_this_call\": $((t1 - t0)), \"resumed\": \"$resume\", \"generations\": $GENS, \"workers\": $WORKERS}" >> "$logs/stage_calls.jsonl"
+  git add "$logs" && git commit -q -m "Five-height continuation v$SPEED: stage h=$h to generation $GENS (tools/five_heights.sh)" -- "$logs" || true
+  start=$logs/optimized.yaml
+done
+.venv/bin/python - "$SPEED" "$OUT" <<'PY'
+import json, sys
+from pathlib import Path
+speed, out = sys.argv[1], Path(sys.argv[2])
+stages = []
+for h in ("0.00", "0.25", "0.50", "0.75", "1.00"):
+    logs = Path(f"controllers/logs/five_v{speed}_h{h}")
+    calls = [json.loads(line) for line in (logs / "stage_calls.jsonl").read_text().splitlines()]
+    log = json.loads((logs / "log.json").read_text())
+    result = json.loads((logs / "result.json").read_text()) if (logs / "result.json").exists() else {}
+    stages.append({"height": float(h), "wall_s": sum(c["wall_s_this_call"] for c in calls), "calls": calls,
+                   "generations": len(log) if isinstance(log, list) else None, "result": result})
+out.write_text(json.dumps({"speed": float(speed), "stages": stages, "total_wall_s": sum(s["wall_s"] for s in stages)}, indent=1))
+print(f"five heights at {speed} m/s: {sum(s['wall_s'] for s in stages) / 60:.1f} min wall")
+PY
