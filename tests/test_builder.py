@@ -7,6 +7,7 @@ import pytest
 from hydrowalk.builder import build_diagram
 from hydrowalk.environment import Environment, load_environment
 from hydrowalk.errors import ConfigError
+from hydrowalk.model.poses import set_start_state
 from hydrowalk.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -55,3 +56,21 @@ def test_a_pd_field_out_of_range_is_one_line_naming_file_key_and_range(field, va
         build_diagram(scenario, Environment(name="dry"))
     message = str(info.value)
     assert "\n" not in message and "paper.yaml" in message and f"blocks.pd.{field}" in message and "allowed:" in message
+
+
+def test_the_liquid_block_feeds_its_buoyancy_to_the_pd_which_keeps_its_gains_on_dry_ground():
+    """!PdTracking reads buoyancy_force from !LiquidForces (the stance knee's weight share) in both
+    shipped stacks; on dry ground that force is zero and the PD keeps the reference gains."""
+    for env_name, dry in (("water_0.75", False), ("dry", True)):
+        env = load_environment(ROOT / "environments" / f"{env_name}.yaml")
+        for name in ("paper", "coros2010"):
+            built = build_diagram(load_scenario(name), env)
+            pd = built.blocks["pd"]
+            root = built.diagram.CreateDefaultContext()
+            plant_context = built.plant.GetMyMutableContextFromRoot(root)
+            set_start_state(built.plant, plant_context, built.model, "walking")
+            port = pd.GetInputPort("buoyancy_force")
+            context = pd.GetMyContextFromRoot(root)
+            assert port.HasValue(context), name
+            gain = pd.stance_knee_gain(port.Eval(context))
+            assert (gain == 1.0) if dry else (0.5 < gain < 0.95), (name, env_name, gain)

@@ -264,6 +264,46 @@ def test_pd_bounds_the_stance_hip_yaw_by_the_sole_friction_it_has(bip, reference
             assert twist(pd, heel_toe, spin) == pytest.approx(np.sign(unbounded) * expected, rel=1e-12)
 
 
+def test_pd_scales_only_the_stance_knee_by_the_weight_share_buoyancy_leaves(bip, reference):
+    """Stance knee torque x (1 - B / (M g))^p, every other joint as on dry ground; 1 without the input."""
+    plant, model, sk = bip
+    targets_sys = PoseTargetsSystem(plant, model, PoseTargets(), reference)
+    ctx = posed(plant, model)
+    sensors = sensors_from_plant(plant, ctx, sk, foot_force=(700.0, 0.0))
+    weight = sk.total_mass * 9.81
+    buoyancy = np.zeros((sk.n_bodies, 3))
+    buoyancy[sk.b("l_upper_leg"), 2] = 0.15 * weight  # 25 % of the weight carried, on two bodies
+    buoyancy[sk.b("pelvis"), 2] = 0.10 * weight
+    buoyancy[sk.b("pelvis"), 0] = 50.0  # horizontal parts do not count
+    for stance in (0, 1):
+        phase = np.array([float(stance), 0.3, 0, 0])
+        targets = targets_sys.evaluate(sensors, phase)
+        knee, other_knee = sk.j(("l_knee", "r_knee")[stance]), sk.j(("r_knee", "l_knee")[stance])
+        dry = PdTrackingSystem(plant, model, PdTracking(), reference.ref.gains).joint_torques(sensors, phase, targets, None)
+        assert np.linalg.norm(dry[knee]) > 1.0  # the pose is off the knee's target: there is a torque to scale
+        for p, gain in ((1.0, 0.75), (2.0, 0.5625), (0.0, 1.0)):
+            pd = PdTrackingSystem(plant, model, PdTracking(stance_knee_weight_exponent=p), reference.ref.gains)
+            assert pd.stance_knee_gain(buoyancy.ravel()) == pytest.approx(gain, rel=1e-12)
+            wet = pd.joint_torques(sensors, phase, targets, None, buoyancy.ravel())
+            np.testing.assert_allclose(wet[knee], gain * dry[knee], rtol=1e-12, atol=1e-12)
+            rest = [j for j in range(sk.n_joints) if j != knee]
+            np.testing.assert_array_equal(wet[rest], dry[rest])
+            assert np.linalg.norm(wet[other_knee]) == np.linalg.norm(dry[other_knee])
+    pd = PdTrackingSystem(plant, model, PdTracking(), reference.ref.gains)
+    assert pd.stance_knee_gain(None) == 1.0 and pd.stance_knee_gain(np.zeros(3 * sk.n_bodies)) == 1.0
+    floating = np.zeros((sk.n_bodies, 3))
+    floating[sk.b("torso"), 2] = 1.5 * weight
+    assert pd.stance_knee_gain(floating.ravel()) == 0.0  # more lift than weight: the share is clamped at 0
+    context = pd.CreateDefaultContext()
+    for name, value in (("sensors", sensors), ("gait_phase", np.array([0.0, 0.3, 0, 0])), ("joint_targets", targets_sys.evaluate(sensors, np.array([0.0, 0.3, 0, 0])))):
+        pd.GetInputPort(name).FixValue(context, value)
+    dry_port = pd.GetOutputPort("pd_torque").Eval(context).copy()
+    pd.GetInputPort("buoyancy_force").FixValue(context, buoyancy.ravel())
+    wet_port = pd.GetOutputPort("pd_torque").Eval(context)
+    changed = np.flatnonzero(wet_port != dry_port)
+    assert set(changed) <= set(range(*model.velocity_slice("l_knee").indices(plant.num_velocities()))) and changed.size > 0
+
+
 def test_virtual_force_is_bounded_and_pushes_towards_the_target_speed(bip):
     plant, model, sk = bip
     vf = VirtualForceSystem(plant, model, VirtualForce())
@@ -346,7 +386,7 @@ def test_port_names_are_spelled_as_documented(bip, reference):
     cases = [
         (GaitPhaseSystem(15, GaitPhase(), 0.7), ["sensors", "start_weight"], ["gait_phase"]),
         (PoseTargetsSystem(plant, model, PoseTargets(), reference), ["sensors", "gait_phase", "reference_angles"], ["joint_targets"]),
-        (PdTrackingSystem(plant, model, PdTracking(), reference.ref.gains), ["sensors", "gait_phase", "joint_targets", "swing_leg_targets"], ["pd_torque"]),
+        (PdTrackingSystem(plant, model, PdTracking(), reference.ref.gains), ["sensors", "gait_phase", "joint_targets", "swing_leg_targets", "buoyancy_force"], ["pd_torque"]),
         (
             LinearIpmSystem(plant, model, LinearIpm(), reference),
             ["sensors", "gait_phase", "target", "swing_foot_reference"],

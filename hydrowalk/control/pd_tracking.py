@@ -17,6 +17,10 @@ pelvis); the share of the stance hip is the stance foot's share of the vertical
 ground force (1 when only the stance foot touches; the root is not controlled
 when neither foot touches, as in Cartwheel-3d).
 
+In water the stance knee's PD torque is scaled by w^p, where w = 1 - B / (M g) is the share of
+the character's weight that buoyancy B leaves on its legs (optional ``buoyancy_force`` input, per
+body, world; w = 1 when it is not connected) and p is ``stance_knee_weight_exponent``.
+
 An optional ``swing_leg_targets`` input (from ``!SwingIk``) = [valid, 4 positions,
 4 velocities] of the swing hip (ball, 3) and knee (1) replaces their targets with
 local (parent-relative) ones.
@@ -68,6 +72,11 @@ class PdTracking:
     ``yaw_grip_flat`` applies [rad/s]; 0 = whenever the foot is flat."""
     grip_share: float = 0.15
     """Share of the stance foot's load that heel and front must each carry to count as flat [-]."""
+    stance_knee_weight_exponent: float = 1.0
+    """p in the stance knee's gain w^p, w the share of the weight left after buoyancy [-]; 0 = the
+    reference's gain at every depth. Landing on a bent knee, the full-gain stance knee straightened
+    at its torque limit and, with a quarter of the weight carried by the water in 0.75 m, threw the
+    body into a flight phase in which the stance foot spun (docs/PAPER.md cause 15). Default 1."""
 
 
 class PdTrackingSystem(LeafSystem):
@@ -81,11 +90,12 @@ class PdTrackingSystem(LeafSystem):
         - gait_phase
         - joint_targets
         - swing_leg_targets (optional)
+        - buoyancy_force (optional)
         output_ports:
         - pd_torque
     """
 
-    optional_inputs = frozenset({"swing_leg_targets"})
+    optional_inputs = frozenset({"swing_leg_targets", "buoyancy_force"})
 
     def __init__(self, plant, model, config: PdTracking, gains: dict[str, Gains]) -> None:
         super().__init__()
@@ -109,18 +119,31 @@ class PdTrackingSystem(LeafSystem):
         self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
         self._targets = self.DeclareVectorInputPort("joint_targets", self._tl.size)
         self._swing = self.DeclareVectorInputPort("swing_leg_targets", SWING_LEG_TARGET_SIZE)
+        self._buoyancy = self.DeclareVectorInputPort("buoyancy_force", 3 * sk.n_bodies)
+        self._weight = sk.total_mass * 9.81
         self.DeclareVectorOutputPort(
             "pd_torque",
             sk.nv,
             self._calc,
-            prerequisites_of_calc={self._sensors.ticket(), self._phase.ticket(), self._targets.ticket(), self._swing.ticket()},
+            prerequisites_of_calc={self._sensors.ticket(), self._phase.ticket(), self._targets.ticket(), self._swing.ticket(), self._buoyancy.ticket()},
         )
 
-    def joint_torques(self, sensors: np.ndarray, gait_phase: np.ndarray, targets: np.ndarray, swing: np.ndarray | None) -> np.ndarray:
+    def joint_torques(
+        self, sensors: np.ndarray, gait_phase: np.ndarray, targets: np.ndarray, swing: np.ndarray | None, buoyancy: np.ndarray | None = None
+    ) -> np.ndarray:
         """World-frame joint torques (14, 3) including the root make-up at the hips."""
-        return self._joint_torques(self._sl.unpack(sensors), round(float(gait_phase[0])), targets, swing)
+        return self._joint_torques(self._sl.unpack(sensors), round(float(gait_phase[0])), targets, swing, self.stance_knee_gain(buoyancy))
 
-    def _joint_torques(self, sv, stance: int, targets: np.ndarray, swing: np.ndarray | None) -> np.ndarray:
+    def stance_knee_gain(self, buoyancy: np.ndarray | None) -> float:
+        """w^p (module docstring) for per-body buoyancy forces (3 nb, world) or None (dry)."""
+        p = self._cfg.stance_knee_weight_exponent
+        if buoyancy is None or p == 0.0:
+            return 1.0
+        lift = float(np.sum(np.asarray(buoyancy).reshape(-1, 3)[:, 2]))
+        share = min(max(1.0 - lift / self._weight, 0.0), 1.0)
+        return share**p
+
+    def _joint_torques(self, sv, stance: int, targets: np.ndarray, swing: np.ndarray | None, knee_gain: float = 1.0) -> np.ndarray:
         sk, cfg = self.skeleton, self._cfg
         tau = np.empty((sk.n_joints, 3))
         pd_joint_torques(
@@ -128,14 +151,16 @@ class PdTrackingSystem(LeafSystem):
             sk.parent, sk.child, sk.joint_code, sk.dof_offset, sk.R_PF, sk.joint_axis, sk.dof_joint, sk.dof_body, sk.dof_axis,
             self._kp, self._kd, self._scale, self._root_kp, self._root_kd, self._root_scale, sk.root_body, sk.root_children,
             self._hips, self._hip_dofs, self._knees, self._knee_dofs,
-            cfg.min_contact_force, cfg.yaw_grip, cfg.yaw_grip_flat, cfg.grip_share, self._feet, cfg.grip_spin_rate, tau,
+            cfg.min_contact_force, cfg.yaw_grip, cfg.yaw_grip_flat, cfg.grip_share, self._feet, cfg.grip_spin_rate,
+            knee_gain, tau,
         )  # fmt: skip
         return tau
 
     def _calc(self, context: Context, output: BasicVector) -> None:
         swing = self._swing.Eval(context) if self._swing.HasValue(context) else None
+        buoyancy = self._buoyancy.Eval(context) if self._buoyancy.HasValue(context) else None
         sv = self._sl.unpack(self._sensors.Eval(context))
-        tau = self._joint_torques(sv, round(float(self._phase.Eval(context)[0])), self._targets.Eval(context), swing)
+        tau = self._joint_torques(sv, round(float(self._phase.Eval(context)[0])), self._targets.Eval(context), swing, self.stance_knee_gain(buoyancy))
         sk = self.skeleton
         out = np.zeros(sk.nv)
         torque_to_generalized_kernel(sv.R, tau, sk.dof_body, sk.dof_axis, sk.dof_joint, out[6:])
@@ -178,6 +203,7 @@ def pd_joint_torques(
     grip_share: float,
     feet: np.ndarray,
     grip_spin_rate: float,
+    stance_knee_gain: float,
     tau: np.ndarray,
 ) -> None:
     """``tau`` (n_joints, 3): the PD torques of ``PdTrackingSystem`` (module docstring) in world."""
@@ -220,6 +246,8 @@ def pd_joint_torques(
         for a in range(3):
             t_child[a] = (R[C, 0, a] * t_world[0] + R[C, 1, a] * t_world[1] + R[C, 2, a] * t_world[2]) * scale[j, a]
         gain = targets[o_strength + j] * targets[o_active + j]
+        if j == knees[stance]:
+            gain *= stance_knee_gain
         for a in range(3):
             tau[j, a] = (R[C, a, 0] * t_child[0] + R[C, a, 1] * t_child[1] + R[C, a, 2] * t_child[2]) * gain
     # Root: the torque the pelvis should feel, made up by the two hips.
@@ -269,6 +297,7 @@ PD_TRACKING_RANGES = {
     "yaw_grip_flat": (0.0, 1.0),
     "grip_share": (0.0, 1.0),
     "grip_spin_rate": (0.0, 100.0),
+    "stance_knee_weight_exponent": (0.0, 10.0),
 }
 """Allowed range of each numeric field (units as documented on the field)."""
 
