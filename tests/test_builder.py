@@ -2,6 +2,7 @@
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from hydrowalk.builder import build_diagram
@@ -61,10 +62,13 @@ def test_a_pd_field_out_of_range_is_one_line_naming_file_key_and_range(field, va
 def test_the_liquid_block_feeds_its_buoyancy_to_the_pd_which_keeps_its_gains_on_dry_ground():
     """!PdTracking reads buoyancy_force from !LiquidForces (the stance knee's weight share) in both
     shipped stacks; on dry ground that force is zero and the PD keeps the reference gains."""
+    opt_in = ["blocks: {pd: !PdTracking {stance_knee_weight_exponent: 1.0}}"]
     for env_name, dry in (("water_0.75", False), ("dry", True)):
         env = load_environment(ROOT / "environments" / f"{env_name}.yaml")
         for name in ("paper", "coros2010"):
-            built = build_diagram(load_scenario(name), env)
+            default = build_diagram(load_scenario(name), env).blocks["pd"]
+            assert default.stance_knee_gain(np.ones(3 * 15)) == 1.0  # the default is off
+            built = build_diagram(load_scenario(name, opt_in), env)
             pd = built.blocks["pd"]
             root = built.diagram.CreateDefaultContext()
             plant_context = built.plant.GetMyMutableContextFromRoot(root)

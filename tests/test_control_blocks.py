@@ -289,7 +289,8 @@ def test_pd_scales_only_the_stance_knee_by_the_weight_share_buoyancy_leaves(bip,
             rest = [j for j in range(sk.n_joints) if j != knee]
             np.testing.assert_array_equal(wet[rest], dry[rest])
             assert np.linalg.norm(wet[other_knee]) == np.linalg.norm(dry[other_knee])
-    pd = PdTrackingSystem(plant, model, PdTracking(), reference.ref.gains)
+    assert PdTrackingSystem(plant, model, PdTracking(), reference.ref.gains).stance_knee_gain(buoyancy.ravel()) == 1.0  # off by default
+    pd = PdTrackingSystem(plant, model, PdTracking(stance_knee_weight_exponent=1.0), reference.ref.gains)
     assert pd.stance_knee_gain(None) == 1.0 and pd.stance_knee_gain(np.zeros(3 * sk.n_bodies)) == 1.0
     floating = np.zeros((sk.n_bodies, 3))
     floating[sk.b("torso"), 2] = 1.5 * weight

@@ -72,11 +72,13 @@ class PdTracking:
     ``yaw_grip_flat`` applies [rad/s]; 0 = whenever the foot is flat."""
     grip_share: float = 0.15
     """Share of the stance foot's load that heel and front must each carry to count as flat [-]."""
-    stance_knee_weight_exponent: float = 1.0
+    stance_knee_weight_exponent: float = 0.0
     """p in the stance knee's gain w^p, w the share of the weight left after buoyancy [-]; 0 = the
     reference's gain at every depth. Landing on a bent knee, the full-gain stance knee straightened
-    at its torque limit and, with a quarter of the weight carried by the water in 0.75 m, threw the
-    body into a flight phase in which the stance foot spun (docs/PAPER.md cause 15). Default 1."""
+    at its torque limit and, with a fifth of the weight carried by the water in 0.75 m, threw the
+    body into a flight phase in which the stance foot spun; p = 1 holds that start in 10/10 seeds
+    (6/10 with 0) but costs a seed of the 3x viscous run and slows the 0.7 -> 0.4 m/s switch in
+    0.25 m (docs/PAPER.md cause 15). Default 0 (opt-in)."""
 
 
 class PdTrackingSystem(LeafSystem):
