@@ -160,7 +160,8 @@ class PdTrackingSystem(LeafSystem):
 
     def _calc(self, context: Context, output: BasicVector) -> None:
         swing = self._swing.Eval(context) if self._swing.HasValue(context) else None
-        buoyancy = self._buoyancy.Eval(context) if self._buoyancy.HasValue(context) else None
+        weighed = self._cfg.stance_knee_weight_exponent != 0.0 and self._buoyancy.HasValue(context)
+        buoyancy = self._buoyancy.Eval(context) if weighed else None  # no pull on the liquid block when off
         sv = self._sl.unpack(self._sensors.Eval(context))
         tau = self._joint_torques(sv, round(float(self._phase.Eval(context)[0])), self._targets.Eval(context), swing, self.stance_knee_gain(buoyancy))
         sk = self.skeleton
