@@ -39,7 +39,7 @@ from hydrowalk.control.pose_targets import JointTargetLayout
 from hydrowalk.control.reference import CompiledReference, Gains, scenario_reference
 from hydrowalk.control.rotations import matmul3, matmul3_nt, rotation_log3
 from hydrowalk.control.sensors import SensorLayout
-from hydrowalk.control.skeleton import Skeleton, q_to_rotations_kernel, torque_to_generalized_kernel
+from hydrowalk.control.skeleton import GRAVITY, Skeleton, q_to_rotations_kernel, torque_to_generalized_kernel
 from hydrowalk.errors import ConfigError
 from hydrowalk.registry import REGISTRY
 
@@ -122,7 +122,7 @@ class PdTrackingSystem(LeafSystem):
         self._targets = self.DeclareVectorInputPort("joint_targets", self._tl.size)
         self._swing = self.DeclareVectorInputPort("swing_leg_targets", SWING_LEG_TARGET_SIZE)
         self._buoyancy = self.DeclareVectorInputPort("buoyancy_force", 3 * sk.n_bodies)
-        self._weight = sk.total_mass * 9.81
+        self._weight = sk.total_mass * GRAVITY
         self.DeclareVectorOutputPort(
             "pd_torque",
             sk.nv,
