@@ -41,13 +41,16 @@ def _screenshot(html: Path, out: Path) -> None:
         "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
         "--disable-background-networking", "--disable-component-update", "--disable-sync",
         f"--user-data-dir={tempfile.mkdtemp()}", "--enable-unsafe-swiftshader", "--use-angle=swiftshader",
-        "--window-size=1024,768", "--virtual-time-budget=8000", f"--screenshot={out}",
+        "--window-size=1024,768", "--timeout=8000", f"--screenshot={out}",
     ]
-    # Headless Chromium now and then hangs on exit after writing the screenshot (seen once on
-    # a loaded machine): keep a screenshot it wrote, else try once more.
+    # --timeout (8 s of wall clock, then the screenshot), not --virtual-time-budget: on a loaded
+    # 2-core machine Chromium 156 with SwiftShader never used up a virtual budget in 5 of 9
+    # tries (CI stop 14 timed out twice at 120 s), while --timeout took 5-6 s in 18 of 18.
+    # Headless Chromium now and then hangs on exit after writing the screenshot: keep a
+    # screenshot it wrote, else try once more.
     for attempt in range(2):
         try:
-            subprocess.run([CHROMIUM, *flags, html.as_uri()], check=True, timeout=120, capture_output=True)
+            subprocess.run([CHROMIUM, *flags, html.as_uri()], check=True, timeout=90, capture_output=True)
             return
         except subprocess.TimeoutExpired:
             if out.exists() and out.stat().st_size > 0:
