@@ -644,6 +644,62 @@ def test_tuner_learns_one_sway_curve_for_both_stances_while_walking_sideways(bip
         assert sign * system.target_velocity(x, 0.5, target, stance)[1] == pytest.approx(v_c, abs=0.02)
 
 
+def _walk_coronal(system, sv, layout, target, lateral_of, steps, k=11):
+    """Alternate stances for ``steps`` steps with world-frame sideways COM velocity lateral_of(stance, phi)."""
+    S = system.state_layout
+    R = sv.R[system._pelvis]
+    heading = np.arctan2(R[1, 0], R[0, 0])
+    c, s = np.cos(heading), np.sin(heading)
+    def sensors(stance: int, phi: float) -> np.ndarray:
+        lateral = lateral_of(stance, phi)
+        sv.com_velocity[:] = [target[0] * c - lateral * s, target[0] * s + lateral * c, 0.0]
+        return layout.pack(sv)
+
+    # Every step gets the same k ticks: phi = 0 is the first tick (the step event's tick after the first step).
+    phases = np.linspace(0.0, 1.0, k)
+    x = system.next_state(np.zeros(S.size), sensors(0, 0.0), np.array([0, 0.0, 0.0, 0.0]), target)
+    offsets = []
+    for step in range(steps):
+        stance = step % 2
+        for phi in phases[1:]:
+            x = system.next_state(x, sensors(stance, phi), np.array([stance, phi, 0.0, 0.0]), target)
+        x = system.next_state(x, sensors(1 - stance, 0.0), np.array([1 - stance, 0.0, 1.0, 1.0]), target)
+        offsets.append(x[S.offset][1])
+    return x, np.array(offsets)
+
+
+def test_tuner_coronal_offset_ignores_a_symmetric_sway_and_corrects_a_sideways_drift(bip):
+    """A mirror-symmetric sway whose one-step mean in the mirrored frame is not 0 (the COM drifts
+    towards the stance side, +0.03 m/s on average) walks straight: over each stride its world
+    mean is the target, so K_off stays 0 (the per-step mirrored law winds it up: checked). A walk
+    0.02 m/s short of a sideways target moves K_off by 0.02 K_evo a step from the second step,
+    and both stances then command the extra 0.02 K_evo in the world frame."""
+    plant, model, sk = bip
+    layout = SensorLayout(sk.n_bodies)
+    sv = layout.unpack(sensors_from_plant(plant, posed(plant, model), sk, foot_force=(700.0, 700.0)))
+    sway = lambda stance, phi: (1.0 if stance == 0 else -1.0) * (0.03 + 0.08 * np.cos(np.pi * phi))  # noqa: E731
+    big = dict(max_sagittal=1e4, max_coronal=1e4)
+    stride = LearnedVelocityTunerSystem(plant, model, LearnedVelocityTuner(coronal_offset_per_stride=True, **big))
+    _, offsets = _walk_coronal(stride, sv, layout, np.array([0.6, 0.0, 0.1]), sway, 12)
+    np.testing.assert_allclose(offsets, 0.0, atol=1e-12)
+    per_step = LearnedVelocityTunerSystem(plant, model, LearnedVelocityTuner(**big))  # the default law
+    _, offsets = _walk_coronal(per_step, sv, layout, np.array([0.6, 0.0, 0.1]), sway, 12)
+    np.testing.assert_allclose(offsets, -0.03 * 0.2 * np.arange(1, 13), atol=1e-9)
+    v_c, lag = 0.1, 0.02
+    target = np.array([0.6, v_c, 0.1])
+    x, offsets = _walk_coronal(stride, sv, layout, target, lambda stance, phi: v_c - lag, 6)
+    np.testing.assert_allclose(offsets, lag * 0.2 * np.arange(6), atol=1e-9)
+    curves = x[stride.state_layout.curves].copy()
+    for stance in (0, 1):
+        sign = 1.0 if stance == 0 else -1.0
+        x0 = x.copy()
+        x0[stride.state_layout.curves] = 0.0  # the offset alone
+        assert sign * stride.target_velocity(x0, 0.5, target, stance)[1] == pytest.approx(v_c + offsets[-1], abs=1e-12)
+        fast = stride._target_velocity(x0, 0.5, target, stance)[1]
+        assert fast == pytest.approx(stride.target_velocity(x0, 0.5, target, stance)[1], abs=1e-12)
+    assert np.all(np.isfinite(curves))
+
+
 def test_tuner_coronal_position_term_aims_half_a_step_width_towards_the_swing_side(bip):
     """As !VirtualForce: the coronal force is kd (d_des - d) M, d_des mirrored per stance (swing side)."""
     from hydrowalk.control.skeleton import heading_of, yaw_matrix

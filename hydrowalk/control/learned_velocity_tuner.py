@@ -26,7 +26,8 @@ the paper's three changes:
    - Delta_avg <= threshold: f(i) <- f(i) + clip(f_obs(i) - f(i), -Delta_avg, Delta_avg)
      (eq. 1: each move limited to Delta_avg so it converges without oscillation);
    - always: K_off <- K_off + (V_d - V_obs) K_evo (K_evo 1.0 sagittal, 0.2 coronal;
-     V_d and V_obs the step's mean target and velocity, over the same ticks), bounded where
+     V_d and V_obs the step's mean target and velocity, over the same ticks; coronal: the
+     last stride's, in world terms, see ``coronal_offset_per_stride``), bounded where
      the force saturates (anti-windup);
    - Delta_avg > threshold (either axis): a recovery step (the ``recovery`` output is 1 for
      the next step: ``!ImmersedIpm`` then places the foot by the IPM for the whole step);
@@ -82,6 +83,16 @@ class LearnedVelocityTuner:
     waiting for eq. (1) to relearn it with K_off bounded by the force (found here: 0.7 -> 0.4 m/s
     took 9 steps, now 2). With a constant target both forms give the same numbers. Default true (false: the
     paper's literal curve of absolute speeds)."""
+    coronal_offset_per_stride: bool = False
+    """Hold the coronal K_off in world terms: update it at each step end from the mean error of
+    the last two steps (a stride) and apply it with the stance's mirror sign. A mirror-symmetric
+    sway has a non-zero mean in the mirrored frame of one step, so the default per-step
+    mirrored error never averages out and K_off winds up at about -0.005 m/s a step to its
+    bound in every walk; over a stride a symmetric sway's error is 0 and a sideways drift's is
+    the drift (docs/PAPER.md cause 16). Default false: the wound-up offset is what the shipped
+    gaits walk with. With true `paper.yaml` drifts less (dry speed error <= 0.004 m/s instead of
+    0.012), but a liquid 3x more viscous is lost in 3 of 3 runs (0 of 3) and the 0.7 -> 0.4 m/s
+    switch settles in 6 / 5 / 6 steps instead of 5 / 3 / 4."""
     max_recovery_steps: int = 5
     """More recovery steps in a row than this reset the curves to the constant target [-]. Default 5 (paper)."""
     max_offset: float = 0.5
@@ -137,6 +148,10 @@ class StateLayout:
         self.step_sum = take(2)
         self.step_target_sum = take(2)
         self.step_count = o
+        o += 1
+        self.prev_coronal_error_sum = o  # the previous step's coronal error sum, world sign
+        o += 1
+        self.prev_count = o
         o += 1
         self.recovery = o
         o += 1
@@ -260,8 +275,15 @@ class LearnedVelocityTunerSystem(LeafSystem):
         deltas = np.zeros(2)
         for a in range(2):
             new[a], deltas[a] = learn_step(curves[a], observed[a], seen)
-        if x[S.step_count] > 0:
-            error = (x[S.step_target_sum] - x[S.step_sum]) / x[S.step_count]
+        n = x[S.step_count]
+        if n > 0:
+            error = (x[S.step_target_sum] - x[S.step_sum]) / n
+            if cfg.coronal_offset_per_stride:
+                world_sum = (1.0 if stance == 0 else -1.0) * (x[S.step_target_sum.start + 1] - x[S.step_sum.start + 1])
+                # The first step has no stride yet: its coronal K_off waits for the second.
+                error[1] = (world_sum + x[S.prev_coronal_error_sum]) / (n + x[S.prev_count]) if x[S.prev_count] > 0 else 0.0
+                x[S.prev_coronal_error_sum] = world_sum
+                x[S.prev_count] = n
             x[S.offset] = np.minimum(np.maximum(x[S.offset] + error * self._evo, -self._offset_bound), self._offset_bound)
         x[S.delta] = deltas
         if np.all(deltas <= self._thr):
@@ -319,7 +341,14 @@ class LearnedVelocityTunerSystem(LeafSystem):
         if x[S.valid] < 0.5:
             return vd
         relative = np.array([vd[0] if self._cfg.sagittal_relative_to_target else 0.0, vd[1]])
-        return catmull_rom_uniform(x[S.curves].reshape(2, k), phi) + x[S.offset] + relative
+        return catmull_rom_uniform(x[S.curves].reshape(2, k), phi) + self._mirrored_offset(x, stance) + relative
+
+    def _mirrored_offset(self, x: np.ndarray, stance: int) -> np.ndarray:
+        """K_off in the stance-mirrored frame (the coronal one is held in world terms per stride)."""
+        offset = x[self.state_layout.offset].copy()
+        if self._cfg.coronal_offset_per_stride and stance == 1:
+            offset[1] = -offset[1]
+        return offset
 
     def force(self, sv, gait_phase: np.ndarray, target: np.ndarray, x: np.ndarray) -> np.ndarray:
         cfg, sk = self._cfg, self.skeleton
@@ -353,7 +382,8 @@ class LearnedVelocityTunerSystem(LeafSystem):
             m1, m2 = 0.5 * (p2 - p0), 0.5 * (p3 - p1)
             out.append(p1 + s * (m1 + s * (-3 * p1 - 2 * m1 + 3 * p2 - m2 + s * (2 * p1 + m1 - 2 * p2 + m2))))
         sagittal = float(target[0]) if self._cfg.sagittal_relative_to_target else 0.0
-        return out[0] + offset[0] + sagittal, out[1] + offset[1] + coronal
+        coronal_offset = -offset[1] if self._cfg.coronal_offset_per_stride and stance == 1 else offset[1]
+        return out[0] + offset[0] + sagittal, out[1] + coronal_offset + coronal
 
     def levers(self, sv, stance: int) -> tuple[np.ndarray, np.ndarray]:
         """Mass-weighted levers r_j (world) of chain 1 (ankle, knee, hip) and chain 2 (back)."""
