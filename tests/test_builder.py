@@ -50,7 +50,9 @@ def test_two_producers_of_one_signal_are_refused(tmp_path):
     assert "applied_generalized_force" in str(info.value) and "blocks.b" in str(info.value)
 
 
-@pytest.mark.parametrize("field, value", [("grip_spin_rate", "-1.0"), ("yaw_grip_flat", ".nan"), ("gain_scale", "0.0")])
+@pytest.mark.parametrize(
+    "field, value", [("grip_spin_rate", "-1.0"), ("yaw_grip_flat", ".nan"), ("gain_scale", "0.0"), ("stance_knee_full_weight_share", "0.0")]
+)
 def test_a_pd_field_out_of_range_is_one_line_naming_file_key_and_range(field, value):
     scenario = load_scenario(ROOT / "diagrams" / "paper.yaml", [f"blocks: {{pd: !PdTracking {{{field}: {value}}}}}"])
     with pytest.raises(ConfigError) as info:

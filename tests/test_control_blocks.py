@@ -295,6 +295,11 @@ def test_pd_scales_only_the_stance_knee_by_the_weight_share_buoyancy_leaves(bip,
     floating = np.zeros((sk.n_bodies, 3))
     floating[sk.b("torso"), 2] = 1.5 * weight
     assert pd.stance_knee_gain(floating.ravel()) == 0.0  # more lift than weight: the share is clamped at 0
+    # With a full-weight share of 0.8 the knee keeps its gain while w >= 0.8, and (w / 0.8)^p below.
+    shallow = PdTrackingSystem(plant, model, PdTracking(stance_knee_weight_exponent=2.0, stance_knee_full_weight_share=0.8), reference.ref.gains)
+    assert shallow.stance_knee_gain(buoyancy.ravel()) == pytest.approx((0.75 / 0.8) ** 2, rel=1e-12)
+    assert shallow.stance_knee_gain((0.4 * buoyancy).ravel()) == 1.0  # w = 0.9
+    assert shallow.stance_knee_gain((0.8 * buoyancy).ravel()) == pytest.approx(1.0, rel=1e-12)  # w = 0.8 exactly
     context = pd.CreateDefaultContext()
     for name, value in (("sensors", sensors), ("gait_phase", np.array([0.0, 0.3, 0, 0])), ("joint_targets", targets_sys.evaluate(sensors, np.array([0.0, 0.3, 0, 0])))):
         pd.GetInputPort(name).FixValue(context, value)

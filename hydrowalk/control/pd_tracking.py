@@ -17,9 +17,10 @@ pelvis); the share of the stance hip is the stance foot's share of the vertical
 ground force (1 when only the stance foot touches; the root is not controlled
 when neither foot touches, as in Cartwheel-3d).
 
-In water the stance knee's PD torque is scaled by w^p, where w = 1 - B / (M g) is the share of
-the character's weight that buoyancy B leaves on its legs (optional ``buoyancy_force`` input, per
-body, world; w = 1 when it is not connected) and p is ``stance_knee_weight_exponent``.
+In water the stance knee's PD torque is scaled by min(1, w / w_full)^p, where w = 1 - B / (M g)
+is the share of the character's weight that buoyancy B leaves on its legs (optional
+``buoyancy_force`` input, per body, world; w = 1 when it is not connected), p is
+``stance_knee_weight_exponent`` and w_full ``stance_knee_full_weight_share``.
 
 An optional ``swing_leg_targets`` input (from ``!SwingIk``) = [valid, 4 positions,
 4 velocities] of the swing hip (ball, 3) and knee (1) replaces their targets with
@@ -79,6 +80,9 @@ class PdTracking:
     body into a flight phase in which the stance foot spun; p = 1 holds that start in 10/10 seeds
     (6/10 with 0) but costs a seed of the 3x viscous run and slows the 0.7 -> 0.4 m/s switch in
     0.25 m (docs/PAPER.md cause 15). Default 0 (opt-in)."""
+    stance_knee_full_weight_share: float = 1.0
+    """Weight share w at and above which the stance knee keeps its full gain; below it the gain is
+    (w / this)^p [-], so shallow water leaves the knee alone. Default 1 (the gain is w^p)."""
 
 
 class PdTrackingSystem(LeafSystem):
@@ -143,7 +147,7 @@ class PdTrackingSystem(LeafSystem):
             return 1.0
         lift = float(np.sum(np.asarray(buoyancy).reshape(-1, 3)[:, 2]))
         share = min(max(1.0 - lift / self._weight, 0.0), 1.0)
-        return share**p
+        return min(share / self._cfg.stance_knee_full_weight_share, 1.0) ** p
 
     def _joint_torques(self, sv, stance: int, targets: np.ndarray, swing: np.ndarray | None, knee_gain: float = 1.0) -> np.ndarray:
         sk, cfg = self.skeleton, self._cfg
@@ -301,6 +305,7 @@ PD_TRACKING_RANGES = {
     "grip_share": (0.0, 1.0),
     "grip_spin_rate": (0.0, 100.0),
     "stance_knee_weight_exponent": (0.0, 10.0),
+    "stance_knee_full_weight_share": (0.05, 1.0),
 }
 """Allowed range of each numeric field (units as documented on the field)."""
 
