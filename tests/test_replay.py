@@ -44,8 +44,9 @@ def _screenshot(html: Path, out: Path) -> None:
         "--window-size=1024,768", "--timeout=8000", f"--screenshot={out}",
     ]
     # --timeout (8 s of wall clock, then the screenshot), not --virtual-time-budget: on a loaded
-    # 2-core machine Chromium 156 with SwiftShader never used up a virtual budget in 5 of 9
-    # tries (CI stop 14 timed out twice at 120 s), while --timeout took 5-6 s in 18 of 18.
+    # 2-core machine Chromium 156 with SwiftShader ran past 60 s without a screenshot in 7 of 15
+    # tries with a virtual budget of 0.5-8 s (CI stop 14 timed out twice at 120 s), while --timeout
+    # took 5-6 s in 18 of 18.
     # Headless Chromium now and then hangs on exit after writing the screenshot: keep a
     # screenshot it wrote, else try once more.
     for attempt in range(2):

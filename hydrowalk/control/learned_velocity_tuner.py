@@ -91,8 +91,8 @@ class LearnedVelocityTuner:
     bound in every walk; over a stride a symmetric sway's error is 0 and a sideways drift's is
     the drift (docs/PAPER.md cause 16). Default false: the wound-up offset is what the shipped
     gaits walk with. With true `paper.yaml` drifts less (dry speed error <= 0.004 m/s instead of
-    0.012), but a liquid 3x more viscous is lost in 3 of 3 runs (0 of 3) and the 0.7 -> 0.4 m/s
-    switch settles in 6 / 5 / 6 steps instead of 5 / 3 / 4."""
+    0.012), but it loses all three 60 s runs in a liquid 3x more viscous (the default holds 3/3),
+    and the 0.7 -> 0.4 m/s switch settles in 6 / 5 / 6 steps instead of 5 / 3 / 4."""
     max_recovery_steps: int = 5
     """More recovery steps in a row than this reset the curves to the constant target [-]. Default 5 (paper)."""
     max_offset: float = 0.5

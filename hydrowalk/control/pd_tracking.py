@@ -82,7 +82,9 @@ class PdTracking:
     0.25 m (docs/PAPER.md cause 15). Default 0 (opt-in)."""
     stance_knee_full_weight_share: float = 1.0
     """Weight share w at and above which the stance knee keeps its full gain; below it the gain is
-    (w / this)^p [-], so shallow water leaves the knee alone. Default 1 (the gain is w^p)."""
+    (w / this)^p [-], so shallow water leaves the knee alone. 0.85 with p = 2 held the 0.75 m and
+    1.0 m starts in 10/10 seeds each and kept the liquid-change results (docs/PAPER.md cause 15).
+    Default 1 (the gain is w^p)."""
 
 
 class PdTrackingSystem(LeafSystem):
