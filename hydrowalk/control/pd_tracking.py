@@ -83,8 +83,8 @@ class PdTracking:
     stance_knee_full_weight_share: float = 1.0
     """Weight share w at and above which the stance knee keeps its full gain; below it the gain is
     (w / this)^p [-], so shallow water leaves the knee alone. 0.85 with p = 2 held the 0.75 m and
-    1.0 m starts in 10/10 seeds each and kept the liquid-change results (docs/PAPER.md cause 15).
-    Default 1 (the gain is w^p)."""
+    1.0 m starts in 10/10 seeds each and kept the liquid-change results, but lost 1 of 3 speed
+    schedules in 0.25 m (docs/PAPER.md cause 15). Default 1 (the gain is w^p)."""
 
 
 class PdTrackingSystem(LeafSystem):
