@@ -3,7 +3,8 @@
 # heights of one speed on this 2-core machine"): 0 -> 0.25 -> 0.5 -> 0.75 -> 1.0 m, each stage
 # started from the previous stage's optimum (the first from the grid's dry gait), all cores,
 # seed 1, default weights, GENERATIONS per stage. Rerun to continue: a stage resumes from its
-# checkpoint, and a finished stage is skipped. Each stage is committed; the wall times go to
+# checkpoint, and a finished stage only rereads its checkpoint (a few seconds, one line in
+# stage_calls.jsonl and a small commit). Each stage is committed; the wall times go to
 # bench/results/five_heights_v<SPEED>.json. The optima stay in controllers/logs/five_v<SPEED>_h<H>/
 # (the grid is not changed: docs/OPTIMIZATION.md, "the optima do not blend").
 # Usage: tools/five_heights.sh [SPEED] [GENERATIONS_PER_STAGE] [WORKERS]   (default 0.7 3 2)

@@ -143,7 +143,7 @@ class PdTrackingSystem(LeafSystem):
         return self._joint_torques(self._sl.unpack(sensors), round(float(gait_phase[0])), targets, swing, self.stance_knee_gain(buoyancy))
 
     def stance_knee_gain(self, buoyancy: np.ndarray | None) -> float:
-        """w^p (module docstring) for per-body buoyancy forces (3 nb, world) or None (dry)."""
+        """min(1, w / w_full)^p (module docstring) for per-body buoyancy forces (3 nb, world) or None (dry)."""
         p = self._cfg.stance_knee_weight_exponent
         if buoyancy is None or p == 0.0:
             return 1.0
