@@ -347,13 +347,20 @@ def _load(args: argparse.Namespace):
     relative = None if args.environment else Path(scenario.source)
     env_path = resolve_resource(env_name, "environments", relative)
     env_overlays = []
+    changed = []
     if getattr(args, "water_height", None) is not None:
         env_overlays.append(f"liquid: {{height: {args.water_height!r}, profile: []}}")
+        changed.append(f"water height {args.water_height:g} m")
     if getattr(args, "density", None) is not None:
         env_overlays.append(f"liquid: {{density: {args.density!r}}}")
+        changed.append(f"density {args.density:g} kg/m^3")
     if getattr(args, "viscosity", None) is not None:
         env_overlays.append(f"liquid: {{viscosity: {args.viscosity!r}}}")
+        changed.append(f"viscosity x{args.viscosity:g}")
     environment = load_environment(env_path, env_overlays)
+    if changed:
+        # metrics and plot titles name the environment; say what the command line changed in it
+        environment.name = f"{environment.name} ({', '.join(changed)})"
     return scenario, environment
 
 

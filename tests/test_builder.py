@@ -61,6 +61,15 @@ def test_a_pd_field_out_of_range_is_one_line_naming_file_key_and_range(field, va
     assert "\n" not in message and "paper.yaml" in message and f"blocks.pd.{field}" in message and "allowed:" in message
 
 
+@pytest.mark.parametrize("value", ["0.0", "-0.1", ".nan"])
+def test_a_tuner_coronal_curve_bound_out_of_range_is_one_line_naming_file_key_and_range(value):
+    scenario = load_scenario(ROOT / "diagrams" / "paper.yaml", [f"blocks: {{velocity_controller: !LearnedVelocityTuner {{max_coronal_curve: {value}}}}}"])
+    with pytest.raises(ConfigError) as info:
+        build_diagram(scenario, Environment(name="dry"))
+    message = str(info.value)
+    assert "\n" not in message and "paper.yaml" in message and "blocks.velocity_controller.max_coronal_curve" in message and "allowed:" in message
+
+
 def test_the_liquid_block_feeds_its_buoyancy_to_the_pd_which_keeps_its_gains_on_dry_ground():
     """!PdTracking reads buoyancy_force from !LiquidForces (the stance knee's weight share) in both
     shipped stacks; on dry ground that force is zero and the PD keeps the reference gains."""

@@ -1,5 +1,6 @@
 """The paper's controller blocks (issue 5) in isolation: FixValue / Eval / compare against independent expectations."""
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -698,6 +699,35 @@ def test_tuner_coronal_offset_ignores_a_symmetric_sway_and_corrects_a_sideways_d
         fast = stride._target_velocity(x0, 0.5, target, stance)[1]
         assert fast == pytest.approx(stride.target_velocity(x0, 0.5, target, stance)[1], abs=1e-12)
     assert np.all(np.isfinite(curves))
+
+
+def test_tuner_coronal_curve_bound_caps_a_learned_zigzag_and_leaves_the_rest_alone(bip):
+    """A zigzag of 0.2 + 0.1 cos(pi phi) m/s towards the stance side (mirrored frame) is learned by
+    eq. (1) to within 0.01 m/s of its key points when unbounded; with max_coronal_curve = 0.15
+    every coronal key point ends at most 0.15 from the target, those the zigzag keeps below 0.15
+    are learned as before, and the sagittal curve and K_off are the same numbers."""
+    plant, model, sk = bip
+    layout = SensorLayout(sk.n_bodies)
+    sv = layout.unpack(sensors_from_plant(plant, posed(plant, model), sk, foot_force=(700.0, 700.0)))
+    zigzag = lambda stance, phi: (1.0 if stance == 0 else -1.0) * (0.2 + 0.1 * np.cos(np.pi * phi))  # noqa: E731
+    target = np.array([0.6, 0.0, 0.1])
+    runs = {}
+    for bound in (math.inf, 0.15):
+        system = LearnedVelocityTunerSystem(plant, model, LearnedVelocityTuner(max_coronal_curve=bound, max_sagittal=1e4, max_coronal=1e4))
+        x, offsets = _walk_coronal(system, sv, layout, target, zigzag, 30)
+        S = system.state_layout
+        assert x[S.recovery] == 0.0  # every step was learned, none was a recovery step
+        runs[bound] = (x[S.curves].reshape(2, 11), offsets)
+    observed = 0.2 + 0.1 * np.cos(np.pi * np.linspace(0.0, 1.0, 11))
+    free, capped = runs[math.inf][0], runs[0.15][0]
+    np.testing.assert_allclose(free[1, :-1], observed[:-1], atol=0.01)  # the last key point is never observed
+    assert np.max(np.abs(capped[1])) <= 0.15 + 1e-12
+    below = observed[:-1] < 0.15
+    assert below.any() and not below.all()
+    np.testing.assert_allclose(capped[1, :-1][below], free[1, :-1][below], atol=1e-12)
+    np.testing.assert_allclose(capped[1, :-1][~below], 0.15, atol=1e-12)
+    np.testing.assert_array_equal(capped[0], free[0])
+    np.testing.assert_array_equal(runs[0.15][1], runs[math.inf][1])
 
 
 def test_tuner_coronal_position_term_aims_half_a_step_width_towards_the_swing_side(bip):

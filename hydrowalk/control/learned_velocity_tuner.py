@@ -93,6 +93,12 @@ class LearnedVelocityTuner:
     gaits walk with. With true `paper.yaml` drifts less (dry speed error <= 0.004 m/s instead of
     0.012), but it loses all three 60 s runs in a liquid 3x more viscous (the default holds 3/3),
     and the 0.7 -> 0.4 m/s switch settles in 6 / 5 / 6 steps instead of 5 / 3 / 4."""
+    max_coronal_curve: float = math.inf
+    """Bound of each coronal key point (relative to the target) after eq. (1) [m/s]. Eq. (1) moves the
+    curve towards what was observed, and the force then drives the walk towards the curve: a lateral
+    zigzag the feet do not stop is learned a little more each step (below the recovery threshold), and
+    the learned target demands it (found on dry ground at 0.3 and 0.5 m/s: key points 0.4-0.7 m/s
+    where a steady 0.6 m/s walk learns at most 0.12; docs/PAPER.md cause 17). Default inf (the paper)."""
     max_recovery_steps: int = 5
     """More recovery steps in a row than this reset the curves to the constant target [-]. Default 5 (paper)."""
     max_offset: float = 0.5
@@ -275,6 +281,7 @@ class LearnedVelocityTunerSystem(LeafSystem):
         deltas = np.zeros(2)
         for a in range(2):
             new[a], deltas[a] = learn_step(curves[a], observed[a], seen)
+        new[1] = np.minimum(np.maximum(new[1], -cfg.max_coronal_curve), cfg.max_coronal_curve)
         n = x[S.step_count]
         if n > 0:
             error = (x[S.step_target_sum] - x[S.step_sum]) / n
@@ -532,6 +539,8 @@ def make_learned_velocity_tuner(config: LearnedVelocityTuner, ctx: BuildContext)
         raise ConfigError(f"{where}.max_recovery_steps: {config.max_recovery_steps}; allowed: >= 0")
     if config.recovery_threshold <= 0 or config.coronal_recovery_threshold <= 0:
         raise ConfigError(f"{where}: recovery thresholds must be > 0 m/s")
+    if not config.max_coronal_curve > 0:
+        raise ConfigError(f"{where}.max_coronal_curve: {config.max_coronal_curve!r}; allowed: > 0 m/s (.inf: unbounded, the paper)")
     return LearnedVelocityTunerSystem(ctx.plant, ctx.model, config)
 
 
