@@ -72,6 +72,8 @@ def test_environment_overrides_reach_the_metrics(tmp_path):
     main(["run", "standing", "--environment", "dry", "--duration", "0.1", "--water-height", "0.4", "--density", "1200", "--viscosity", "2", "--metrics", str(metrics), "--quiet"])
     data = json.loads(metrics.read_text())
     assert (data["water_height"], data["density"], data["viscosity"]) == (0.4, 1200.0, 2.0)
+    # the environment's name, shown in plot titles, says what the command line changed in the file's liquid
+    assert data["environment"] == "dry (water height 0.4 m, density 1200 kg/m^3, viscosity x2)"
 
 
 def test_graph_names_every_block(tmp_path):

@@ -24,7 +24,8 @@ the paper's three changes:
    (mean of the ticks nearest to each); at the step end, with f_obs the observed curve and
    Delta_avg = mean_i |f_obs(i) - f(i)| over the observed key points:
    - Delta_avg <= threshold: f(i) <- f(i) + clip(f_obs(i) - f(i), -Delta_avg, Delta_avg)
-     (eq. 1: each move limited to Delta_avg so it converges without oscillation);
+     (eq. 1: each move limited to Delta_avg so it converges without oscillation), and each
+     coronal key point is then bounded to +-``max_coronal_curve`` (default unbounded);
    - always: K_off <- K_off + (V_d - V_obs) K_evo (K_evo 1.0 sagittal, 0.2 coronal;
      V_d and V_obs the step's mean target and velocity, over the same ticks; coronal: the
      last stride's, in world terms, see ``coronal_offset_per_stride``), bounded where
