@@ -716,16 +716,16 @@ def test_tuner_coronal_curve_bound_caps_a_learned_zigzag_and_leaves_the_rest_alo
         system = LearnedVelocityTunerSystem(plant, model, LearnedVelocityTuner(max_coronal_curve=bound, max_sagittal=1e4, max_coronal=1e4))
         x, offsets = _walk_coronal(system, sv, layout, target, zigzag, 30)
         S = system.state_layout
-        assert x[S.recovery] == 0.0  # every step was learned, none was a recovery step
+        assert x[S.recovery] == 0.0  # the last step was learned, not a recovery step
         runs[bound] = (x[S.curves].reshape(2, 11), offsets)
     observed = 0.2 + 0.1 * np.cos(np.pi * np.linspace(0.0, 1.0, 11))
     free, capped = runs[math.inf][0], runs[0.15][0]
-    np.testing.assert_allclose(free[1, :-1], observed[:-1], atol=0.01)  # the last key point is never observed
+    np.testing.assert_allclose(free[1], observed, atol=0.01)
     assert np.max(np.abs(capped[1])) <= 0.15 + 1e-12
-    below = observed[:-1] < 0.15
+    below = observed < 0.15
     assert below.any() and not below.all()
-    np.testing.assert_allclose(capped[1, :-1][below], free[1, :-1][below], atol=1e-12)
-    np.testing.assert_allclose(capped[1, :-1][~below], 0.15, atol=1e-12)
+    np.testing.assert_allclose(capped[1][below], free[1][below], atol=1e-12)
+    np.testing.assert_allclose(capped[1][~below], 0.15, atol=1e-12)
     np.testing.assert_array_equal(capped[0], free[0])
     np.testing.assert_array_equal(runs[0.15][1], runs[math.inf][1])
 
