@@ -50,24 +50,26 @@ def test_two_producers_of_one_signal_are_refused(tmp_path):
     assert "applied_generalized_force" in str(info.value) and "blocks.b" in str(info.value)
 
 
+def _assert_one_line_error_on_paper(overlay: str, key: str) -> None:
+    """Building paper.yaml with ``overlay`` fails with one line naming the file, ``key`` and the allowed values."""
+    scenario = load_scenario(ROOT / "diagrams" / "paper.yaml", [overlay])
+    with pytest.raises(ConfigError) as info:
+        build_diagram(scenario, Environment(name="dry"))
+    message = str(info.value)
+    assert "\n" not in message and "paper.yaml" in message and key in message and "allowed:" in message
+
+
 @pytest.mark.parametrize(
     "field, value", [("grip_spin_rate", "-1.0"), ("yaw_grip_flat", ".nan"), ("gain_scale", "0.0"), ("stance_knee_full_weight_share", "0.0")]
 )
 def test_a_pd_field_out_of_range_is_one_line_naming_file_key_and_range(field, value):
-    scenario = load_scenario(ROOT / "diagrams" / "paper.yaml", [f"blocks: {{pd: !PdTracking {{{field}: {value}}}}}"])
-    with pytest.raises(ConfigError) as info:
-        build_diagram(scenario, Environment(name="dry"))
-    message = str(info.value)
-    assert "\n" not in message and "paper.yaml" in message and f"blocks.pd.{field}" in message and "allowed:" in message
+    _assert_one_line_error_on_paper(f"blocks: {{pd: !PdTracking {{{field}: {value}}}}}", f"blocks.pd.{field}")
 
 
 @pytest.mark.parametrize("value", ["0.0", "-0.1", ".nan"])
 def test_a_tuner_coronal_curve_bound_out_of_range_is_one_line_naming_file_key_and_range(value):
-    scenario = load_scenario(ROOT / "diagrams" / "paper.yaml", [f"blocks: {{velocity_controller: !LearnedVelocityTuner {{max_coronal_curve: {value}}}}}"])
-    with pytest.raises(ConfigError) as info:
-        build_diagram(scenario, Environment(name="dry"))
-    message = str(info.value)
-    assert "\n" not in message and "paper.yaml" in message and "blocks.velocity_controller.max_coronal_curve" in message and "allowed:" in message
+    overlay = f"blocks: {{velocity_controller: !LearnedVelocityTuner {{max_coronal_curve: {value}}}}}"
+    _assert_one_line_error_on_paper(overlay, "blocks.velocity_controller.max_coronal_curve")
 
 
 def test_the_liquid_block_feeds_its_buoyancy_to_the_pd_which_keeps_its_gains_on_dry_ground():

@@ -285,7 +285,7 @@ class LearnedVelocityTunerSystem(LeafSystem):
         deltas = np.zeros(2)
         for a in range(2):
             new[a], deltas[a] = learn_step(curves[a], observed[a], seen)
-        new[1] = np.minimum(np.maximum(new[1], -cfg.max_coronal_curve), cfg.max_coronal_curve)
+        new[1] = np.clip(new[1], -cfg.max_coronal_curve, cfg.max_coronal_curve)
         n = x[S.step_count]
         if n > 0:
             error = (x[S.step_target_sum] - x[S.step_sum]) / n
