@@ -40,6 +40,13 @@ def environment_height(env: Environment) -> float:
     return float(max((k[1] for k in liquid.profile), default=liquid.height)) if liquid.profile else float(liquid.height)
 
 
+def start_velocity(scenario: Scenario) -> float:
+    """The forward velocity every body starts with [m/s]: the target's first speed with
+    ``start.at_target_speed``, else ``start.sagittal_velocity``."""
+    start = scenario.start
+    return float(scenario.target.sagittal_speed if start.at_target_speed else start.sagittal_velocity)
+
+
 def run_scenario(
     scenario: Scenario,
     environment: Environment,
@@ -54,7 +61,7 @@ def run_scenario(
     context = simulator.get_mutable_context()
     plant_context = built.plant.GetMyMutableContextFromRoot(context)
     start = scenario.start
-    set_start_state(built.plant, plant_context, built.model, start.pose, start.x, start.sagittal_velocity, start.joint_noise, scenario.seed)
+    set_start_state(built.plant, plant_context, built.model, start.pose, start.x, start_velocity(scenario), start.joint_noise, scenario.seed)
     park_balls(built.plant, plant_context, built.balls)
     pending = sorted(built.balls, key=lambda b: b.push.time)
     pushes: list[dict] = []

@@ -82,7 +82,11 @@ class Start:
     x: float = 0.0
     """Initial pelvis position along world x [m]."""
     sagittal_velocity: float = 0.0
-    """Initial forward velocity of every body [m/s] (0 = start from rest)."""
+    """Initial forward velocity of every body [m/s] (0 = start from rest); unused with ``at_target_speed``."""
+    at_target_speed: bool = False
+    """Start moving at the target's first sagittal speed (``target.sagittal_speed``) instead of
+    ``sagittal_velocity``: a mid-stride start faster than the walk it starts loses its first steps
+    in deep water (docs/PAPER.md cause 18). Default false."""
     joint_noise: float = 0.005
     """Standard deviation of a seeded perturbation of every joint angle [rad]."""
 
@@ -215,6 +219,8 @@ def validate_scenario(s: Scenario, where: str) -> None:
     finite("target.step_width", s.target.step_width, 0.0, 0.6)
     finite("target.max_speed_rate", s.target.max_speed_rate, 0.0, 100.0)
     finite("start.joint_noise", s.start.joint_noise, 0.0, 0.2)
+    finite("start.x", s.start.x, -1e4, 1e4)
+    finite("start.sagittal_velocity", s.start.sagittal_velocity, -3.0, 3.0)
     finite("fall.check_period", s.fall.check_period, 1e-4, 1.0)
     models = ("point", "hydroelastic", "hydroelastic_with_fallback")
     if s.plant.contact_model not in models:

@@ -1,5 +1,7 @@
 """paper.yaml and coros2010.yaml differ only in block tags: every ablation is a one-line change."""
 
+import dataclasses
+
 from hydrowalk.scenario import load_scenario
 
 
@@ -12,4 +14,9 @@ def test_paper_and_coros2010_have_the_same_slots_in_the_same_order():
             assert a == b, f"slot {slot}: same tag !{type(a).__name__} but different settings"
     swapped = {slot for slot in paper.blocks if type(paper.blocks[slot]) is not type(coros.blocks[slot])}
     assert swapped == {"combiner", "foot_placement", "compensator", "velocity_controller"}
-    assert paper.controllers == coros.controllers and paper.start == coros.start and paper.target == coros.target
+    assert paper.controllers == coros.controllers and paper.target == coros.target
+    # One start setting differs: paper.yaml starts moving at its target speed, which holds its
+    # start in deep water, while coros2010.yaml keeps the 0.7 m/s its dry results were measured
+    # with (it loses dry runs either way it is changed: docs/PAPER.md cause 18).
+    assert paper.start.at_target_speed and not coros.start.at_target_speed
+    assert dataclasses.replace(paper.start, at_target_speed=False) == coros.start

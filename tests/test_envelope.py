@@ -137,3 +137,15 @@ def test_liquid_cells_start_in_water_and_switch_to_their_liquid():
         [change] = liquid.schedule
         assert change.time == envelope.LIQUID_SWITCH_TIME < 0.5 * cell.duration
         assert (change.density, change.viscosity) == (1000.0 * labels["density"], labels["viscosity"])
+
+
+def test_a_report_states_the_ramp_start_its_results_were_run_with():
+    from hydrowalk.bench.envelope import APPROACH_TIME, approach, approach_time_of
+
+    def result(sweep: str, overlays: list[str]) -> dict:
+        return {"cell": {"sweep": sweep, "overlays": overlays}}
+
+    older = [result("ramp", ["target: {sagittal_speed: 0.6}"]), result("sagittal", ["target: {sagittal_speed: 0.6, schedule: [{time: 0.5, sagittal_speed: 0.1}]}"])]
+    assert approach_time_of(older) == 0.5
+    assert approach_time_of([result("sagittal", [approach(0.3)])]) == APPROACH_TIME
+    assert approach_time_of([result("ramp", ["target: {sagittal_speed: 0.6}"])]) is None

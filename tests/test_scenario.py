@@ -65,6 +65,8 @@ BAD_DIAGRAMS = [
     ("blocks: {c: !StandingPd {}\n", ["YAML syntax error", "line"]),
     ("duration: 3", ["blocks", "no blocks"]),
     ("start: {pose: cartwheel}\nblocks: {c: !StandingPd {}}", ["start.pose", "cartwheel", "standing"]),
+    ("start: {sagittal_velocity: .nan}\nblocks: {c: !StandingPd {}}", ["start.sagittal_velocity", "nan"]),
+    ("start: {at_target_speed: sometimes}\nblocks: {c: !StandingPd {}}", ["start.at_target_speed", "sometimes"]),
 ]
 
 

@@ -6,6 +6,9 @@ Suites:
   heights    issues 5 and 6: paper.yaml at 0.6 m/s in 0, 0.25, 0.5, 0.75 and 1.0 m of water
   start      issue 4 item 10: walking off from standing still, coros2010_start.yaml (dry) and
              paper_start.yaml (0.5 m of water)
+  speeds     issue 6: paper.yaml at sagittal targets 0.2-0.8 m/s in 0, 0.25, 0.5, 0.75 and 1.0 m of
+             water and 1.0 m/s below the knee (0 and 0.25 m), each walking off at 0.6 m/s and ramping
+             to its target as the envelope's cells do (hydrowalk.bench.envelope.approach)
   liquid     issue 5: paper_liquid.yaml at 0.6 m/s in 0.5 m of water that turns 1.5x denser at 10 s
              (schedule_density), 3x more viscous at 10 s (schedule_viscosity), or both, at 5 and
              10 s (schedule_liquid: drag x4.5)
@@ -14,6 +17,7 @@ Suites:
     .venv/bin/python tools/acceptance.py heights --workers 2
     .venv/bin/python tools/acceptance.py start
     .venv/bin/python tools/acceptance.py liquid --workers 2
+    .venv/bin/python tools/acceptance.py speeds --workers 2 --only "water 0.75 m"
 
 Each finished run is kept in ``--cache`` (delete it after changing the controller); the summary goes
 to bench/results/acceptance_<suite>.{json,md}. A trial (``--set`` overlays with ``--tag NAME``, and
@@ -79,6 +83,17 @@ def suite_runs(suite: str, duration: float) -> list[dict]:
                 {"name": f"water {h} m", "diagram": "paper", "environment": env, "set": ["target: {sagittal_speed: 0.6}"], "seed": s}
                 for s in SEEDS
             ]
+    elif suite == "speeds":
+        from hydrowalk.bench.envelope import approach
+
+        for h in (0.0, 0.25, 0.5, 0.75, 1.0):
+            env = "dry" if h == 0 else f"water_{h}"
+            speeds = (0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8) + ((1.0,) if h <= 0.25 else ())
+            runs += [
+                {"name": f"water {h} m at {v} m/s", "diagram": "paper", "environment": env, "set": [approach(v)], "seed": s}
+                for v in speeds
+                for s in SEEDS
+            ]
     elif suite == "start":
         for diagram in ("coros2010_start", "paper_start"):
             runs += [{"name": f"{diagram} from standing", "diagram": diagram, "environment": "", "set": [], "seed": s} for s in SEEDS]
@@ -86,7 +101,7 @@ def suite_runs(suite: str, duration: float) -> list[dict]:
         for env, what in (("schedule_density", "density x1.5"), ("schedule_viscosity", "viscosity x3"), ("schedule_liquid", "density x1.5 then viscosity x3")):
             runs += [{"name": f"0.5 m, {what}", "diagram": "paper_liquid", "environment": env, "set": [], "seed": s} for s in SEEDS]
     else:
-        raise SystemExit(f"acceptance.py: suite {suite!r}; allowed: coros2010, heights, start, liquid")
+        raise SystemExit(f"acceptance.py: suite {suite!r}; allowed: coros2010, heights, speeds, start, liquid")
     for r in runs:
         r["duration"] = duration
     return runs
@@ -142,22 +157,44 @@ def table(results: list[dict]) -> str:
     return "\n".join(lines)
 
 
+SPEED_TOLERANCE = 0.04
+"""Issue 6: no fall and |mean sagittal speed - target| <= 0.04 m/s (the paper's claim)."""
+
+
+def speeds_summary(results: list[dict]) -> str:
+    """Per height, the targets every seed held (no fall, error within SPEED_TOLERANCE) and the runs that did not."""
+    ok = lambda m: m["status"] == "ok" and m["sagittal_speed_error"] is not None and m["sagittal_speed_error"] <= SPEED_TOLERANCE  # noqa: E731
+    lines = [f"Held (no fall, speed error <= {SPEED_TOLERANCE} m/s, every seed run):", ""]
+    held_runs = sum(ok(r["metrics"]) for r in results)
+    for name in dict.fromkeys(r["name"].split(" at ")[0] for r in results):
+        cells: dict[str, list[dict]] = {}
+        for r in results:
+            if r["name"].startswith(name + " at "):
+                cells.setdefault(r["name"].split(" at ")[1], []).append(r)
+        held = [v for v, rs in cells.items() if all(ok(x["metrics"]) for x in rs)]
+        lost = [f"{x['name'].split(' at ')[1]} seed {x['seed']} ({x['metrics']['status']}, {x['metrics']['fall_time'] or x['metrics']['sagittal_speed_error']:.3g})" for rs in cells.values() for x in rs if not ok(x["metrics"])]
+        lines.append(f"- {name}: {', '.join(held) or 'none'}" + (f"; not held: {'; '.join(lost)}" if lost else ""))
+    lines += ["", f"{held_runs}/{len(results)} runs held."]
+    return "\n".join(lines)
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("suite", choices=["coros2010", "heights", "start", "liquid"])
+    ap.add_argument("suite", choices=["coros2010", "heights", "speeds", "start", "liquid"])
     ap.add_argument("--duration", type=float, default=60.0)
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--cache", default="bench/acceptance_cache")
     ap.add_argument("--set", action="append", default=[], metavar="YAML", help="overlay applied to every run (a trial; results go to --tag)")
     ap.add_argument("--only", default="", metavar="TEXT", help="run only the runs whose name contains TEXT")
     ap.add_argument("--tag", default="", help="name of this trial: cache and results get the suffix _TAG")
+    ap.add_argument("--seeds", type=int, nargs="+", default=list(SEEDS), help=f"seeds to run (default {' '.join(map(str, SEEDS))})")
     args = ap.parse_args()
-    if (args.set or args.only) and not args.tag:
-        raise SystemExit("acceptance.py: --set and --only need --tag NAME, so a trial or a subset never overwrites the shipped results")
+    if (args.set or args.only or tuple(args.seeds) != SEEDS) and not args.tag:
+        raise SystemExit("acceptance.py: --set, --only and --seeds need --tag NAME, so a trial or a subset never overwrites the shipped results")
     suffix = f"_{args.tag}" if args.tag else ""
     cache = ROOT / args.cache / f"{args.suite}{suffix}"
     cache.mkdir(parents=True, exist_ok=True)
-    runs = [r for r in suite_runs(args.suite, args.duration) if args.only in r["name"]]
+    runs = [r for r in suite_runs(args.suite, args.duration) if args.only in r["name"] and r["seed"] in args.seeds]
     for r in runs:
         r["set"] = [*r["set"], *args.set]
     key = lambda r: f"{r['name']}_{r['seed']}".replace(" ", "_").replace("/", "-")  # noqa: E731
@@ -176,6 +213,8 @@ def main() -> int:
     out = ROOT / "bench" / "results" / ("trials" if args.tag else "") / f"acceptance_{args.suite}{suffix}"
     out.parent.joinpath(out.name + ".json").write_text(json.dumps(results, indent=1, default=str) + "\n")
     md = table(results)
+    if args.suite == "speeds":
+        md += "\n\n" + speeds_summary(results)
     out.parent.joinpath(out.name + ".md").write_text(md + "\n")
     print(md)
     return 0

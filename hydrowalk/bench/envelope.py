@@ -15,6 +15,7 @@ import dataclasses
 import hashlib
 import json
 import os
+import re
 import time
 import traceback
 from pathlib import Path
@@ -32,8 +33,11 @@ PUSH_SPEEDS = (4.0, 5.4, 6.0, 7.0, 8.0)
 PUSH_DIRECTIONS = ("front", "back", "left", "right")
 APPROACH_SPEED = 0.6
 """Sagittal and coronal cells start walking at this target [m/s] and then ramp to theirs."""
-APPROACH_TIME = 0.5
-"""When the ramp towards the cell's target starts [s]."""
+APPROACH_TIME = 5.0
+"""When the ramp towards the cell's target starts [s]: after the start's first 8 or so steps, as the
+paper lets a walk settle 10 steps before it measures. Until session 11 it was 0.5 s, and a ramp
+that overlapped the start lost 0.8 m/s in 0.5 m of water and 0.9-1.0 m/s in 0.25 m, which walk
+from 5 s (docs/PAPER.md cause 18)."""
 APPROACH_RATE = 0.25
 """How fast the commanded speeds ramp to the cell's targets [m/s per s]."""
 
@@ -50,6 +54,17 @@ def approach(sagittal: float, coronal: float = 0.0) -> str:
     not the speed). The ramp ends within 3 s, long before the second half the error is taken over."""
     change = f"{{time: {APPROACH_TIME}, sagittal_speed: {sagittal}, coronal_speed: {coronal}}}"
     return f"target: {{sagittal_speed: {APPROACH_SPEED}, coronal_speed: 0.0, max_speed_rate: {APPROACH_RATE}, schedule: [{change}]}}"
+
+
+def approach_time_of(results: list[dict]) -> float | None:
+    """When the speed cells of an envelope's results began their ramp [s] (read from the
+    cells' own target overlays, so a report states what was run), None without speed cells."""
+    for r in results:
+        if r["cell"]["sweep"] in ("sagittal", "coronal"):
+            found = re.search(r"schedule: \[\{time: ([0-9.eE+-]+)", " ".join(r["cell"]["overlays"]))
+            if found:
+                return float(found.group(1))
+    return None
 
 
 @dataclasses.dataclass(frozen=True)
