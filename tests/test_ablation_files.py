@@ -1,4 +1,4 @@
-"""paper.yaml and coros2010.yaml differ only in block tags: every ablation is a one-line change."""
+"""paper.yaml and coros2010.yaml differ in block tags and one start key: every ablation is a one-line change."""
 
 import dataclasses
 

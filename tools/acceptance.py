@@ -191,6 +191,8 @@ def main() -> int:
     args = ap.parse_args()
     if (args.set or args.only or tuple(args.seeds) != SEEDS) and not args.tag:
         raise SystemExit("acceptance.py: --set, --only and --seeds need --tag NAME, so a trial or a subset never overwrites the shipped results")
+    if not set(args.seeds) <= set(SEEDS):
+        raise SystemExit(f"acceptance.py: --seeds {' '.join(map(str, args.seeds))}; allowed: {' '.join(map(str, SEEDS))}")
     suffix = f"_{args.tag}" if args.tag else ""
     cache = ROOT / args.cache / f"{args.suite}{suffix}"
     cache.mkdir(parents=True, exist_ok=True)
