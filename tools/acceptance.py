@@ -163,18 +163,25 @@ SPEED_TOLERANCE = 0.04
 
 def speeds_summary(results: list[dict]) -> str:
     """Per height, the targets every seed held (no fall, error within SPEED_TOLERANCE) and the runs that did not."""
-    ok = lambda m: m["status"] == "ok" and m["sagittal_speed_error"] is not None and m["sagittal_speed_error"] <= SPEED_TOLERANCE  # noqa: E731
+
+    def held(m: dict) -> bool:
+        return m["status"] == "ok" and m["sagittal_speed_error"] is not None and m["sagittal_speed_error"] <= SPEED_TOLERANCE
+
+    rows: dict[str, dict[str, list[dict]]] = {}  # "water H m" -> "V m/s" -> runs, in suite order
+    for r in results:
+        height, speed = r["name"].split(" at ")
+        rows.setdefault(height, {}).setdefault(speed, []).append(r)
     lines = [f"Held (no fall, speed error <= {SPEED_TOLERANCE} m/s, every seed run):", ""]
-    held_runs = sum(ok(r["metrics"]) for r in results)
-    for name in dict.fromkeys(r["name"].split(" at ")[0] for r in results):
-        cells: dict[str, list[dict]] = {}
-        for r in results:
-            if r["name"].startswith(name + " at "):
-                cells.setdefault(r["name"].split(" at ")[1], []).append(r)
-        held = [v for v, rs in cells.items() if all(ok(x["metrics"]) for x in rs)]
-        lost = [f"{x['name'].split(' at ')[1]} seed {x['seed']} ({x['metrics']['status']}, {x['metrics']['fall_time'] or x['metrics']['sagittal_speed_error']:.3g})" for rs in cells.values() for x in rs if not ok(x["metrics"])]
-        lines.append(f"- {name}: {', '.join(held) or 'none'}" + (f"; not held: {'; '.join(lost)}" if lost else ""))
-    lines += ["", f"{held_runs}/{len(results)} runs held."]
+    for height, cells in rows.items():
+        kept = [v for v, rs in cells.items() if all(held(x["metrics"]) for x in rs)]
+        lost = [
+            f"{v} seed {x['seed']} ({x['metrics']['status']}, {x['metrics']['fall_time'] or x['metrics']['sagittal_speed_error']:.3g})"
+            for v, rs in cells.items()
+            for x in rs
+            if not held(x["metrics"])
+        ]
+        lines.append(f"- {height}: {', '.join(kept) or 'none'}" + (f"; not held: {'; '.join(lost)}" if lost else ""))
+    lines += ["", f"{sum(held(r['metrics']) for r in results)}/{len(results)} runs held."]
     return "\n".join(lines)
 
 

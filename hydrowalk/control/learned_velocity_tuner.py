@@ -101,8 +101,10 @@ class LearnedVelocityTuner:
     the learned target demands it (found on dry ground at 0.3 and 0.5 m/s: key points 0.4-0.7 m/s
     where a steady 0.6 m/s walk learns at most 0.12; docs/PAPER.md cause 17). 0.15 walks both 60 s;
     with the stance-knee gain of ``!PdTracking`` as well, 0.6 m/s holds at every height in 15/15
-    runs, but one of three 0.7 -> 0.4 m/s switches then settles in 6 steps instead of 5, so it is
-    opt-in. Default inf (the paper)."""
+    runs, but one of three 0.7 -> 0.4 m/s switches then settles in 6 steps instead of 5; and over 60 s
+    (session 11) the sway still grows with the key points at the bound: dry 0.8 and 1.0 m/s and 0.5 m
+    of water at 0.2 m/s diverge as without it (docs/PAPER.md cause 18). So it is opt-in. Default inf
+    (the paper)."""
     max_recovery_steps: int = 5
     """More recovery steps in a row than this reset the curves to the constant target [-]. Default 5 (paper)."""
     max_offset: float = 0.5
