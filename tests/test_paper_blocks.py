@@ -751,6 +751,31 @@ def test_tuner_coronal_position_term_aims_half_a_step_width_towards_the_swing_si
             assert F[1] == pytest.approx(kd * (d_des - d) * sk.total_mass, abs=1e-9)
 
 
+def test_tuner_coronal_lean_pushes_towards_the_swing_side_in_either_stance(bip):
+    """The lean is a mirrored target velocity: kv x lean x M towards the swing foot's side, nothing else changes."""
+    from hydrowalk.control.skeleton import heading_of, yaw_matrix
+
+    plant, model, sk = bip
+    kv, lean = 9.0, 0.1
+    forces = {}
+    for value in (0.0, lean):
+        cfg = LearnedVelocityTuner(kd_coronal=0.0, kv_coronal=kv, coronal_lean=value, max_coronal=1e6, max_sagittal=1e6)
+        system = LearnedVelocityTunerSystem(plant, model, cfg)
+        lay = system.state_layout
+        x = np.zeros(lay.size)
+        x[lay.valid] = 1.0  # learned curves and offsets all zero
+        sv = SensorLayout(sk.n_bodies).unpack(sensors_from_plant(plant, posed(plant, model), sk, foot_force=(700.0, 700.0)))
+        Rh = yaw_matrix(heading_of(sv.R[sk.root_body]))
+        sv.com_velocity[:] = Rh @ np.array([0.6, 0.0, 0.0])
+        target = np.array([0.6, 0.0, 0.1])
+        for stance in (0, 1):
+            forces[value, stance] = Rh.T @ system.force(sv, np.array([stance, 0.5, 0.0, 0.0]), target, x)
+    for stance, toward_swing in ((0, -1.0), (1, 1.0)):
+        assert forces[0.0, stance][:2] == pytest.approx([0.0, 0.0], abs=1e-9)
+        assert forces[lean, stance][1] == pytest.approx(toward_swing * kv * lean * sk.total_mass, rel=1e-12)
+        assert forces[lean, stance][0] == pytest.approx(0.0, abs=1e-9)
+
+
 def test_relative_sagittal_curve_equals_the_absolute_one_at_a_constant_target_and_follows_a_new_one(bip):
     """sagittal_relative_to_target: the same target velocities while V_d is constant; a new V_d
     moves the whole target curve by the change at once (the absolute curve keeps its old values)."""

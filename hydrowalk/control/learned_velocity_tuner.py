@@ -105,6 +105,13 @@ class LearnedVelocityTuner:
     (session 11) the sway still grows with the key points at the bound: dry 0.8 and 1.0 m/s and 0.5 m
     of water at 0.2 m/s diverge as without it (docs/PAPER.md cause 18). So it is opt-in. Default inf
     (the paper)."""
+    coronal_lean: float = 0.0
+    """Constant coronal target velocity towards the swing side, added in the stance-mirrored frame (the
+    force gets kv x lean x M towards the next foot's side) [m/s]. The per-step coronal K_off winds up
+    to its bound in every walk (docs/PAPER.md cause 16): in water towards the swing side, which the
+    shipped gaits walk with, on dry ground at 0.7 m/s towards the stance side, which narrows the steps
+    until they cross (cause 19). With ``coronal_offset_per_stride`` K_off only corrects drift, and this
+    lean makes the push explicit. Default 0."""
     max_recovery_steps: int = 5
     """More recovery steps in a row than this reset the curves to the constant target [-]. Default 5 (paper)."""
     max_offset: float = 0.5
@@ -354,7 +361,8 @@ class LearnedVelocityTunerSystem(LeafSystem):
         if x[S.valid] < 0.5:
             return vd
         relative = np.array([vd[0] if self._cfg.sagittal_relative_to_target else 0.0, vd[1]])
-        return catmull_rom_uniform(x[S.curves].reshape(2, k), phi) + self._mirrored_offset(x, stance) + relative
+        lean = np.array([0.0, -self._cfg.coronal_lean])
+        return catmull_rom_uniform(x[S.curves].reshape(2, k), phi) + self._mirrored_offset(x, stance) + relative + lean
 
     def _mirrored_offset(self, x: np.ndarray, stance: int) -> np.ndarray:
         """K_off in the stance-mirrored frame (the coronal one is held in world terms per stride)."""
@@ -396,7 +404,7 @@ class LearnedVelocityTunerSystem(LeafSystem):
             out.append(p1 + s * (m1 + s * (-3 * p1 - 2 * m1 + 3 * p2 - m2 + s * (2 * p1 + m1 - 2 * p2 + m2))))
         sagittal = float(target[0]) if self._cfg.sagittal_relative_to_target else 0.0
         coronal_offset = -offset[1] if self._cfg.coronal_offset_per_stride and stance == 1 else offset[1]
-        return out[0] + offset[0] + sagittal, out[1] + coronal_offset + coronal
+        return out[0] + offset[0] + sagittal, out[1] + coronal_offset + coronal - self._cfg.coronal_lean
 
     def levers(self, sv, stance: int) -> tuple[np.ndarray, np.ndarray]:
         """Mass-weighted levers r_j (world) of chain 1 (ankle, knee, hip) and chain 2 (back)."""
