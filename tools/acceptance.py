@@ -107,6 +107,18 @@ def suite_runs(suite: str, duration: float) -> list[dict]:
     return runs
 
 
+def name_matches(name: str, text: str) -> bool:
+    """Whether ``text`` occurs in ``name`` and does not end inside a number: "water 0.2" picks
+    "water 0.2 m at 0.6 m/s" but not "water 0.25 m ..."; "" picks every name."""
+    start = name.find(text)
+    while start >= 0:
+        end = start + len(text)
+        if not text or end == len(name) or not (name[end].isdigit() or (name[end] == "." and text[-1:].isdigit())):
+            return True
+        start = name.find(text, start + 1)
+    return False
+
+
 def run_one(run: dict) -> dict:
     import logging
 
@@ -192,7 +204,7 @@ def main() -> int:
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--cache", default="bench/acceptance_cache")
     ap.add_argument("--set", action="append", default=[], metavar="YAML", help="overlay applied to every run (a trial; results go to --tag)")
-    ap.add_argument("--only", default="", metavar="TEXT", help="run only the runs whose name contains TEXT")
+    ap.add_argument("--only", default="", metavar="TEXT", help="run only the runs whose name contains TEXT (not ending inside a number: 'water 0.2' skips 'water 0.25')")
     ap.add_argument("--tag", default="", help="name of this trial: cache and results get the suffix _TAG")
     ap.add_argument("--seeds", type=int, nargs="+", default=list(SEEDS), help=f"seeds to run (default {' '.join(map(str, SEEDS))})")
     args = ap.parse_args()
@@ -203,7 +215,7 @@ def main() -> int:
     suffix = f"_{args.tag}" if args.tag else ""
     cache = ROOT / args.cache / f"{args.suite}{suffix}"
     cache.mkdir(parents=True, exist_ok=True)
-    runs = [r for r in suite_runs(args.suite, args.duration) if args.only in r["name"] and r["seed"] in args.seeds]
+    runs = [r for r in suite_runs(args.suite, args.duration) if name_matches(r["name"], args.only) and r["seed"] in args.seeds]
     for r in runs:
         r["set"] = [*r["set"], *args.set]
     key = lambda r: f"{r['name']}_{r['seed']}".replace(" ", "_").replace("/", "-")  # noqa: E731
