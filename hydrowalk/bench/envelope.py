@@ -15,12 +15,12 @@ import dataclasses
 import hashlib
 import json
 import os
-import re
 import time
 import traceback
 from pathlib import Path
 
 import numpy as np
+import yaml
 
 SWEEP_NAMES = ("sagittal", "coronal", "liquid", "push", "ramp")
 """The sweeps of the full envelope, in the order ``make_cells`` builds them."""
@@ -60,10 +60,13 @@ def approach_time_of(results: list[dict]) -> float | None:
     """When the speed cells of an envelope's results began their ramp [s] (read from the
     cells' own target overlays, so a report states what was run), None without speed cells."""
     for r in results:
-        if r["cell"]["sweep"] in ("sagittal", "coronal"):
-            found = re.search(r"schedule: \[\{time: ([0-9.eE+-]+)", " ".join(r["cell"]["overlays"]))
-            if found:
-                return float(found.group(1))
+        if r["cell"]["sweep"] not in ("sagittal", "coronal"):
+            continue
+        for overlay in r["cell"]["overlays"]:
+            doc = yaml.safe_load(overlay)
+            schedule = doc.get("target", {}).get("schedule") if isinstance(doc, dict) else None
+            if schedule:
+                return float(schedule[0]["time"])
     return None
 
 
