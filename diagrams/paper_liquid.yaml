@@ -15,6 +15,6 @@ blocks:
   swing_ik: !SwingIk {}
   pd: !PdTracking {}
   compensator: !ForceFieldCompensator {drag_gain: 0.75, drag_baseline: 1000.0}  # the swing leg's drag beyond water's, 3/4 fed forward: an extension (docs/PAPER.md cause 12)
-  velocity_controller: !LearnedVelocityTuner {}
+  velocity_controller: !LearnedVelocityTuner {coronal_offset_per_stride: true, coronal_lean: 0.06}  # coronal K_off per stride, its lean explicit: docs/PAPER.md cause 19
   torque_limiter: !TorqueLimiter {}
   liquid: !LiquidForces {}
