@@ -1,16 +1,10 @@
 """tools/acceptance.py: which runs ``--only`` picks."""
 
-import importlib.util
-from pathlib import Path
-
-ROOT = Path(__file__).resolve().parents[1]
+from tests.tools_loader import load_tool
 
 
 def _tool():
-    spec = importlib.util.spec_from_file_location("acceptance_tool", ROOT / "tools" / "acceptance.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_tool("acceptance")
 
 
 def test_only_matches_whole_numbers_and_every_run_when_empty():

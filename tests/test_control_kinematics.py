@@ -1,6 +1,5 @@
 """Plumbing of the walking controller: torque mapping, joint coordinates, axis conversion, start pose."""
 
-import importlib.util
 from pathlib import Path
 
 import numpy as np
@@ -10,6 +9,7 @@ from pydrake.multibody.tree import JacobianWrtVariable
 
 from hydrowalk.model.character import load_character
 from hydrowalk.model.plant import add_character
+from tests.tools_loader import load_tool
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -72,10 +72,7 @@ def test_limits_and_effort_arrays_follow_the_plant_coordinate_order(bip):
 
 
 def _converter():
-    spec = importlib.util.spec_from_file_location("convert_cartwheel_controller", ROOT / "tools" / "convert_cartwheel_controller.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return load_tool("convert_cartwheel_controller")
 
 
 def test_cartwheel_to_drake_axes_and_per_axis_vectors():

@@ -10,6 +10,7 @@ from pydrake.systems.framework import DiagramBuilder
 from hydrowalk.model.character import load_character
 from hydrowalk.model.plant import add_character, add_ground, exclude_self_collisions
 from hydrowalk.model.poses import lowest_contact_height, set_start_state
+from tests.tools_loader import load_tool
 
 
 @pytest.fixture(scope="module")
@@ -122,16 +123,13 @@ def test_standing_start_pose_rests_flat_with_toe_clearance(bip):
 
 
 def test_committed_model_matches_the_converter(tmp_path):
-    import importlib.util
     from pathlib import Path
 
     root = Path(__file__).resolve().parents[1]
     source = root.parent / "shared" / "reference" / "cartwheel-3d" / "bip_character.yaml"
     if not source.exists():
         pytest.skip("Cartwheel reference files not beside the checkout")
-    spec = importlib.util.spec_from_file_location("convert_cartwheel", root / "tools" / "convert_cartwheel.py")
-    conv = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(conv)
+    conv = load_tool("convert_cartwheel")
     out = tmp_path / "bip.yaml"
     assert conv.main(["convert", str(source), str(out)]) == 0
     assert out.read_text() == (root / "hydrowalk" / "model" / "bip.yaml").read_text()
