@@ -490,6 +490,8 @@ def test_bad_config_is_one_line(bip):
 
     with pytest.raises(ConfigError, match=r"paper.yaml: blocks.velocity_controller.key_points: 1; allowed"):
         make_learned_velocity_tuner(LearnedVelocityTuner(key_points=1), Ctx())
+    with pytest.raises(ConfigError, match=r"paper.yaml: blocks.velocity_controller.coronal_lean: nan; allowed: a finite"):
+        make_learned_velocity_tuner(LearnedVelocityTuner(coronal_lean=float("nan")), Ctx())
     from hydrowalk.control.force_field_compensator import make_force_field_compensator
 
     Ctx.slot = "compensator"

@@ -111,7 +111,8 @@ class LearnedVelocityTuner:
     to its bound in every walk (docs/PAPER.md cause 16): in water towards the swing side, which the
     shipped gaits walk with, on dry ground at 0.7 m/s towards the stance side, which narrows the steps
     until they cross (cause 19). With ``coronal_offset_per_stride`` K_off only corrects drift, and this
-    lean makes the push explicit. Default 0."""
+    lean makes the push explicit: `paper.yaml` uses 0.06 with the stride law (0.16, the bound, also held
+    a 3x more viscous liquid but lost the dry walks at 0.2-0.5 m/s). Default 0 (the paper)."""
     max_recovery_steps: int = 5
     """More recovery steps in a row than this reset the curves to the constant target [-]. Default 5 (paper)."""
     max_offset: float = 0.5
@@ -555,6 +556,8 @@ def make_learned_velocity_tuner(config: LearnedVelocityTuner, ctx: BuildContext)
         raise ConfigError(f"{where}: recovery thresholds must be > 0 m/s")
     if not config.max_coronal_curve > 0:
         raise ConfigError(f"{where}.max_coronal_curve: {config.max_coronal_curve!r}; allowed: > 0 m/s (.inf: unbounded, the paper)")
+    if not math.isfinite(config.coronal_lean):
+        raise ConfigError(f"{where}.coronal_lean: {config.coronal_lean!r}; allowed: a finite speed [m/s] (0: none, the paper)")
     return LearnedVelocityTunerSystem(ctx.plant, ctx.model, config)
 
 
