@@ -112,7 +112,7 @@ class LearnedVelocityTuner:
     shipped gaits walk with, on dry ground at 0.7 m/s towards the stance side, which narrows the steps
     until they cross (cause 19). With ``coronal_offset_per_stride`` K_off only corrects drift, and this
     lean makes the push explicit: `paper.yaml` uses 0.06 with the stride law (0.16, the bound, also held
-    a 3x more viscous liquid but lost the dry walks at 0.2-0.5 m/s). Default 0 (the paper)."""
+    a 3x more viscous liquid in one 30 s run but lost the dry walks at 0.2-0.5 m/s). Default 0 (the paper)."""
     max_recovery_steps: int = 5
     """More recovery steps in a row than this reset the curves to the constant target [-]. Default 5 (paper)."""
     max_offset: float = 0.5
