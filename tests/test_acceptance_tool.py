@@ -3,12 +3,8 @@
 from tests.tools_loader import load_tool
 
 
-def _tool():
-    return load_tool("acceptance")
-
-
 def test_only_matches_whole_numbers_and_every_run_when_empty():
-    tool = _tool()
+    tool = load_tool("acceptance")
     names = [r["name"] for r in tool.suite_runs("speeds", 60.0)]
     picked = {n for n in names if tool.name_matches(n, "water 0.25 m at 0.2")}
     assert picked == {"water 0.25 m at 0.2 m/s"}

@@ -26,6 +26,7 @@ to bench/results/acceptance_<suite>.{json,md}. A trial (``--set`` overlays with 
 
 import argparse
 import json
+import re
 import sys
 from pathlib import Path
 
@@ -110,13 +111,8 @@ def suite_runs(suite: str, duration: float) -> list[dict]:
 def name_matches(name: str, text: str) -> bool:
     """Whether ``text`` occurs in ``name`` and does not end inside a number: "water 0.2" picks
     "water 0.2 m at 0.6 m/s" but not "water 0.25 m ..."; "" picks every name."""
-    start = name.find(text)
-    while start >= 0:
-        end = start + len(text)
-        if not text or end == len(name) or not (name[end].isdigit() or (name[end] == "." and text[-1:].isdigit())):
-            return True
-        start = name.find(text, start + 1)
-    return False
+    inside_number = r"(?!\.?\d)" if text[-1:].isdigit() else r"(?!\d)"
+    return re.search(re.escape(text) + inside_number, name) is not None
 
 
 def run_one(run: dict) -> dict:
