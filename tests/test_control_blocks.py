@@ -14,8 +14,9 @@ from hydrowalk.control.reference import MIRROR, CompiledReference, load_referenc
 from hydrowalk.control.sensors import SensorLayout, sensors_from_plant
 from hydrowalk.control.skeleton import GRAVITY, heading_of, yaw_matrix
 from hydrowalk.control.swing_ik import SwingIk, SwingIkSystem, two_link_ik
-from hydrowalk.control.torque_limiter import TorqueLimiter, TorqueLimiterSystem
+from hydrowalk.control.torque_limiter import TorqueLimiter, TorqueLimiterSystem, sole_support
 from hydrowalk.control.virtual_force import VirtualForce, VirtualForceSystem
+from hydrowalk.errors import ConfigError
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -201,6 +202,70 @@ def test_torque_limits_hold():
     np.testing.assert_array_equal(latched.GetOutputPort("applied_generalized_force").Eval(lctx), limits)
 
 
+def test_keep_cop_in_sole_bounds_each_loaded_ankle_by_its_predicted_centre_of_pressure(bip):
+    plant, model, sk = bip
+    config = TorqueLimiter(keep_cop_in_sole=True, cop_margin=0.01, cop_min_load=30.0)
+    sole = sole_support(model, config)
+    # bip.yaml by hand: heel spheres at x = -0.08, the toes' at 0.05 + 0.025 + 0.03 = 0.105; sides at y = +-0.035.
+    np.testing.assert_allclose(sole.lower, [-0.07, -0.025])
+    np.testing.assert_allclose(sole.upper, [0.095, 0.025])
+    nv = plant.num_velocities()
+    system = TorqueLimiterSystem(nv, model.effort_limits(nv), config, sole)
+    ctx = system.CreateDefaultContext()
+    la, ra = model.velocity_slice("l_ankle").start, model.velocity_slice("r_ankle").start
+    previous = np.zeros(2 * nv)
+    previous[la], previous[ra + 1] = 5.0, -2.0
+    ctx.SetDiscreteState(0, previous)
+    layout = SensorLayout(sk.n_bodies)
+    sensors = np.zeros(layout.size)
+    sensors[layout.foot_force] = [300.0, 300.0]
+    sensors[layout.foot_cop] = [0.0, 0.01, 0.02, -0.03]  # left (x, y), right (x, y); the right CoP is off the sole's inner band
+    system.GetInputPort("sensors").FixValue(ctx, sensors)
+    command = np.zeros(nv)
+    command[6:] = 1.0
+    command[la], command[la + 1], command[ra], command[ra + 1] = 100.0, -50.0, 10.0, -20.0
+    system.GetInputPort("pd_torque").FixValue(ctx, command)
+
+    def latched():
+        return system.EvalUniquePeriodicDiscreteUpdate(ctx).get_vector(0).CopyToVector()[:nv]
+
+    out = latched()
+    # Left pitch: CoP 0 + (tau - 5) / 300 <= 0.095 -> tau <= 33.5 (toes-down torque moves it forward).
+    assert out[la] == pytest.approx(33.5)
+    # Left roll (axis +x): the CoP moves from 0.01 by -(tau - 0) / 300; kept in [-0.025, 0.025] -> tau in [-4.5, 10.5].
+    assert out[la + 1] == pytest.approx(-4.5)
+    # Right pitch: within [300 (-0.07 - 0.02), 300 (0.095 - 0.02)] = [-27, 22.5]: left as commanded.
+    assert out[ra] == pytest.approx(10.0)
+    # Right roll (axis -x): CoP -0.03 + (tau + 2) / 300 in [-0.025, 0.025] -> tau in [-0.5, 14.5]: the torque is
+    # moved back past the last one, which puts the CoP back inside.
+    assert out[ra + 1] == pytest.approx(-0.5)
+    others = np.ones(nv, bool)
+    others[[la, la + 1, ra, ra + 1]] = False
+    others[:6] = False
+    np.testing.assert_array_equal(out[others], command[others])
+    # An unloaded foot (the swing foot) keeps its torque, up to the effort limit.
+    sensors[layout.foot_force] = [10.0, 300.0]
+    system.GetInputPort("sensors").FixValue(ctx, sensors)
+    out = latched()
+    assert out[la] == pytest.approx(100.0) and out[la + 1] == pytest.approx(-50.0)
+    assert out[ra + 1] == pytest.approx(-0.5)
+
+
+@pytest.mark.parametrize(
+    "config, key",
+    [
+        (TorqueLimiter(keep_cop_in_sole=True, period=0.0), "period"),
+        (TorqueLimiter(keep_cop_in_sole=True, cop_margin=float("nan")), "cop_margin"),
+        (TorqueLimiter(keep_cop_in_sole=True, cop_margin=0.04), "cop_margin"),
+        (TorqueLimiter(keep_cop_in_sole=True, cop_min_load=-1.0), "cop_min_load"),
+    ],
+)
+def test_keep_cop_in_sole_rejects_settings_it_cannot_use(bip, config, key):
+    model = bip[1]
+    with pytest.raises(ConfigError, match=f"diagram.yaml: blocks.torque_limiter.{key}"):
+        sole_support(model, config, "diagram.yaml: blocks.torque_limiter")
+
+
 def test_pd_holds_no_torque_at_its_target_and_makes_up_the_root_torque_at_the_hips(bip, reference):
     plant, model, sk = bip
     pd = PdTrackingSystem(plant, model, PdTracking(), reference.ref.gains)
@@ -296,12 +361,18 @@ def test_pd_scales_only_the_stance_knee_by_the_weight_share_buoyancy_leaves(bip,
     floating[sk.b("torso"), 2] = 1.5 * weight
     assert pd.stance_knee_gain(floating.ravel()) == 0.0  # more lift than weight: the share is clamped at 0
     # With a full-weight share of 0.8 the knee keeps its gain while w >= 0.8, and (w / 0.8)^p below.
-    shallow = PdTrackingSystem(plant, model, PdTracking(stance_knee_weight_exponent=2.0, stance_knee_full_weight_share=0.8), reference.ref.gains)
+    shallow = PdTrackingSystem(
+        plant, model, PdTracking(stance_knee_weight_exponent=2.0, stance_knee_full_weight_share=0.8), reference.ref.gains
+    )
     assert shallow.stance_knee_gain(buoyancy.ravel()) == pytest.approx((0.75 / 0.8) ** 2, rel=1e-12)
     assert shallow.stance_knee_gain((0.4 * buoyancy).ravel()) == 1.0  # w = 0.9
     assert shallow.stance_knee_gain((0.8 * buoyancy).ravel()) == pytest.approx(1.0, rel=1e-12)  # w = 0.8 exactly
     context = pd.CreateDefaultContext()
-    for name, value in (("sensors", sensors), ("gait_phase", np.array([0.0, 0.3, 0, 0])), ("joint_targets", targets_sys.evaluate(sensors, np.array([0.0, 0.3, 0, 0])))):
+    for name, value in (
+        ("sensors", sensors),
+        ("gait_phase", np.array([0.0, 0.3, 0, 0])),
+        ("joint_targets", targets_sys.evaluate(sensors, np.array([0.0, 0.3, 0, 0]))),
+    ):
         pd.GetInputPort(name).FixValue(context, value)
     dry_port = pd.GetOutputPort("pd_torque").Eval(context).copy()
     pd.GetInputPort("buoyancy_force").FixValue(context, buoyancy.ravel())
@@ -392,7 +463,11 @@ def test_port_names_are_spelled_as_documented(bip, reference):
     cases = [
         (GaitPhaseSystem(15, GaitPhase(), 0.7), ["sensors", "start_weight"], ["gait_phase"]),
         (PoseTargetsSystem(plant, model, PoseTargets(), reference), ["sensors", "gait_phase", "reference_angles"], ["joint_targets"]),
-        (PdTrackingSystem(plant, model, PdTracking(), reference.ref.gains), ["sensors", "gait_phase", "joint_targets", "swing_leg_targets", "buoyancy_force"], ["pd_torque"]),
+        (
+            PdTrackingSystem(plant, model, PdTracking(), reference.ref.gains),
+            ["sensors", "gait_phase", "joint_targets", "swing_leg_targets", "buoyancy_force"],
+            ["pd_torque"],
+        ),
         (
             LinearIpmSystem(plant, model, LinearIpm(), reference),
             ["sensors", "gait_phase", "target", "swing_foot_reference"],
@@ -400,7 +475,11 @@ def test_port_names_are_spelled_as_documented(bip, reference):
         ),
         (SwingIkSystem(plant, model, SwingIk()), ["sensors", "gait_phase", "swing_foot_target"], ["swing_leg_targets"]),
         (GravityCompensatorSystem(plant, model, GravityCompensator()), ["sensors", "gait_phase"], ["compensation_torque"]),
-        (VirtualForceSystem(plant, model, VirtualForce()), ["sensors", "gait_phase", "target", "start_weight"], ["velocity_torque", "virtual_force", "speed_offset"]),
+        (
+            VirtualForceSystem(plant, model, VirtualForce()),
+            ["sensors", "gait_phase", "target", "start_weight"],
+            ["velocity_torque", "virtual_force", "speed_offset"],
+        ),
         (
             TorqueLimiterSystem(34, np.zeros(34), TorqueLimiter()),
             ["pd_torque", "compensation_torque", "velocity_torque", "start_torque", "start_weight"],

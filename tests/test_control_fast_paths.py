@@ -130,10 +130,10 @@ def test_pack_sensors_matches_the_layout(bip):
     n = sk.n_bodies
     R, p, C = random_rotations(rng, n), rng.normal(size=(n, 3)), rng.normal(size=(n, 6))
     masses = sk.masses / sk.total_mass
-    forces = rng.uniform(0, 500, 6)
+    forces = np.r_[rng.uniform(0, 500, 6), rng.uniform(-0.05, 0.05, 4)]
     out = np.empty(SensorLayout(n).size)
     pack_sensors(np.concatenate([R, p[:, :, None]], axis=2), C, masses, forces, out)
-    view = SensorView(R, p, C[:, :3], C[:, 3:], masses @ p, masses @ C[:, 3:], forces[:2], forces[2:])
+    view = SensorView(R, p, C[:, :3], C[:, 3:], masses @ p, masses @ C[:, 3:], forces[:2], forces[2:6], forces[6:])
     np.testing.assert_allclose(out, SensorLayout(n).pack(view), atol=TOL)
 
 
@@ -350,7 +350,9 @@ def velocity_numpy(system: LearnedVelocityTunerSystem, sv, gait_phase, target, x
     vt = catmull_rom_uniform(x[S.curves].reshape(2, system._k), gait_phase[1]) + x[S.offset] + [target[0], sign * target[1]]
     d_des = -0.5 * target[2] * cfg.coronal_com_offset
     f0 = np.clip(cfg.kv_sagittal * (vt[0] - v[0]) * sk.total_mass, -cfg.max_sagittal, cfg.max_sagittal)
-    f1 = sign * np.clip((cfg.kd_coronal * (d_des - d[1]) + cfg.kv_coronal * (vt[1] - v[1])) * sk.total_mass, -cfg.max_coronal, cfg.max_coronal)
+    f1 = sign * np.clip(
+        (cfg.kd_coronal * (d_des - d[1]) + cfg.kv_coronal * (vt[1] - v[1])) * sk.total_mass, -cfg.max_coronal, cfg.max_coronal
+    )
     F = Rh @ np.array([f0, f1, 0.0])
     ankle, knee, hip, _, _, foot = system._legs[stance]
     r1, r2 = system.levers(sv, stance)

@@ -67,3 +67,38 @@ def test_sensors_block_matches_the_plant():
     # The stance (left) foot rests on the floor: it carries load, the swing foot none.
     force = out[layout.foot_force]
     assert force[1] == 0.0
+
+
+def test_the_sensors_centre_of_pressure_is_under_the_com_when_standing_still():
+    """Statics: a body at rest on flat ground has its centre of pressure (both feet, weighted by
+    their loads) under its centre of mass, and its feet carry its weight."""
+    import numpy as np
+    from pydrake.systems.analysis import Simulator
+
+    from hydrowalk.builder import build_diagram
+    from hydrowalk.environment import Environment
+    from hydrowalk.model.poses import set_start_state
+
+    scenario = load_scenario("standing", ["blocks: {sensors: !CharacterSensors {}}"])
+    built = build_diagram(scenario, Environment(name="dry"))
+    simulator = Simulator(built.diagram)
+    start = scenario.start
+    plant_context = built.plant.GetMyMutableContextFromRoot(simulator.get_mutable_context())
+    set_start_state(built.plant, plant_context, built.model, start.pose, start.x, 0.0, 0.0, 0)
+    simulator.AdvanceTo(10.0)  # the standing PD's sway has died out by then
+    sensors = built.blocks["sensors"]
+    sensor_context = sensors.GetMyContextFromRoot(simulator.get_context())
+    sv = sensors.layout.unpack(sensors.GetOutputPort("sensors").Eval(sensor_context))
+    sk = sensors.skeleton
+    assert sv.foot_force.sum() == pytest.approx(sk.total_mass * 9.81, rel=0.02)
+    assert np.abs(sv.com_velocity).max() < 0.01
+    points = []
+    for side, name in enumerate(("l_foot", "r_foot")):
+        b = sk.b(name)
+        assert sv.foot_force[side] > 100.0
+        # Each foot's CoP lies on its sole: x between the heel spheres and the toes' spheres, |y| <= 0.035 (bip.yaml).
+        cop = sv.foot_cop[2 * side : 2 * side + 2]
+        assert -0.08 - 1e-9 <= cop[0] <= 0.105 + 1e-9 and abs(cop[1]) <= 0.035 + 1e-9
+        points.append(sv.p[b] + sv.R[b] @ np.array([cop[0], cop[1], -0.033]))
+    combined = (sv.foot_force[0] * points[0] + sv.foot_force[1] * points[1]) / sv.foot_force.sum()
+    np.testing.assert_allclose(combined[:2], sv.com[:2], atol=0.001)

@@ -15,6 +15,8 @@ com_velocity          3       whole-body COM velocity, world [m/s]
 foot_force            2       vertical ground force on foot + toes, left, right [N]
 heel_toe_force        4       vertical force on the rear / front half of each sole
                               (left rear, left front, right rear, right front) [N]
+foot_cop              4       centre of pressure of foot + toes in the foot frame, x and y,
+                              left then right (0 where the foot carries no load) [m]
 ====================  ======  ==================================================
 """
 
@@ -56,6 +58,8 @@ class SensorLayout:
         o += 2
         self.heel_toe_force = slice(o, o + 4)
         o += 4
+        self.foot_cop = slice(o, o + 4)
+        o += 4
         self.size = o
 
     def unpack(self, x: np.ndarray) -> "SensorView":
@@ -69,6 +73,7 @@ class SensorLayout:
             x[self.com_velocity],
             x[self.foot_force],
             x[self.heel_toe_force],
+            x[self.foot_cop],
         )
 
     def pack(self, view: "SensorView") -> np.ndarray:
@@ -81,6 +86,7 @@ class SensorLayout:
         x[self.com_velocity] = view.com_velocity
         x[self.foot_force] = view.foot_force
         x[self.heel_toe_force] = view.heel_toe_force
+        x[self.foot_cop] = view.foot_cop
         return x
 
 
@@ -94,6 +100,7 @@ class SensorView:
     com_velocity: np.ndarray
     foot_force: np.ndarray
     heel_toe_force: np.ndarray
+    foot_cop: np.ndarray
 
 
 @dataclasses.dataclass
@@ -150,7 +157,8 @@ class CharacterSensorsSystem(LeafSystem):
         # One pybind call per body and port (the ports hold lists of Drake objects).
         M = np.array([poses[i].GetAsMatrix34() for i in self._idx])
         C = np.array([vels[i].get_coeffs() for i in self._idx])
-        forces = [0.0] * 6  # foot_force (left, right), then heel_toe_force
+        # foot_force (left, right), heel_toe_force (4), then sum of fz x and fz y in the foot frame per side.
+        forces = [0.0] * 10
         foot_poses: dict[int, list] = {}  # side -> [R | p] of its foot, as nested lists (read lazily)
         contacts: ContactResults = self._contacts.Eval(context)
         for c in range(contacts.num_point_pair_contacts()):
@@ -163,23 +171,30 @@ class CharacterSensorsSystem(LeafSystem):
             side = self._side[body]
             fz = sign * float(info.contact_force()[2])
             forces[side] += fz
+            if side not in foot_poses:
+                foot_poses[side] = M[self._foot_index[side]].tolist()
+            F = foot_poses[side]
+            pt = info.contact_point().tolist()
+            d = (pt[0] - F[0][3], pt[1] - F[1][3], pt[2] - F[2][3])
+            local_x = F[0][0] * d[0] + F[1][0] * d[1] + F[2][0] * d[2]
+            local_y = F[0][1] * d[0] + F[1][1] * d[1] + F[2][1] * d[2]
             if self._is_toe[body]:
                 forces[2 + 2 * side + 1] += fz
             else:
-                # x of the contact point in the foot frame: R[:, 0] . (point - origin).
-                if side not in foot_poses:
-                    foot_poses[side] = M[self._foot_index[side]].tolist()
-                F = foot_poses[side]
-                pt = info.contact_point().tolist()
-                local_x = F[0][0] * (pt[0] - F[0][3]) + F[1][0] * (pt[1] - F[1][3]) + F[2][0] * (pt[2] - F[2][3])
                 forces[2 + 2 * side + (0 if local_x < self._split else 1)] += fz
+            forces[6 + 2 * side] += fz * local_x
+            forces[7 + 2 * side] += fz * local_y
+        for side in (0, 1):
+            load = forces[side]
+            for a in (0, 1):
+                forces[6 + 2 * side + a] = forces[6 + 2 * side + a] / load if load > 1e-9 else 0.0
         pack_sensors(M, C, self._masses, np.array(forces), output.get_mutable_value())
 
 
 @njit
 def pack_sensors(M: np.ndarray, C: np.ndarray, masses: np.ndarray, forces: np.ndarray, out: np.ndarray) -> None:
     """``out`` = the sensors vector (``SensorLayout``) from body poses M (n, 3, 4) = [R | p], spatial
-    velocities C (n, 6) = [w | v], mass fractions and the 6 foot forces."""
+    velocities C (n, 6) = [w | v], mass fractions and the 10 foot values (forces, centres of pressure)."""
     n = M.shape[0]
     o_p, o_w, o_v = 9 * n, 12 * n, 15 * n
     o_com = 18 * n
@@ -198,7 +213,7 @@ def pack_sensors(M: np.ndarray, C: np.ndarray, masses: np.ndarray, forces: np.nd
             com_v += masses[i] * C[i, 3 + a]
         out[o_com + a] = com
         out[o_com + 3 + a] = com_v
-    for k in range(6):
+    for k in range(forces.shape[0]):
         out[o_com + 6 + k] = forces[k]
 
 
@@ -209,8 +224,10 @@ def make_character_sensors(config: CharacterSensors, ctx: BuildContext) -> Chara
 REGISTRY.add(CharacterSensors, make_character_sensors)
 
 
-def sensors_from_plant(plant, plant_context, skeleton: Skeleton, foot_force=(0.0, 0.0), heel_toe_force=(0.0, 0.0, 0.0, 0.0)) -> np.ndarray:
-    """A ``sensors`` vector computed from a plant context (for tests and tools), with given foot forces."""
+def sensors_from_plant(
+    plant, plant_context, skeleton: Skeleton, foot_force=(0.0, 0.0), heel_toe_force=(0.0, 0.0, 0.0, 0.0), foot_cop=(0.0, 0.0, 0.0, 0.0)
+) -> np.ndarray:
+    """A ``sensors`` vector computed from a plant context (for tests and tools), with given foot forces and centres of pressure."""
     layout = SensorLayout(skeleton.n_bodies)
     bodies = [plant.get_body(BodyIndex(int(i))) for i in skeleton.plant_body_index]
     poses = [plant.EvalBodyPoseInWorld(plant_context, b) for b in bodies]
@@ -227,5 +244,6 @@ def sensors_from_plant(plant, plant_context, skeleton: Skeleton, foot_force=(0.0
         com_velocity=m @ v,
         foot_force=np.asarray(foot_force, float),
         heel_toe_force=np.asarray(heel_toe_force, float),
+        foot_cop=np.asarray(foot_cop, float),
     )
     return layout.pack(view)

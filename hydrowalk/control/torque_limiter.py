@@ -10,15 +10,30 @@ the controller blocks upstream are evaluated once per period, not once per plant
 step. The floating base always gets zero.
 
 Also outputs ``saturation``: per joint DOF, 1 where the last latched sum hit its limit.
+
+With ``keep_cop_in_sole`` (the paper's section 8.3: "a local feedback control on the
+stance ankle to ensure a full contact"), each loaded foot's ankle pitch and roll torques are
+then bounded so that its centre of pressure stays ``cop_margin`` inside the sole. The sole is
+the rectangle spanned by the foot's and toes' contact spheres (foot frame, zero pose). The
+CoP a torque would give is predicted from the measured one (``sensors``' ``foot_cop``, the
+result of the torque applied last tick) and the foot's statics: with load F, a change dτ of
+the ankle pitch torque moves the CoP forward by dτ / F, one of the roll torque sideways by
+dτ / F. A foot already on an edge gets its torque moved back until the CoP is inside again,
+which is what keeps the sole flat and its yaw friction whole. Only with ``period`` > 0 (the
+latched torque is the last applied one).
 """
 
 import dataclasses
+import math
 
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
 
 from hydrowalk._jit import njit
 from hydrowalk.build_context import BuildContext
+from hydrowalk.control.sensors import SensorLayout
+from hydrowalk.errors import ConfigError
+from hydrowalk.model.plant import CharacterModel
 from hydrowalk.registry import REGISTRY
 
 
@@ -30,6 +45,13 @@ class TorqueLimiter:
     """Controller period: the torque is held between updates [s] (0 = no latch, every plant step)."""
     limit_scale: float = 1.0
     """Multiplies the character's effort limits [-]."""
+    keep_cop_in_sole: bool = False
+    """Bound each loaded foot's ankle pitch and roll torques so that its centre of pressure stays
+    inside the sole (module docstring). Default off: the paper's controller has no such bound."""
+    cop_margin: float = 0.01
+    """How far inside the sole's edges the centre of pressure is kept [m]."""
+    cop_min_load: float = 30.0
+    """Feet carrying less vertical force than this are left alone [N]."""
 
 
 class TorqueLimiterSystem(LeafSystem):
@@ -44,22 +66,26 @@ class TorqueLimiterSystem(LeafSystem):
         - velocity_torque (optional)
         - start_torque (optional)
         - start_weight (optional)
+        - sensors (optional)
         output_ports:
         - applied_generalized_force
         - saturation
     """
 
-    optional_inputs = frozenset({"compensation_torque", "velocity_torque", "start_torque", "start_weight"})
+    optional_inputs = frozenset({"compensation_torque", "velocity_torque", "start_torque", "start_weight", "sensors"})
 
-    def __init__(self, nv: int, limits: np.ndarray, config: TorqueLimiter) -> None:
+    def __init__(self, nv: int, limits: np.ndarray, config: TorqueLimiter, sole: "SoleSupport | None" = None) -> None:
         super().__init__()
         self._nv = nv
+        self._sole = sole
         self._limits = np.asarray(limits, float) * config.limit_scale
         self._inputs = [self.DeclareVectorInputPort(n, nv) for n in ("pd_torque", "compensation_torque", "velocity_torque")]
         # From a gait-initiation block: total = (1 - w) (walking torques) + w start_torque.
         self._start_torque = self.DeclareVectorInputPort("start_torque", nv)
         self._start_weight = self.DeclareVectorInputPort("start_weight", 1)
         tickets = {p.ticket() for p in (*self._inputs, self._start_torque, self._start_weight)}
+        if sole is not None:
+            self._sensors = self.DeclareVectorInputPort("sensors", sole.sensors_size)
         self._period = config.period
         if config.period > 0:
             self._xd = self.DeclareDiscreteState(2 * nv)
@@ -76,6 +102,11 @@ class TorqueLimiterSystem(LeafSystem):
         return both[: self._nv], both[self._nv :]
 
     def _limited_both(self, context: Context) -> np.ndarray:
+        out = np.empty(2 * self._nv)
+        limit_torques(self._total(context), self._limits, out)
+        return out
+
+    def _total(self, context: Context) -> np.ndarray:
         total = np.zeros(self._nv)
         for port in self._inputs:
             if port.HasValue(context):
@@ -85,12 +116,21 @@ class TorqueLimiterSystem(LeafSystem):
             if w > 0.0:
                 total *= 1.0 - w
                 total += w * self._start_torque.Eval(context)
-        out = np.empty(2 * self._nv)
-        limit_torques(total, self._limits, out)
-        return out
+        return total
 
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
-        discrete_state.set_value(0, self._limited_both(context))
+        if self._sole is None:
+            discrete_state.set_value(0, self._limited_both(context))
+            return
+        total = self._total(context)
+        sole, sensors = self._sole, self._sensors.Eval(context)
+        previous = context.get_discrete_state(0).get_value()[: self._nv]
+        keep_cop_in_sole(
+            total, previous, sensors[sole.load], sensors[sole.cop], sole.dofs, sole.signs, sole.lower, sole.upper, sole.min_load
+        )
+        out = np.empty(2 * self._nv)
+        limit_torques(total, self._limits, out)
+        discrete_state.set_value(0, out)
 
     def _out_latched(self, context: Context, output: BasicVector) -> None:
         output.SetFromVector(context.get_discrete_state(0).get_value()[: self._nv])
@@ -114,9 +154,89 @@ def limit_torques(total: np.ndarray, limits: np.ndarray, out: np.ndarray) -> Non
         out[nv + k] = 1.0 if abs(total[k]) >= limits[k] and limits[k] > 0 else 0.0
 
 
+@njit
+def keep_cop_in_sole(
+    total: np.ndarray,
+    previous: np.ndarray,
+    load: np.ndarray,
+    cop: np.ndarray,
+    dofs: np.ndarray,
+    signs: np.ndarray,
+    lower: np.ndarray,
+    upper: np.ndarray,
+    min_load: float,
+) -> None:
+    """Clamp, in place, ``total``'s ankle torques of each foot k with load[k] >= min_load so that the
+    predicted CoP, cop[2k + a] + signs[k, a] (tau - previous) / load[k], lies in [lower[a], upper[a]]
+    (a = 0: forward x by the pitch DOF dofs[k, 0]; a = 1: sideways y by the roll DOF dofs[k, 1])."""
+    for k in range(dofs.shape[0]):
+        F = load[k]
+        if F < min_load:
+            continue
+        for a in range(2):
+            d, s = dofs[k, a], signs[k, a]
+            # tau = previous + F (c_new - cop) / s; s = +-1, so the interval's ends swap with it.
+            t_lo = previous[d] + F * (lower[a] - cop[2 * k + a]) * s
+            t_hi = previous[d] + F * (upper[a] - cop[2 * k + a]) * s
+            if t_lo > t_hi:
+                t_lo, t_hi = t_hi, t_lo
+            total[d] = min(max(total[d], t_lo), t_hi)
+
+
+@dataclasses.dataclass
+class SoleSupport:
+    """What ``keep_cop_in_sole`` needs of the character: ankle DOFs, the sign by which each moves
+    the CoP, and the sole's rectangle shrunk by the margin."""
+
+    sensors_size: int
+    load: slice
+    cop: slice
+    dofs: np.ndarray
+    signs: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
+    min_load: float
+
+
+def sole_support(model: CharacterModel, config: TorqueLimiter, where: str = "TorqueLimiter") -> SoleSupport:
+    """The feet's soles from the character file (``ConfigError`` naming ``where`` and the key if unusable)."""
+    if config.period <= 0:
+        raise ConfigError(f"{where}.period: {config.period}; allowed: > 0 with keep_cop_in_sole (it needs the last applied torque)")
+    if not (math.isfinite(config.cop_margin) and config.cop_margin >= 0):
+        raise ConfigError(f"{where}.cop_margin: {config.cop_margin!r}; allowed: a finite distance >= 0 [m]")
+    if not (math.isfinite(config.cop_min_load) and config.cop_min_load > 0):
+        raise ConfigError(f"{where}.cop_min_load: {config.cop_min_load!r}; allowed: a finite force > 0 [N]")
+    spec = model.spec
+    points: list[np.ndarray] = []
+    dofs, signs = [], []
+    for side in ("l", "r"):
+        ankle = spec.joint(f"{side}_ankle")
+        if ankle.type != "universal" or abs(abs(ankle.axes[0][1]) - 1) > 1e-9 or abs(abs(ankle.axes[1][0]) - 1) > 1e-9:
+            raise ConfigError(f"{where}.keep_cop_in_sole: {side}_ankle must be a universal joint about y (pitch) then x (roll)")
+        sl = model.velocity_slice(ankle.name)
+        dofs.append([sl.start, sl.start + 1])
+        # Statics of a light foot: the CoP moves forward by (pitch moment about y) / F, sideways by -(roll moment about x) / F.
+        signs.append([np.sign(ankle.axes[0][1]), -np.sign(ankle.axes[1][0])])
+        if side == "l":
+            toe = spec.joint("l_toe")
+            toes_in_foot = np.asarray(toe.position_in_parent) - np.asarray(toe.position_in_child)
+            points += [np.asarray(c.center) for c in spec.body("l_foot").contact]
+            points += [toes_in_foot + np.asarray(c.center) for c in spec.body("l_toes").contact]
+    xy = np.array(points)[:, :2]
+    margin = config.cop_margin
+    lower, upper = xy.min(0) + margin, xy.max(0) - margin
+    if np.any(lower >= upper):
+        raise ConfigError(f"{where}.cop_margin: {margin}; allowed: less than half the sole ({np.ptp(xy, 0).min():.3f} m across)")
+    layout = SensorLayout(len(spec.bodies))
+    return SoleSupport(
+        layout.size, layout.foot_force, layout.foot_cop, np.array(dofs, dtype=np.int64), np.array(signs), lower, upper, config.cop_min_load
+    )
+
+
 def make_torque_limiter(config: TorqueLimiter, ctx: BuildContext) -> TorqueLimiterSystem:
     nv = ctx.plant.num_velocities()
-    return TorqueLimiterSystem(nv, ctx.model.effort_limits(nv), config)
+    sole = sole_support(ctx.model, config, f"{ctx.source}: blocks.{ctx.slot}") if config.keep_cop_in_sole else None
+    return TorqueLimiterSystem(nv, ctx.model.effort_limits(nv), config, sole)
 
 
 REGISTRY.add(TorqueLimiter, make_torque_limiter)

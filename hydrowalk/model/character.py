@@ -19,7 +19,6 @@ Joint coordinates
               axis that moves least in walking (see docs/MODEL.md).
 """
 
-
 import dataclasses
 from pathlib import Path
 
