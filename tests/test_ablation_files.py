@@ -1,4 +1,4 @@
-"""paper.yaml and coros2010.yaml differ in block tags and one start key: every ablation is a one-line change."""
+"""paper.yaml and coros2010.yaml differ in block tags, the stance knee in deep water and one start key: every ablation is a one-line change."""
 
 import dataclasses
 
@@ -10,6 +10,13 @@ def test_paper_and_coros2010_have_the_same_slots_in_the_same_order():
     assert list(paper.blocks) == list(coros.blocks)
     for slot in paper.blocks:
         a, b = paper.blocks[slot], coros.blocks[slot]
+        if slot == "pd":
+            # paper.yaml weakens the stance knee where buoyancy carries over 15 % of the weight
+            # (docs/PAPER.md causes 15 and 20); coros2010.yaml, measured on dry ground, keeps the paper's PD.
+            assert (a.stance_knee_weight_exponent, a.stance_knee_full_weight_share) == (2.0, 0.85)
+            a = dataclasses.replace(
+                a, stance_knee_weight_exponent=b.stance_knee_weight_exponent, stance_knee_full_weight_share=b.stance_knee_full_weight_share
+            )
         if type(a) is type(b):
             assert a == b, f"slot {slot}: same tag !{type(a).__name__} but different settings"
     swapped = {slot for slot in paper.blocks if type(paper.blocks[slot]) is not type(coros.blocks[slot])}
