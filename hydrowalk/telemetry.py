@@ -92,6 +92,12 @@ class Telemetry(LeafSystem):
         self._pelvis = model.root
         self._feet = [model.bodies[n] for n in ("l_foot", "r_foot")]
         foot_names = set(model.spec.feet)
+        self._foot_side = {
+            model.bodies[n].index(): side
+            for side, pair in enumerate((("l_foot", "l_toes"), ("r_foot", "r_toes")))
+            for n in pair
+            if n in model.bodies
+        }
         self._banned_bodies = {b.index() for n, b in model.bodies.items() if n not in foot_names}
         self._world = plant.world_body().index()
         balls = [j for j in model.spec.joints if j.type == "ball"]
@@ -146,12 +152,29 @@ class Telemetry(LeafSystem):
         if X_pelvis.translation()[2] < self._fall_height:
             return self._end(t, "fell", f"pelvis at {X_pelvis.translation()[2]:.2f} m, below {self._fall_height} m")
         contacts: ContactResults = self._contacts.Eval(context)
+        # Per foot (foot + toes, left then right): vertical load, its centre of pressure (world x, y)
+        # and the horizontal friction force, so that a run's logs show a sole on its edge.
+        load, moment, friction = np.zeros(2), np.zeros((2, 2)), np.zeros((2, 2))
+        banned = ""
         for i in range(contacts.num_point_pair_contacts()):
             info = contacts.point_pair_contact_info(i)
             a, b = info.bodyA_index(), info.bodyB_index()
             if (a == self._world and b in self._banned_bodies) or (b == self._world and a in self._banned_bodies):
-                body = plant.get_body(b if a == self._world else a).name()
-                return self._end(t, "fell", f"{body} touched the ground")
+                banned = banned or plant.get_body(b if a == self._world else a).name()
+            side, sign = self._foot_side.get(b, -1), 1.0  # the force is on body B
+            if side < 0:
+                side, sign = self._foot_side.get(a, -1), -1.0
+            if side >= 0:
+                f, p = sign * info.contact_force(), info.contact_point()
+                load[side] += f[2]
+                moment[side] += f[2] * p[:2]
+                friction[side] += f[:2]
+        cop = np.where(load[:, None] > 1e-9, moment / np.maximum(load, 1e-9)[:, None], np.nan)
+        self._log("foot_load", load)
+        self._log("foot_cop", cop)
+        self._log("foot_friction", friction)
+        if banned:
+            return self._end(t, "fell", f"{banned} touched the ground")
         return EventStatus.Succeeded()
 
     def _end(self, t: float, status: str, reason: str) -> EventStatus:

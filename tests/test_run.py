@@ -47,6 +47,12 @@ def test_standing_holds_for_20_seconds_on_dry_ground():
     # Standing still: the pelvis never drops more than 3 cm from its start height.
     pelvis_z = result.logs["pelvis"][:, 2]
     assert pelvis_z.min() > pelvis_z[0] - 0.03
+    # Statics at the end (the sway has died out): the feet carry the weight, their friction forces
+    # cancel (the legs may squeeze the floor between them), and their load-weighted centre of
+    # pressure lies under the COM.
+    load, cop, friction = result.logs["foot_load"][-1], result.logs["foot_cop"][-1], result.logs["foot_friction"][-1]
+    assert load.sum() == pytest.approx(70.4 * 9.81, rel=0.01) and np.abs(friction.sum(axis=0)).max() < 1.0
+    np.testing.assert_allclose(load @ cop / load.sum(), result.logs["com"][-1][:2], atol=0.001)
 
 
 def test_same_seed_same_metrics_different_seed_different_start():

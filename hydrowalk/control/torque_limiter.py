@@ -217,7 +217,7 @@ def sole_support(model: CharacterModel, config: TorqueLimiter, where: str = "Tor
         dofs.append([sl.start, sl.start + 1])
         # Statics of a light foot: the CoP moves forward by (pitch moment about y) / F, sideways by -(roll moment about x) / F.
         signs.append([np.sign(ankle.axes[0][1]), -np.sign(ankle.axes[1][0])])
-        if side == "l":
+        if side == "l":  # the sole's rectangle from the left foot; the right one is its mirror image (bip.yaml)
             toe = spec.joint("l_toe")
             toes_in_foot = np.asarray(toe.position_in_parent) - np.asarray(toe.position_in_child)
             points += [np.asarray(c.center) for c in spec.body("l_foot").contact]
