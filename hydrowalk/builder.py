@@ -65,11 +65,7 @@ def add_scene(plant: MultibodyPlant, environment: Environment) -> None:
     add_ground(plant, ground.friction)
     (x0, x1), (y0, y1) = floor_extent(ground)
     plant.RegisterVisualGeometry(
-        plant.world_body(),
-        RigidTransform([(x0 + x1) / 2, (y0 + y1) / 2, -0.025]),
-        DrakeBox(x1 - x0, y1 - y0, 0.05),
-        "floor",
-        np.asarray(ground.color, float),
+        plant.world_body(), RigidTransform([(x0 + x1) / 2, (y0 + y1) / 2, -0.025]), DrakeBox(x1 - x0, y1 - y0, 0.05), "floor", np.asarray(ground.color, float)
     )
     pool = environment.pool
     if not pool.enabled:
@@ -112,9 +108,7 @@ def build_diagram(
     bodies = model.body_names()
     for i, push in enumerate(environment.pushes):
         if push.target not in bodies:
-            raise ConfigError(
-                f"{environment.name or 'environment'}: pushes[{i}].target: {push.target!r} is not a body; bodies: {', '.join(bodies)}"
-            )
+            raise ConfigError(f"{environment.name or 'environment'}: pushes[{i}].target: {push.target!r} is not a body; bodies: {', '.join(bodies)}")
     balls = add_balls(plant, environment.pushes, environment.ground.friction)
     plant.Finalize()
     exclude_self_collisions(scene_graph, model)
@@ -159,11 +153,7 @@ def build_diagram(
                 )
     for name in PLANT_INPUTS:
         if name in providers:
-            port = (
-                plant.get_applied_generalized_force_input_port()
-                if name == "applied_generalized_force"
-                else plant.get_applied_spatial_force_input_port()
-            )
+            port = plant.get_applied_generalized_force_input_port() if name == "applied_generalized_force" else plant.get_applied_spatial_force_input_port()
             builder.Connect(providers[name][1], port)
 
     if meshcat is not None:

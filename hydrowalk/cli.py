@@ -103,7 +103,9 @@ def build_parser() -> argparse.ArgumentParser:
     env.add_argument("--quick", action="store_true", help="a small subset (sagittal 0.3/0.6/0.9 m/s in 0 and 0.5 m)")
     env.add_argument("--workers", type=_count(1, 1024), help="parallel workers (default: all cores)")
     env.add_argument("--max-cells", type=_count(1, 10**6), help="only the first N cells (smoke runs)")
-    env.add_argument("--sweeps", nargs="+", choices=SWEEP_NAMES, help=f"only these sweeps ({', '.join(SWEEP_NAMES)}; default: all)")
+    env.add_argument(
+        "--sweeps", nargs="+", choices=SWEEP_NAMES, help=f"only these sweeps ({', '.join(SWEEP_NAMES)}; default: all)"
+    )
     env.add_argument("--cache", default="bench/envelope_cache", help="folder of finished cells (delete to recompute)")
     env.add_argument(
         "--out",
@@ -183,17 +185,7 @@ def cmd_optimize(args: argparse.Namespace) -> int:
         from hydrowalk.optimize.problems import evaluate
 
         fitness, details = evaluate(spec, x0)
-        print(
-            json.dumps(
-                {
-                    "reference": str(start_path),
-                    "speed": args.speed,
-                    "water_height": args.water_height,
-                    "fitness": fitness,
-                    "details": details,
-                }
-            )
-        )
+        print(json.dumps({"reference": str(start_path), "speed": args.speed, "water_height": args.water_height, "fitness": fitness, "details": details}))
         return EXIT_OK
     out = Path(args.out)
     work = Path(args.work_dir or out.parent / "logs" / out.stem)
@@ -263,9 +255,7 @@ def _blend_partner(config, scenario, speed: float) -> str:
         raise ConfigError(f"optimization config: blend.speeds: empty; allowed: target speeds between {speed} and {partner.speed} m/s")
     low, high = sorted((float(speed), float(partner.speed)))
     if low == high:
-        raise ConfigError(
-            f"optimization config: blend.partner: {path} has speed {partner.speed}, the speed being optimized; allowed: a neighbouring grid speed"
-        )
+        raise ConfigError(f"optimization config: blend.partner: {path} has speed {partner.speed}, the speed being optimized; allowed: a neighbouring grid speed")
     for v in blend.speeds:
         if not low <= v <= high:
             raise ConfigError(f"optimization config: blend.speeds: {v} outside [{low}, {high}]; allowed: speeds between the two gaits'")

@@ -83,9 +83,7 @@ def validate_environment(env: Environment, where: str) -> None:
     for i, push in enumerate(env.pushes):
         check(f"pushes[{i}].time", push.time)
         if push.time < last_t:
-            raise ConfigError(
-                f"{where}: pushes[{i}].time: {push.time} comes before the previous push at {last_t}; list pushes in time order"
-            )
+            raise ConfigError(f"{where}: pushes[{i}].time: {push.time} comes before the previous push at {last_t}; list pushes in time order")
         last_t = push.time
         for key in ("mass", "radius", "speed", "launch_distance"):
             check(f"pushes[{i}].{key}", getattr(push, key))

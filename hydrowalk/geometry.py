@@ -6,6 +6,7 @@ All lengths are metres, expressed in the body frame (origin at the body's COM,
 Drake axes: x forward, y left, z up in the zero pose).
 """
 
+
 import dataclasses
 import math
 from typing import Union

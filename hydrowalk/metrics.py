@@ -30,12 +30,7 @@ def second_half(time: np.ndarray) -> np.ndarray:
 def speed_errors(time: np.ndarray, com_velocity: np.ndarray, heading: np.ndarray, target: Target) -> dict[str, float]:
     """Mean character-frame COM speeds over the second half and their error against the targets in force."""
     if time.size < 2:
-        return {
-            "mean_sagittal_speed": math.nan,
-            "sagittal_speed_error": math.nan,
-            "mean_coronal_speed": math.nan,
-            "coronal_speed_error": math.nan,
-        }
+        return {"mean_sagittal_speed": math.nan, "sagittal_speed_error": math.nan, "mean_coronal_speed": math.nan, "coronal_speed_error": math.nan}
     sag, cor = character_frame_velocity(com_velocity, heading)
     mask = second_half(time)
     targets = np.array([target_at(target, t) for t in time[mask]])

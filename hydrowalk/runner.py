@@ -61,9 +61,7 @@ def run_scenario(
     context = simulator.get_mutable_context()
     plant_context = built.plant.GetMyMutableContextFromRoot(context)
     start = scenario.start
-    set_start_state(
-        built.plant, plant_context, built.model, start.pose, start.x, start_velocity(scenario), start.joint_noise, scenario.seed
-    )
+    set_start_state(built.plant, plant_context, built.model, start.pose, start.x, start_velocity(scenario), start.joint_noise, scenario.seed)
     park_balls(built.plant, plant_context, built.balls)
     pending = sorted(built.balls, key=lambda b: b.push.time)
     pushes: list[dict] = []
@@ -83,12 +81,7 @@ def run_scenario(
             if pending and pending[0].push.time <= target:
                 target = max(pending[0].push.time, context.get_time())
             sim_status = simulator.AdvanceTo(target)
-            if (
-                pending
-                and context.get_time() >= pending[0].push.time - 1e-12
-                and sim_status.succeeded()
-                and built.telemetry.status.status == "ok"
-            ):
+            if pending and context.get_time() >= pending[0].push.time - 1e-12 and sim_status.succeeded() and built.telemetry.status.status == "ok":
                 ball = pending.pop(0)
                 heading = _heading(built.plant.EvalBodyPoseInWorld(plant_context, built.model.root))
                 pushes.append(launch(built.plant, plant_context, ball, built.model.bodies[ball.push.target], heading))

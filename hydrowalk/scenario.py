@@ -194,13 +194,9 @@ def load_scenario(path: Path | str, overlays: list[str] | None = None) -> Scenar
         for slot, node in blocks.items():
             if isinstance(node, Tagged):
                 if node.tag not in REGISTRY.tags():
-                    raise ConfigError(
-                        f"{path}: blocks.{slot}: unknown block tag !{node.tag}; known tags: {', '.join('!' + t for t in REGISTRY.tags())}"
-                    )
+                    raise ConfigError(f"{path}: blocks.{slot}: unknown block tag !{node.tag}; known tags: {', '.join('!' + t for t in REGISTRY.tags())}")
             elif node is not None:
-                raise ConfigError(
-                    f"{path}: blocks.{slot}: needs a block tag such as '!StandingPd {{}}'; known tags: {', '.join('!' + t for t in REGISTRY.tags())}"
-                )
+                raise ConfigError(f"{path}: blocks.{slot}: needs a block tag such as '!StandingPd {{}}'; known tags: {', '.join('!' + t for t in REGISTRY.tags())}")
     schema = _scenario_schema(REGISTRY.config_types())
     scenario = load_typed(schema, data, str(path))
     scenario.source = str(path)  # type: ignore[attr-defined]
@@ -231,9 +227,7 @@ def validate_scenario(s: Scenario, where: str) -> None:
         raise ConfigError(f"{where}: plant.contact_model: {s.plant.contact_model!r}; allowed: {', '.join(models)}")
     approximations = ("lagged", "sap", "similar")
     if s.plant.discrete_contact_approximation not in approximations:
-        raise ConfigError(
-            f"{where}: plant.discrete_contact_approximation: {s.plant.discrete_contact_approximation!r}; allowed: {', '.join(approximations)}"
-        )
+        raise ConfigError(f"{where}: plant.discrete_contact_approximation: {s.plant.discrete_contact_approximation!r}; allowed: {', '.join(approximations)}")
     from hydrowalk.model.poses import POSES
 
     if s.start.pose not in POSES:

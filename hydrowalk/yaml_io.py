@@ -105,9 +105,7 @@ def read_yaml_file(path: Path) -> Any:
 def load_typed(schema: type, data: Any, where: str) -> Any:
     """Load already-parsed ``data`` into ``schema`` (a dataclass) or raise ConfigError."""
     if not isinstance(data, dict):
-        raise ConfigError(
-            f"{where}: expected a mapping of keys ({', '.join(f.name for f in dataclasses.fields(schema))}), got {_short(data)}"
-        )
+        raise ConfigError(f"{where}: expected a mapping of keys ({', '.join(f.name for f in dataclasses.fields(schema))}), got {_short(data)}")
     problem = diagnose(schema, data, "")
     if problem is not None:
         raise ConfigError(f"{where}: {problem}")

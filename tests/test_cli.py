@@ -26,19 +26,8 @@ from tests.test_run import METRIC_KEYS
         (["envelope", "--seeds", "0", "-1"], ["--seeds", "-1"]),
         (["optimize", "paper", "--speed", "0.6", "--water-height", "0", "--workers", "two"], ["--workers", "'two' is not an integer"]),
         (
-            [
-                "optimize",
-                "paper_optimize",
-                "--start",
-                "walk_v0.3_h0.50",
-                "--speed",
-                "0.3",
-                "--water-height",
-                "0.5",
-                "--score",
-                "--set",
-                "blend: {partner: walk_v0.7_h0.50, speeds: [0.9]}",
-            ],
+            ["optimize", "paper_optimize", "--start", "walk_v0.3_h0.50", "--speed", "0.3", "--water-height", "0.5", "--score",
+             "--set", "blend: {partner: walk_v0.7_h0.50, speeds: [0.9]}"],
             ["blend.speeds", "0.9", "[0.3, 0.7]"],
         ),
         (
@@ -70,23 +59,7 @@ def run_cli(argv: list[str]) -> int:
 def test_run_writes_metrics_and_plot(tmp_path, capsys):
     metrics = tmp_path / "m.json"
     plot = tmp_path / "p.png"
-    code = main(
-        [
-            "run",
-            "standing",
-            "--environment",
-            "dry",
-            "--duration",
-            "0.5",
-            "--seed",
-            "3",
-            "--metrics",
-            str(metrics),
-            "--plot",
-            str(plot),
-            "--quiet",
-        ]
-    )
+    code = main(["run", "standing", "--environment", "dry", "--duration", "0.5", "--seed", "3", "--metrics", str(metrics), "--plot", str(plot), "--quiet"])
     assert code == EXIT_OK
     data = json.loads(metrics.read_text())
     assert METRIC_KEYS <= set(data)
@@ -96,25 +69,7 @@ def test_run_writes_metrics_and_plot(tmp_path, capsys):
 
 def test_environment_overrides_reach_the_metrics(tmp_path):
     metrics = tmp_path / "m.json"
-    main(
-        [
-            "run",
-            "standing",
-            "--environment",
-            "dry",
-            "--duration",
-            "0.1",
-            "--water-height",
-            "0.4",
-            "--density",
-            "1200",
-            "--viscosity",
-            "2",
-            "--metrics",
-            str(metrics),
-            "--quiet",
-        ]
-    )
+    main(["run", "standing", "--environment", "dry", "--duration", "0.1", "--water-height", "0.4", "--density", "1200", "--viscosity", "2", "--metrics", str(metrics), "--quiet"])
     data = json.loads(metrics.read_text())
     assert (data["water_height"], data["density"], data["viscosity"]) == (0.4, 1200.0, 2.0)
     # the environment's name, shown in plot titles, says what the command line changed in the file's liquid

@@ -350,9 +350,7 @@ def velocity_numpy(system: LearnedVelocityTunerSystem, sv, gait_phase, target, x
     vt = catmull_rom_uniform(x[S.curves].reshape(2, system._k), gait_phase[1]) + x[S.offset] + [target[0], sign * target[1]]
     d_des = -0.5 * target[2] * cfg.coronal_com_offset
     f0 = np.clip(cfg.kv_sagittal * (vt[0] - v[0]) * sk.total_mass, -cfg.max_sagittal, cfg.max_sagittal)
-    f1 = sign * np.clip(
-        (cfg.kd_coronal * (d_des - d[1]) + cfg.kv_coronal * (vt[1] - v[1])) * sk.total_mass, -cfg.max_coronal, cfg.max_coronal
-    )
+    f1 = sign * np.clip((cfg.kd_coronal * (d_des - d[1]) + cfg.kv_coronal * (vt[1] - v[1])) * sk.total_mass, -cfg.max_coronal, cfg.max_coronal)
     F = Rh @ np.array([f0, f1, 0.0])
     ankle, knee, hip, _, _, foot = system._legs[stance]
     r1, r2 = system.levers(sv, stance)

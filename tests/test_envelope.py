@@ -16,13 +16,7 @@ def test_pass_threshold_is_absolute_below_1_ms_and_relative_above():
 
 
 def test_coronal_cells_must_also_hold_the_sideways_target():
-    walked = {
-        "status": "ok",
-        "target_sagittal_speed": 0.6,
-        "sagittal_speed_error": 0.01,
-        "target_coronal_speed": 0.3,
-        "coronal_speed_error": 0.08,
-    }
+    walked = {"status": "ok", "target_sagittal_speed": 0.6, "sagittal_speed_error": 0.01, "target_coronal_speed": 0.3, "coronal_speed_error": 0.08}
     assert cell_passes(walked, "sagittal")
     assert not cell_passes(walked, "coronal")
     assert cell_passes({**walked, "coronal_speed_error": 0.05}, "coronal")
@@ -46,7 +40,6 @@ def test_cache_resumes_without_recomputing(tmp_path, monkeypatch):
     cells = [Cell("sagittal", "standing", "dry", seed, 0.2, ("target: {sagittal_speed: 0.0}",), (), (("speed", 0.0),)) for seed in (0, 1)]
     first = run_envelope(cells, tmp_path, workers=2, progress=False)
     assert all(r["metrics"]["status"] == "ok" for r in first)
-
     # A second sweep over finished cells starts no worker at all.
     def fake_pool(*args, **kwargs):
         raise AssertionError("no pool should start for cached cells")
@@ -77,26 +70,8 @@ def test_envelope_quick_and_report_run_end_to_end(tmp_path):
     from hydrowalk.cli import main
 
     results = tmp_path / "results"
-    argv = [
-        "envelope",
-        "--diagram",
-        "standing",
-        "--baseline",
-        "",
-        "--quick",
-        "--seeds",
-        "0",
-        "--duration",
-        "0.3",
-        "--max-cells",
-        "2",
-        "--workers",
-        "2",
-        "--cache",
-        str(tmp_path / "cache"),
-        "--out",
-        str(results / "envelope.json"),
-    ]
+    argv = ["envelope", "--diagram", "standing", "--baseline", "", "--quick", "--seeds", "0", "--duration", "0.3",
+            "--max-cells", "2", "--workers", "2", "--cache", str(tmp_path / "cache"), "--out", str(results / "envelope.json")]
     assert main(argv) == 0
     data = json.loads((results / "envelope.json").read_text())
     assert data["cells"] == 2 and len(data["results"]) == 2
@@ -130,22 +105,7 @@ def test_a_smoke_run_never_replaces_the_full_sweep_results(tmp_path, monkeypatch
     full = tmp_path / "bench" / "results" / "envelope.json"
     full.parent.mkdir(parents=True)
     full.write_text("{}")
-    argv = [
-        "envelope",
-        "--diagram",
-        "standing",
-        "--baseline",
-        "",
-        "--quick",
-        "--seeds",
-        "0",
-        "--duration",
-        "0.1",
-        "--max-cells",
-        "1",
-        "--workers",
-        "1",
-    ]
+    argv = ["envelope", "--diagram", "standing", "--baseline", "", "--quick", "--seeds", "0", "--duration", "0.1", "--max-cells", "1", "--workers", "1"]
     assert main(argv) == 0
     assert full.read_text() == "{}"
     assert json.loads((full.parent / "envelope_partial.json").read_text())["cells"] == 1
@@ -157,21 +117,7 @@ def test_sweep_names_are_the_sweeps_the_envelope_builds_and_select_a_subset(tmp_
     cells = make_cells("standing", "standing", (0,), 0.1)
     assert tuple(dict.fromkeys(c.sweep for c in cells)) == envelope.SWEEP_NAMES
     monkeypatch.chdir(tmp_path)
-    argv = [
-        "envelope",
-        "--diagram",
-        "standing",
-        "--baseline",
-        "",
-        "--seeds",
-        "0",
-        "--duration",
-        "0.05",
-        "--sweeps",
-        "ramp",
-        "--workers",
-        "1",
-    ]
+    argv = ["envelope", "--diagram", "standing", "--baseline", "", "--seeds", "0", "--duration", "0.05", "--sweeps", "ramp", "--workers", "1"]
     assert main(argv) == 0
     summary = json.loads((tmp_path / "bench" / "results" / "envelope_partial.json").read_text())
     assert summary["sweeps"] == ["ramp"] and summary["cells"] == 1 and [r["cell"]["sweep"] for r in summary["results"]] == ["ramp"]
@@ -199,10 +145,7 @@ def test_a_report_states_the_ramp_start_its_results_were_run_with():
     def result(sweep: str, overlays: list[str]) -> dict:
         return {"cell": {"sweep": sweep, "overlays": overlays}}
 
-    older = [
-        result("ramp", ["target: {sagittal_speed: 0.6}"]),
-        result("sagittal", ["target: {sagittal_speed: 0.6, schedule: [{time: 0.5, sagittal_speed: 0.1}]}"]),
-    ]
+    older = [result("ramp", ["target: {sagittal_speed: 0.6}"]), result("sagittal", ["target: {sagittal_speed: 0.6, schedule: [{time: 0.5, sagittal_speed: 0.1}]}"])]
     assert approach_time_of(older) == 0.5
     assert approach_time_of([result("sagittal", [approach(0.3)])]) == APPROACH_TIME
     assert approach_time_of([result("ramp", ["target: {sagittal_speed: 0.6}"])]) is None

@@ -51,9 +51,9 @@ def test_pool_ramp_goes_dry_deep_dry_inside_walls() -> None:
     surface = LiquidTimeline(env.liquid).surface
     assert env.pool.enabled
     assert env.pool.x_range[0] < 0.0 and env.pool.x_range[1] > 17.0
-    assert [float(surface(x, env.liquid.height)) for x in (0.0, 3.0, 4.5, 6.0, 10.0, 14.0, 15.5, 17.0, 20.0)] == pytest.approx(
-        [0.0, 0.0, 0.25, 0.5, 0.5, 0.5, 0.25, 0.0, 0.0]
-    )
+    assert [
+        float(surface(x, env.liquid.height)) for x in (0.0, 3.0, 4.5, 6.0, 10.0, 14.0, 15.5, 17.0, 20.0)
+    ] == pytest.approx([0.0, 0.0, 0.25, 0.5, 0.5, 0.5, 0.25, 0.0, 0.0])
 
 
 def test_schedules_change_mid_run() -> None:

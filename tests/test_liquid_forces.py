@@ -130,7 +130,11 @@ def per_element_reference(
     velocity = V.translational() + np.cross(V.rotational(), centres - p) - np.asarray(liquid.current)
     speed = np.linalg.norm(velocity, axis=1)
     unit = velocity / np.where(speed > 0, speed, 1.0)[:, None]
-    surface = np.interp(centres[:, 0], *np.array(liquid.profile).T) if liquid.profile else np.full(len(centres), liquid.height)
+    surface = (
+        np.interp(centres[:, 0], *np.array(liquid.profile).T)
+        if liquid.profile
+        else np.full(len(centres), liquid.height)
+    )
     wet = (centres[:, 2] >= 0) & (centres[:, 2] < surface)
     area_normal = elements.areas * np.maximum(0.0, np.sum(normals * unit, axis=1)) * wet
     forces = -0.5 * liquid.density * speed[:, None] ** 2 * area_normal[:, None] * cd * liquid.viscosity * unit
@@ -201,7 +205,9 @@ def test_torque_about_parent_uses_the_joint_origin() -> None:
     system = LiquidForcesSystem(plant, {model.bodies[b.name]: b.volume for b in spec.bodies}, Liquid(height=1.0))
     names = system.body_names
     assert system.parent_joint_origin(names.index("pelvis")) == pytest.approx([0, 0, 0])
-    assert system.parent_joint_origin(names.index("l_lower_leg")) == pytest.approx(spec.joint("l_knee").position_in_child)
+    assert system.parent_joint_origin(names.index("l_lower_leg")) == pytest.approx(
+        spec.joint("l_knee").position_in_child
+    )
     assert system.parent_joint_origin(names.index("r_toes")) == pytest.approx(spec.joint("r_toe").position_in_child)
 
 
@@ -213,7 +219,9 @@ def test_forces_scale_with_density_viscosity_and_speed_squared() -> None:
     def outputs(density: float, viscosity: float, speed_factor: float) -> tuple[np.ndarray, np.ndarray]:
         rig = rig_for([shape], Liquid(height=0.4, density=density, viscosity=viscosity))
         rig.set_state(0, pose, velocity * speed_factor)
-        return rig.output("buoyancy_force"), np.concatenate([rig.output("drag_force"), rig.output("drag_torque_about_parent")])
+        return rig.output("buoyancy_force"), np.concatenate(
+            [rig.output("drag_force"), rig.output("drag_torque_about_parent")]
+        )
 
     buoyancy, drag = outputs(1000.0, 1.0, 1.0)
     assert np.abs(drag).max() > 1.0

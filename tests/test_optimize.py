@@ -55,18 +55,14 @@ def test_the_start_is_scored_once_and_never_beaten_by_a_worse_best(tmp_path):
     kept = optimize(ProblemSpec("sphere"), ones, settings, tmp_path / "a", SerialExecutor(), progress=False)
     assert kept.start_f == 0.0 and kept.best_f == 0.0 and np.array_equal(kept.best_x, ones)
     assert kept.evaluations == 1 + 2 * 6
-    plain = optimize(
-        ProblemSpec("sphere"), ones, dataclasses.replace(settings, score_start=False), tmp_path / "b", SerialExecutor(), progress=False
-    )
+    plain = optimize(ProblemSpec("sphere"), ones, dataclasses.replace(settings, score_start=False), tmp_path / "b", SerialExecutor(), progress=False)
     assert plain.start_f is None and plain.best_f > 0.0 and plain.evaluations == 2 * 6
     # The start's evaluation does not disturb CMA-ES's samples: both runs drew the same generations.
     assert [h["best"] for h in kept.history] == [h["best"] for h in plain.history]
 
 
 def test_cma_es_converges_on_a_sphere(tmp_path):
-    out = optimize(
-        ProblemSpec("sphere"), np.zeros(4), CmaSettings(sigma0=0.5, max_generations=60, seed=2), tmp_path, SerialExecutor(), progress=False
-    )
+    out = optimize(ProblemSpec("sphere"), np.zeros(4), CmaSettings(sigma0=0.5, max_generations=60, seed=2), tmp_path, SerialExecutor(), progress=False)
     assert out.best_f < 1e-4  # from 4.0 at the start
     assert np.allclose(out.best_x, 1.0, atol=0.01)
 
@@ -138,27 +134,11 @@ def test_optimize_command_writes_reference_logs_and_plot(tmp_path):
     from hydrowalk.control.reference import load_reference
 
     out = tmp_path / "walk_test.yaml"
-    code = main(
-        [
-            "optimize",
-            "coros2010",
-            "--speed",
-            "0.6",
-            "--water-height",
-            "0.0",
-            "--out",
-            str(out),
-            "--serial",
-            "--set",
-            "cma: {max_generations: 2, popsize: 2, seed: 3}",
-            "--set",
-            "settle_steps: 1",
-            "--set",
-            "max_settle_time: 0.6",
-            "--set",
-            "evaluation_time: 0.3",
-        ]
-    )
+    code = main([
+        "optimize", "coros2010", "--speed", "0.6", "--water-height", "0.0", "--out", str(out), "--serial",
+        "--set", "cma: {max_generations: 2, popsize: 2, seed: 3}", "--set", "settle_steps: 1",
+        "--set", "max_settle_time: 0.6", "--set", "evaluation_time: 0.3",
+    ])
     assert code == 0
     ref = load_reference(out)
     assert ref.name == "walk_test"
@@ -211,13 +191,8 @@ def test_blend_check_adds_the_blended_walks_scores_and_blends_candidate_with_par
 
     def run(config):
         spec = make_spec(
-            str(resolve_resource("paper_optimize", "diagrams")),
-            ["target: {sagittal_speed: 0.3}"],
-            "water_0.5",
-            ["liquid: {height: 0.5, profile: []}"],
-            reference_to_yaml(start),
-            dump_yaml(dataclasses.asdict(config)),
-            partner,
+            str(resolve_resource("paper_optimize", "diagrams")), ["target: {sagittal_speed: 0.3}"], "water_0.5",
+            ["liquid: {height: 0.5, profile: []}"], reference_to_yaml(start), dump_yaml(dataclasses.asdict(config)), partner,
         )
         return evaluate(spec, parameter_vector(start, FreeKnots()))
 

@@ -561,9 +561,7 @@ def test_drag_baseline_compensates_only_the_drag_beyond_the_baseline_liquid(bip)
     assert system.drag_share(np.array([0.5, 1500.0, 3.0])) == pytest.approx(1.0 - 1.0 / 4.5)
     assert system.drag_share(np.array([0.0, 0.0, 1.0])) == 0.0  # dry: nothing to compensate
     assert ForceFieldCompensatorSystem(plant, model, ForceFieldCompensator(drag_gain=0.75)).drag_share(None) == 1.0
-    assert (
-        ForceFieldCompensatorSystem(plant, model, ForceFieldCompensator(drag_baseline=1000.0)).drag_share(np.array([0.5, 1e3, 3.0])) == 0.0
-    )
+    assert ForceFieldCompensatorSystem(plant, model, ForceFieldCompensator(drag_baseline=1000.0)).drag_share(np.array([0.5, 1e3, 3.0])) == 0.0
 
     def torque(block: ForceFieldCompensatorSystem, liquid_state: np.ndarray | None = None, with_drag: bool = True) -> np.ndarray:
         context = block.CreateDefaultContext()
@@ -655,7 +653,6 @@ def _walk_coronal(system, sv, layout, target, lateral_of, steps, k=11):
     R = sv.R[system._pelvis]
     heading = np.arctan2(R[1, 0], R[0, 0])
     c, s = np.cos(heading), np.sin(heading)
-
     def sensors(stance: int, phi: float) -> np.ndarray:
         lateral = lateral_of(stance, phi)
         sv.com_velocity[:] = [target[0] * c - lateral * s, target[0] * s + lateral * c, 0.0]

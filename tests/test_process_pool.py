@@ -45,9 +45,7 @@ def test_workers_exit_within_seconds_of_a_sigkilled_parent(tmp_path: Path) -> No
     script = tmp_path / "pool_parent.py"
     script.write_text(SCRIPT)
     pid_file = tmp_path / "worker.pid"
-    parent = subprocess.Popen(
-        [sys.executable, str(script), str(pid_file)], env={**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1])}
-    )
+    parent = subprocess.Popen([sys.executable, str(script), str(pid_file)], env={**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1])})
     try:
         deadline = time.monotonic() + 60
         while not pid_file.exists():

@@ -38,20 +38,10 @@ def test_replay_needs_no_network(replay):
 
 def _screenshot(html: Path, out: Path) -> None:
     flags = [
-        "--headless",
-        "--no-sandbox",
-        "--disable-gpu",
-        "--disable-quic",
-        "--no-first-run",
-        "--disable-background-networking",
-        "--disable-component-update",
-        "--disable-sync",
-        f"--user-data-dir={tempfile.mkdtemp()}",
-        "--enable-unsafe-swiftshader",
-        "--use-angle=swiftshader",
-        "--window-size=1024,768",
-        "--timeout=8000",
-        f"--screenshot={out}",
+        "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+        "--disable-background-networking", "--disable-component-update", "--disable-sync",
+        f"--user-data-dir={tempfile.mkdtemp()}", "--enable-unsafe-swiftshader", "--use-angle=swiftshader",
+        "--window-size=1024,768", "--timeout=8000", f"--screenshot={out}",
     ]
     # --timeout (8 s of wall clock, then the screenshot), not --virtual-time-budget: on a loaded
     # 2-core machine Chromium 156 with SwiftShader ran past 60 s without a screenshot in 7 of 15

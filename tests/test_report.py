@@ -35,16 +35,7 @@ def test_report_of_a_synthetic_full_sweep(tmp_path):
     results = [{"cell": dataclasses.asdict(c), "metrics": _metrics(c), "series": {}} for c in cells]
     results_dir = tmp_path / "results"
     results_dir.mkdir()
-    envelope = {
-        "diagram": "paper",
-        "cells": len(cells),
-        "duration": 30.0,
-        "seeds": [0, 1, 2],
-        "wall_time": 60.0,
-        "quick": False,
-        "rows": [],
-        "results": results,
-    }
+    envelope = {"diagram": "paper", "cells": len(cells), "duration": 30.0, "seeds": [0, 1, 2], "wall_time": 60.0, "quick": False, "rows": [], "results": results}
     (results_dir / "envelope.json").write_text(json.dumps(envelope))
     text = write_report(results_dir, tmp_path / "docs").read_text()
     assert "| Sagittal speed range, any water height | 0.2–0.8 m/s | 0.3 to 0.8 m/s |" in text

@@ -8,30 +8,10 @@ from hydrowalk.runner import run_scenario
 from hydrowalk.scenario import load_scenario
 
 METRIC_KEYS = {
-    "fell",
-    "fall_time",
-    "status",
-    "sim_time",
-    "wall_time",
-    "real_time_factor",
-    "foot_strikes",
-    "recovery_steps",
-    "target_sagittal_speed",
-    "mean_sagittal_speed",
-    "sagittal_speed_error",
-    "target_coronal_speed",
-    "mean_coronal_speed",
-    "coronal_speed_error",
-    "max_swing_foot_height",
-    "energy",
-    "water_height",
-    "density",
-    "viscosity",
-    "environment",
-    "diagram",
-    "seed",
-    "hydrowalk_version",
-    "drake_version",
+    "fell", "fall_time", "status", "sim_time", "wall_time", "real_time_factor", "foot_strikes", "recovery_steps",
+    "target_sagittal_speed", "mean_sagittal_speed", "sagittal_speed_error", "target_coronal_speed", "mean_coronal_speed",
+    "coronal_speed_error", "max_swing_foot_height", "energy", "water_height", "density", "viscosity", "environment",
+    "diagram", "seed", "hydrowalk_version", "drake_version",
 }
 TIMING_KEYS = {"wall_time", "real_time_factor"}
 DRY = Environment(name="dry")
@@ -67,18 +47,14 @@ def test_same_seed_same_metrics_different_seed_different_start():
 @pytest.mark.parametrize("at_target_speed,expected", [(True, 0.45), (False, 0.9)])
 def test_the_start_moves_at_the_target_speed_only_when_asked(at_target_speed, expected):
     flag = str(at_target_speed).lower()
-    s = load_scenario(
-        "standing", ["duration: 0.01", "target: {sagittal_speed: 0.45}", f"start: {{at_target_speed: {flag}, sagittal_velocity: 0.9}}"]
-    )
+    s = load_scenario("standing", ["duration: 0.01", "target: {sagittal_speed: 0.45}", f"start: {{at_target_speed: {flag}, sagittal_velocity: 0.9}}"])
     com_velocity = run_scenario(s, DRY, progress=False).logs["com_velocity"]
     # Logged before the first step: every body moves forward at the start speed, nothing else.
     np.testing.assert_allclose(com_velocity[0], [expected, 0.0, 0.0], atol=1e-9)
 
 
 def test_a_limp_character_falls_and_the_run_stops_early():
-    gains = (
-        "{" + ", ".join(f"{k}: [0, 0]" for k in ("pelvis_torso", "torso_head", "shoulder", "elbow", "hip", "knee", "ankle", "toe")) + "}"
-    )
+    gains = "{" + ", ".join(f"{k}: [0, 0]" for k in ("pelvis_torso", "torso_head", "shoulder", "elbow", "hip", "knee", "ankle", "toe")) + "}"
     s = load_scenario("standing", ["duration: 10", f"blocks: {{controller: {{gains: {gains}}}}}"])
     m = run_scenario(s, DRY, progress=False).metrics
     assert m["status"] == "fell" and m["fell"] is True

@@ -99,11 +99,7 @@ def suite_runs(suite: str, duration: float) -> list[dict]:
         for diagram in ("coros2010_start", "paper_start"):
             runs += [{"name": f"{diagram} from standing", "diagram": diagram, "environment": "", "set": [], "seed": s} for s in SEEDS]
     elif suite == "liquid":
-        for env, what in (
-            ("schedule_density", "density x1.5"),
-            ("schedule_viscosity", "viscosity x3"),
-            ("schedule_liquid", "density x1.5 then viscosity x3"),
-        ):
+        for env, what in (("schedule_density", "density x1.5"), ("schedule_viscosity", "viscosity x3"), ("schedule_liquid", "density x1.5 then viscosity x3")):
             runs += [{"name": f"0.5 m, {what}", "diagram": "paper_liquid", "environment": env, "set": [], "seed": s} for s in SEEDS]
     else:
         raise SystemExit(f"acceptance.py: suite {suite!r}; allowed: coros2010, heights, speeds, start, liquid")
@@ -203,22 +199,13 @@ def main() -> int:
     ap.add_argument("--duration", type=float, default=60.0)
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--cache", default="bench/acceptance_cache")
-    ap.add_argument(
-        "--set", action="append", default=[], metavar="YAML", help="overlay applied to every run (a trial; results go to --tag)"
-    )
-    ap.add_argument(
-        "--only",
-        default="",
-        metavar="TEXT",
-        help="run only the runs whose name contains TEXT (not ending inside a number: 'water 0.2' skips 'water 0.25')",
-    )
+    ap.add_argument("--set", action="append", default=[], metavar="YAML", help="overlay applied to every run (a trial; results go to --tag)")
+    ap.add_argument("--only", default="", metavar="TEXT", help="run only the runs whose name contains TEXT (not ending inside a number: 'water 0.2' skips 'water 0.25')")
     ap.add_argument("--tag", default="", help="name of this trial: cache and results get the suffix _TAG")
     ap.add_argument("--seeds", type=int, nargs="+", default=list(SEEDS), help=f"seeds to run (default {' '.join(map(str, SEEDS))})")
     args = ap.parse_args()
     if (args.set or args.only or tuple(args.seeds) != SEEDS) and not args.tag:
-        raise SystemExit(
-            "acceptance.py: --set, --only and --seeds need --tag NAME, so a trial or a subset never overwrites the shipped results"
-        )
+        raise SystemExit("acceptance.py: --set, --only and --seeds need --tag NAME, so a trial or a subset never overwrites the shipped results")
     if not set(args.seeds) <= set(SEEDS):
         raise SystemExit(f"acceptance.py: --seeds {' '.join(map(str, args.seeds))}; allowed: {' '.join(map(str, SEEDS))}")
     suffix = f"_{args.tag}" if args.tag else ""

@@ -20,35 +20,13 @@ from pathlib import Path
 import yaml
 
 NAMES = {
-    "pelvis": "pelvis",
-    "torso": "torso",
-    "head": "head",
-    "lUpperArm": "l_upper_arm",
-    "lLowerArm": "l_lower_arm",
-    "rUpperArm": "r_upper_arm",
-    "rLowerArm": "r_lower_arm",
-    "lUpperLeg": "l_upper_leg",
-    "lLowerLeg": "l_lower_leg",
-    "rUpperLeg": "r_upper_leg",
-    "rLowerLeg": "r_lower_leg",
-    "lFoot": "l_foot",
-    "rFoot": "r_foot",
-    "lToes": "l_toes",
-    "rToes": "r_toes",
-    "pelvis_torso": "pelvis_torso",
-    "torso_head": "torso_head",
-    "lShoulder": "l_shoulder",
-    "rShoulder": "r_shoulder",
-    "lElbow": "l_elbow",
-    "rElbow": "r_elbow",
-    "lHip": "l_hip",
-    "rHip": "r_hip",
-    "lKnee": "l_knee",
-    "rKnee": "r_knee",
-    "lAnkle": "l_ankle",
-    "rAnkle": "r_ankle",
-    "lToeJoint": "l_toe",
-    "rToeJoint": "r_toe",
+    "pelvis": "pelvis", "torso": "torso", "head": "head",
+    "lUpperArm": "l_upper_arm", "lLowerArm": "l_lower_arm", "rUpperArm": "r_upper_arm", "rLowerArm": "r_lower_arm",
+    "lUpperLeg": "l_upper_leg", "lLowerLeg": "l_lower_leg", "rUpperLeg": "r_upper_leg", "rLowerLeg": "r_lower_leg",
+    "lFoot": "l_foot", "rFoot": "r_foot", "lToes": "l_toes", "rToes": "r_toes",
+    "pelvis_torso": "pelvis_torso", "torso_head": "torso_head", "lShoulder": "l_shoulder", "rShoulder": "r_shoulder",
+    "lElbow": "l_elbow", "rElbow": "r_elbow", "lHip": "l_hip", "rHip": "r_hip", "lKnee": "l_knee", "rKnee": "r_knee",
+    "lAnkle": "l_ankle", "rAnkle": "r_ankle", "lToeJoint": "l_toe", "rToeJoint": "r_toe",
 }
 
 
@@ -79,22 +57,10 @@ def volume_shapes() -> dict[str, dict]:
         "head": {"volume": [{"Sphere": {"center": [0.0, 0.0, 0.02], "radius": 0.105}}], "color": SKIN},
     }
     for s in "lr":
-        shapes[f"{s}_upper_arm"] = {
-            "volume": [{"Capsule": {"a": [0.0, sym(s, -0.125), 0.0], "b": [0.0, sym(s, 0.135), 0.0], "radius": 0.046}}],
-            "color": SHIRT,
-        }
-        shapes[f"{s}_lower_arm"] = {
-            "volume": [{"Capsule": {"a": [0.0, sym(s, -0.18), 0.0], "b": [0.0, sym(s, 0.2), 0.0], "radius": 0.035}}],
-            "color": SKIN,
-        }
-        shapes[f"{s}_upper_leg"] = {
-            "volume": [{"Capsule": {"a": [0.0, 0.0, 0.12], "b": [0.0, 0.0, -0.2], "radius": 0.069}}],
-            "color": TROUSERS,
-        }
-        shapes[f"{s}_lower_leg"] = {
-            "volume": [{"Capsule": {"a": [0.0, 0.0, 0.15], "b": [0.005, 0.0, -0.2], "radius": 0.048}}],
-            "color": TROUSERS,
-        }
+        shapes[f"{s}_upper_arm"] = {"volume": [{"Capsule": {"a": [0.0, sym(s, -0.125), 0.0], "b": [0.0, sym(s, 0.135), 0.0], "radius": 0.046}}], "color": SHIRT}
+        shapes[f"{s}_lower_arm"] = {"volume": [{"Capsule": {"a": [0.0, sym(s, -0.18), 0.0], "b": [0.0, sym(s, 0.2), 0.0], "radius": 0.035}}], "color": SKIN}
+        shapes[f"{s}_upper_leg"] = {"volume": [{"Capsule": {"a": [0.0, 0.0, 0.12], "b": [0.0, 0.0, -0.2], "radius": 0.069}}], "color": TROUSERS}
+        shapes[f"{s}_lower_leg"] = {"volume": [{"Capsule": {"a": [0.0, 0.0, 0.15], "b": [0.005, 0.0, -0.2], "radius": 0.048}}], "color": TROUSERS}
         shapes[f"{s}_foot"] = {"volume": [{"Box": {"center": [-0.015, 0.0, 0.001], "size": [0.16, 0.088, 0.068]}}], "color": SHOES}
         shapes[f"{s}_toes"] = {"volume": [{"Box": {"center": [0.0175, 0.0, 0.007], "size": [0.055, 0.088, 0.04]}}], "color": SHOES}
     return shapes
@@ -137,16 +103,14 @@ def convert(cw: dict) -> dict:
     for b in bodies_cw:
         name = NAMES[b["name"]]
         moi = b["moi"]
-        bodies.append(
-            {
-                "name": name,
-                "mass": float(b["mass"]),
-                "inertia": [float(moi[2]), float(moi[0]), float(moi[1])],
-                "volume": designed[name]["volume"],
-                "contact": contact_shapes(name),
-                "color": designed[name]["color"],
-            }
-        )
+        bodies.append({
+            "name": name,
+            "mass": float(b["mass"]),
+            "inertia": [float(moi[2]), float(moi[0]), float(moi[1])],
+            "volume": designed[name]["volume"],
+            "contact": contact_shapes(name),
+            "color": designed[name]["color"],
+        })
     joints = []
     for j in cw["joints"]:
         name = NAMES[j["name"]]
@@ -178,11 +142,7 @@ def convert(cw: dict) -> dict:
             swing1 = to_drake(j["swingAxis1"])
             twist = to_drake(j["twistAxis"])
             swing2 = [abs(a) for a in _cross(twist, swing1)]
-            ranges = {
-                tuple(abs(a) for a in swing1): (lim[0], lim[1]),
-                tuple(swing2): (lim[2], lim[3]),
-                tuple(abs(a) for a in twist): (lim[4], lim[5]),
-            }
+            ranges = {tuple(abs(a) for a in swing1): (lim[0], lim[1]), tuple(swing2): (lim[2], lim[3]), tuple(abs(a) for a in twist): (lim[4], lim[5])}
             lower, upper = [], []
             for axis in frame:
                 key = tuple(float(abs(a)) for a in axis)
@@ -219,7 +179,7 @@ class _TaggedDumper(yaml.SafeDumper):
 
 def _dump(data: dict) -> str:
     def shape(d: dict) -> str:
-        ((tag, fields),) = d.items()
+        (tag, fields), = d.items()
         inner = ", ".join(f"{k}: {v}" for k, v in fields.items())
         return f"!{tag} {{{inner}}}"
 
@@ -228,7 +188,7 @@ def _dump(data: dict) -> str:
         "# Generated by tools/convert_cartwheel.py from Cartwheel-3d's bip_character.yaml (Apache-2.0).",
         "# Field meanings: hydrowalk/model/character.py. Do not edit by hand: edit the converter.",
         f"name: {data['name']}",
-        f'source: "{data["source"]}"',
+        f"source: \"{data['source']}\"",
         f"root: {data['root']}",
         f"friction: {data['friction']}",
         f"feet: {data['feet']}",
@@ -244,19 +204,7 @@ def _dump(data: dict) -> str:
     lines.append("joints:")
     for j in data["joints"]:
         lines.append(f"- name: {j['name']}")
-        for k in (
-            "type",
-            "parent",
-            "child",
-            "position_in_parent",
-            "position_in_child",
-            "axis",
-            "axes",
-            "frame_axes",
-            "lower",
-            "upper",
-            "effort_limit",
-        ):
+        for k in ("type", "parent", "child", "position_in_parent", "position_in_child", "axis", "axes", "frame_axes", "lower", "upper", "effort_limit"):
             if k in j:
                 lines.append(f"  {k}: {j[k]}")
     return "\n".join(lines) + "\n"

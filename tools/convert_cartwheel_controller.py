@@ -168,11 +168,7 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     jobs = [
         ("bip_walking_simbicon.yaml", "bip_walk_simbicon", "Bip SIMBICON forward walk of Coros et al. 2009 (the paper's PD gains)"),
-        (
-            "bipv3_walking_ikvmc.yaml",
-            "bipv3_walk_ikvmc",
-            "BipV3 walk of the Coros et al. 2010 IK + virtual-model controller, back joints merged",
-        ),
+        ("bipv3_walking_ikvmc.yaml", "bipv3_walk_ikvmc", "BipV3 walk of the Coros et al. 2010 IK + virtual-model controller, back joints merged"),
     ]
     args.out.mkdir(parents=True, exist_ok=True)
     for src, name, desc in jobs:

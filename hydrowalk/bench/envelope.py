@@ -130,24 +130,12 @@ def make_cells(diagram: str, baseline: str | None, seeds: tuple[int, ...], durat
         for d in DENSITY_FACTORS:
             for mu in VISCOSITY_FACTORS:
                 change = f"{{time: {LIQUID_SWITCH_TIME}, density: {1000.0 * d}, viscosity: {mu}}}"
-                add(
-                    "liquid",
-                    "dry",
-                    ["target: {sagittal_speed: 0.6}"],
-                    [f"liquid: {{height: {h}, schedule: [{change}]}}"],
-                    {"height": h, "density": d, "viscosity": mu},
-                )
+                add("liquid", "dry", ["target: {sagittal_speed: 0.6}"], [f"liquid: {{height: {h}, schedule: [{change}]}}"], {"height": h, "density": d, "viscosity": mu})
     for h in (0.0, 0.5):
         for s in PUSH_SPEEDS:
             for direction in PUSH_DIRECTIONS:
                 push = f"pushes: [{{time: {duration / 2}, mass: 5.0, speed: {s}, direction: {direction}}}]"
-                add(
-                    "push",
-                    "dry",
-                    ["target: {sagittal_speed: 0.6}"],
-                    [f"liquid: {{height: {h}}}", push],
-                    {"height": h, "push_speed": s, "direction": direction},
-                )
+                add("push", "dry", ["target: {sagittal_speed: 0.6}"], [f"liquid: {{height: {h}}}", push], {"height": h, "push_speed": s, "direction": direction})
     for name in [diagram] + ([baseline] if baseline else []):
         add("ramp", "pool_ramp", ["target: {sagittal_speed: 0.6}"], [], {"diagram": name}, diagram_name=name)
     return cells
@@ -178,14 +166,7 @@ def run_cell(cell: Cell) -> dict:
     except Exception as e:
         metrics = {"status": "error", "fell": False, "reason": f"{type(e).__name__}: {e}", "traceback": traceback.format_exc(limit=3)}
         series = {}
-    return {
-        "cell": dataclasses.asdict(cell),
-        "key": cell.key(),
-        "metrics": metrics,
-        "passed": cell_passes(metrics, cell.sweep),
-        "series": series,
-        "cell_wall_time": time.perf_counter() - t0,
-    }
+    return {"cell": dataclasses.asdict(cell), "key": cell.key(), "metrics": metrics, "passed": cell_passes(metrics, cell.sweep), "series": series, "cell_wall_time": time.perf_counter() - t0}
 
 
 def fingerprint_sources() -> list[Path]:
@@ -213,20 +194,14 @@ def source_commit() -> str | None:
 
     root = Path(__file__).resolve().parents[2]
     try:
-        commit = subprocess.run(
-            ["git", "-C", str(root), "rev-parse", "--short", "HEAD"], capture_output=True, text=True, check=True
-        ).stdout.strip()
-        dirty = subprocess.run(
-            ["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"], capture_output=True, text=True, check=True
-        ).stdout.strip()
+        commit = subprocess.run(["git", "-C", str(root), "rev-parse", "--short", "HEAD"], capture_output=True, text=True, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"], capture_output=True, text=True, check=True).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return None
     return commit + ("+changes" if dirty else "")
 
 
-def run_envelope(
-    cells: list[Cell], cache_dir: Path, workers: int | None = None, progress: bool = True, fingerprint: str | None = None
-) -> list[dict]:
+def run_envelope(cells: list[Cell], cache_dir: Path, workers: int | None = None, progress: bool = True, fingerprint: str | None = None) -> list[dict]:
     cache_dir = Path(cache_dir) / (fingerprint or code_fingerprint())
     cache_dir.mkdir(parents=True, exist_ok=True)
     results: dict[str, dict] = {}

@@ -36,7 +36,9 @@ class JointPd(LeafSystem):
     PD of the floating base toward ``root_pose`` (a hand holding the pelvis: joint PD alone
     cannot hold the Bip up at gains that are stable at dt 5e-4, see the design notes)."""
 
-    def __init__(self, plant: MultibodyPlant, model: CharacterModel, time_step: float, root_pose: RigidTransform) -> None:
+    def __init__(
+        self, plant: MultibodyPlant, model: CharacterModel, time_step: float, root_pose: RigidTransform
+    ) -> None:
         LeafSystem.__init__(self)
         nq, nv = plant.num_positions(), plant.num_velocities()
         self._root_q = model.root.floating_positions_start()
@@ -63,7 +65,9 @@ class JointPd(LeafSystem):
         self._nq = nq
         self._tau = np.zeros(nv)
         self._state = self.DeclareVectorInputPort("state", BasicVector(nq + nv))
-        self.DeclareVectorOutputPort("applied_generalized_force", nv, self._calc, prerequisites_of_calc={self._state.ticket()})
+        self.DeclareVectorOutputPort(
+            "applied_generalized_force", nv, self._calc, prerequisites_of_calc={self._state.ticket()}
+        )
 
     def _calc(self, context: Context, output: BasicVector) -> None:
         x = self._state.Eval(context)
@@ -123,7 +127,9 @@ def time_evaluation(height: float, element_size: float, repeats: int, per_repeat
     velocities[3] = 0.7  # walking pace forward
     plant.SetVelocities(plant_context, velocities)
     block_context = system.CreateDefaultContext()
-    poses = system.GetInputPort("body_poses").FixValue(block_context, plant.get_body_poses_output_port().Eval(plant_context))
+    poses = system.GetInputPort("body_poses").FixValue(
+        block_context, plant.get_body_poses_output_port().Eval(plant_context)
+    )
     system.GetInputPort("body_spatial_velocities").FixValue(
         block_context, plant.get_body_spatial_velocities_output_port().Eval(plant_context)
     )
@@ -200,7 +206,9 @@ def _print_table(result: dict) -> None:
         median, best = row["us_per_evaluation"], row["us_per_evaluation_best_repeat"]
         print(f"{size:>10.0f}cm {height:>6.1f}m {count:>8d} {median:>8.1f} {best:>6.1f}")
     for name, value in result["standing_bip_dt_5e-4"].items():
-        print(f"standing Bip, {name}: {value['real_time_factor']:.2f}x real time (root at {value['root_height_end_m']:.3f} m)")
+        print(
+            f"standing Bip, {name}: {value['real_time_factor']:.2f}x real time (root at {value['root_height_end_m']:.3f} m)"
+        )
 
 
 def main(argv: list[str] | None = None) -> None:

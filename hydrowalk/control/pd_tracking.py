@@ -133,13 +133,7 @@ class PdTrackingSystem(LeafSystem):
             "pd_torque",
             sk.nv,
             self._calc,
-            prerequisites_of_calc={
-                self._sensors.ticket(),
-                self._phase.ticket(),
-                self._targets.ticket(),
-                self._swing.ticket(),
-                self._buoyancy.ticket(),
-            },
+            prerequisites_of_calc={self._sensors.ticket(), self._phase.ticket(), self._targets.ticket(), self._swing.ticket(), self._buoyancy.ticket()},
         )
 
     def joint_torques(
@@ -175,9 +169,7 @@ class PdTrackingSystem(LeafSystem):
         weighed = self._cfg.stance_knee_weight_exponent != 0.0 and self._buoyancy.HasValue(context)
         buoyancy = self._buoyancy.Eval(context) if weighed else None  # no pull on the liquid block when off
         sv = self._sl.unpack(self._sensors.Eval(context))
-        tau = self._joint_torques(
-            sv, round(float(self._phase.Eval(context)[0])), self._targets.Eval(context), swing, self.stance_knee_gain(buoyancy)
-        )
+        tau = self._joint_torques(sv, round(float(self._phase.Eval(context)[0])), self._targets.Eval(context), swing, self.stance_knee_gain(buoyancy))
         sk = self.skeleton
         out = np.zeros(sk.nv)
         torque_to_generalized_kernel(sv.R, tau, sk.dof_body, sk.dof_axis, sk.dof_joint, out[6:])

@@ -197,11 +197,7 @@ class VirtualForceSystem(LeafSystem):
         d_des = toward_swing * 0.5 * target[2] * cfg.coronal_com_offset
         a_cor = cfg.kd_coronal * (d_des - d[1]) + cfg.kv_coronal * (target[1] - v[1])
         f = np.array(
-            [
-                clamp(a_sag * sk.total_mass, -cfg.max_sagittal, cfg.max_sagittal),
-                clamp(a_cor * sk.total_mass, -cfg.max_coronal, cfg.max_coronal),
-                0.0,
-            ]
+            [clamp(a_sag * sk.total_mass, -cfg.max_sagittal, cfg.max_sagittal), clamp(a_cor * sk.total_mass, -cfg.max_coronal, cfg.max_coronal), 0.0]
         )
         return Rh @ f
 

@@ -43,7 +43,9 @@ SHAPE_ROW = 20
 
 # Vertices of the box [-b, b]^3 are indexed i + 2 j + 4 k (i, j, k = 0 for -b, 1 for +b);
 # each face lists its corners counter-clockwise seen from outside.
-_BOX_FACES = np.array([[1, 3, 7, 5], [0, 4, 6, 2], [2, 6, 7, 3], [0, 1, 5, 4], [4, 5, 7, 6], [0, 2, 3, 1]], dtype=np.int64)
+_BOX_FACES = np.array(
+    [[1, 3, 7, 5], [0, 4, 6, 2], [2, 6, 7, 3], [0, 1, 5, 4], [4, 5, 7, 6], [0, 2, 3, 1]], dtype=np.int64
+)
 
 
 def pack_shapes(shapes: list[Shape], body: int) -> np.ndarray:
@@ -121,7 +123,10 @@ def _first_antiderivative(e: float, br: float, r: float) -> float:
     x = e / br
     s = math.sqrt(1.0 - x * x)
     p1 = (
-        0.25 * math.pi * (x * x - 1.0) + 3.0 * math.pi / 16.0 + math.asin(x) * (4.0 * x * x - 1.0) / 8.0 + x * s * (1.0 + 2.0 * x * x) / 8.0
+        0.25 * math.pi * (x * x - 1.0)
+        + 3.0 * math.pi / 16.0
+        + math.asin(x) * (4.0 * x * x - 1.0) / 8.0
+        + x * s * (1.0 + 2.0 * x * x) / 8.0
     )
     return r * r * br * br * p1
 
@@ -151,7 +156,9 @@ def _section(e: float, br: float, r: float) -> tuple[float, float]:
 
 
 @njit
-def _perpendicular(n0: float, n1: float, n2: float, u0: float, u1: float, u2: float) -> tuple[float, float, float, float, float]:
+def _perpendicular(
+    n0: float, n1: float, n2: float, u0: float, u1: float, u2: float
+) -> tuple[float, float, float, float, float]:
     """alpha = n.u and the unit direction of n's part perpendicular to u, with its length beta."""
     alpha = n0 * u0 + n1 * u1 + n2 * u2
     p0, p1, p2 = n0 - alpha * u0, n1 - alpha * u1, n2 - alpha * u2
@@ -197,7 +204,9 @@ def cylinder_cut(
     if abs(alpha) * length > 2e-3 * r:
         d_area = _area_antiderivative(e_a, br, r) - _area_antiderivative(e_b, br, r)
         volume = d_area / alpha
-        axial = (e_a * d_area - (_first_antiderivative(e_a, br, r) - _first_antiderivative(e_b, br, r))) / (alpha * alpha)
+        axial = (e_a * d_area - (_first_antiderivative(e_a, br, r) - _first_antiderivative(e_b, br, r))) / (
+            alpha * alpha
+        )
         radial = (_moment_antiderivative(e_a, br, r) - _moment_antiderivative(e_b, br, r)) / alpha
     else:
         # Nearly horizontal axis: composite Simpson over 8 panels (the section varies by
@@ -444,7 +453,9 @@ def quadrature_rule(order: int) -> tuple[np.ndarray, np.ndarray]:
     return np.ascontiguousarray(nodes), np.ascontiguousarray(weights)
 
 
-def immersed_part(shape: Shape, normal: np.ndarray, offset: float, quadrature_order: int = 8) -> tuple[float, np.ndarray]:
+def immersed_part(
+    shape: Shape, normal: np.ndarray, offset: float, quadrature_order: int = 8
+) -> tuple[float, np.ndarray]:
     """Volume [m^3] and centre of buoyancy (body frame) [m] of ``shape`` below n.p <= offset.
 
     A convenience for tests and tools; the per-step kernel calls ``shape_cut`` directly.

@@ -166,7 +166,9 @@ class LiquidForcesSystem(LeafSystem):
         shapes_per_body = [list(volumes[key]) for key in volumes]
         for body, shapes in zip(bodies, shapes_per_body, strict=True):
             if not shapes:
-                raise ConfigError(f"{where}: body {body.name()!r} has no volume shapes; give every body in the liquid at least one shape")
+                raise ConfigError(
+                    f"{where}: body {body.name()!r} has no volume shapes; give every body in the liquid at least one shape"
+                )
         self.body_indices = [body.index() for body in bodies]
         self.body_names = [body.name() for body in bodies]
         self._pick = _pick([int(i) for i in self.body_indices])
@@ -175,7 +177,9 @@ class LiquidForcesSystem(LeafSystem):
 
         # Ports.
         self._poses_port = self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
-        self._velocities_port = self.DeclareAbstractInputPort("body_spatial_velocities", AbstractValue.Make([SpatialVelocity()]))
+        self._velocities_port = self.DeclareAbstractInputPort(
+            "body_spatial_velocities", AbstractValue.Make([SpatialVelocity()])
+        )
         self._parameters_port = self.DeclareVectorInputPort("liquid_parameters", BasicVector(3))
         self.optional_inputs = frozenset({"liquid_parameters"})
         """Inputs the diagram builder may leave unconnected."""
@@ -207,16 +211,27 @@ class LiquidForcesSystem(LeafSystem):
         ):
             self.DeclareVectorOutputPort(name, size, self._column_output(columns), prerequisites_of_calc=result_ticket)
         self.DeclareVectorOutputPort("drag_power", 1, self._output_drag_power, prerequisites_of_calc=result_ticket)
-        self.DeclareVectorOutputPort("surface_height_at_root", 1, self._output_root_height, prerequisites_of_calc=result_ticket)
-        self.DeclareVectorOutputPort("liquid_state", 3, self._output_liquid_state, prerequisites_of_calc=parameter_tickets)
-        self.DeclareVectorOutputPort("input_not_finite", 1, self._output_not_finite, prerequisites_of_calc=result_ticket)
+        self.DeclareVectorOutputPort(
+            "surface_height_at_root", 1, self._output_root_height, prerequisites_of_calc=result_ticket
+        )
+        self.DeclareVectorOutputPort(
+            "liquid_state", 3, self._output_liquid_state, prerequisites_of_calc=parameter_tickets
+        )
+        self.DeclareVectorOutputPort(
+            "input_not_finite", 1, self._output_not_finite, prerequisites_of_calc=result_ticket
+        )
 
     # ----- construction helpers -------------------------------------------------------
 
     @staticmethod
     def _check_config(config: LiquidForces, where: str) -> None:
         def number(key: str, value: float, low: float, high: float = math.inf) -> None:
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or not low <= value <= high:
+            if (
+                isinstance(value, bool)
+                or not isinstance(value, (int, float))
+                or not math.isfinite(value)
+                or not low <= value <= high
+            ):
                 raise ConfigError(f"{where}: {key}: {value!r} must be a number in [{low}, {high}]")
 
         number("element_size", config.element_size, 0.002, 0.5)
@@ -226,14 +241,20 @@ class LiquidForcesSystem(LeafSystem):
             or not isinstance(config.cap_quadrature_order, int)
             or not 2 <= config.cap_quadrature_order <= 64
         ):
-            raise ConfigError(f"{where}: cap_quadrature_order: {config.cap_quadrature_order!r} must be an integer in [2, 64]")
+            raise ConfigError(
+                f"{where}: cap_quadrature_order: {config.cap_quadrature_order!r} must be an integer in [2, 64]"
+            )
 
-    def _pack(self, plant: MultibodyPlant, bodies: list[RigidBody], shapes_per_body: list[list[Shape]], config: LiquidForces) -> None:
+    def _pack(
+        self, plant: MultibodyPlant, bodies: list[RigidBody], shapes_per_body: list[list[Shape]], config: LiquidForces
+    ) -> None:
         nb = len(bodies)
         parent_joint_origin = {}
         for joint_index in plant.GetJointIndices():
             joint = plant.get_joint(joint_index)
-            parent_joint_origin[int(joint.child_body().index())] = joint.frame_on_child().GetFixedPoseInBodyFrame().translation()
+            parent_joint_origin[int(joint.child_body().index())] = (
+                joint.frame_on_child().GetFixedPoseInBodyFrame().translation()
+            )
         self._bodies = np.zeros((nb, BODY_SIZE))
         element_parts: list[SurfaceElements] = []
         shape_rows = []

@@ -68,7 +68,9 @@ def free_body_rig(
         inertia = SpatialInertia.SolidSphereWithDensity(density, radius)
         bodies.append(plant.AddRigidBody(f"body_{i}", inertia))
     plant.Finalize()
-    system = builder.AddSystem(LiquidForcesSystem(plant, dict(zip(bodies, shapes_per_body, strict=True)), liquid, config))
+    system = builder.AddSystem(
+        LiquidForcesSystem(plant, dict(zip(bodies, shapes_per_body, strict=True)), liquid, config)
+    )
     builder.Connect(plant.get_body_poses_output_port(), system.GetInputPort("body_poses"))
     builder.Connect(plant.get_body_spatial_velocities_output_port(), system.GetInputPort("body_spatial_velocities"))
     if connect_forces:

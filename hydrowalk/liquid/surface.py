@@ -45,7 +45,9 @@ def check_liquid(liquid: Liquid, where: str) -> None:
         finite(f"profile[{i}].x", knot[0], -math.inf)
         finite(f"profile[{i}].height", knot[1])
         if knot[0] <= last_x:
-            raise ConfigError(f"{where}: liquid.profile[{i}]: x = {knot[0]} must be greater than the previous knot's x = {last_x}")
+            raise ConfigError(
+                f"{where}: liquid.profile[{i}]: x = {knot[0]} must be greater than the previous knot's x = {last_x}"
+            )
         last_x = knot[0]
     last_t = -math.inf
     for i, change in enumerate(liquid.schedule):

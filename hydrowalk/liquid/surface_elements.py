@@ -97,14 +97,23 @@ def _ellipsoid(shape: Ellipsoid, element_size: float) -> SurfaceElements:
         return np.stack([np.sin(theta) * np.cos(phi), np.sin(theta) * np.sin(phi), np.cos(theta)], axis=-1)
 
     def jacobian(theta: np.ndarray, phi: np.ndarray) -> np.ndarray:
-        d_theta = np.stack([np.cos(theta) * np.cos(phi), np.cos(theta) * np.sin(phi), -np.sin(theta)], axis=-1) @ affine.T
-        d_phi = np.stack([-np.sin(theta) * np.sin(phi), np.sin(theta) * np.cos(phi), np.zeros_like(theta)], axis=-1) @ affine.T
+        d_theta = (
+            np.stack([np.cos(theta) * np.cos(phi), np.cos(theta) * np.sin(phi), -np.sin(theta)], axis=-1) @ affine.T
+        )
+        d_phi = (
+            np.stack([-np.sin(theta) * np.sin(phi), np.sin(theta) * np.cos(phi), np.zeros_like(theta)], axis=-1)
+            @ affine.T
+        )
         return np.linalg.norm(np.cross(d_theta, d_phi), axis=-1)
 
-    meridian = np.linalg.norm(np.diff(point(np.linspace(0, math.pi, 257), np.zeros(257)) @ affine.T, axis=0), axis=1).sum()
+    meridian = np.linalg.norm(
+        np.diff(point(np.linspace(0, math.pi, 257), np.zeros(257)) @ affine.T, axis=0), axis=1
+    ).sum()
     meridian = max(
         meridian,
-        np.linalg.norm(np.diff(point(np.linspace(0, math.pi, 257), np.full(257, 0.5 * math.pi)) @ affine.T, axis=0), axis=1).sum(),
+        np.linalg.norm(
+            np.diff(point(np.linspace(0, math.pi, 257), np.full(257, 0.5 * math.pi)) @ affine.T, axis=0), axis=1
+        ).sum(),
     )
     bands = _count(meridian, element_size, 2)
     edges = np.linspace(0.0, math.pi, bands + 1)

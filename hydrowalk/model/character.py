@@ -19,6 +19,7 @@ Joint coordinates
               axis that moves least in walking (see docs/MODEL.md).
 """
 
+
 import dataclasses
 from pathlib import Path
 

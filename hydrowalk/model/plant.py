@@ -106,9 +106,7 @@ def shape_pose(shape: Shape) -> tuple[RigidTransform, object]:
     raise TypeError(f"unknown shape {type(shape).__name__}")
 
 
-def add_character(
-    plant: MultibodyPlant, spec: CharacterSpec, scene_graph: SceneGraph | None = None, name: str | None = None
-) -> CharacterModel:
+def add_character(plant: MultibodyPlant, spec: CharacterSpec, scene_graph: SceneGraph | None = None, name: str | None = None) -> CharacterModel:
     """Add ``spec`` to an unfinalized plant; call ``finalize_character`` after Finalize()."""
     instance = plant.AddModelInstance(name or spec.name)
     bodies: dict[str, RigidBody] = {}
@@ -167,4 +165,6 @@ def exclude_self_collisions(scene_graph: SceneGraph, model: CharacterModel) -> N
 
 
 def add_ground(plant: MultibodyPlant, friction: float) -> GeometryId:
-    return plant.RegisterCollisionGeometry(plant.world_body(), RigidTransform(), HalfSpace(), "ground", CoulombFriction(friction, friction))
+    return plant.RegisterCollisionGeometry(
+        plant.world_body(), RigidTransform(), HalfSpace(), "ground", CoulombFriction(friction, friction)
+    )

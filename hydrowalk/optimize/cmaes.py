@@ -64,9 +64,7 @@ class OptimizationResult:
     """Fitness of the start vector (``score_start``), None when it was not scored."""
 
 
-def _new_strategy(
-    x0: np.ndarray, settings: CmaSettings, restart: int, popsize: int, bounds: tuple[np.ndarray, np.ndarray] | None
-) -> cma.CMAEvolutionStrategy:
+def _new_strategy(x0: np.ndarray, settings: CmaSettings, restart: int, popsize: int, bounds: tuple[np.ndarray, np.ndarray] | None) -> cma.CMAEvolutionStrategy:
     opts = {"seed": settings.seed + 1000 * restart, "verbose": -9, "tolfun": settings.tolfun, "maxiter": settings.max_generations}
     if popsize:
         opts["popsize"] = popsize
@@ -100,17 +98,7 @@ def optimize(
         es = pickle.loads(state["es"])
         np.random.set_state(state["rng"])
     else:
-        state = {
-            "restart": 0,
-            "popsize": settings.popsize,
-            "history": [],
-            "best_x": np.asarray(x0, float),
-            "best_f": np.inf,
-            "best_info": {},
-            "evaluations": 0,
-            "elapsed": 0.0,
-            "generation": 0,
-        }
+        state = {"restart": 0, "popsize": settings.popsize, "history": [], "best_x": np.asarray(x0, float), "best_f": np.inf, "best_info": {}, "evaluations": 0, "elapsed": 0.0, "generation": 0}
         es = _new_strategy(np.asarray(x0, float), settings, 0, settings.popsize, bounds)
         if settings.score_start:
             t0 = time.perf_counter()

@@ -81,9 +81,7 @@ def evaluation_window(time: np.ndarray, gait_phase: np.ndarray | None, settle_st
     return float(max_settle_time)
 
 
-def gait_fitness(
-    logs: dict, metrics: dict, config: OptimizationConfig, joint_slices: list[slice], joint_masses: np.ndarray, target_speed: float
-) -> tuple[float, dict]:
+def gait_fitness(logs: dict, metrics: dict, config: OptimizationConfig, joint_slices: list[slice], joint_masses: np.ndarray, target_speed: float) -> tuple[float, dict]:
     """Eq. (2) over the window, with the graded penalties of ``objective.penalty``."""
     time = logs.get("time", np.zeros(0))
     duration = config.max_settle_time + config.evaluation_time
@@ -221,9 +219,7 @@ def _gait(spec: ProblemSpec):
             for speed, blended in blends:
                 f, d = score(run_scenario(blended, environment, progress=False), speed)
                 fitness += f
-                details["blend"].append(
-                    {"speed": speed, "fitness": f, **{k: d[k] for k in ("status", "fall_time", "speed_error") if k in d}}
-                )
+                details["blend"].append({"speed": speed, "fitness": f, **{k: d[k] for k in ("status", "fall_time", "speed_error") if k in d}})
         return fitness, details
 
     return evaluate

@@ -52,7 +52,9 @@ def water_extent(environment: Environment) -> tuple[tuple[float, float], tuple[f
     return floor_extent(environment.ground)
 
 
-def surface_polyline(timeline: LiquidTimeline, height: float, x_range: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
+def surface_polyline(
+    timeline: LiquidTimeline, height: float, x_range: tuple[float, float]
+) -> tuple[np.ndarray, np.ndarray]:
     """Exact breakpoints (x, surface height) of the piecewise-linear, floor-clamped surface over x_range."""
     x0, x1 = x_range
     knots = timeline.profile[:, 0]
@@ -95,7 +97,9 @@ def water_meshes(
     for k, sign in ((0, -1), (n - 1, 1)):
         if heights[k] > 0.0:
             a = 4 * k
-            volume_faces += [(a, a + 1, a + 3), (a, a + 3, a + 2)] if sign < 0 else [(a, a + 3, a + 1), (a, a + 2, a + 3)]
+            volume_faces += (
+                [(a, a + 1, a + 3), (a, a + 3, a + 2)] if sign < 0 else [(a, a + 3, a + 1), (a, a + 2, a + 3)]
+            )
     if not volume_faces:
         return (np.zeros((3, 0)), np.zeros((3, 0), dtype=np.int32)), (
             np.zeros((3, 0)),
@@ -123,7 +127,9 @@ class WaterVisual(LeafSystem):
     LiquidForcesSystem; without it the environment's schedule gives the height.
     """
 
-    def __init__(self, meshcat: Meshcat, environment: Environment, style: WaterStyle | None = None, prefix: str = "water") -> None:
+    def __init__(
+        self, meshcat: Meshcat, environment: Environment, style: WaterStyle | None = None, prefix: str = "water"
+    ) -> None:
         LeafSystem.__init__(self)
         self._meshcat = meshcat
         self._environment = environment
