@@ -1,7 +1,10 @@
 """``Telemetry``: samples the run for metrics and plots, and ends it on a fall.
 
 Every ``period`` seconds it reads the plant state and whatever optional signals the
-diagram provides, appends one row per channel, and checks the run: a NaN or
+diagram provides, appends one row per channel (always: time, COM and its velocity, pelvis
+position and heading, feet positions, joint positions and velocities, and per foot the ground's
+vertical load ``foot_load`` [N], its centre of pressure ``foot_cop`` (world x, y; NaN when
+unloaded) [m] and the friction force ``foot_friction`` (world x, y) [N]), and checks the run: a NaN or
 infinite state, or a ball joint near its singular pitch, ends the run as
 ``diverged``; the pelvis below the fall height, or a body other than the feet
 touching the ground, ends it as ``fell``. It stops the simulation by returning
