@@ -145,15 +145,7 @@ class Telemetry(LeafSystem):
         for name, port in self._vector_inputs.items():
             if port.HasValue(context):
                 self._log(name, port.Eval(context).copy())
-        if self._ball_pitch.size:
-            pitches = np.abs(x[self._ball_pitch])
-            k = int(np.argmax(pitches))
-            if pitches[k] > math.pi / 2 - SINGULAR_PITCH_MARGIN:
-                return self._end(
-                    t, "diverged", f"ball joint {self._ball_names[k]} reached pitch {pitches[k]:.2f} rad, near its singularity"
-                )
-        if X_pelvis.translation()[2] < self._fall_height:
-            return self._end(t, "fell", f"pelvis at {X_pelvis.translation()[2]:.2f} m, below {self._fall_height} m")
+        # Every channel gets this sample's row before any check below ends the run.
         contacts: ContactResults = self._contacts.Eval(context)
         # Per foot (foot + toes, left then right): vertical load, its centre of pressure (world x, y)
         # and the horizontal friction force, so that a run's logs show a sole on its edge.
@@ -176,6 +168,15 @@ class Telemetry(LeafSystem):
         self._log("foot_load", load)
         self._log("foot_cop", cop)
         self._log("foot_friction", friction)
+        if self._ball_pitch.size:
+            pitches = np.abs(x[self._ball_pitch])
+            k = int(np.argmax(pitches))
+            if pitches[k] > math.pi / 2 - SINGULAR_PITCH_MARGIN:
+                return self._end(
+                    t, "diverged", f"ball joint {self._ball_names[k]} reached pitch {pitches[k]:.2f} rad, near its singularity"
+                )
+        if X_pelvis.translation()[2] < self._fall_height:
+            return self._end(t, "fell", f"pelvis at {X_pelvis.translation()[2]:.2f} m, below {self._fall_height} m")
         if banned:
             return self._end(t, "fell", f"{banned} touched the ground")
         return EventStatus.Succeeded()

@@ -56,11 +56,14 @@ def test_the_start_moves_at_the_target_speed_only_when_asked(at_target_speed, ex
 def test_a_limp_character_falls_and_the_run_stops_early():
     gains = "{" + ", ".join(f"{k}: [0, 0]" for k in ("pelvis_torso", "torso_head", "shoulder", "elbow", "hip", "knee", "ankle", "toe")) + "}"
     s = load_scenario("standing", ["duration: 10", f"blocks: {{controller: {{gains: {gains}}}}}"])
-    m = run_scenario(s, DRY, progress=False).metrics
+    result = run_scenario(s, DRY, progress=False)
+    m = result.metrics
     assert m["status"] == "fell" and m["fell"] is True
     assert 0.0 < m["fall_time"] < 3.0
     assert m["sim_time"] == pytest.approx(m["fall_time"], abs=0.011)
     assert m["reason"]
+    # The sample that ends the run is in every channel: the logs stay aligned with their time.
+    assert {len(v) for v in result.logs.values()} == {len(result.logs["time"])}
 
 
 def test_a_blow_up_ends_as_diverged_not_a_traceback(tmp_path, monkeypatch):
