@@ -102,8 +102,15 @@ class TorqueLimiterSystem(LeafSystem):
         return both[: self._nv], both[self._nv :]
 
     def _limited_both(self, context: Context) -> np.ndarray:
+        total = self._total(context)
+        if self._sole is not None:  # period > 0 here (sole_support checks), so the latched torque is the last applied one
+            sole, sensors = self._sole, self._sensors.Eval(context)
+            previous = context.get_discrete_state(0).get_value()[: self._nv]
+            keep_cop_in_sole(
+                total, previous, sensors[sole.load], sensors[sole.cop], sole.dofs, sole.signs, sole.lower, sole.upper, sole.min_load
+            )
         out = np.empty(2 * self._nv)
-        limit_torques(self._total(context), self._limits, out)
+        limit_torques(total, self._limits, out)
         return out
 
     def _total(self, context: Context) -> np.ndarray:
@@ -119,18 +126,7 @@ class TorqueLimiterSystem(LeafSystem):
         return total
 
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
-        if self._sole is None:
-            discrete_state.set_value(0, self._limited_both(context))
-            return
-        total = self._total(context)
-        sole, sensors = self._sole, self._sensors.Eval(context)
-        previous = context.get_discrete_state(0).get_value()[: self._nv]
-        keep_cop_in_sole(
-            total, previous, sensors[sole.load], sensors[sole.cop], sole.dofs, sole.signs, sole.lower, sole.upper, sole.min_load
-        )
-        out = np.empty(2 * self._nv)
-        limit_torques(total, self._limits, out)
-        discrete_state.set_value(0, out)
+        discrete_state.set_value(0, self._limited_both(context))
 
     def _out_latched(self, context: Context, output: BasicVector) -> None:
         output.SetFromVector(context.get_discrete_state(0).get_value()[: self._nv])
