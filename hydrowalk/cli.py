@@ -145,7 +145,7 @@ def cmd_optimize(args: argparse.Namespace) -> int:
         write_reference,
         write_variant,
     )
-    from hydrowalk.optimize.gait_problem import OptimizationConfig, make_spec
+    from hydrowalk.optimize.gait_problem import OptimizationConfig, check_config, make_spec
     from hydrowalk.scenario import load_scenario, resolve_resource
     from hydrowalk.yaml_io import dump_yaml, load_typed_file, merge, parse_yaml
 
@@ -158,6 +158,7 @@ def cmd_optimize(args: argparse.Namespace) -> int:
         for text in args.set:
             data = merge(data, parse_yaml(text, f"--set {text!r}") or {})
         config = load_typed(OptimizationConfig, data, "--set")
+    check_config(config, args.config or "--set")
     if not args.out and not args.score:
         raise ConfigError("hydrowalk optimize: --out: required (the reference file to write), unless --score")
     overlays = [f"target: {{sagittal_speed: {args.speed!r}}}"]

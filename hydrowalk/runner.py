@@ -4,6 +4,7 @@ import dataclasses
 import math
 import sys
 import time as wallclock
+from collections.abc import Callable
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 
@@ -54,8 +55,13 @@ def run_scenario(
     record: bool = False,
     progress: bool = True,
     built: BuiltDiagram | None = None,
+    stop_when: Callable[[BuiltDiagram], bool] | None = None,
 ) -> RunResult:
-    """Simulate ``scenario`` for its duration (or until a fall) and return metrics and logs."""
+    """Simulate ``scenario`` for its duration (or until a fall) and return metrics and logs.
+
+    ``stop_when(built)``, asked after every 0.25 s of simulation, ends an ``ok`` run early when it
+    returns true (the optimizer stops once its evaluation window is logged).
+    """
     built = built or build_diagram(scenario, environment, meshcat)
     simulator = Simulator(built.diagram)
     context = simulator.get_mutable_context()
@@ -90,6 +96,8 @@ def run_scenario(
                 bar.update(context.get_time() - bar.n)
                 bar.set_postfix_str(f"{context.get_time() / max(elapsed, 1e-9):.2f}x real time")
             if sim_status.reason() == sim_status.ReturnReason.kReachedTerminationCondition:
+                break
+            if stop_when is not None and stop_when(built):
                 break
         wall = wallclock.perf_counter() - t0
     except (RuntimeError, FloatingPointError) as e:

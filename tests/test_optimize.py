@@ -205,3 +205,61 @@ def test_blend_check_adds_the_blended_walks_scores_and_blends_candidate_with_par
         assert speed == expected and grid == [0.3, 0.7]
         r = ((expected - 0.3) / 0.4) ** 2
         np.testing.assert_allclose(weights, [1 - r, r], atol=1e-12)
+
+
+def test_stopping_after_the_window_scores_exactly_what_the_full_run_scores(monkeypatch):
+    """post_window_time ends each run once its window is logged: the run is a prefix of the full
+    one (same chunks), so eq. (2) over the window comes out bit for bit."""
+    import hydrowalk.runner as runner
+    from hydrowalk.control.reference import load_reference
+    from hydrowalk.control.reference_set import load_variant, merge_variant
+    from hydrowalk.optimize.gait_params import FreeKnots, parameter_vector, reference_to_yaml
+    from hydrowalk.optimize.gait_problem import OptimizationConfig, make_spec
+    from hydrowalk.scenario import resolve_resource
+    from hydrowalk.yaml_io import dump_yaml
+
+    root = Path(__file__).resolve().parents[1] / "controllers"
+    start = merge_variant(load_reference(root / "bip_walk_simbicon.yaml"), load_variant(root / "walk_v0.7_h0.50.yaml"), "start")
+    sim_times = []
+    real_run = runner.run_scenario
+
+    def timed_run(scenario, environment, **kw):
+        result = real_run(scenario, environment, **kw)
+        sim_times.append(result.metrics["sim_time"])
+        return result
+
+    monkeypatch.setattr(runner, "run_scenario", timed_run)
+
+    def score(**extra):
+        config = OptimizationConfig(settle_steps=1, max_settle_time=1.5, evaluation_time=0.3, **extra)
+        spec = make_spec(
+            str(resolve_resource("paper_optimize", "diagrams")), ["target: {sagittal_speed: 0.7}"], "water_0.5",
+            ["liquid: {height: 0.5, profile: []}"], reference_to_yaml(start), dump_yaml(dataclasses.asdict(config)),
+        )
+        return evaluate(spec, parameter_vector(start, FreeKnots()))
+
+    full, full_details = score()
+    early, early_details = score(post_window_time=0.05)
+    assert full_details["status"] == "ok" and full_details["window_start"] < 1.0, "the settling strike must come before the cap"
+    assert sim_times[0] == pytest.approx(1.8)
+    window_end = full_details["window_start"] + 0.3
+    assert window_end + 0.05 <= sim_times[1] < window_end + 0.05 + 0.25 + 1e-9  # the first 0.25 s chunk past it
+    # All but the whole run's swing lift, a detail of the run as simulated, not of the window.
+    early_details.pop("max_swing_foot_height"), full_details.pop("max_swing_foot_height")
+    assert early == full and early_details == full_details
+
+
+def test_optimization_config_values_no_run_can_use_are_one_line():
+    from hydrowalk.errors import ConfigError
+    from hydrowalk.optimize.gait_problem import OptimizationConfig, check_config
+
+    check_config(OptimizationConfig(post_window_time=0.0), "cfg.yaml")
+    for bad, key in (
+        (dict(post_window_time=-1.0), "post_window_time"),
+        (dict(post_window_time=float("nan")), "post_window_time"),
+        (dict(evaluation_time=0.0), "evaluation_time"),
+        (dict(max_settle_time=float("inf")), "max_settle_time"),
+        (dict(settle_steps=-2), "settle_steps"),
+    ):
+        with pytest.raises(ConfigError, match=rf"^cfg\.yaml: {key}: .*; allowed: "):
+            check_config(OptimizationConfig(**bad), "cfg.yaml")

@@ -65,6 +65,11 @@ class OptimizationConfig:
     """The window opens at this time at the latest, strikes or not [s]."""
     evaluation_time: float = 5.0
     """Length of the evaluation window (paper: 5 s) [s]."""
+    post_window_time: float | None = None
+    """Stop each run this long after its window ends (a fall in that time still counts as one)
+    [s]. None: every run lasts ``max_settle_time + evaluation_time`` wherever its window ends,
+    as in every optimization before session 14 (what their committed checkpoints resume with).
+    Default None."""
     start_reference: str = ""
     """Starting reference controller (name or path); empty = the diagram's first controller."""
     blend: BlendCheck = dataclasses.field(default_factory=BlendCheck)
@@ -79,6 +84,51 @@ def evaluation_window(time: np.ndarray, gait_phase: np.ndarray | None, settle_st
         if reached.size:
             return float(min(time[reached[0]], max_settle_time))
     return float(max_settle_time)
+
+
+def check_config(config: OptimizationConfig, where: str) -> None:
+    """One line naming the key for a value no run can use."""
+    import math
+
+    from hydrowalk.errors import ConfigError
+
+    if config.settle_steps < 0:
+        raise ConfigError(f"{where}: settle_steps: {config.settle_steps}; allowed: an integer >= 0")
+    for key in ("max_settle_time", "evaluation_time"):
+        value = getattr(config, key)
+        if not (math.isfinite(value) and value > 0):
+            raise ConfigError(f"{where}: {key}: {value}; allowed: a finite number > 0 [s]")
+    post = config.post_window_time
+    if post is not None and not (math.isfinite(post) and post >= 0):
+        raise ConfigError(f"{where}: post_window_time: {post}; allowed: a finite number >= 0 [s], or null (run to max_settle_time + evaluation_time)")
+
+
+class StopAfterWindow:
+    """``run_scenario``'s ``stop_when``: true once the run is ``post_window_time`` past its window's end.
+
+    The window is found on the telemetry rows logged so far with ``evaluation_window``, which on
+    any prefix holding the settling strike gives what it gives on the whole log, so the scored
+    window is the one the early stop waited for.
+    """
+
+    def __init__(self, config: OptimizationConfig) -> None:
+        self._config = config
+        self._stop_at: float | None = None
+
+    def __call__(self, built) -> bool:
+        rows = built.telemetry.rows
+        times = rows.get("time")
+        if not times:
+            return False
+        config, t = self._config, times[-1]
+        if self._stop_at is None:
+            phases = rows.get("gait_phase")
+            settled = t >= config.max_settle_time or (bool(phases) and phases[-1][2] >= phases[0][2] + config.settle_steps)
+            if not settled:
+                return False
+            start = evaluation_window(np.asarray(times), np.asarray(phases) if phases else None, config.settle_steps, config.max_settle_time)
+            self._stop_at = start + config.evaluation_time + float(config.post_window_time or 0.0)
+        return t >= self._stop_at - 1e-9
 
 
 def gait_fitness(logs: dict, metrics: dict, config: OptimizationConfig, joint_slices: list[slice], joint_masses: np.ndarray, target_speed: float) -> tuple[float, dict]:
@@ -206,18 +256,22 @@ def _gait(spec: ProblemSpec):
             masses.append(model.spec.body(j.child).mass)
         return gait_fitness(result.logs, result.metrics, config, slices, np.asarray(masses), speed)
 
+    def run(s) -> object:
+        stop = StopAfterWindow(config) if config.post_window_time is not None else None
+        return run_scenario(s, environment, progress=False, stop_when=stop)
+
     def evaluate(x: np.ndarray) -> tuple[float, dict]:
         candidate = scratch / "candidate.yaml"
         reference = with_parameters(base, config.free, x)
         write_reference(reference, candidate)
         scenario.controllers = [str(candidate), *standard[1:]]
-        fitness, details = score(run_scenario(scenario, environment, progress=False), target_speed)
+        fitness, details = score(run(scenario), target_speed)
         if blends:
             roles = {t.joint for t in reference.trajectories}
             write_variant(variant_of(reference, roles, target_speed, partner.water_height), scratch / "blend" / "blend_candidate.yaml")
             details["blend"] = []
             for speed, blended in blends:
-                f, d = score(run_scenario(blended, environment, progress=False), speed)
+                f, d = score(run(blended), speed)
                 fitness += f
                 details["blend"].append({"speed": speed, "fitness": f, **{k: d[k] for k in ("status", "fall_time", "speed_error") if k in d}})
         return fitness, details
