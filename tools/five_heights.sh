@@ -7,17 +7,25 @@
 # stage_calls.jsonl and a small commit). Each stage is committed; the wall times go to
 # bench/results/five_heights_v<SPEED>.json. The optima stay in controllers/logs/five_v<SPEED>_h<H>/
 # (the grid is not changed: docs/OPTIMIZATION.md, "the optima do not blend").
-# Usage: tools/five_heights.sh [SPEED] [GENERATIONS_PER_STAGE] [WORKERS]   (default 0.7 3 2)
+# Usage: tools/five_heights.sh [SPEED] [GENERATIONS_PER_STAGE] [WORKERS] [TAG] [SET]
+#   (default 0.7 3 2 five ""): TAG names the stage folders (controllers/logs/<TAG>_v<SPEED>_h<H>) and
+#   the timing file (bench/results/five_heights_<TAG>_v<SPEED>.json; "five" keeps five_heights_v<SPEED>.json);
+#   SET is one more optimization-config overlay, e.g. "post_window_time: 0.5".
 set -eu
 cd "$(dirname "$0")/.."
 SPEED=${1:-0.7}
 GENS=${2:-3}
 WORKERS=${3:-2}
+TAG=${4:-five}
+SET=${5:-}
 HW=.venv/bin/hydrowalk
 OUT=bench/results/five_heights_v$SPEED.json
+[ "$TAG" = five ] || OUT=bench/results/five_heights_${TAG}_v$SPEED.json
+extra=()
+[ -n "$SET" ] && extra=(--set "$SET")
 start=controllers/walk_v${SPEED}_h0.00.yaml
 for h in 0.00 0.25 0.50 0.75 1.00; do
-  logs=controllers/logs/five_v${SPEED}_h$h
+  logs=controllers/logs/${TAG}_v${SPEED}_h$h
   mkdir -p "$logs"
   [ -f "$logs/start.yaml" ] || cp "$start" "$logs/start.yaml"
   resume=""
@@ -25,19 +33,19 @@ for h in 0.00 0.25 0.50 0.75 1.00; do
   t0=$(date +%s)
   $HW optimize paper_optimize --start "$logs/start.yaml" --speed "$SPEED" --water-height "$h" \
       --out "$logs/optimized.yaml" --work-dir "$logs" --workers "$WORKERS" $resume \
-      --set "cma: {seed: 1, max_generations: 40, stop_after: $GENS}"
+      --set "cma: {seed: 1, max_generations: 40, stop_after: $GENS}" "${extra[@]}"
   t1=$(date +%s)
   echo "{\"height\": $h, \"wall_s_this_call\": $((t1 - t0)), \"resumed\": \"$resume\", \"generations\": $GENS, \"workers\": $WORKERS}" >> "$logs/stage_calls.jsonl"
-  git add "$logs" && git commit -q -m "Five-height continuation v$SPEED: stage h=$h to generation $GENS (tools/five_heights.sh)" -- "$logs" || true
+  git add "$logs" && git commit -q -m "Five-height continuation $TAG v$SPEED: stage h=$h to generation $GENS (tools/five_heights.sh)" -- "$logs" || true
   start=$logs/optimized.yaml
 done
-.venv/bin/python - "$SPEED" "$OUT" <<'PY'
+.venv/bin/python - "$SPEED" "$OUT" "$TAG" <<'PY'
 import json, sys
 from pathlib import Path
-speed, out = sys.argv[1], Path(sys.argv[2])
+speed, out, tag = sys.argv[1], Path(sys.argv[2]), sys.argv[3]
 stages = []
 for h in ("0.00", "0.25", "0.50", "0.75", "1.00"):
-    logs = Path(f"controllers/logs/five_v{speed}_h{h}")
+    logs = Path(f"controllers/logs/{tag}_v{speed}_h{h}")
     calls = [json.loads(line) for line in (logs / "stage_calls.jsonl").read_text().splitlines()]
     log = json.loads((logs / "log.json").read_text())
     result = json.loads((logs / "result.json").read_text()) if (logs / "result.json").exists() else {}
