@@ -263,3 +263,44 @@ def test_optimization_config_values_no_run_can_use_are_one_line():
     ):
         with pytest.raises(ConfigError, match=rf"^cfg\.yaml: {key}: .*; allowed: "):
             check_config(OptimizationConfig(**bad), "cfg.yaml")
+
+
+def test_extra_speeds_add_the_candidates_own_walks_at_those_targets(monkeypatch):
+    """extra_speeds: the candidate alone (the same reference file, !SingleReference) at each
+    extra target, each scored on eq. (2) at that target and added to its own score."""
+    import hydrowalk.runner as runner
+    from hydrowalk.control.reference import load_reference
+    from hydrowalk.control.reference_set import load_variant, merge_variant
+    from hydrowalk.optimize.gait_params import FreeKnots, parameter_vector, reference_to_yaml
+    from hydrowalk.optimize.gait_problem import OptimizationConfig, make_spec
+    from hydrowalk.scenario import resolve_resource
+    from hydrowalk.yaml_io import dump_yaml
+
+    root = Path(__file__).resolve().parents[1] / "controllers"
+    start = merge_variant(load_reference(root / "bip_walk_simbicon.yaml"), load_variant(root / "walk_v0.7_h0.50.yaml"), "start")
+    seen = []
+    real_run = runner.run_scenario
+
+    def recording_run(scenario, environment, **kw):
+        result = real_run(scenario, environment, **kw)
+        seen.append((scenario.target.sagittal_speed, scenario.controllers[0], list(result.built.blocks["combiner"].grid.speeds)))
+        return result
+
+    monkeypatch.setattr(runner, "run_scenario", recording_run)
+
+    def run(config):
+        spec = make_spec(
+            str(resolve_resource("paper_optimize", "diagrams")), ["target: {sagittal_speed: 0.7}"], "water_0.5",
+            ["liquid: {height: 0.5, profile: []}"], reference_to_yaml(start), dump_yaml(dataclasses.asdict(config)),
+        )
+        return evaluate(spec, parameter_vector(start, FreeKnots()))
+
+    short = dict(settle_steps=1, max_settle_time=0.4, evaluation_time=0.2)
+    alone, alone_details = run(OptimizationConfig(**short))
+    total, details = run(OptimizationConfig(**short, extra_speeds=[0.8, 0.5]))
+    assert [e["speed"] for e in details["extra"]] == [0.8, 0.5]
+    assert total == pytest.approx(alone + sum(e["fitness"] for e in details["extra"]), rel=1e-12)
+    assert details["motion_cost"] == alone_details["motion_cost"]
+    assert [s[0] for s in seen] == [0.7, 0.7, 0.8, 0.5]
+    assert seen[2][1] == seen[3][1] == seen[1][1]  # the candidate's file
+    assert all(s[2] == [0.0] for s in seen)  # alone (!SingleReference), never blended

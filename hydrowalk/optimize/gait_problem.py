@@ -15,6 +15,9 @@ mix of two gaits. Optima that each walked at their own speed ran away and fell w
 same height) each candidate is also run in the diagram with the combiner over the two of
 them, at every ``blend.speeds`` target, and those eq. (2) scores (graded penalties and all)
 are added to its own.
+
+Extra speeds (``extra_speeds``): the candidate also walks alone at other targets, for a gait
+the combiner uses unblended (the grid's fastest, at any faster target); those scores are added too.
 """
 
 import dataclasses
@@ -74,6 +77,9 @@ class OptimizationConfig:
     """Starting reference controller (name or path); empty = the diagram's first controller."""
     blend: BlendCheck = dataclasses.field(default_factory=BlendCheck)
     """Also score the candidate blended with the neighbouring speed's gait. Default off."""
+    extra_speeds: list[float] = dataclasses.field(default_factory=list)
+    """Also score the candidate alone at these target speeds and add those eq. (2) scores [m/s]:
+    e.g. 0.8 for a 0.7 m/s gait, which the combiner uses unblended at any faster target. Default none."""
 
 
 def evaluation_window(time: np.ndarray, gait_phase: np.ndarray | None, settle_steps: int, max_settle_time: float) -> float:
@@ -98,6 +104,9 @@ def check_config(config: OptimizationConfig, where: str) -> None:
         value = getattr(config, key)
         if not (math.isfinite(value) and value > 0):
             raise ConfigError(f"{where}: {key}: {value}; allowed: a finite number > 0 [s]")
+    for v in config.extra_speeds:
+        if not (math.isfinite(v) and v > 0):
+            raise ConfigError(f"{where}: extra_speeds: {v}; allowed: finite target speeds > 0 [m/s]")
     post = config.post_window_time
     if post is not None and not (math.isfinite(post) and post >= 0):
         raise ConfigError(f"{where}: post_window_time: {post}; allowed: a finite number >= 0 [s], or null (run to max_settle_time + evaluation_time)")
@@ -247,6 +256,8 @@ def _gait(spec: ProblemSpec):
             blended.controllers = standard
             blends.append((float(speed), blended))
 
+    extras = [(float(v), load_scenario(spec.get("diagram"), [*overlays, f"target: {{sagittal_speed: {float(v)!r}}}"])) for v in config.extra_speeds]
+
     def score(result, speed: float) -> tuple[float, dict]:
         model = result.built.model
         slices, masses = [], []
@@ -266,6 +277,13 @@ def _gait(spec: ProblemSpec):
         write_reference(reference, candidate)
         scenario.controllers = [str(candidate), *standard[1:]]
         fitness, details = score(run(scenario), target_speed)
+        if extras:
+            details["extra"] = []
+            for speed, alone in extras:
+                alone.controllers = [str(candidate), *standard[1:]]
+                f, d = score(run(alone), speed)
+                fitness += f
+                details["extra"].append({"speed": speed, "fitness": f, **{k: d[k] for k in ("status", "fall_time", "speed_error") if k in d}})
         if blends:
             roles = {t.joint for t in reference.trajectories}
             write_variant(variant_of(reference, roles, target_speed, partner.water_height), scratch / "blend" / "blend_candidate.yaml")
