@@ -207,10 +207,25 @@ def test_blend_check_adds_the_blended_walks_scores_and_blends_candidate_with_par
         np.testing.assert_allclose(weights, [1 - r, r], atol=1e-12)
 
 
-def test_stopping_after_the_window_scores_exactly_what_the_full_run_scores(monkeypatch):
-    """post_window_time ends each run once its window is logged: the run is a prefix of the full
-    one (same chunks), so eq. (2) over the window comes out bit for bit."""
+@pytest.fixture
+def recorded_runs(monkeypatch):
+    """Every (scenario, result) that the gait problem runs, in order."""
     import hydrowalk.runner as runner
+
+    runs = []
+    real_run = runner.run_scenario
+
+    def recording_run(scenario, environment, **kw):
+        result = real_run(scenario, environment, **kw)
+        runs.append((scenario, result))
+        return result
+
+    monkeypatch.setattr(runner, "run_scenario", recording_run)
+    return runs
+
+
+def score_walk_v07_at_half_metre(**config_fields) -> tuple[float, dict]:
+    """The grid's 0.7 m/s gait at 0.5 m, scored by the gait problem with these config fields."""
     from hydrowalk.control.reference import load_reference
     from hydrowalk.control.reference_set import load_variant, merge_variant
     from hydrowalk.optimize.gait_params import FreeKnots, parameter_vector, reference_to_yaml
@@ -220,26 +235,21 @@ def test_stopping_after_the_window_scores_exactly_what_the_full_run_scores(monke
 
     root = Path(__file__).resolve().parents[1] / "controllers"
     start = merge_variant(load_reference(root / "bip_walk_simbicon.yaml"), load_variant(root / "walk_v0.7_h0.50.yaml"), "start")
-    sim_times = []
-    real_run = runner.run_scenario
+    config = OptimizationConfig(**config_fields)
+    spec = make_spec(
+        str(resolve_resource("paper_optimize", "diagrams")), ["target: {sagittal_speed: 0.7}"], "water_0.5",
+        ["liquid: {height: 0.5, profile: []}"], reference_to_yaml(start), dump_yaml(dataclasses.asdict(config)),
+    )
+    return evaluate(spec, parameter_vector(start, FreeKnots()))
 
-    def timed_run(scenario, environment, **kw):
-        result = real_run(scenario, environment, **kw)
-        sim_times.append(result.metrics["sim_time"])
-        return result
 
-    monkeypatch.setattr(runner, "run_scenario", timed_run)
-
-    def score(**extra):
-        config = OptimizationConfig(settle_steps=1, max_settle_time=1.5, evaluation_time=0.3, **extra)
-        spec = make_spec(
-            str(resolve_resource("paper_optimize", "diagrams")), ["target: {sagittal_speed: 0.7}"], "water_0.5",
-            ["liquid: {height: 0.5, profile: []}"], reference_to_yaml(start), dump_yaml(dataclasses.asdict(config)),
-        )
-        return evaluate(spec, parameter_vector(start, FreeKnots()))
-
-    full, full_details = score()
-    early, early_details = score(post_window_time=0.05)
+def test_stopping_after_the_window_scores_exactly_what_the_full_run_scores(recorded_runs):
+    """post_window_time ends each run once its window is logged: the run is a prefix of the full
+    one (same chunks), so eq. (2) over the window comes out bit for bit."""
+    window = dict(settle_steps=1, max_settle_time=1.5, evaluation_time=0.3)
+    full, full_details = score_walk_v07_at_half_metre(**window)
+    early, early_details = score_walk_v07_at_half_metre(**window, post_window_time=0.05)
+    sim_times = [result.metrics["sim_time"] for _, result in recorded_runs]
     assert full_details["status"] == "ok" and full_details["window_start"] < 1.0, "the settling strike must come before the cap"
     assert sim_times[0] == pytest.approx(1.8)
     window_end = full_details["window_start"] + 0.3
@@ -265,42 +275,16 @@ def test_optimization_config_values_no_run_can_use_are_one_line():
             check_config(OptimizationConfig(**bad), "cfg.yaml")
 
 
-def test_extra_speeds_add_the_candidates_own_walks_at_those_targets(monkeypatch):
+def test_extra_speeds_add_the_candidates_own_walks_at_those_targets(recorded_runs):
     """extra_speeds: the candidate alone (the same reference file, !SingleReference) at each
     extra target, each scored on eq. (2) at that target and added to its own score."""
-    import hydrowalk.runner as runner
-    from hydrowalk.control.reference import load_reference
-    from hydrowalk.control.reference_set import load_variant, merge_variant
-    from hydrowalk.optimize.gait_params import FreeKnots, parameter_vector, reference_to_yaml
-    from hydrowalk.optimize.gait_problem import OptimizationConfig, make_spec
-    from hydrowalk.scenario import resolve_resource
-    from hydrowalk.yaml_io import dump_yaml
-
-    root = Path(__file__).resolve().parents[1] / "controllers"
-    start = merge_variant(load_reference(root / "bip_walk_simbicon.yaml"), load_variant(root / "walk_v0.7_h0.50.yaml"), "start")
-    seen = []
-    real_run = runner.run_scenario
-
-    def recording_run(scenario, environment, **kw):
-        result = real_run(scenario, environment, **kw)
-        seen.append((scenario.target.sagittal_speed, scenario.controllers[0], list(result.built.blocks["combiner"].grid.speeds)))
-        return result
-
-    monkeypatch.setattr(runner, "run_scenario", recording_run)
-
-    def run(config):
-        spec = make_spec(
-            str(resolve_resource("paper_optimize", "diagrams")), ["target: {sagittal_speed: 0.7}"], "water_0.5",
-            ["liquid: {height: 0.5, profile: []}"], reference_to_yaml(start), dump_yaml(dataclasses.asdict(config)),
-        )
-        return evaluate(spec, parameter_vector(start, FreeKnots()))
-
     short = dict(settle_steps=1, max_settle_time=0.4, evaluation_time=0.2)
-    alone, alone_details = run(OptimizationConfig(**short))
-    total, details = run(OptimizationConfig(**short, extra_speeds=[0.8, 0.5]))
+    alone, alone_details = score_walk_v07_at_half_metre(**short)
+    total, details = score_walk_v07_at_half_metre(**short, extra_speeds=[0.8, 0.5])
     assert [e["speed"] for e in details["extra"]] == [0.8, 0.5]
     assert total == pytest.approx(alone + sum(e["fitness"] for e in details["extra"]), rel=1e-12)
     assert details["motion_cost"] == alone_details["motion_cost"]
-    assert [s[0] for s in seen] == [0.7, 0.7, 0.8, 0.5]
+    seen = [(sc.target.sagittal_speed, sc.controllers[0], list(r.built.blocks["combiner"].grid.speeds)) for sc, r in recorded_runs]
+    assert [v for v, _, _ in seen] == [0.7, 0.7, 0.8, 0.5]
     assert seen[2][1] == seen[3][1] == seen[1][1]  # the candidate's file
-    assert all(s[2] == [0.0] for s in seen)  # alone (!SingleReference), never blended
+    assert all(grid == [0.0] for _, _, grid in seen)  # alone (!SingleReference), never blended
