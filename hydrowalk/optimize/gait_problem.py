@@ -21,12 +21,14 @@ the combiner uses unblended (the grid's fastest, at any faster target); those sc
 """
 
 import dataclasses
+import math
 import os
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from hydrowalk.errors import ConfigError
 from hydrowalk.optimize.cmaes import CmaSettings
 from hydrowalk.optimize.gait_params import FreeKnots, variant_of, with_parameters, write_reference, write_variant
 from hydrowalk.optimize.objective import (
@@ -94,10 +96,6 @@ def evaluation_window(time: np.ndarray, gait_phase: np.ndarray | None, settle_st
 
 def check_config(config: OptimizationConfig, where: str) -> None:
     """One line naming the key for a value no run can use."""
-    import math
-
-    from hydrowalk.errors import ConfigError
-
     if config.settle_steps < 0:
         raise ConfigError(f"{where}: settle_steps: {config.settle_steps}; allowed: an integer >= 0")
     for key in ("max_settle_time", "evaluation_time"):
@@ -267,9 +265,12 @@ def _gait(spec: ProblemSpec):
             masses.append(model.spec.body(j.child).mass)
         return gait_fitness(result.logs, result.metrics, config, slices, np.asarray(masses), speed)
 
-    def run(s) -> object:
+    def run(walk):
         stop = StopAfterWindow(config) if config.post_window_time is not None else None
-        return run_scenario(s, environment, progress=False, stop_when=stop)
+        return run_scenario(walk, environment, progress=False, stop_when=stop)
+
+    def summary(speed: float, fitness: float, details: dict) -> dict:
+        return {"speed": speed, "fitness": fitness, **{k: details[k] for k in ("status", "fall_time", "speed_error") if k in details}}
 
     def evaluate(x: np.ndarray) -> tuple[float, dict]:
         candidate = scratch / "candidate.yaml"
@@ -283,7 +284,7 @@ def _gait(spec: ProblemSpec):
                 alone.controllers = [str(candidate), *standard[1:]]
                 f, d = score(run(alone), speed)
                 fitness += f
-                details["extra"].append({"speed": speed, "fitness": f, **{k: d[k] for k in ("status", "fall_time", "speed_error") if k in d}})
+                details["extra"].append(summary(speed, f, d))
         if blends:
             roles = {t.joint for t in reference.trajectories}
             write_variant(variant_of(reference, roles, target_speed, partner.water_height), scratch / "blend" / "blend_candidate.yaml")
@@ -291,7 +292,7 @@ def _gait(spec: ProblemSpec):
             for speed, blended in blends:
                 f, d = score(run(blended), speed)
                 fitness += f
-                details["blend"].append({"speed": speed, "fitness": f, **{k: d[k] for k in ("status", "fall_time", "speed_error") if k in d}})
+                details["blend"].append(summary(speed, f, d))
         return fitness, details
 
     return evaluate
