@@ -27,3 +27,23 @@ def test_paper_and_coros2010_have_the_same_slots_in_the_same_order():
     # with (it loses dry runs either way it is changed: docs/PAPER.md cause 18).
     assert paper.start.at_target_speed and not coros.start.at_target_speed
     assert dataclasses.replace(paper.start, at_target_speed=False) == coros.start
+
+
+def test_the_shipped_optimizer_diagram_is_paper_yaml_with_one_reference():
+    # A gait optimized in a diagram that differs from the one that walks it is optimized for the wrong
+    # controller: paper_optimize_shipped.yaml must follow every change to paper.yaml but the combiner.
+    paper, single = load_scenario("paper"), load_scenario("paper_optimize_shipped")
+    assert list(paper.blocks) == list(single.blocks)
+    for slot in paper.blocks:
+        if slot == "combiner":
+            assert type(paper.blocks[slot]).__name__ == "ReferenceCombiner"
+            assert type(single.blocks[slot]).__name__ == "SingleReference"
+        else:
+            assert paper.blocks[slot] == single.blocks[slot], f"slot {slot}: paper_optimize_shipped.yaml differs from paper.yaml"
+    assert (paper.start, paper.controllers, paper.target, paper.environment, paper.plant) == (
+        single.start,
+        single.controllers,
+        single.target,
+        single.environment,
+        single.plant,
+    )

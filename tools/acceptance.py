@@ -19,12 +19,17 @@ Suites:
     .venv/bin/python tools/acceptance.py liquid --workers 2
     .venv/bin/python tools/acceptance.py speeds --workers 2 --only "water 0.75 m"
 
-Each finished run is kept in ``--cache`` (delete it after changing the controller); the summary goes
-to bench/results/acceptance_<suite>.{json,md}. A trial (``--set`` overlays with ``--tag NAME``, and
-``--only TEXT`` to run a subset) has its own cache and goes to bench/results/trials/.
+Each finished run is kept in ``--cache`` under the fingerprint of what decides it (the package's
+code and data, the checkout's diagrams, environments and controllers, the files of any
+``directory:`` a ``--set`` names, and the run's own settings), so a changed controller or trial
+grid runs again instead of reusing a stale result; each result records that fingerprint and the
+commit it ran from. The summary goes to bench/results/acceptance_<suite>.{json,md}. A trial
+(``--set`` overlays with ``--tag NAME``, and ``--only TEXT`` to run a subset) has its own cache
+and goes to bench/results/trials/.
 """
 
 import argparse
+import hashlib
 import json
 import re
 import sys
@@ -113,6 +118,22 @@ def name_matches(name: str, text: str) -> bool:
     "water 0.2 m at 0.6 m/s" but not "water 0.25 m ..."; "" picks every name."""
     inside_number = r"(?!\.?\d)" if text[-1:].isdigit() else r"(?!\d)"
     return re.search(re.escape(text) + inside_number, name) is not None
+
+
+def trial_directories(overlays: list[str]) -> list[Path]:
+    """The folders that ``--set`` overlays name as ``directory: PATH`` (a trial grid of variant files)."""
+    return [Path(m) for text in overlays for m in re.findall(r"directory:\s*([^,}\s]+)", text)]
+
+
+def run_fingerprint(run: dict, code: str) -> str:
+    """Short SHA-256 of the code fingerprint, the run's settings and the files of its trial directories."""
+    from hydrowalk.bench.envelope import code_fingerprint
+
+    files = sorted(f for d in trial_directories(run["set"]) for f in Path(d).glob("*.yaml"))
+    h = hashlib.sha256(code.encode() + json.dumps(run, sort_keys=True).encode())
+    if files:
+        h.update(code_fingerprint(files).encode())
+    return h.hexdigest()[:12]
 
 
 def run_one(run: dict) -> dict:
@@ -214,8 +235,16 @@ def main() -> int:
     runs = [r for r in suite_runs(args.suite, args.duration) if name_matches(r["name"], args.only) and r["seed"] in args.seeds]
     for r in runs:
         r["set"] = [*r["set"], *args.set]
-    key = lambda r: f"{r['name']}_{r['seed']}".replace(" ", "_").replace("/", "-")  # noqa: E731
-    todo = [r for r in runs if not (cache / f"{key(r)}.json").exists()]
+    from hydrowalk.bench.envelope import code_fingerprint, source_commit
+
+    for d in trial_directories(args.set):
+        if not any(d.glob("*.yaml")):
+            raise SystemExit(f"acceptance.py: --set names directory {d}, which holds no .yaml files")
+    code, commit = code_fingerprint(), source_commit()
+    for r in runs:
+        r["fingerprint"] = run_fingerprint(r, code)
+    key = lambda r: f"{r['name']}_{r['seed']}_{r['fingerprint']}".replace(" ", "_").replace("/", "-")  # noqa: E731
+    todo = [{**r, "commit": commit} for r in runs if not (cache / f"{key(r)}.json").exists()]
     from hydrowalk.process_pool import process_pool
 
     with process_pool(max(1, args.workers)) as pool:
