@@ -11,6 +11,8 @@
 #   (default 0.7 3 2 five ""): TAG names the stage folders (controllers/logs/<TAG>_v<SPEED>_h<H>) and
 #   the timing file (bench/results/five_heights_<TAG>_v<SPEED>.json; "five" keeps five_heights_v<SPEED>.json);
 #   SET is one more optimization-config overlay, e.g. "post_window_time: 0.5".
+#   DIAGRAM (environment variable, default paper_optimize: the diagram the committed stages ran in
+#   and resume with) picks the optimizer diagram, e.g. DIAGRAM=paper_optimize_shipped for paper.yaml's blocks.
 set -eu
 cd "$(dirname "$0")/.."
 SPEED=${1:-0.7}
@@ -19,6 +21,7 @@ WORKERS=${3:-2}
 TAG=${4:-five}
 SET=${5:-}
 HW=.venv/bin/hydrowalk
+DIAGRAM=${DIAGRAM:-paper_optimize}
 OUT=bench/results/five_heights_v$SPEED.json
 [ "$TAG" = five ] || OUT=bench/results/five_heights_${TAG}_v$SPEED.json
 extra=()
@@ -31,7 +34,7 @@ for h in 0.00 0.25 0.50 0.75 1.00; do
   resume=""
   [ -f "$logs/checkpoint.pkl" ] && resume=--resume
   t0=$(date +%s)
-  $HW optimize paper_optimize --start "$logs/start.yaml" --speed "$SPEED" --water-height "$h" \
+  $HW optimize "$DIAGRAM" --start "$logs/start.yaml" --speed "$SPEED" --water-height "$h" \
       --out "$logs/optimized.yaml" --work-dir "$logs" --workers "$WORKERS" $resume \
       --set "cma: {seed: 1, max_generations: 40, stop_after: $GENS}" "${extra[@]}"
   t1=$(date +%s)
