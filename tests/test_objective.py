@@ -39,6 +39,9 @@ def test_motion_cost_by_hand():
     w = ObjectiveWeights(3.0, 6.0, 1.0)
     expected = ((3 * 1 + 6 * 0.5 + 0) * 1.1 + (3 * 2 + 0 + 4) * 1.0) * 0.01
     assert motion_cost(0.01, w, e, d, a, offset) == pytest.approx(expected)
+    heavier = ((3 * 1 + 6 * 0.5 + 0) * 2.0 + (3 * 2 + 0 + 4) * 1.0) * 0.01  # w = 1: (1 + 1 * 1) then (1 + 0)
+    assert motion_cost(0.01, w, e, d, a, offset, ipm_offset_weight=1.0) == pytest.approx(heavier)
+    assert motion_cost(0.01, w, e, d, a, offset, ipm_offset_weight=0.0) == pytest.approx((6 + 10) * 0.01)
 
 
 def test_penalties_rank_failures_from_worst_to_best():

@@ -270,6 +270,8 @@ def test_optimization_config_values_no_run_can_use_are_one_line():
         (dict(evaluation_time=0.0), "evaluation_time"),
         (dict(max_settle_time=float("inf")), "max_settle_time"),
         (dict(settle_steps=-2), "settle_steps"),
+        (dict(ipm_offset_weight=-0.1), "ipm_offset_weight"),
+        (dict(ipm_offset_weight=float("nan")), "ipm_offset_weight"),
     ):
         with pytest.raises(ConfigError, match=rf"^cfg\.yaml: {key}: .*; allowed: "):
             check_config(OptimizationConfig(**bad), "cfg.yaml")

@@ -32,6 +32,7 @@ from hydrowalk.errors import ConfigError
 from hydrowalk.optimize.cmaes import CmaSettings
 from hydrowalk.optimize.gait_params import FreeKnots, variant_of, with_parameters, write_reference, write_variant
 from hydrowalk.optimize.objective import (
+    PAPER_IPM_OFFSET_WEIGHT,
     WEIGHT_PRESETS,
     ObjectiveWeights,
     acceleration_cost,
@@ -64,6 +65,12 @@ class OptimizationConfig:
     """CMA-ES settings (popsize 0 = 4 + 3 ln N)."""
     weights: str = "default"
     """Objective weights (eta, beta, gamma): default (3, 6, 1), drag (2, 8, 1), energy (4, 5, 1)."""
+    ipm_offset_weight: float = PAPER_IPM_OFFSET_WEIGHT
+    """Factor w of R_ipm_alt = ||Delta|| / 0.09 in eq. (2)'s (1 + w R_ipm_alt) [-]. A gait that walks its
+    speed only with a large learned foot-placement offset Delta_s hands that offset to the next gait
+    at a target change, and Delta_s unlearns at beta (V - V_d) a step (found in session 16: the
+    0.25 m 0.3 m/s gait of session 15 walks with Delta_s = 0.074 m, the 0.7 m/s gait with 0.036,
+    and the switch 0.3 -> 0.7 m/s takes 9 steps). Default 0.1 (paper)."""
     settle_steps: int = 10
     """Foot strikes before the evaluation window opens (paper: 10)."""
     max_settle_time: float = 12.0
@@ -102,6 +109,9 @@ def check_config(config: OptimizationConfig, where: str) -> None:
         value = getattr(config, key)
         if not (math.isfinite(value) and value > 0):
             raise ConfigError(f"{where}: {key}: {value}; allowed: a finite number > 0 [s]")
+    w = config.ipm_offset_weight
+    if not (math.isfinite(w) and w >= 0):
+        raise ConfigError(f"{where}: ipm_offset_weight: {w}; allowed: a finite number >= 0 (paper: 0.1)")
     for v in config.extra_speeds:
         if not (math.isfinite(v) and v > 0):
             raise ConfigError(f"{where}: extra_speeds: {v}; allowed: finite target speeds > 0 [m/s]")
@@ -178,7 +188,7 @@ def gait_fitness(logs: dict, metrics: dict, config: OptimizationConfig, joint_sl
     else:
         offset = None
     w = ObjectiveWeights(*WEIGHT_PRESETS[config.weights])
-    motion = motion_cost(dt, w, energy, drag, acc, offset)
+    motion = motion_cost(dt, w, energy, drag, acc, offset, config.ipm_offset_weight)
     extra = penalty(False, None, duration, n_recovery, speed_error, target_speed)
     details = {
         "status": "ok",

@@ -29,6 +29,9 @@ import numpy as np
 IPM_OFFSET_BOUND = 0.09
 """max ||Delta|| of the paper's tests [m]."""
 
+PAPER_IPM_OFFSET_WEIGHT = 0.1
+"""The factor of R_ipm_alt in eq. (2) [-]."""
+
 WEIGHT_PRESETS = {"default": (3.0, 6.0, 1.0), "drag": (2.0, 8.0, 1.0), "energy": (4.0, 5.0, 1.0)}
 """(eta, beta, gamma): the paper's final weights and the two presets of its section 8.1."""
 
@@ -69,10 +72,11 @@ def motion_cost(
     drag: np.ndarray,
     acc: np.ndarray,
     ipm_offset: np.ndarray | None,
+    ipm_offset_weight: float = PAPER_IPM_OFFSET_WEIGHT,
 ) -> float:
-    """sum_t (eta f_energ + beta f_drag + gamma f_acc)(1 + 0.1 R_ipm_alt) dt."""
+    """sum_t (eta f_energ + beta f_drag + gamma f_acc)(1 + w R_ipm_alt) dt, w = 0.1 in the paper."""
     r = np.zeros_like(energy) if ipm_offset is None else np.linalg.norm(ipm_offset.reshape(len(energy), -1), axis=1) / IPM_OFFSET_BOUND
-    return float(np.sum((weights.eta * energy + weights.beta * drag + weights.gamma * acc) * (1.0 + 0.1 * r)) * dt)
+    return float(np.sum((weights.eta * energy + weights.beta * drag + weights.gamma * acc) * (1.0 + ipm_offset_weight * r)) * dt)
 
 
 def penalty(fell: bool, fall_time: float | None, duration: float, recovery_steps: int, speed_error: float, target_speed: float) -> float:
