@@ -259,6 +259,18 @@ def test_stopping_after_the_window_scores_exactly_what_the_full_run_scores(recor
     assert early == full and early_details == full_details
 
 
+def test_ipm_offset_weight_scales_only_the_offset_part_of_the_motion_cost():
+    """eq. (2)'s motion cost is sum m (1 + w R): linear in w, the paper's 0.1 by default. A run that
+    learned no offset would make this test pass trivially, so the offset part must be non-zero."""
+    short = dict(settle_steps=1, max_settle_time=1.5, evaluation_time=0.3, post_window_time=0.0)
+    costs = {w: score_walk_v07_at_half_metre(**short, ipm_offset_weight=w)[1]["motion_cost"] for w in (0.0, 1.0, 3.0)}
+    default = score_walk_v07_at_half_metre(**short)[1]["motion_cost"]
+    offset_part = costs[1.0] - costs[0.0]
+    assert offset_part > 1e-6 * costs[0.0]
+    assert costs[3.0] == pytest.approx(costs[0.0] + 3.0 * offset_part, rel=1e-9)
+    assert default == pytest.approx(costs[0.0] + 0.1 * offset_part, rel=1e-9)
+
+
 def test_optimization_config_values_no_run_can_use_are_one_line():
     from hydrowalk.errors import ConfigError
     from hydrowalk.optimize.gait_problem import OptimizationConfig, check_config

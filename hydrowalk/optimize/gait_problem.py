@@ -70,7 +70,7 @@ class OptimizationConfig:
     speed only with a large learned foot-placement offset Delta_s hands that offset to the next gait
     at a target change, and Delta_s unlearns at beta (V - V_d) a step (found in session 16: the
     0.25 m 0.3 m/s gait of session 15 walks with Delta_s = 0.074 m, the 0.7 m/s gait with 0.036,
-    and the switch 0.3 -> 0.7 m/s takes 9 steps). Default 0.1 (paper)."""
+    and the switch 0.3 -> 0.7 m/s takes 9 steps; docs/PAPER.md cause 21). Default 0.1 (paper)."""
     settle_steps: int = 10
     """Foot strikes before the evaluation window opens (paper: 10)."""
     max_settle_time: float = 12.0

@@ -9,7 +9,8 @@ the logging rate):
 - f_energ = sum_i ||tau_i||, the torque of each joint (a ball joint's 3-vector norm);
 - f_drag  = sum_i ||sum_j (P_j - P_i) x F_j||, each body's drag torque about its parent joint;
 - f_acc   = sum_i M_i (0.25 thdd_d,i^2 + 0.75 thdd_i^2), M_i the mass of the joint's child body;
-- R_ipm_alt = ||Delta|| / 0.09, the adaptive foot-placement offset against its bound.
+- R_ipm_alt = ||Delta|| / 0.09, the adaptive foot-placement offset against its bound; its factor
+  0.1 is ``motion_cost``'s ``ipm_offset_weight`` (``OptimizationConfig.ipm_offset_weight``).
 
 The paper's flat penalties (f_speed = 1e10 when |V - V_d| > 1 % of V_d; f_balance =
 1e15 on any recovery step) give CMA-ES nothing to follow while most candidates fail:
