@@ -8,5 +8,5 @@ max_settle_time: 8.0
 post_window_time: 0.5
 extra_speeds: [0.2]
 blend:
-  partner: controllers/logs/ship15b_v0.3_h0.25/partner_v0.7_h0.25.yaml
+  partner: controllers/logs/ship15_v0.3_h0.25/partner_v0.7_h0.25.yaml  # the grid's 0.7 m/s gait at 0.25 m as of session 15, frozen there
   speeds: [0.45, 0.6]

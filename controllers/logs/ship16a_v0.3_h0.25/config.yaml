@@ -10,5 +10,5 @@ post_window_time: 0.5
 ipm_offset_weight: 1.0
 extra_speeds: [0.2]
 blend:
-  partner: controllers/logs/ship16a_v0.3_h0.25/partner_v0.7_h0.25.yaml
+  partner: controllers/logs/ship15_v0.3_h0.25/partner_v0.7_h0.25.yaml  # the grid's 0.7 m/s gait at 0.25 m as of session 15, frozen there
   speeds: [0.45]
