@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 from pydrake.geometry import Box as DrakeBox
-from pydrake.geometry import Meshcat, MeshcatVisualizer, MeshcatVisualizerParams, Role
+from pydrake.geometry import Meshcat, MeshcatVisualizer, MeshcatVisualizerParams, Role, SceneGraph
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, MultibodyPlant, MultibodyPlantConfig
 from pydrake.systems.framework import Diagram, DiagramBuilder, InputPort, OutputPort, PortDataType, System
@@ -97,7 +97,11 @@ def build_diagram(
     environment: Environment,
     meshcat: Meshcat | None = None,
     character: CharacterSpec | None = None,
+    recorder: Meshcat | None = None,
 ) -> BuiltDiagram:
+    """The diagram of ``scenario`` in ``environment``. ``meshcat`` shows it (with the water and a
+    camera following the character); ``recorder``, a second Meshcat that no browser needs to
+    watch, gets the same drawing for recordings (``hydrowalk live`` saves replays from it)."""
     source = getattr(scenario, "source", "scenario")
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(make_plant_config(scenario), builder)
@@ -133,7 +137,7 @@ def build_diagram(
         builder.AddSystem(system)
         blocks[slot] = system
         for name, port in _outputs(system).items():
-            if name in providers:
+            if name in providers and providers[name][0] != "targets":  # a block's target replaces the schedule
                 raise ConfigError(
                     f"{source}: blocks.{slot}: output '{name}' is also produced by '{providers[name][0]}'; two blocks cannot feed the same signal"
                 )
@@ -156,30 +160,45 @@ def build_diagram(
             port = plant.get_applied_generalized_force_input_port() if name == "applied_generalized_force" else plant.get_applied_spatial_force_input_port()
             builder.Connect(providers[name][1], port)
 
-    if meshcat is not None:
-        meshcat.Delete()
-        meshcat.SetProperty("/Grid", "visible", False)
-        meshcat.SetProperty("/Axes", "visible", False)
-        x0 = scenario.start.x
-        pool = environment.pool
-        if pool.enabled:  # the whole pool from above its side wall, so a walk through it stays in view
-            mid = 0.5 * (pool.x_range[0] + pool.x_range[1])
-            meshcat.SetCameraPose(np.array([mid - 0.5, -0.5 * pool.width - 3.0, pool.wall_height + 1.5]), np.array([mid, 0.0, 0.35]))
-        else:  # front-right three-quarter view of the start
-            meshcat.SetCameraPose(np.array([x0 + 2.4, -2.6, 1.5]), np.array([x0 + 0.3, 0.0, 0.75]))
-        params = MeshcatVisualizerParams(publish_period=1 / 32.0, role=Role.kIllustration, prefix="scene")
-        MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat, params)
-        _add_water_visual(builder, meshcat, environment, blocks)
+    for view, suffix in ((meshcat, ""), (recorder, "_recorder")):
+        if view is not None:
+            _add_views(builder, view, plant, scene_graph, model, environment, blocks, suffix)
 
     diagram = builder.Build()
     diagram.set_name(scenario.name or Path(source).stem)
     return BuiltDiagram(diagram, plant, model, telemetry, blocks, balls, meshcat, scenario, environment)
 
 
-def _add_water_visual(builder: DiagramBuilder, meshcat: Meshcat, environment: Environment, blocks: dict[str, System]) -> None:
+def _add_views(
+    builder: DiagramBuilder,
+    meshcat: Meshcat,
+    plant: MultibodyPlant,
+    scene_graph: SceneGraph,
+    model: CharacterModel,
+    environment: Environment,
+    blocks: dict[str, System],
+    suffix: str,
+) -> None:
+    """The character, the water and the follow camera in ``meshcat`` (system names end in ``suffix``)."""
+    from hydrowalk.viz.follow_camera import FollowCamera
+
+    meshcat.Delete()
+    meshcat.SetProperty("/Grid", "visible", False)
+    meshcat.SetProperty("/Axes", "visible", False)
+    params = MeshcatVisualizerParams(publish_period=1 / 32.0, role=Role.kIllustration, prefix="scene")
+    MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat, params).set_name(f"meshcat_visualizer{suffix}")
+    water = _add_water_visual(builder, meshcat, environment, blocks)
+    if water is not None:
+        water.set_name(f"water_visual{suffix}")
+    camera = builder.AddSystem(FollowCamera(meshcat, model.root.index(), environment))
+    camera.set_name(f"follow_camera{suffix}")
+    builder.Connect(plant.get_body_poses_output_port(), camera.get_input_port())
+
+
+def _add_water_visual(builder: DiagramBuilder, meshcat: Meshcat, environment: Environment, blocks: dict[str, System]) -> System | None:
     try:
         from hydrowalk.viz.water import add_water_visual
     except ImportError:
-        return
+        return None
     liquid = next((s for s in blocks.values() if "applied_spatial_force" in _outputs(s) and "immersed_volume" in _outputs(s)), None)
-    add_water_visual(builder, meshcat, environment, liquid)
+    return add_water_visual(builder, meshcat, environment, liquid)

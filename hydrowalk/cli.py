@@ -79,6 +79,14 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--metrics", metavar="FILE.json", help="write the metrics JSON (also printed to stdout)")
     run.add_argument("--quiet", action="store_true", help="no progress bar, no metrics on stdout")
 
+    live = sub.add_parser("live", help="drive a diagram from the browser: speed, water, density, viscosity, balls (docs/LIVE.md)")
+    live.add_argument("diagram", nargs="?", default="paper", help="diagram file or name (default: paper)")
+    live.add_argument("--environment", default="live_pool", help="environment file or name (default: live_pool, a long pool)")
+    live.add_argument("--port", type=_count(1, 65535), help="Meshcat port (default: the first free one from 7000; the next free one if taken)")
+    live.add_argument("--rate", type=_finite(0.0, 100.0), default=1.0, help="simulated seconds per real second; 0 = as fast as possible")
+    live.add_argument("--duration", type=_finite(0.0, 1e7), help="stop after this much simulated time [s] (default: Stop or Ctrl-C)")
+    live.add_argument("--log", metavar="FILE.jsonl", help="write one JSON line per gait step")
+
     graph = sub.add_parser("graph", help="draw a diagram's block wiring (SVG/PNG with Graphviz, else DOT)")
     graph.add_argument("diagram")
     graph.add_argument("--out", default="out/diagram.svg", help="output file: .svg, .png or .dot")
@@ -413,6 +421,13 @@ def cmd_run(args: argparse.Namespace) -> int:
     return EXIT_OK if metrics["status"] == "ok" else EXIT_FELL
 
 
+def cmd_live(args: argparse.Namespace) -> int:
+    from hydrowalk.live.session import serve
+
+    scenario, environment = _load(args)
+    return serve(scenario, environment, args.port, args.rate, args.duration, args.log)
+
+
 def cmd_graph(args: argparse.Namespace) -> int:
     from hydrowalk.builder import build_diagram
 
@@ -481,6 +496,7 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     handlers = {
         "run": cmd_run,
+        "live": cmd_live,
         "graph": cmd_graph,
         "blocks": cmd_blocks,
         "bench": cmd_bench,

@@ -1,0 +1,1 @@
+"""``hydrowalk live``: drive a running diagram from the browser (Meshcat controls, follow camera, log)."""

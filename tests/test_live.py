@@ -1,0 +1,199 @@
+"""``hydrowalk live`` without a browser: the controls block through its ports, the liquid following
+it inside the live diagram, a ball thrown by a button event, a fall and Reset."""
+
+import io
+import json
+import math
+
+import msgpack
+import numpy as np
+import pytest
+from pydrake.geometry import Meshcat
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder
+
+from hydrowalk.environment import load_environment
+from hydrowalk.live.controls import (
+    BALL_SPEED,
+    CORONAL,
+    DENSITY,
+    SAGITTAL,
+    SLIDERS,
+    THROW,
+    VISCOSITY,
+    WATER_HEIGHT,
+    ControlValues,
+    LiveControlsSystem,
+)
+from hydrowalk.live.session import LOG_FIELDS, LiveOptions, LiveSession
+from hydrowalk.scenario import load_scenario, resolve_resource
+
+GRAVITY = 9.81
+
+
+def _inject(meshcat: Meshcat, **message) -> None:
+    """What the page sends when a user moves a slider or clicks a button."""
+    meshcat._InjectWebsocketMessage(msgpack.packb(message))
+
+
+@pytest.fixture(scope="module")
+def meshcat() -> Meshcat:
+    return Meshcat()
+
+
+def _controls_diagram(meshcat: Meshcat, rate: float):
+    builder = DiagramBuilder()
+    controls = builder.AddSystem(LiveControlsSystem(meshcat, ControlValues(0.6, 0.0, 0.5, 1000.0, 1.0, 5.4), 0.12, rate, 0.01))
+    diagram = builder.Build()
+    simulator = Simulator(diagram)
+    context = controls.GetMyContextFromRoot(simulator.get_mutable_context())
+    return controls, simulator, context
+
+
+def test_controls_put_exact_labels_keys_and_ranges_on_the_page(meshcat):
+    _controls_diagram(meshcat, 0.0)
+    assert {SAGITTAL, CORONAL, WATER_HEIGHT, DENSITY, VISCOSITY, BALL_SPEED} <= set(meshcat.GetSliderNames())
+    assert set(THROW.values()) <= set(meshcat.GetButtonNames())
+    assert SLIDERS[SAGITTAL][:2] == (0.0, 1.2) and SLIDERS[CORONAL][:2] == (-0.3, 0.3)
+    assert SLIDERS[WATER_HEIGHT][:2] == (0.0, 1.2) and SLIDERS[DENSITY][:2] == (500.0, 2000.0)
+    assert SLIDERS[VISCOSITY][:2] == (0.5, 6.0) and SLIDERS[BALL_SPEED][:2] == (2.0, 8.0)
+    assert SLIDERS[SAGITTAL][3:] == ("ArrowDown", "ArrowUp") and SLIDERS[CORONAL][3:] == ("ArrowRight", "ArrowLeft")
+    # A slider set beyond its range reads back clamped, so the block never outputs more than the page allows.
+    meshcat.SetSliderValue(SAGITTAL, 5.0)
+    assert meshcat.GetSliderValue(SAGITTAL) == pytest.approx(1.2)
+
+
+def test_controls_output_the_slider_values(meshcat):
+    controls, simulator, context = _controls_diagram(meshcat, 0.0)
+    values = {SAGITTAL: 0.45, CORONAL: -0.15, WATER_HEIGHT: 0.85, DENSITY: 1450.0, VISCOSITY: 3.5, BALL_SPEED: 6.4}
+    for label, value in values.items():
+        meshcat.SetSliderValue(label, value)
+    simulator.Initialize()
+    np.testing.assert_allclose(controls.GetOutputPort("target").Eval(context), [0.45, -0.15, 0.12])
+    np.testing.assert_allclose(controls.GetOutputPort("liquid_parameters").Eval(context), [0.85, 1450.0, 3.5])
+    np.testing.assert_allclose(controls.GetOutputPort("ball_throws").Eval(context), [0, 0, 0, 0, 6.4])
+    # A change reaches the outputs at the next poll, not before.
+    meshcat.SetSliderValue(WATER_HEIGHT, 0.3)
+    assert controls.GetOutputPort("liquid_parameters").Eval(context)[0] == pytest.approx(0.85)
+    simulator.AdvanceTo(0.015)
+    assert controls.GetOutputPort("liquid_parameters").Eval(context)[0] == pytest.approx(0.3)
+    # Clicks count from the initialization, per direction.
+    for _ in range(2):
+        _inject(meshcat, type="button", name=THROW["left"])
+    _inject(meshcat, type="button", name=THROW["back"])
+    simulator.AdvanceTo(0.03)
+    np.testing.assert_allclose(controls.GetOutputPort("ball_throws").Eval(context), [0, 1, 2, 0, 6.4])
+
+
+def test_controls_ramp_the_target_speed_like_a_schedule(meshcat):
+    rate = 0.5
+    controls, simulator, context = _controls_diagram(meshcat, rate)
+    meshcat.SetSliderValue(SAGITTAL, 0.2)
+    meshcat.SetSliderValue(CORONAL, 0.0)
+    simulator.Initialize()
+    simulator.AdvanceTo(1.0)
+    assert controls.GetOutputPort("target").Eval(context)[0] == pytest.approx(0.2)  # start values, no ramp
+    meshcat.SetSliderValue(SAGITTAL, 1.0)
+    meshcat.SetSliderValue(CORONAL, -0.3)
+    simulator.AdvanceTo(1.6)
+    # From 0.2 toward 1.0 at 0.5 m/s per s since the first poll after 1.0 s (within one 0.01 s poll).
+    sag, cor, _ = controls.GetOutputPort("target").Eval(context)
+    assert sag == pytest.approx(0.2 + rate * 0.6, abs=rate * 0.011)
+    assert cor == pytest.approx(-0.3)  # the ramp reaches -0.3 after 0.6 s
+    simulator.AdvanceTo(3.0)
+    assert controls.GetOutputPort("target").Eval(context)[0] == pytest.approx(1.0)
+
+
+def test_controls_without_a_meshcat_hold_their_start_values():
+    builder = DiagramBuilder()
+    controls = builder.AddSystem(LiveControlsSystem(None, ControlValues(0.7, 0.1, 0.4, 1200.0, 2.0, 5.0)))
+    simulator = Simulator(builder.Build())
+    context = controls.GetMyContextFromRoot(simulator.get_mutable_context())
+    simulator.AdvanceTo(0.1)
+    np.testing.assert_allclose(controls.GetOutputPort("target").Eval(context), [0.7, 0.1, 0.1])
+    np.testing.assert_allclose(controls.GetOutputPort("liquid_parameters").Eval(context), [0.4, 1200.0, 2.0])
+
+
+@pytest.fixture(scope="module")
+def session(meshcat):
+    scenario = load_scenario("paper", [])
+    environment = load_environment(resolve_resource("live_pool", "environments"))
+    log = io.StringIO()
+    live = LiveSession(scenario, environment, meshcat, LiveOptions(rate=0.0, balls=3), log)
+    live.log_text = log
+    return live
+
+
+def _set_start_sliders(session, meshcat):
+    for label, value in {SAGITTAL: 0.6, CORONAL: 0.0, WATER_HEIGHT: 0.5, DENSITY: 1000.0, VISCOSITY: 1.0, BALL_SPEED: 5.4}.items():
+        meshcat.SetSliderValue(label, value)
+    session.reset()
+
+
+def test_the_live_liquid_follows_the_sliders(session, meshcat):
+    """LiquidForces in the live diagram takes height, density and viscosity from the controls:
+    its buoyancy is the slider's density times g times its immersed volume, and deeper water
+    immerses more of the character."""
+    _set_start_sliders(session, meshcat)
+    liquid = session.liquid
+    context = liquid.GetMyContextFromRoot(session.context)
+    shallow = float(np.sum(liquid.GetOutputPort("immersed_volume").Eval(context)))
+    meshcat.SetSliderValue(WATER_HEIGHT, 0.9)
+    meshcat.SetSliderValue(DENSITY, 1500.0)
+    meshcat.SetSliderValue(VISCOSITY, 4.0)
+    session.advance(0.02)
+    np.testing.assert_allclose(liquid.GetOutputPort("liquid_state").Eval(context), [0.9, 1500.0, 4.0])
+    volume = liquid.GetOutputPort("immersed_volume").Eval(context)
+    buoyancy = liquid.GetOutputPort("buoyancy_force").Eval(context).reshape(-1, 3)
+    assert np.sum(volume) > shallow + 0.005  # 0.4 m more water on the legs and hips
+    np.testing.assert_allclose(buoyancy[:, 2], 1500.0 * GRAVITY * volume, rtol=1e-3)
+    np.testing.assert_allclose(session.liquid_state(), [0.9, 1500.0, 4.0])
+
+
+def test_a_button_click_throws_a_ball_from_that_side(session, meshcat):
+    _set_start_sliders(session, meshcat)
+    meshcat.SetSliderValue(BALL_SPEED, 6.0)
+    session.advance(0.1)
+    _inject(meshcat, type="button", name=THROW["left"])
+    session.advance(0.02)  # the controls poll, then the session places a parked ball
+    assert session.balls_thrown == 1
+    plant, pc = session.built.plant, session.plant_context
+    ball = next(b for b in session.built.balls if b.push.direction == "left")
+    torso = session.built.model.bodies["torso"]
+    p_ball = plant.EvalBodyPoseInWorld(pc, ball.body).translation()
+    v_ball = plant.EvalBodySpatialVelocityInWorld(pc, ball.body).translational()
+    R = plant.EvalBodyPoseInWorld(pc, session.built.model.root).rotation().matrix()
+    heading = math.atan2(R[1, 0], R[0, 0])
+    left = np.array([-math.sin(heading), math.cos(heading)])
+    p_torso = plant.EvalBodyPoseInWorld(pc, torso).translation()
+    v_torso = plant.EvalBodySpatialVelocityInWorld(pc, torso).translational()
+    aim = p_torso[:2] + (1.0 / 6.0) * v_torso[:2]  # where the torso will be when the ball arrives
+    np.testing.assert_allclose(p_ball[:2] - aim, 1.0 * left, atol=1e-9)
+    np.testing.assert_allclose(v_ball[:2], -6.0 * left, atol=1e-9)
+    assert v_ball[2] == pytest.approx(0.5 * GRAVITY / 6.0)  # rises to fall back to the torso's height
+    session.advance(0.4)
+    v_after = plant.EvalBodySpatialVelocityInWorld(pc, ball.body).translational()
+    assert float(np.dot(v_after[:2], -left)) < 5.0, "the ball has hit the character and slowed"
+
+
+def test_a_fall_holds_the_run_until_reset(session, meshcat):
+    _set_start_sliders(session, meshcat)
+    plant, pc, model = session.built.plant, session.plant_context, session.built.model
+    start_q = plant.GetPositions(pc, model.instance).copy()
+    session.advance(0.1)
+    pelvis = plant.GetFreeBodyPose(pc, model.root)
+    plant.SetFreeBodyPose(pc, model.root, type(pelvis)(pelvis.rotation(), pelvis.translation() - [0, 0, 0.6]))
+    session.advance(0.05)
+    assert session.status == "fell" and "pelvis" in session.reason
+    frozen = session.time
+    session.advance(0.2)
+    assert session.time == frozen, "a fallen run waits for Reset"
+    line = json.loads(session.log_text.getvalue().splitlines()[-1])
+    assert tuple(line)[: len(LOG_FIELDS)] == LOG_FIELDS and line["status"] == "fell"
+    meshcat.SetSliderValue(SAGITTAL, 0.4)
+    session.reset()
+    assert session.status == "ok" and session.time == 0.0 and session.balls_thrown == 0
+    np.testing.assert_allclose(plant.GetPositions(pc, model.instance), start_q, atol=1e-12)
+    assert session.target()[0] == pytest.approx(0.4), "Reset keeps the sliders' current values"
+    session.advance(0.05)
+    assert session.status == "ok"

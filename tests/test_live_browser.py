@@ -1,0 +1,140 @@
+"""``hydrowalk live`` end to end in a real Chromium: move the page's sliders, click its buttons,
+read the per-step log, save a replay and open it as the replay test does."""
+
+import json
+import os
+import queue
+import shutil
+import socket
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+from tests.test_replay import CHROMIUM, _screenshot
+
+ROOT = Path(__file__).resolve().parents[1]
+TIMEOUT = 240.0
+"""Wall-clock limit of the whole test [s] (under a minute on an idle 2-core machine)."""
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("localhost", 0))
+        return s.getsockname()[1]
+
+
+def _require_browser():
+    if CHROMIUM is None or shutil.which("chromium") is None and not Path("/usr/bin/chromium").exists():
+        if os.environ.get("HYDROWALK_REQUIRE_BROWSER"):
+            pytest.fail("HYDROWALK_REQUIRE_BROWSER is set but chromium is not installed (apt-get install chromium)")
+        pytest.skip("chromium not installed")
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        if os.environ.get("HYDROWALK_REQUIRE_BROWSER"):
+            pytest.fail("HYDROWALK_REQUIRE_BROWSER is set but playwright is not installed (pip install -e '.[dev]')")
+        pytest.skip("playwright not installed")
+    return sync_playwright
+
+
+def _log(path: Path) -> list[dict]:
+    if not path.exists():
+        return []
+    return [json.loads(line) for line in path.read_text().splitlines() if line.endswith("}")]
+
+
+def _wait(condition, what: str, deadline: float, process: subprocess.Popen) -> None:
+    while not condition():
+        if process.poll() is not None:
+            pytest.fail(f"hydrowalk live exited ({process.returncode}) while waiting for {what}")
+        if time.monotonic() > deadline:
+            pytest.fail(f"timed out waiting for {what}")
+        time.sleep(0.2)
+
+
+def _set_slider(page, label: str, value: float) -> None:
+    box = page.locator("li.cr", has_text=label).locator("input").first
+    box.fill(str(value))
+    box.press("Enter")
+
+
+def test_drive_the_live_page_from_chromium(tmp_path):
+    sync_playwright = _require_browser()
+    deadline = time.monotonic() + TIMEOUT
+    log_path = tmp_path / "live.jsonl"
+    env = {**os.environ, "PYTHONPATH": f"{ROOT}{os.pathsep}{os.environ.get('PYTHONPATH', '')}"}
+    command = [sys.executable, "-m", "hydrowalk.cli", "live", "--port", str(_free_port()), "--rate", "0", "--duration", "120", "--log", str(log_path)]
+    process = subprocess.Popen(command, cwd=tmp_path, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    lines: queue.Queue[str] = queue.Queue()
+    output: list[str] = []
+    threading.Thread(target=lambda: [lines.put(line) for line in process.stdout], daemon=True).start()
+
+    def said(prefix: str) -> str | None:
+        while not lines.empty():
+            output.append(lines.get())
+        return next((line for line in output if line.startswith(prefix)), None)
+
+    try:
+        first = lines.get(timeout=60)
+        output.append(first)
+        assert first.startswith("meshcat: http://localhost:"), f"first line: {first!r}"
+        url = first.split(" ", 1)[1].strip()
+        with sync_playwright() as p:
+            browser = p.chromium.launch(
+                executable_path="/usr/bin/chromium",
+                args=["--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader", "--disable-gpu"],
+            )
+            page = browser.new_page(viewport={"width": 1000, "height": 1400})
+            page.goto(url)
+            page.get_by_text("Open Controls").click()
+            page.locator("li.cr", has_text="Sagittal speed [m/s]").wait_for(timeout=60_000)
+            # Let it walk two steps at the diagram's speed before changing anything.
+            _wait(lambda: len(_log(log_path)) >= 2, "two logged steps", deadline, process)
+            before = len(_log(log_path))
+            start_speed = _log(log_path)[-1]["target_sagittal_speed"]
+            assert start_speed == pytest.approx(0.6)
+            _set_slider(page, "Sagittal speed [m/s]", 0.3)
+            _set_slider(page, "Water height [m]", 0.8)
+            page.get_by_text("Throw ball left", exact=True).click()
+            _wait(lambda: len(_log(log_path)) >= before + 12, "12 steps after the change", deadline, process)
+            log = _log(log_path)
+            after = log[before:]
+            # The new target shows within one step (the step that was under way may end first).
+            changed = next(i for i, line in enumerate(after) if line["target_sagittal_speed"] == pytest.approx(0.3))
+            assert changed <= 1, f"target 0.3 first logged {changed} steps after the change"
+            within = [i for i, line in enumerate(after[changed:]) if abs(line["step_sagittal_speed"] - 0.3) <= 0.05]
+            assert within and within[0] < 10, f"step speeds {[round(x['step_sagittal_speed'], 3) for x in after]}"
+            assert after[-1]["water_height"] == pytest.approx(0.8)
+            assert after[-1]["balls_thrown"] == 1
+            assert all(line["status"] == "ok" for line in log), [line.get("reason") for line in log if line["status"] != "ok"]
+            assert set(log[0]) >= {
+                "time", "step", "target_sagittal_speed", "target_coronal_speed", "step_sagittal_speed", "step_coronal_speed",
+                "water_height", "density", "viscosity", "balls_thrown", "recovery_steps", "status", "real_time_rate",
+            }  # fmt: skip
+            page.get_by_text("Save replay", exact=True).click()
+            _wait(lambda: said("saved replay: ") is not None, "the saved replay", deadline, process)
+            page.get_by_text("Stop", exact=True).click()
+            browser.close()
+        process.wait(timeout=max(5.0, deadline - time.monotonic()))
+        assert process.returncode == 0
+    finally:
+        if process.poll() is None:
+            process.kill()
+            process.wait()
+    replay = tmp_path / said("saved replay: ").split(": ", 1)[1].strip()
+    assert replay.exists() and replay.stat().st_size > 100_000
+    # The existing replay check: a real browser renders the saved HTML with the character in view.
+    shot = tmp_path / "replay.png"
+    _screenshot(replay, shot)
+    import matplotlib.image
+    import numpy as np
+
+    rgb = (matplotlib.image.imread(shot)[:, :, :3] * 255).astype(int)
+    h, w, _ = rgb.shape
+    centre = rgb[h // 6 : 5 * h // 6, w // 4 : 3 * w // 4]
+    shirt = (centre[..., 2] > centre[..., 0] + 40) & (centre[..., 2] > centre[..., 1] + 15)
+    assert np.count_nonzero(shirt) > 300, f"only {np.count_nonzero(shirt)} shirt-blue pixels near the centre"
