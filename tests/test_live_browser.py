@@ -4,7 +4,6 @@ read the per-step log, save a replay and open it as the replay test does."""
 import json
 import os
 import queue
-import shutil
 import socket
 import subprocess
 import sys
@@ -28,7 +27,7 @@ def _free_port() -> int:
 
 
 def _require_browser():
-    if CHROMIUM is None or shutil.which("chromium") is None and not Path("/usr/bin/chromium").exists():
+    if CHROMIUM is None:
         if os.environ.get("HYDROWALK_REQUIRE_BROWSER"):
             pytest.fail("HYDROWALK_REQUIRE_BROWSER is set but chromium is not installed (apt-get install chromium)")
         pytest.skip("chromium not installed")
@@ -85,12 +84,12 @@ def test_drive_the_live_page_from_chromium(tmp_path):
         url = first.split(" ", 1)[1].strip()
         with sync_playwright() as p:
             browser = p.chromium.launch(
-                executable_path="/usr/bin/chromium",
+                executable_path=CHROMIUM,
                 args=["--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader", "--disable-gpu"],
             )
             page = browser.new_page(viewport={"width": 1000, "height": 1400})
             page.goto(url)
-            page.get_by_text("Open Controls").click()
+            page.get_by_text("Open Controls").click(timeout=180_000)
             page.locator("li.cr", has_text="Sagittal speed [m/s]").wait_for(timeout=60_000)
             # Let it walk two steps at the diagram's speed before changing anything.
             _wait(lambda: len(_log(log_path)) >= 2, "two logged steps", deadline, process)

@@ -63,8 +63,9 @@ class LiveControls:
     max_speed_rate: float | None = None
     """The target speeds follow a slider at most this fast [m/s per s]; null = the diagram's
     ``target.max_speed_rate`` (0 = jumps). Default null."""
-    ball_speed: float = 5.4
-    """Start value of the ``Ball speed [m/s]`` slider [m/s] (the paper throws at 5.4 to 6). Default 5.4."""
+    ball_speed: float = 4.0
+    """Start value of the ``Ball speed [m/s]`` slider [m/s]. Default 4.0: the paper throws at 5.4 to 6,
+    which the paper diagram survives at some phases of its gait only (docs/LIVE.md)."""
 
 
 @dataclasses.dataclass
@@ -81,7 +82,7 @@ class ControlValues:
     """[kg/m^3]"""
     viscosity: float = 1.0
     """[-]"""
-    ball_speed: float = 5.4
+    ball_speed: float = 4.0
     """[m/s]"""
 
     def clamped(self) -> "ControlValues":
@@ -218,7 +219,7 @@ class LiveControlsSystem(LeafSystem):
         output.SetFromVector([*x[THROWS], x[SPEED]])
 
 
-def start_values(ctx: BuildContext, ball_speed: float = 5.4) -> ControlValues:
+def start_values(ctx: BuildContext, ball_speed: float = 4.0) -> ControlValues:
     """The sliders' start values for a diagram: its first target and its environment's liquid at time 0."""
     height, density, viscosity = LiquidTimeline(ctx.environment.liquid).state_at(0.0)
     target = ctx.scenario.target

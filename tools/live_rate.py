@@ -1,0 +1,68 @@
+"""Achieved real-time rate of ``hydrowalk live`` (no browser needed: Meshcat serves, nobody watches).
+
+    python tools/live_rate.py [--heights 0.5 1.0] [--duration 10] [--out bench/results/live_rate.json]
+
+For each water height: the live session of ``paper`` in ``live_pool`` at that height, run at
+``--rate 0`` (as fast as possible) for ``--duration`` simulated seconds; the rate is simulated
+time over wall time of the run (the build excluded). The machine's load average is recorded
+beside it: the rate is shared with whatever else runs.
+"""
+
+import argparse
+import dataclasses
+import io
+import json
+import os
+import platform
+import time
+from pathlib import Path
+
+from pydrake.geometry import Meshcat
+
+from hydrowalk.environment import load_environment
+from hydrowalk.live.session import LiveOptions, LiveSession
+from hydrowalk.scenario import load_scenario, resolve_resource
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--heights", type=float, nargs="+", default=[0.5, 1.0])
+    parser.add_argument("--duration", type=float, default=10.0)
+    parser.add_argument("--out", default="bench/results/live_rate.json")
+    args = parser.parse_args()
+    meshcat = Meshcat()
+    rows = []
+    for height in args.heights:
+        environment = load_environment(resolve_resource("live_pool", "environments"))
+        environment.liquid = dataclasses.replace(environment.liquid, height=height)
+        log = io.StringIO()
+        session = LiveSession(load_scenario("paper", []), environment, meshcat, LiveOptions(rate=0.0, duration=args.duration), log)
+        load_before = os.getloadavg()[0]
+        t0 = time.perf_counter()
+        session.run()
+        wall = time.perf_counter() - t0
+        steps = [json.loads(line) for line in log.getvalue().splitlines()]
+        rows.append(
+            {
+                "water_height": height,
+                "sim_time": session.total_time,
+                "wall_time": wall,
+                "real_time_rate": session.total_time / wall,
+                "status": session.status,
+                "steps": len(steps),
+                "load_average_1min": [load_before, os.getloadavg()[0]],
+            }
+        )
+        print(json.dumps(rows[-1]), flush=True)
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    result = {"command": "python tools/live_rate.py " + " ".join(f"--{k.replace('_', '-')} {v}" for k, v in vars(args).items() if k != "out"),
+              "cpu": platform.processor() or platform.machine(), "cores": os.cpu_count(), "diagram": "paper", "environment": "live_pool",
+              "rate_requested": 0, "rows": rows}  # fmt: skip
+    out.write_text(json.dumps(result, indent=1) + "\n")
+    print(f"wrote {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
