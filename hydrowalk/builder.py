@@ -98,10 +98,13 @@ def build_diagram(
     meshcat: Meshcat | None = None,
     character: CharacterSpec | None = None,
     recorder: Meshcat | None = None,
+    view_period: float = 1 / 32.0,
 ) -> BuiltDiagram:
     """The diagram of ``scenario`` in ``environment``. ``meshcat`` shows it (with the water and a
-    camera following the character); ``recorder``, a second Meshcat that no browser needs to
-    watch, gets the same drawing for recordings (``hydrowalk live`` saves replays from it)."""
+    camera following the character), drawn every ``view_period`` of simulated time [s];
+    ``recorder``, a second Meshcat that no browser needs to watch, gets the same drawing every
+    1/32 s for recordings (``hydrowalk live`` saves replays from it, and draws its page on the
+    wall clock with forced publishes and a long ``view_period``)."""
     source = getattr(scenario, "source", "scenario")
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(make_plant_config(scenario), builder)
@@ -160,9 +163,9 @@ def build_diagram(
             port = plant.get_applied_generalized_force_input_port() if name == "applied_generalized_force" else plant.get_applied_spatial_force_input_port()
             builder.Connect(providers[name][1], port)
 
-    for view, suffix in ((meshcat, ""), (recorder, "_recorder")):
+    for view, suffix, period in ((meshcat, "", view_period), (recorder, "_recorder", 1 / 32.0)):
         if view is not None:
-            _add_views(builder, view, plant, scene_graph, model, environment, blocks, suffix)
+            _add_views(builder, view, plant, scene_graph, model, environment, blocks, suffix, period)
 
     diagram = builder.Build()
     diagram.set_name(scenario.name or Path(source).stem)
@@ -178,6 +181,7 @@ def _add_views(
     environment: Environment,
     blocks: dict[str, System],
     suffix: str,
+    period: float,
 ) -> None:
     """The character, the water and the follow camera in ``meshcat`` (system names end in ``suffix``)."""
     from hydrowalk.viz.follow_camera import FollowCamera
@@ -185,12 +189,12 @@ def _add_views(
     meshcat.Delete()
     meshcat.SetProperty("/Grid", "visible", False)
     meshcat.SetProperty("/Axes", "visible", False)
-    params = MeshcatVisualizerParams(publish_period=1 / 32.0, role=Role.kIllustration, prefix="scene")
+    params = MeshcatVisualizerParams(publish_period=period, role=Role.kIllustration, prefix="scene")
     MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat, params).set_name(f"meshcat_visualizer{suffix}")
     water = _add_water_visual(builder, meshcat, environment, blocks)
     if water is not None:
         water.set_name(f"water_visual{suffix}")
-    camera = builder.AddSystem(FollowCamera(meshcat, model.root.index(), environment))
+    camera = builder.AddSystem(FollowCamera(meshcat, model.root.index(), environment, period))
     camera.set_name(f"follow_camera{suffix}")
     builder.Connect(plant.get_body_poses_output_port(), camera.get_input_port())
 

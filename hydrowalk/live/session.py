@@ -34,6 +34,10 @@ PAUSE, RESET, FOLLOW, SAVE, STOP = "Pause", "Reset", "Follow camera", "Save repl
 BUTTON_KEYS = {PAUSE: "Space", RESET: "KeyR", FOLLOW: "KeyC", SAVE: "KeyO", STOP: "Escape"}
 FRAME = 1.0 / 32.0
 """Simulated time advanced between two looks at the page [s]."""
+DRAW_RATE = 15.0
+"""At most this many page updates per wall-clock second: a browser without a GPU (headless
+Chromium renders on the CPU) falls behind, and stops answering, when every simulated frame
+of a fast run is drawn."""
 BALL = Push(time=math.inf, mass=5.0, radius=0.1, direction="front", target="torso", launch_distance=1.0)
 """The thrown ball (5 kg, 10 cm radius, from 1 m away, aimed at the torso); its speed is the slider's."""
 LOG_FIELDS = (
@@ -89,11 +93,13 @@ class LiveSession:
         if not any(isinstance(b, LiveControls) for b in scenario.blocks.values()):
             scenario.blocks["controls"] = LiveControls()
         environment = dataclasses.replace(environment, pushes=[dataclasses.replace(BALL) for _ in range(self.options.balls)])
-        self.built: BuiltDiagram = build_diagram(scenario, environment, meshcat, recorder=recorder)
+        self.built: BuiltDiagram = build_diagram(scenario, environment, meshcat, recorder=recorder, view_period=1e6)
         self.scenario, self.environment = scenario, environment
         self.controls: LiveControlsSystem = next(s for s in self.built.blocks.values() if isinstance(s, LiveControlsSystem))
         diagram = self.built.diagram
         self.cameras = [s for s in diagram.GetSystems() if isinstance(s, FollowCamera)]
+        self._views = [s for s in diagram.GetSystems() if s.get_name() in ("meshcat_visualizer", "follow_camera", "water_visual")]
+        self._drawn = -math.inf
         self.liquid = next((s for s in self.built.blocks.values() if s.HasOutputPort("liquid_state")), None)
         self.gait = next((s for s in self.built.blocks.values() if s.HasOutputPort("gait_phase")), None)
         self.simulator = Simulator(diagram)
@@ -141,6 +147,7 @@ class LiveSession:
         self._ball_order: deque[int] = deque(range(len(built.balls)))
         self.simulator.Initialize()
         self._anchor: tuple[float, float] | None = None
+        self.draw(force=True)
 
     @property
     def time(self) -> float:
@@ -268,6 +275,15 @@ class LiveSession:
         self.saved.append(path)
         return path
 
+    def draw(self, force: bool = False) -> None:
+        """Update the page's scene (at most ``DRAW_RATE`` times a wall-clock second unless ``force``)."""
+        now = wallclock.perf_counter()
+        if not force and now - self._drawn < 1.0 / DRAW_RATE:
+            return
+        self._drawn = now
+        for system in self._views:
+            system.ForcedPublish(system.GetMyContextFromRoot(self.context))
+
     def update_readout(self) -> None:
         """The readout rows under the controls (each a button that does nothing)."""
         target, liquid = self.target(), self.liquid_state()
@@ -333,6 +349,7 @@ class LiveSession:
                     wallclock.sleep(0.05)
                 else:
                     self.advance(min(FRAME, self.options.duration - self.total_time))
+                self.draw()
                 self.pace()
                 now = wallclock.perf_counter()
                 if now - last_readout > 0.5:
