@@ -93,9 +93,7 @@ def test_cartwheel_to_drake_axes_and_per_axis_vectors():
 
 def test_committed_controllers_match_the_converter(tmp_path):
     conv = _converter()
-    ref_dir = Path("/work/shared/reference/cartwheel-3d")
-    if not ref_dir.is_dir():
-        pytest.skip("Cartwheel reference files not available")
+    ref_dir = ROOT / "third_party" / "cartwheel-3d"
     conv.main(["--reference", str(ref_dir), "--out", str(tmp_path)])
     for f in tmp_path.glob("*.yaml"):
         assert f.read_text() == (ROOT / "controllers" / f.name).read_text(), f.name

@@ -126,9 +126,7 @@ def test_committed_model_matches_the_converter(tmp_path):
     from pathlib import Path
 
     root = Path(__file__).resolve().parents[1]
-    source = root.parent / "shared" / "reference" / "cartwheel-3d" / "bip_character.yaml"
-    if not source.exists():
-        pytest.skip("Cartwheel reference files not beside the checkout")
+    source = root / "third_party" / "cartwheel-3d" / "bip_character.yaml"
     conv = load_tool("convert_cartwheel")
     out = tmp_path / "bip.yaml"
     assert conv.main(["convert", str(source), str(out)]) == 0

@@ -1,6 +1,6 @@
 """Convert Cartwheel-3d's Bip character into hydrowalk's character file.
 
-    python tools/convert_cartwheel.py ../shared/reference/cartwheel-3d/bip_character.yaml \
+    python tools/convert_cartwheel.py third_party/cartwheel-3d/bip_character.yaml \
         hydrowalk/model/bip.yaml
 
 Masses, inertias, joint placements, joint axes and limits come from the Cartwheel
