@@ -1,5 +1,5 @@
-# Optimized by: hydrowalk optimize paper_optimize --start controllers/logs/dry14_v0.3_h0.00/start.yaml --speed 0.3 --water-height 0.0 --config controllers/logs/dry14_v0.3_h0.00/config.yaml --out controllers/logs/dry14_v0.3_h0.00/optimized.yaml --work-dir controllers/logs/dry14_v0.3_h0.00 --workers 2 --set 'cma: {stop_after: 3}'
-# Start: start.yaml; seed 1; best fitness 813428; details {"status": "ok", "motion_cost": 279516.9052147514, "penalty": 0.0, "speed_error": 0.00221471404539203, "recovery_steps": 0, "energy": 919.1435286194597, "drag": 0.0, "acc": 268726.3845308301, "window_start": 5.67, "max_swing_foot_height": 0.14377897950577032, "blend": [{"speed": 0.45, "fitness": 254280.4707228899, "status": "ok", "speed_error": 0.000827285154087809}, {"speed": 0.6, "fitness": 279631.0150374872, "status": "ok", "speed_error": 0.001454998283923481}]}
+# A CMA-ES optimum of eq. (2): how it was made (diagram, command, seed, generations, score, commit)
+# is in controllers/provenance/walk_v0.3_h0.00.json (docs/OPTIMIZATION.md).
 # Variant of the diagram's standard controller: lists only what differs.
 name: walk_v0.3_h0.00
 description: optimized for 0.3 m/s in 0.0 m of water (eq. 2, weights default)

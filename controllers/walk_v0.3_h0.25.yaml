@@ -1,5 +1,5 @@
-# Optimized by: hydrowalk optimize paper_optimize_shipped --start controllers/logs/ship16_v0.3_h0.25/start.yaml --speed 0.3 --water-height 0.25 --config controllers/logs/ship16_v0.3_h0.25/config.yaml --out controllers/logs/ship16_v0.3_h0.25/optimized.yaml --work-dir controllers/logs/ship16_v0.3_h0.25 --workers 2 --set 'cma: {stop_after: 8}'
-# Start: start.yaml; seed 1; best fitness 2.92985e+06; details {"status": "ok", "motion_cost": 1029785.7925762406, "penalty": 0.0, "speed_error": 0.0017688795033103388, "recovery_steps": 0, "energy": 1014.8477481806832, "drag": 4.009182306544261, "acc": 606183.7406796524, "window_start": 5.54, "max_swing_foot_height": 0.1967021629949402, "extra": [{"speed": 0.2, "fitness": 965792.315096223, "status": "ok", "speed_error": 0.0004934578583492277}], "blend": [{"speed": 0.45, "fitness": 934271.3089064927, "status": "ok", "speed_error": 0.001973563506415199}]}
+# A CMA-ES optimum of eq. (2): how it was made (diagram, command, seed, generations, score, commit)
+# is in controllers/provenance/walk_v0.3_h0.25.json (docs/OPTIMIZATION.md).
 # Variant of the diagram's standard controller: lists only what differs.
 name: walk_v0.3_h0.25
 description: optimized for 0.3 m/s in 0.25 m of water (eq. 2, weights default)

@@ -1,5 +1,5 @@
-# Optimized by: hydrowalk optimize paper_optimize --speed 0.3 --water-height 0.5 --out controllers/logs/blend_v0.3_h0.50/optimized.yaml
-# Start: start.yaml; seed 1; best fitness 1.18996e+06; details {"status": "ok", "motion_cost": 417830.4883257888, "penalty": 0.0, "speed_error": 0.0021901693599601924, "recovery_steps": 0, "energy": 1056.592285763894, "drag": 12.555187513329665, "acc": 406591.3657447228, "window_start": 5.4, "max_swing_foot_height": 0.28032697236345216, "blend": [{"speed": 0.45, "fitness": 394096.1034699659, "status": "ok", "speed_error": 0.004456242506706731}, {"speed": 0.6, "fitness": 378030.6521244086, "status": "ok", "speed_error": 0.0015379008925445747}]}
+# A CMA-ES optimum of eq. (2): how it was made (diagram, command, seed, generations, score, commit)
+# is in controllers/provenance/walk_v0.3_h0.50.json (docs/OPTIMIZATION.md).
 # Variant of the diagram's standard controller: lists only what differs.
 name: walk_v0.3_h0.50
 description: optimized for 0.3 m/s in 0.5 m of water (eq. 2, weights default)

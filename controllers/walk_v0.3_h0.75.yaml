@@ -1,5 +1,5 @@
-# Optimized by: hydrowalk optimize paper_optimize --start walk_v0.3_h0.50 --speed 0.3 --water-height 0.75 --out controllers/walk_v0.3_h0.75.yaml --workers 1 --set 'cma: {seed: 1, max_generations: 40}' --resume
-# Start: walk_v0.3_h0.50.yaml; seed 1; best fitness 250716; details {"status": "ok", "motion_cost": 250715.69082835704, "penalty": 0.0, "speed_error": 0.0008017127404087998, "recovery_steps": 0, "energy": 940.3168735889491, "drag": 43.00099171554744, "acc": 241158.3850446725, "window_start": 6.43, "max_swing_foot_height": 0.303420911733837}
+# A CMA-ES optimum of eq. (2): how it was made (diagram, command, seed, generations, score, commit)
+# is in controllers/provenance/walk_v0.3_h0.75.json (docs/OPTIMIZATION.md).
 # Variant of the diagram's standard controller: lists only what differs.
 name: walk_v0.3_h0.75
 description: optimized for 0.3 m/s in 0.75 m of water (eq. 2, weights default)

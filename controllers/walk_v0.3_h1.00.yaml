@@ -1,5 +1,5 @@
-# Optimized by: hydrowalk optimize paper_optimize --start controllers/logs/walk_v0.3_h1.00/start_walk_v0.3_h0.75_gen4.yaml --speed 0.3 --water-height 1.0 --out controllers/walk_v0.3_h1.00.yaml --workers 1 --set 'cma: {seed: 1, max_generations: 40}'
-# Start: start_walk_v0.3_h0.75_gen4.yaml; seed 1; best fitness 197719; details {"status": "ok", "motion_cost": 197719.38416366326, "penalty": 0.0, "speed_error": 8.559303599658952e-05, "recovery_steps": 0, "energy": 817.8679170198634, "drag": 36.7790923048285, "acc": 193746.88505571097, "window_start": 6.28, "max_swing_foot_height": 0.15002932288982293}
+# A CMA-ES optimum of eq. (2): how it was made (diagram, command, seed, generations, score, commit)
+# is in controllers/provenance/walk_v0.3_h1.00.json (docs/OPTIMIZATION.md).
 # Variant of the diagram's standard controller: lists only what differs.
 name: walk_v0.3_h1.00
 description: optimized for 0.3 m/s in 1.0 m of water (eq. 2, weights default)

@@ -1,5 +1,5 @@
-# Optimized by: hydrowalk optimize paper_optimize --start controllers/logs/five_v0.7_h0.00/start.yaml --speed 0.7 --water-height 0.00 --out controllers/logs/five_v0.7_h0.00/optimized.yaml --work-dir controllers/logs/five_v0.7_h0.00 --workers 2 --set 'cma: {seed: 1, max_generations: 40, stop_after: 3}'
-# Start: start.yaml; seed 1; best fitness 173136; details {"status": "ok", "motion_cost": 173136.2256835703, "penalty": 0.0, "speed_error": 0.0033089549753280156, "recovery_steps": 0, "energy": 805.7360464041642, "drag": 0.0, "acc": 167184.98304969896, "window_start": 5.76, "max_swing_foot_height": 0.08097620278714746}
+# A CMA-ES optimum of eq. (2): how it was made (diagram, command, seed, generations, score, commit)
+# is in controllers/provenance/walk_v0.7_h0.00.json (docs/OPTIMIZATION.md).
 # Variant of the diagram's standard controller: lists only what differs.
 name: walk_v0.7_h0.00
 description: optimized for 0.7 m/s in 0.0 m of water (eq. 2, weights default)

@@ -1,5 +1,5 @@
-# Optimized by: hydrowalk optimize paper_optimize --start controllers/logs/walk_v0.7_h0.25/start.yaml --speed 0.7 --water-height 0.25 --out controllers/walk_v0.7_h0.25.yaml --workers 1 --set 'cma: {seed: 1, max_generations: 40, stop_after: 6}'
-# Start: start.yaml; seed 1; best fitness 269466; details {"status": "ok", "motion_cost": 269465.6856217688, "penalty": 0.0, "speed_error": 0.0008831067786202462, "recovery_steps": 0, "energy": 1220.732545732749, "drag": 8.964285507279845, "acc": 258314.89224976712, "window_start": 5.6000000000000005, "max_swing_foot_height": 0.20159630634437176}
+# A CMA-ES optimum of eq. (2): how it was made (diagram, command, seed, generations, score, commit)
+# is in controllers/provenance/walk_v0.7_h0.25.json (docs/OPTIMIZATION.md).
 # Variant of the diagram's standard controller: lists only what differs.
 name: walk_v0.7_h0.25
 description: optimized for 0.7 m/s in 0.25 m of water (eq. 2, weights default)

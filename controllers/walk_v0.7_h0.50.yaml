@@ -1,5 +1,5 @@
-# Optimized by: hydrowalk optimize paper_optimize --start controllers/logs/walk_v0.7_h0.50/start.yaml --speed 0.7 --water-height 0.5 --out controllers/walk_v0.7_h0.50.yaml --workers 1 --set 'cma: {seed: 1, max_generations: 40, stop_after: 6}'
-# Start: start.yaml; seed 1; best fitness 363040; details {"status": "ok", "motion_cost": 363039.88211239636, "penalty": 0.0, "speed_error": 0.00015299075977504017, "recovery_steps": 0, "energy": 1123.1896790360402, "drag": 36.60691232136433, "acc": 351511.18245942605, "window_start": 5.32, "max_swing_foot_height": 0.2760500663313822}
+# A CMA-ES optimum of eq. (2): how it was made (diagram, command, seed, generations, score, commit)
+# is in controllers/provenance/walk_v0.7_h0.50.json (docs/OPTIMIZATION.md).
 # Variant of the diagram's standard controller: lists only what differs.
 name: walk_v0.7_h0.50
 description: optimized for 0.7 m/s in 0.5 m of water (eq. 2, weights default)

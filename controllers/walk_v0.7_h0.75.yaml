@@ -1,5 +1,5 @@
-# Optimized by: hydrowalk optimize paper_optimize --start controllers/logs/fast14_v0.7_h0.75/start.yaml --speed 0.7 --water-height 0.75 --config controllers/logs/fast14_v0.7_h0.75/config.yaml --out controllers/logs/fast14_v0.7_h0.75/optimized.yaml --work-dir controllers/logs/fast14_v0.7_h0.75 --workers 1 --set 'cma: {stop_after: 3}'
-# Start: start.yaml; seed 1; best fitness 806312; details {"status": "ok", "motion_cost": 386698.71581866266, "penalty": 0.0, "speed_error": 0.0010593912135109518, "recovery_steps": 0, "energy": 1144.0289846068185, "drag": 95.13849998532486, "acc": 381567.42299362127, "window_start": 5.33, "max_swing_foot_height": 0.20661265721930622, "extra": [{"speed": 0.8, "fitness": 419612.82143591973, "status": "ok", "speed_error": 0.003172183787184424}]}
+# A CMA-ES optimum of eq. (2): how it was made (diagram, command, seed, generations, score, commit)
+# is in controllers/provenance/walk_v0.7_h0.75.json (docs/OPTIMIZATION.md).
 # Variant of the diagram's standard controller: lists only what differs.
 name: walk_v0.7_h0.75
 description: optimized for 0.7 m/s in 0.75 m of water (eq. 2, weights default)

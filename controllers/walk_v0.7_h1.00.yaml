@@ -1,5 +1,5 @@
-# Optimized by: hydrowalk optimize paper_optimize_shipped --start controllers/logs/ship15_v0.7_h1.00/start.yaml --speed 0.7 --water-height 1.0 --config controllers/logs/ship15_v0.7_h1.00/config.yaml --out controllers/logs/ship15_v0.7_h1.00/optimized.yaml --work-dir controllers/logs/ship15_v0.7_h1.00 --workers 2 --resume --set 'cma: {stop_after: 8}'
-# Start: start.yaml; seed 1; best fitness 1.16942e+06; details {"status": "ok", "motion_cost": 572412.4965686477, "penalty": 0.0, "speed_error": 0.0033427124878081527, "recovery_steps": 0, "energy": 1034.4485425141572, "drag": 110.38913914163027, "acc": 566764.6731860393, "window_start": 4.71, "max_swing_foot_height": 0.16401130807281378, "extra": [{"speed": 0.8, "fitness": 597002.941301796, "status": "ok", "speed_error": 0.00014141671703282732}]}
+# A CMA-ES optimum of eq. (2): how it was made (diagram, command, seed, generations, score, commit)
+# is in controllers/provenance/walk_v0.7_h1.00.json (docs/OPTIMIZATION.md).
 # Variant of the diagram's standard controller: lists only what differs.
 name: walk_v0.7_h1.00
 description: optimized for 0.7 m/s in 1.0 m of water (eq. 2, weights default)
