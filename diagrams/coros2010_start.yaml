@@ -1,4 +1,4 @@
-# The Coros 2010 controller starting from standing still (issue 4, item 10): the
+# The Coros 2010 controller starting from standing still: the
 # !WeightShiftStart block shifts the weight towards the left foot in double support,
 # then hands over to the walking blocks, which take the first step with the right foot
 # while the target speed ramps from 0 to 0.6 m/s.

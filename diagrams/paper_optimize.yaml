@@ -18,7 +18,7 @@ blocks:
   foot_placement: !ImmersedIpm {alpha: 0.15, beta: 0.03}
   swing_ik: !SwingIk {}
   pd: !PdTracking {}
-  compensator: !ForceFieldCompensator {drag_gain: 0.75, drag_baseline: 1000.0}  # the swing leg's drag beyond water's, 3/4 fed forward: an extension (docs/PAPER.md cause 12)
-  velocity_controller: !LearnedVelocityTuner {}  # the per-step coronal K_off the grid was optimized with, not paper.yaml's stride law (docs/PAPER.md cause 19)
+  compensator: !ForceFieldCompensator {drag_gain: 0.75, drag_baseline: 1000.0}  # the swing leg's drag beyond water's, 3/4 fed forward: an extension (docs/PAPER.md#swing-leg-drag-fed-forward)
+  velocity_controller: !LearnedVelocityTuner {}  # the per-step coronal K_off the grid was optimized with, not paper.yaml's stride law (docs/PAPER.md#coronal-offset-per-stride-and-coronal-lean)
   torque_limiter: !TorqueLimiter {}
   liquid: !LiquidForces {}

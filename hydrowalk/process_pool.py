@@ -1,9 +1,9 @@
 """Process pools whose workers end when the process that made them dies.
 
 ``concurrent.futures.ProcessPoolExecutor`` workers outlive a parent killed with SIGKILL (or
-SIGTERM, which skips its shutdown): they keep running their queued simulations. Found in
-session 6, when five such orphans of stopped optimizations and acceptance runs took the
-machine's cores for about 20 minutes. Every pool in hydrowalk comes from ``process_pool``:
+SIGTERM, which skips its shutdown): they keep running their queued simulations; five such
+orphans of stopped optimizations and acceptance runs once held a 2-core machine's cores for
+about 20 minutes. Every pool in hydrowalk comes from ``process_pool``:
 each worker watches its parent and exits once it is gone.
 """
 

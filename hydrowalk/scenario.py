@@ -86,7 +86,7 @@ class Start:
     at_target_speed: bool = False
     """Start moving at the target's first sagittal speed (``target.sagittal_speed``) instead of
     ``sagittal_velocity``: a mid-stride start faster than the walk it starts loses its first steps
-    in deep water (docs/PAPER.md cause 18). Default false."""
+    in deep water (docs/PAPER.md#start-at-the-target-speed). Default false."""
     joint_noise: float = 0.005
     """Standard deviation of a seeded perturbation of every joint angle [rad]."""
 

@@ -12,7 +12,7 @@ def test_paper_and_coros2010_have_the_same_slots_in_the_same_order():
         a, b = paper.blocks[slot], coros.blocks[slot]
         if slot == "pd":
             # paper.yaml weakens the stance knee where buoyancy carries over 15 % of the weight
-            # (docs/PAPER.md causes 15 and 20); coros2010.yaml, measured on dry ground, keeps the paper's PD.
+            # (docs/PAPER.md#stance-knee-gain-scaled-by-the-weight-on-the-legs); coros2010.yaml, measured on dry ground, keeps the paper's PD.
             assert (a.stance_knee_weight_exponent, a.stance_knee_full_weight_share) == (2.0, 0.85)
             a = dataclasses.replace(
                 a, stance_knee_weight_exponent=b.stance_knee_weight_exponent, stance_knee_full_weight_share=b.stance_knee_full_weight_share
@@ -24,7 +24,7 @@ def test_paper_and_coros2010_have_the_same_slots_in_the_same_order():
     assert paper.controllers == coros.controllers and paper.target == coros.target
     # One start setting differs: paper.yaml starts moving at its target speed, which holds its
     # start in deep water, while coros2010.yaml keeps the 0.7 m/s its dry results were measured
-    # with (it loses dry runs either way it is changed: docs/PAPER.md cause 18).
+    # with (it loses dry runs either way it is changed: docs/PAPER.md#start-at-the-target-speed).
     assert paper.start.at_target_speed and not coros.start.at_target_speed
     assert dataclasses.replace(paper.start, at_target_speed=False) == coros.start
 

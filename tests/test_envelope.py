@@ -1,4 +1,4 @@
-"""Envelope machinery: cells pass by the issue's thresholds, the cache resumes without recomputing."""
+"""Envelope machinery: cells pass by the envelope's thresholds, the cache resumes without recomputing."""
 
 import json
 

@@ -1,4 +1,4 @@
-"""The paper's controller blocks (issue 5) in isolation: FixValue / Eval / compare against independent expectations."""
+"""The paper's controller blocks in isolation: FixValue / Eval / compare against independent expectations."""
 
 import math
 from pathlib import Path

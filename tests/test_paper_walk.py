@@ -63,7 +63,7 @@ def test_walks_20_seconds_in_half_a_metre_of_water_at_0_6_m_s():
 @pytest.mark.long
 @pytest.mark.parametrize("environment", ["water_0.75", "water_1.0"])
 def test_walks_20_seconds_in_deep_water_with_the_optimized_gaits(environment):
-    """The CMA-ES gaits of controllers/walk_v*_h0.75 / h1.00 (issue 6): above the knee and at hip depth."""
+    """The CMA-ES gaits of controllers/walk_v*_h0.75 / h1.00: above the knee and at hip depth."""
     from hydrowalk.runner import run_scenario
 
     scenario = load_scenario("diagrams/paper.yaml", ["duration: 20.0", f"environment: {environment}", "target: {sagittal_speed: 0.6}"])

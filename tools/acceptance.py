@@ -1,15 +1,15 @@
-"""The issues' acceptance runs (60 s, seeds 0-2), in parallel, cached per run, written to JSON and a table.
+"""Acceptance runs of the shipped diagrams (60 s, seeds 0-2), in parallel, cached per run, written to JSON and a table.
 
 Suites:
-  coros2010  issue 4: coros2010.yaml on dry ground at 0.3 / 0.6 / 0.9 m/s, coronal +-0.1 m/s at
+  coros2010  coros2010.yaml on dry ground at 0.3 / 0.6 / 0.9 m/s, coronal +-0.1 m/s at
              0.6 m/s, and the 0.3 -> 0.9 -> 0.5 m/s schedule (coros2010_schedule.yaml)
-  heights    issues 5 and 6: paper.yaml at 0.6 m/s in 0, 0.25, 0.5, 0.75 and 1.0 m of water
-  start      issue 4 item 10: walking off from standing still, coros2010_start.yaml (dry) and
+  heights    paper.yaml at 0.6 m/s in 0, 0.25, 0.5, 0.75 and 1.0 m of water
+  start      walking off from standing still, coros2010_start.yaml (dry) and
              paper_start.yaml (0.5 m of water)
-  speeds     issue 6: paper.yaml at sagittal targets 0.2-0.8 m/s in 0, 0.25, 0.5, 0.75 and 1.0 m of
+  speeds     paper.yaml at sagittal targets 0.2-0.8 m/s in 0, 0.25, 0.5, 0.75 and 1.0 m of
              water and 1.0 m/s below the knee (0 and 0.25 m), each walking off at 0.6 m/s and ramping
              to its target as the envelope's cells do (hydrowalk.bench.envelope.approach)
-  liquid     issue 5: paper_liquid.yaml at 0.6 m/s in 0.5 m of water that turns 1.5x denser at 10 s
+  liquid     paper_liquid.yaml at 0.6 m/s in 0.5 m of water that turns 1.5x denser at 10 s
              (schedule_density), 3x more viscous at 10 s (schedule_viscosity), or both, at 5 and
              10 s (schedule_liquid: drag x4.5)
 
@@ -187,7 +187,7 @@ def table(results: list[dict]) -> str:
 
 
 SPEED_TOLERANCE = 0.04
-"""Issue 6: no fall and |mean sagittal speed - target| <= 0.04 m/s (the paper's claim)."""
+"""The speeds suite passes a run with no fall and |mean sagittal speed - target| <= 0.04 m/s (the paper's claim)."""
 
 
 def speeds_summary(results: list[dict]) -> str:

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Time one speed's five-height continuation end to end (issue 6: "wall time to optimize the five
-# heights of one speed on this 2-core machine"): 0 -> 0.25 -> 0.5 -> 0.75 -> 1.0 m, each stage
+# Time one speed's five-height continuation end to end (the wall time to optimize the five
+# heights of one speed on a 2-core machine): 0 -> 0.25 -> 0.5 -> 0.75 -> 1.0 m, each stage
 # started from the previous stage's optimum (the first from the grid's dry gait), all cores,
 # seed 1, default weights, GENERATIONS per stage. Rerun to continue: a stage resumes from its
 # checkpoint, and a finished stage only rereads its checkpoint (a few seconds, one line in

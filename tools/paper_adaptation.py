@@ -1,4 +1,4 @@
-"""Online-adaptation runs of the paper's controller (issue 5): speed schedule, pool ramp, liquid changes.
+"""Online-adaptation runs of the paper's controller: speed schedule, pool ramp, liquid changes.
 
 Runs a diagram (with optional ``--set`` overlays), then reports per change time (target-speed
 changes of the scenario, liquid schedule changes of the environment, or ``--at`` times) how many

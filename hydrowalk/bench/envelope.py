@@ -35,9 +35,8 @@ APPROACH_SPEED = 0.6
 """Sagittal and coronal cells start walking at this target [m/s] and then ramp to theirs."""
 APPROACH_TIME = 5.0
 """When the ramp towards the cell's target starts [s]: after the start's first 8 or so steps, as the
-paper lets a walk settle 10 steps before it measures. Until session 11 it was 0.5 s, and a ramp
-that overlapped the start lost 0.8 m/s in 0.5 m of water and 0.9-1.0 m/s in 0.25 m, which walk
-from 5 s (docs/PAPER.md cause 18)."""
+paper lets a walk settle 10 steps before it measures. A ramp from 0.5 s, overlapping the start, lost 0.8 m/s in 0.5 m of water and 0.9-1.0 m/s in 0.25 m, which walk
+from 5 s (docs/PAPER.md#start-at-the-target-speed)."""
 APPROACH_RATE = 0.25
 """How fast the commanded speeds ramp to the cell's targets [m/s per s]."""
 
@@ -90,7 +89,7 @@ class Cell:
 
 
 def speed_tolerance(target: float) -> float:
-    """The issue's pass threshold for a speed error at ``target`` [m/s]: 0.05 m/s, 5 % above 1 m/s."""
+    """The envelope's pass threshold for a speed error at ``target`` [m/s]: 0.05 m/s, 5 % above 1 m/s."""
     return 0.05 * abs(target) if abs(target) > 1.0 else 0.05
 
 

@@ -63,7 +63,7 @@ class ForceFieldCompensator:
     """Fraction of the vertical (yaw) component of the drag compensation kept on the stance
     chain's joints [-]. The swing leg's drag has a yaw moment about the stance foot that only
     the sole's friction could hold; put on the stance hip, it spun the stance leg whenever the
-    foot rolled onto its front (docs/PAPER.md cause 13). Default 0 (none of it)."""
+    foot rolled onto its front (docs/PAPER.md#no-drag-yaw-on-the-stance-hip). Default 0 (none of it)."""
 
 
 class ForceFieldCompensatorSystem(LeafSystem):

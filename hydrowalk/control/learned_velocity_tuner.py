@@ -90,7 +90,7 @@ class LearnedVelocityTuner:
     sway has a non-zero mean in the mirrored frame of one step, so the default per-step
     mirrored error never averages out and K_off winds up at about -0.005 m/s a step to its
     bound in every walk; over a stride a symmetric sway's error is 0 and a sideways drift's is
-    the drift (docs/PAPER.md cause 16). Default false: the wound-up offset is what the shipped
+    the drift (docs/PAPER.md#coronal-offset-per-stride-and-coronal-lean). Default false: the wound-up offset is what the shipped
     gaits walk with. With true `paper.yaml` drifts less (dry speed error <= 0.004 m/s instead of
     0.012), but it loses all three 60 s runs in a liquid 3x more viscous (the default holds 3/3),
     and the 0.7 -> 0.4 m/s switch settles in 6 / 5 / 6 steps instead of 5 / 3 / 4."""
@@ -99,18 +99,18 @@ class LearnedVelocityTuner:
     curve towards what was observed, and the force then drives the walk towards the curve: a lateral
     zigzag the feet do not stop is learned a little more each step (below the recovery threshold), and
     the learned target demands it (found on dry ground at 0.3 and 0.5 m/s: key points 0.4-0.7 m/s
-    where a steady 0.6 m/s walk learns at most 0.12; docs/PAPER.md cause 17). 0.15 walks both 60 s;
+    where a steady 0.6 m/s walk learns at most 0.12; docs/PAPER.md#bounding-the-learned-coronal-curve). 0.15 walks both 60 s;
     with the stance-knee gain of ``!PdTracking`` as well, 0.6 m/s holds at every height in 15/15
     runs, but one of three 0.7 -> 0.4 m/s switches then settles in 6 steps instead of 5; and over 60 s
-    (session 11) the sway still grows with the key points at the bound: dry 0.8 and 1.0 m/s and 0.5 m
-    of water at 0.2 m/s diverge as without it (docs/PAPER.md cause 18). So it is opt-in. Default inf
+    the sway still grows with the key points at the bound: dry 0.8 and 1.0 m/s and 0.5 m
+    of water at 0.2 m/s diverge as without it (docs/PAPER.md#start-at-the-target-speed). So it is opt-in. Default inf
     (the paper)."""
     coronal_lean: float = 0.0
     """Constant coronal target velocity towards the swing side, added in the stance-mirrored frame (the
     force gets kv x lean x M towards the next foot's side) [m/s]. The per-step coronal K_off winds up
-    to its bound in every walk (docs/PAPER.md cause 16): in water towards the swing side, which the
+    to its bound in every walk (docs/PAPER.md#coronal-offset-per-stride-and-coronal-lean): in water towards the swing side, which the
     shipped gaits walk with, on dry ground at 0.7 m/s towards the stance side, which narrows the steps
-    until they cross (cause 19). With ``coronal_offset_per_stride`` K_off only corrects drift, and this
+    until they cross. With ``coronal_offset_per_stride`` K_off only corrects drift, and this
     lean makes the push explicit: `paper.yaml` uses 0.06 with the stride law (0.16, the bound, also held
     a 3x more viscous liquid in one 30 s run but lost the dry walks at 0.2-0.5 m/s). Default 0 (the paper)."""
     max_recovery_steps: int = 5
@@ -128,7 +128,7 @@ class LearnedVelocityTuner:
     """Where the coronal position term wants the COM: this share of half the target step width
     from the stance foot towards the swing side [-] (as ``!VirtualForce``'s; 0 = over the stance
     foot). Default 0: the grid's gaits were optimized with it; 1 lost 2 of 3 runs at 0.75 m and
-    2 of 3 starts from standing in 0.5 m (docs/PAPER.md cause 11)."""
+    2 of 3 starts from standing in 0.5 m (docs/PAPER.md#learned-curves-relative-to-the-target)."""
     max_sagittal: float = 60.0
     """Bound of the sagittal force [N]. Default 60."""
     max_coronal: float = 100.0
@@ -329,7 +329,7 @@ class LearnedVelocityTunerSystem(LeafSystem):
         """``x`` with the COM velocity ``v`` (sagittal, coronal; mirrored frame) added to its key point's
         bin, relative to this tick's mirrored target ``vd`` on the axes whose curve is relative, and
         ``v`` and ``vd`` added to the step's sums. Taking the target per tick, not at the step end,
-        keeps a ramping target from reading as a lag (docs/CONTROL.md cause 11, the same fault in
+        keeps a ramping target from reading as a lag (docs/CONTROL.md#step-integral-against-the-mean-target-of-the-step, the same fault in
         ``!VirtualForce``)."""
         S, k = self.state_layout, self._k
         x = x.copy()

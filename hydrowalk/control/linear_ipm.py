@@ -88,7 +88,7 @@ class LinearIpmSystem(LeafSystem):
     """
 
     optional_inputs = frozenset({"swing_foot_reference"})
-    """``swing_foot_reference`` (issue 5, ``!ReferenceCombiner``): [h(phi), s(phi), h(phi + dt/T), s(phi + dt/T)]
+    """``swing_foot_reference`` (from ``!ReferenceCombiner``): [h(phi), s(phi), h(phi + dt/T), s(phi + dt/T)]
     replacing the reference's own swing-foot lift and horizontal fraction."""
 
     def __init__(self, plant, model, config: LinearIpm, reference: CompiledReference) -> None:

@@ -67,7 +67,7 @@ class PdTracking:
     """The same bound while heel and front both carry load and the stance foot spins faster than
     ``grip_spin_rate`` [m]: the four sole spheres, 7.4 cm from the sole's middle, hold about
     friction 0.8 x 7.4 cm x load; 0 = no bound. Without it a 3x more viscous liquid spun the
-    stance leg (docs/PAPER.md cause 13)."""
+    stance leg (docs/PAPER.md#no-drag-yaw-on-the-stance-hip)."""
     grip_spin_rate: float = 0.5
     """Vertical angular speed of the stance foot above which it counts as spinning, so that
     ``yaw_grip_flat`` applies [rad/s]; 0 = whenever the foot is flat."""
@@ -79,12 +79,12 @@ class PdTracking:
     at its torque limit and, with a fifth of the weight carried by the water in 0.75 m, threw the
     body into a flight phase in which the stance foot spun; p = 1 holds that start in 10/10 seeds
     (6/10 with 0) but costs a seed of the 3x viscous run and slows the 0.7 -> 0.4 m/s switch in
-    0.25 m (docs/PAPER.md cause 15). Default 0 (opt-in)."""
+    0.25 m (docs/PAPER.md#stance-knee-gain-scaled-by-the-weight-on-the-legs). Default 0 (opt-in)."""
     stance_knee_full_weight_share: float = 1.0
     """Weight share w at and above which the stance knee keeps its full gain; below it the gain is
     (w / this)^p [-], so shallow water leaves the knee alone. 0.85 with p = 2 held the 0.75 m and
     1.0 m starts in 10/10 seeds each and kept the liquid-change results, but lost 1 of 3 speed
-    schedules in 0.25 m (docs/PAPER.md cause 15). Default 1 (the gain is w^p)."""
+    schedules in 0.25 m (docs/PAPER.md#stance-knee-gain-scaled-by-the-weight-on-the-legs). Default 1 (the gain is w^p)."""
 
 
 class PdTrackingSystem(LeafSystem):

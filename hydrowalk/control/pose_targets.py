@@ -98,7 +98,7 @@ class PoseTargetsSystem(LeafSystem):
     """
 
     optional_inputs = frozenset({"reference_angles"})
-    """``reference_angles`` (issue 5, ``!ReferenceCombiner``): blended component angles replacing the reference's own."""
+    """``reference_angles`` (from ``!ReferenceCombiner``): blended component angles replacing the reference's own."""
 
     def __init__(self, plant, model, config: PoseTargets, reference: CompiledReference) -> None:
         super().__init__()

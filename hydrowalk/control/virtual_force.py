@@ -33,7 +33,7 @@ of the finished step, in the character frame, moves a speed offset added to the 
 with the target averaged over the same ticks as the velocity (found here: against the target at
 the step end, a 0.25 m/s^2 ramp read as a 0.07 m/s lag every step, wound the offset from -0.04
 to +0.045 m/s over the ramp from 0.3 to 0.9 m/s and made the speed overshoot to 0.97 m/s;
-docs/CONTROL.md cause 11)
+docs/CONTROL.md#step-integral-against-the-mean-target-of-the-step)
 
 like the paper's K_off of section 5.4. ``step_integral_* = 0`` is the original law.
 
@@ -68,7 +68,7 @@ class VirtualForce:
     from the stance foot towards the swing side [-]. 1 is Cartwheel-3d's comOffsetCoronal; 0
     pulls the COM over the stance foot (found here: at 0.3 m/s, 0 with kd_coronal 20 saturated
     the coronal force and swayed the walk laterally over 6-step cycles at 0.29 m/s rms; 1 brought
-    that to 0.09 m/s, docs/CONTROL.md cause 10). Default 1."""
+    that to 0.09 m/s, docs/CONTROL.md#coronal-com-target-inside-the-stance-foot). Default 1."""
     max_sagittal: float = 60.0
     """Bound of the sagittal force [N]."""
     max_coronal: float = 100.0

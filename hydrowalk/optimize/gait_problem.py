@@ -68,9 +68,9 @@ class OptimizationConfig:
     ipm_offset_weight: float = PAPER_IPM_OFFSET_WEIGHT
     """Factor w of R_ipm_alt = ||Delta|| / 0.09 in eq. (2)'s (1 + w R_ipm_alt) [-]. A gait that walks its
     speed only with a large learned foot-placement offset Delta_s hands that offset to the next gait
-    at a target change, and Delta_s unlearns at beta (V - V_d) a step (found in session 16: the
-    0.25 m 0.3 m/s gait of session 15 walks with Delta_s = 0.074 m, the 0.7 m/s gait with 0.036,
-    and the switch 0.3 -> 0.7 m/s takes 9 steps; docs/PAPER.md cause 21). Default 0.1 (paper)."""
+    at a target change, and Delta_s unlearns at beta (V - V_d) a step (a 0.25 m 0.3 m/s optimum
+    of eq. (2) with w = 0.1 walks with Delta_s = 0.074 m, the 0.7 m/s gait with 0.036,
+    and the switch 0.3 -> 0.7 m/s takes 9 steps; docs/PAPER.md#ipm-offset-weight-in-the-objective). Default 0.1 (paper)."""
     settle_steps: int = 10
     """Foot strikes before the evaluation window opens (paper: 10)."""
     max_settle_time: float = 12.0
@@ -80,7 +80,7 @@ class OptimizationConfig:
     post_window_time: float | None = None
     """Stop each run this long after its window ends (a fall in that time still counts as one)
     [s]. None: every run lasts ``max_settle_time + evaluation_time`` wherever its window ends,
-    as in every optimization before session 14 (what their committed checkpoints resume with).
+    as in the optimizations that made the grid's gaits without this stop (their checkpoints resume with it).
     Default None."""
     start_reference: str = ""
     """Starting reference controller (name or path); empty = the diagram's first controller."""
