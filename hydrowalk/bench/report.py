@@ -210,7 +210,10 @@ def write_report(results_dir: Path, docs_dir: Path) -> Path:
     if perf:
         from hydrowalk.bench.performance import markdown_table
 
-        lines += ["## Performance (`hydrowalk bench`)", "", markdown_table(perf)]
+        lines += ["## Performance (`hydrowalk bench`)", ""]
+        if perf.get("commit"):
+            lines += [f"Measured at commit {perf['commit']}.", ""]
+        lines += [markdown_table(perf)]
     out = docs_dir / "RESULTS.md"
     out.write_text("\n".join(lines) + "\n")
     return out
