@@ -1,5 +1,5 @@
-# What `hydrowalk optimize` runs to optimize one reference gait of the paper's grid (section 6):
-# diagrams/paper.yaml with the combiner replaced by !SingleReference, so the candidate reference
+# The blocks eight of the grid's gaits were optimized in (controllers/provenance/): the paper's stance
+# knee, per-step coronal K_off and a 0.7 m/s start, with !SingleReference, so the candidate reference
 # (put in place of the first controller by the optimizer) drives the walk alone instead of being
 # overwritten by the grid blend. Start it from a variant, e.g.
 #   hydrowalk optimize paper_optimize --start walk_v0.7_h0.50 --speed 0.7 --water-height 0.75 --out controllers/walk_v0.7_h0.75.yaml

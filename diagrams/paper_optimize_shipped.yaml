@@ -1,8 +1,8 @@
 # What `hydrowalk optimize` runs to optimize a reference gait for the controller paper.yaml ships:
 # diagrams/paper.yaml block for block (its stance-knee setting, its coronal K_off per stride, its
 # start at the target speed), with the combiner replaced by !SingleReference so the candidate drives
-# the walk alone. diagrams/paper_optimize.yaml keeps the blocks the committed grid was optimized with
-# (its checkpoints resume with it); tests/test_ablation_files.py checks that this file stays paper.yaml's twin.
+# the walk alone. diagrams/paper_optimize.yaml keeps the older blocks most of the grid was optimized
+# with (controllers/provenance/); tests/test_ablation_files.py checks that this file stays paper.yaml's twin.
 #   hydrowalk optimize paper_optimize_shipped --start walk_v0.7_h1.00 --speed 0.7 --water-height 1.0 --out controllers/walk_v0.7_h1.00.yaml
 name: paper_optimize_shipped
 description: paper.yaml's controller driven by one reference (the optimizer's candidate) instead of the blend of the grid.

@@ -25,7 +25,7 @@ code and data, the checkout's diagrams, environments and controllers, the files 
 grid runs again instead of reusing a stale result; each result records that fingerprint and the
 commit it ran from. The summary goes to bench/results/acceptance_<suite>.{json,md}. A trial
 (``--set`` overlays with ``--tag NAME``, and ``--only TEXT`` to run a subset) has its own cache
-and goes to bench/results/trials/.
+and goes to bench/results/trials/ (ignored by git).
 """
 
 import argparse

@@ -4,15 +4,15 @@
 # started from the previous stage's optimum (the first from the grid's dry gait), all cores,
 # seed 1, default weights, GENERATIONS per stage. Rerun to continue: a stage resumes from its
 # checkpoint, and a finished stage only rereads its checkpoint (a few seconds, one line in
-# stage_calls.jsonl and a small commit). Each stage is committed; the wall times go to
-# bench/results/five_heights_v<SPEED>.json. The optima stay in controllers/logs/five_v<SPEED>_h<H>/
-# (the grid is not changed: docs/OPTIMIZATION.md, "the optima do not blend").
+# stage_calls.jsonl). The wall times go to bench/results/five_heights_v<SPEED>.json. The optima stay
+# in controllers/logs/five_v<SPEED>_h<H>/ (ignored by git; the grid is not changed: these stages
+# run without the blend check, docs/OPTIMIZATION.md).
 # Usage: tools/five_heights.sh [SPEED] [GENERATIONS_PER_STAGE] [WORKERS] [TAG] [SET]
 #   (default 0.7 3 2 five ""): TAG names the stage folders (controllers/logs/<TAG>_v<SPEED>_h<H>) and
 #   the timing file (bench/results/five_heights_<TAG>_v<SPEED>.json; "five" keeps five_heights_v<SPEED>.json);
 #   SET is one more optimization-config overlay, e.g. "post_window_time: 0.5".
-#   DIAGRAM (environment variable, default paper_optimize: the diagram the committed stages ran in
-#   and resume with) picks the optimizer diagram, e.g. DIAGRAM=paper_optimize_shipped for paper.yaml's blocks.
+#   DIAGRAM (environment variable, default paper_optimize: the diagram bench/results/five_heights_v0.7.json
+#   was measured in) picks the optimizer diagram, e.g. DIAGRAM=paper_optimize_shipped for paper.yaml's blocks.
 set -eu
 cd "$(dirname "$0")/.."
 SPEED=${1:-0.7}
@@ -39,7 +39,6 @@ for h in 0.00 0.25 0.50 0.75 1.00; do
       --set "cma: {seed: 1, max_generations: 40, stop_after: $GENS}" "${extra[@]}"
   t1=$(date +%s)
   echo "{\"height\": $h, \"wall_s_this_call\": $((t1 - t0)), \"resumed\": \"$resume\", \"generations\": $GENS, \"workers\": $WORKERS}" >> "$logs/stage_calls.jsonl"
-  git add "$logs" && git commit -q -m "Five-height continuation $TAG v$SPEED: stage h=$h to generation $GENS (tools/five_heights.sh)" -- "$logs" || true
   start=$logs/optimized.yaml
 done
 .venv/bin/python - "$SPEED" "$OUT" "$TAG" <<'PY'
