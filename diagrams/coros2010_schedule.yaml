@@ -1,8 +1,8 @@
-# The Coros 2010 controller following a speed schedule: 0.3 -> 0.9 -> 0.5 m/s, switching every 20 s.
+# The Coros 2010 controller following a speed schedule: 0.3 -> 0.9 -> 0.5 m/s, switching every 20 s,
+# with one reference and no liquid block.
+base: coros2010
 name: coros2010_schedule
 description: Coros 2010 controller on dry ground with target speed 0.3, 0.9 and 0.5 m/s for 20 s each.
-environment: dry
-controllers: [bip_walk_simbicon]
 duration: 60.0
 target:
   sagittal_speed: 0.3
@@ -10,14 +10,6 @@ target:
   schedule:
   - {time: 20.0, sagittal_speed: 0.9}
   - {time: 40.0, sagittal_speed: 0.5}
-start: {pose: walking, sagittal_velocity: 0.7}
 blocks:
-  sensors: !CharacterSensors {}
-  gait_phase: !GaitPhase {start_phase: 0.2}
-  pose_targets: !PoseTargets {}
-  foot_placement: !LinearIpm {alpha: 0.15, alpha_coronal: 0.12}
-  swing_ik: !SwingIk {}
-  pd: !PdTracking {}
-  compensator: !GravityCompensator {}
-  velocity_controller: !VirtualForce {}
-  torque_limiter: !TorqueLimiter {}
+  combiner: null
+  liquid: null

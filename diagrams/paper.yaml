@@ -1,8 +1,8 @@
 # The paper's controller (immersed-biped-walking, sections 5.1-5.4) on the Coros 2010 skeleton:
 # square-law reference combiner over speed and liquid height, IPM foot placement only while
 # falling with an adaptive per-step offset, gravity-and-buoyancy force-field compensation,
-# learned intra-step velocity tuning with recovery steps. Each slot holds the same block as in
-# diagrams/coros2010.yaml but for its tag: every ablation is a one-line change (docs/PAPER.md).
+# learned intra-step velocity tuning with recovery steps. The variants (demo, paper_ramp, coros2010,
+# ...) name `base: paper` and list only what differs: every ablation is a one-line change (docs/PAPER.md).
 name: paper
 description: The immersed-walking controller of the paper (combiner, immersed IPM, force-field compensator, learned velocity tuner) in 0.5 m of water.
 environment: water_0.5

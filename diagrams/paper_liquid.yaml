@@ -1,20 +1,7 @@
 # The paper's controller in 0.5 m of water whose density turns 1.5x at 5 s and viscosity 3x at 10 s.
+base: paper
 name: paper_liquid
 description: The paper's controller in 0.5 m of water, density x1.5 at 5 s, viscosity x3 at 10 s (environments/schedule_liquid.yaml).
 environment: schedule_liquid
-controllers: [bip_walk_simbicon]
 duration: 30.0
-target: {sagittal_speed: 0.6}
-start: {pose: walking, sagittal_velocity: 0.7}
-blocks:
-  sensors: !CharacterSensors {}
-  gait_phase: !GaitPhase {start_phase: 0.2}
-  combiner: !ReferenceCombiner {}
-  pose_targets: !PoseTargets {}
-  foot_placement: !ImmersedIpm {alpha: 0.15, beta: 0.03}
-  swing_ik: !SwingIk {}
-  pd: !PdTracking {stance_knee_weight_exponent: 2.0, stance_knee_full_weight_share: 0.85}  # stance knee weaker where buoyancy carries over 15 % of the weight: docs/PAPER.md causes 15 and 20
-  compensator: !ForceFieldCompensator {drag_gain: 0.75, drag_baseline: 1000.0}  # the swing leg's drag beyond water's, 3/4 fed forward: an extension (docs/PAPER.md cause 12)
-  velocity_controller: !LearnedVelocityTuner {coronal_offset_per_stride: true, coronal_lean: 0.06}  # coronal K_off per stride, its lean explicit: docs/PAPER.md cause 19
-  torque_limiter: !TorqueLimiter {}
-  liquid: !LiquidForces {}
+start: {at_target_speed: false}  # starts at 0.7 m/s

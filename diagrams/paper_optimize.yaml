@@ -1,24 +1,14 @@
 # What `hydrowalk optimize` runs to optimize one reference gait of the paper's grid (section 6):
-# diagrams/paper.yaml with the combiner replaced by !SingleReference, so the candidate reference
+# paper.yaml with the combiner replaced by !SingleReference, so the candidate reference
 # (put in place of the first controller by the optimizer) drives the walk alone instead of being
-# overwritten by the grid blend. Start it from a variant, e.g.
+# overwritten by the grid blend, and with the PD, velocity tuner and start the committed grid was
+# optimized with (its checkpoints resume with it). Start it from a variant, e.g.
 #   hydrowalk optimize paper_optimize --start walk_v0.7_h0.50 --speed 0.7 --water-height 0.75 --out controllers/walk_v0.7_h0.75.yaml
+base: paper
 name: paper_optimize
 description: The paper's controller driven by one reference (the optimizer's candidate) instead of the blend of the grid.
-environment: water_0.5
-controllers: [bip_walk_simbicon]
-duration: 20.0
-target: {sagittal_speed: 0.6}
-start: {pose: walking, sagittal_velocity: 0.7}
+start: {at_target_speed: false}
 blocks:
-  sensors: !CharacterSensors {}
-  gait_phase: !GaitPhase {start_phase: 0.2}
   combiner: !SingleReference {}
-  pose_targets: !PoseTargets {}
-  foot_placement: !ImmersedIpm {alpha: 0.15, beta: 0.03}
-  swing_ik: !SwingIk {}
-  pd: !PdTracking {}
-  compensator: !ForceFieldCompensator {drag_gain: 0.75, drag_baseline: 1000.0}  # the swing leg's drag beyond water's, 3/4 fed forward: an extension (docs/PAPER.md cause 12)
-  velocity_controller: !LearnedVelocityTuner {}  # the per-step coronal K_off the grid was optimized with, not paper.yaml's stride law (docs/PAPER.md cause 19)
-  torque_limiter: !TorqueLimiter {}
-  liquid: !LiquidForces {}
+  pd: !PdTracking {stance_knee_weight_exponent: 0.0, stance_knee_full_weight_share: 1.0}  # constant-gain stance knee
+  velocity_controller: !LearnedVelocityTuner {coronal_offset_per_stride: false, coronal_lean: 0.0}  # the per-step coronal K_off the grid was optimized with, not paper.yaml's stride law (docs/PAPER.md cause 19)

@@ -84,7 +84,8 @@ def build_parser() -> argparse.ArgumentParser:
     graph.add_argument("--out", default="out/diagram.svg", help="output file: .svg, .png or .dot")
     graph.add_argument("--environment")
 
-    sub.add_parser("blocks", help="list the block tags a diagram file can use, with their fields")
+    blocks = sub.add_parser("blocks", help="list the block tags a diagram file can use, with their fields; or show one diagram resolved")
+    blocks.add_argument("diagram", nargs="?", help="show this diagram with its base chain resolved and every block setting spelled out")
 
     bench = sub.add_parser("bench", help="performance benchmarks written to JSON (not tests)")
     bench.add_argument(
@@ -440,6 +441,11 @@ def cmd_blocks(args: argparse.Namespace) -> int:
 
     from hydrowalk.registry import REGISTRY
 
+    if args.diagram:
+        from hydrowalk.scenario import load_scenario, scenario_to_yaml
+
+        print(scenario_to_yaml(load_scenario(args.diagram)), end="")
+        return EXIT_OK
     for tag in REGISTRY.tags():
         bt = REGISTRY.get(tag)
         print(f"!{tag}  ({bt.config_type.__module__})  {bt.summary}")

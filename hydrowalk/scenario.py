@@ -180,28 +180,132 @@ def list_resources(kind: str) -> list[Path]:
     return sorted(seen.values(), key=lambda f: f.stem)
 
 
-def load_scenario(path: Path | str, overlays: list[str] | None = None) -> Scenario:
-    """Load a diagram file with optional YAML overlay strings, validated."""
-    path = resolve_resource(str(path), "diagrams")
+NOT_INHERITED = ("name", "description")
+"""Keys a diagram never takes from its base: each file names and describes itself."""
+
+
+def read_diagram(path: Path, chain: tuple[Path, ...] = ()) -> dict:
+    """The raw data of a diagram file with its ``base:`` chain resolved.
+
+    ``base: paper`` names another diagram (a file beside this one first, then looked up like
+    any diagram); the file's keys are merged onto the base's: mappings key by key, a block whose tag
+    stays the same field by field, a block with another tag replaces the base's, and
+    ``slot: null`` under ``blocks`` drops the base's block. ``name`` and ``description`` are never
+    inherited. Every file of the chain is checked against the schema on its own, so a mistake is
+    reported with the file that holds it.
+    """
+    if path.resolve() in (p.resolve() for p in chain):
+        names = " -> ".join(p.stem for p in (*chain, path))
+        raise ConfigError(f"{chain[0]}: base: inheritance cycle {names}; a diagram cannot be its own base")
     data = read_yaml_file(path)
-    for text in overlays or []:
-        extra = parse_yaml(text, f"--set {text!r}")
-        if extra is not None and not isinstance(extra, dict):
-            raise ConfigError(f"--set {text!r}: must be a YAML mapping such as 'duration: 5'")
-        data = merge(data, extra or {})
-    blocks = data.get("blocks", {}) if isinstance(data, dict) else {}
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: expected a mapping of keys (name, environment, blocks, ...), got a {type(data).__name__}")
+    data = dict(data)
+    base_name = data.pop("base", None)
+    blocks = data.get("blocks")
+    dropped = [slot for slot, node in blocks.items() if node is None] if isinstance(blocks, dict) else []
+    if dropped and base_name is None:
+        raise ConfigError(f"{path}: blocks.{dropped[0]}: null drops a block of the base diagram, but this file names no base")
+    _check_blocks(data, path)
+    own = dict(data)
+    if dropped:
+        own["blocks"] = {slot: node for slot, node in blocks.items() if node is not None}
+    _check_schema(own, path)
+    if base_name is None:
+        return data
+    if not isinstance(base_name, str) or not base_name:
+        raise ConfigError(f"{path}: base: expected the name or path of a diagram, got {base_name!r}")
+    sibling = path.parent / (base_name if base_name.endswith(".yaml") else f"{base_name}.yaml")
+    try:
+        base_path = sibling if sibling.is_file() else resolve_resource(base_name, "diagrams", path)
+    except ConfigError:
+        available = ", ".join(f.stem for f in list_resources("diagrams"))
+        raise ConfigError(f"{path}: base: no diagram {base_name!r}; available diagrams: {available}") from None
+    inherited = read_diagram(base_path, (*chain, path))
+    for key in NOT_INHERITED:
+        inherited.pop(key, None)
+    _rebase_paths(inherited, base_path)
+    merged = merge(inherited, {k: v for k, v in data.items() if k != "blocks"})
+    if isinstance(blocks, dict):
+        slots = dict(inherited.get("blocks") or {})
+        for slot, node in blocks.items():
+            if node is None:
+                if slot not in slots:
+                    raise ConfigError(f"{path}: blocks.{slot}: null drops a block, but {base_path.stem} has no slot {slot!r}; its slots: {', '.join(slots)}")
+                del slots[slot]
+            else:
+                slots[slot] = merge(slots[slot], node) if slot in slots else node
+        merged["blocks"] = slots
+    return merged
+
+
+def _rebase_paths(data: dict, base_path: Path) -> None:
+    """Inherited ``environment``/``controllers`` given as paths relative to the base file stay
+    pointing at the same files from the derived one (names need no change)."""
+
+    def rebase(value: object) -> object:
+        if isinstance(value, str) and ("/" in value or value.endswith(".yaml")) and not Path(value).is_absolute():
+            candidate = base_path.parent / value
+            if candidate.is_file():
+                return str(candidate.resolve())
+        return value
+
+    if "environment" in data:
+        data["environment"] = rebase(data["environment"])
+    if isinstance(data.get("controllers"), list):
+        data["controllers"] = [rebase(c) for c in data["controllers"]]
+
+
+def _check_blocks(data: dict, where: Path | str) -> None:
+    blocks = data.get("blocks", {})
     if isinstance(blocks, dict):
         for slot, node in blocks.items():
             if isinstance(node, Tagged):
                 if node.tag not in REGISTRY.tags():
-                    raise ConfigError(f"{path}: blocks.{slot}: unknown block tag !{node.tag}; known tags: {', '.join('!' + t for t in REGISTRY.tags())}")
+                    raise ConfigError(f"{where}: blocks.{slot}: unknown block tag !{node.tag}; known tags: {', '.join('!' + t for t in REGISTRY.tags())}")
             elif node is not None:
-                raise ConfigError(f"{path}: blocks.{slot}: needs a block tag such as '!StandingPd {{}}'; known tags: {', '.join('!' + t for t in REGISTRY.tags())}")
+                raise ConfigError(f"{where}: blocks.{slot}: needs a block tag such as '!StandingPd {{}}'; known tags: {', '.join('!' + t for t in REGISTRY.tags())}")
+
+
+def _check_schema(data: dict, where: Path | str) -> None:
+    from hydrowalk.yaml_io import diagnose
+
+    problem = diagnose(_scenario_schema(REGISTRY.config_types()), data, "")
+    if problem is not None:
+        key = problem.split(":")[0]
+        if "unknown key; allowed keys:" in problem and "." not in key and "[" not in key:
+            problem = problem.replace("allowed keys: ", "allowed keys: base, ", 1)
+        raise ConfigError(f"{where}: {problem}")
+
+
+def load_scenario(path: Path | str, overlays: list[str] | None = None) -> Scenario:
+    """Load a diagram file (its ``base:`` chain resolved) with optional YAML overlay strings, validated."""
+    path = resolve_resource(str(path), "diagrams")
+    data = read_diagram(path)
+    for text in overlays or []:
+        extra = parse_yaml(text, f"--set {text!r}")
+        if extra is not None and not isinstance(extra, dict):
+            raise ConfigError(f"--set {text!r}: must be a YAML mapping such as 'duration: 5'")
+        if isinstance(extra, dict) and "base" in extra:
+            raise ConfigError(f"--set {text!r}: base: only a diagram file can name its base; write a diagram file with 'base: ...'")
+        data = merge(data, extra or {})
+    _check_blocks(data, path)
     schema = _scenario_schema(REGISTRY.config_types())
     scenario = load_typed(schema, data, str(path))
     scenario.source = str(path)  # type: ignore[attr-defined]
     validate_scenario(scenario, str(path))
     return scenario
+
+
+def scenario_to_yaml(scenario: Scenario) -> str:
+    """The resolved scenario as a diagram file without a base: every key and block setting spelled out."""
+    from hydrowalk.yaml_io import dump_yaml
+
+    data = {f.name: getattr(scenario, f.name) for f in dataclasses.fields(Scenario) if f.name != "blocks"}
+    data = {k: dataclasses.asdict(v) if dataclasses.is_dataclass(v) else v for k, v in data.items()}
+    data["blocks"] = {slot: Tagged(type(config).__name__, dataclasses.asdict(config)) for slot, config in scenario.blocks.items()}
+    header = f"# {getattr(scenario, 'source', scenario.name)} resolved (base chain merged, defaults filled in)\n"
+    return header + dump_yaml(data)
 
 
 def validate_scenario(s: Scenario, where: str) -> None:

@@ -120,3 +120,64 @@ def test_missing_files_list_what_exists():
 def test_exponent_numbers_load_as_numbers():
     s = load_scenario("standing", ["plant: {time_step: 1e-3}"])
     assert s.plant.time_step == 1e-3
+
+
+BLOCK = "blocks: {c: !StandingPd {}}"
+
+
+def test_a_diagram_inherits_its_base_and_overrides_key_by_key(tmp_path):
+    write(tmp_path, "root.yaml", f"name: root\ndescription: the root\nduration: 7\ntarget: {{sagittal_speed: 0.4, step_width: 0.2}}\n{BLOCK}\n")
+    write(tmp_path, "mid.yaml", "base: root.yaml\nname: mid\ntarget: {sagittal_speed: 0.5}\nblocks: {liquid: !LiquidForces {element_size: 0.05}}\n")
+    s = load_scenario(write(tmp_path, "leaf.yaml", "base: mid.yaml\nblocks: {liquid: !LiquidForces {drag: false}}\n"))
+    assert (s.duration, s.target.sagittal_speed, s.target.step_width) == (7.0, 0.5, 0.2)
+    assert (s.name, s.description) == ("", "")  # a file names and describes itself
+    assert list(s.blocks) == ["c", "liquid"]
+    assert (s.blocks["liquid"].element_size, s.blocks["liquid"].drag) == (0.05, False)  # same tag: field by field
+
+
+def test_a_block_with_another_tag_replaces_and_null_drops(tmp_path):
+    write(tmp_path, "root.yaml", "blocks: {c: !StandingPd {}, liquid: !LiquidForces {element_size: 0.05}}\n")
+    s = load_scenario(write(tmp_path, "leaf.yaml", "base: root\nblocks: {liquid: null}\n"))
+    assert list(s.blocks) == ["c"]
+
+
+def test_an_inherited_relative_path_still_names_the_same_file(tmp_path):
+    (tmp_path / "envs").mkdir()
+    env = write(tmp_path / "envs", "deep.yaml", "name: deep\n")
+    (tmp_path / "sub").mkdir()
+    write(tmp_path, "root.yaml", f"environment: envs/deep.yaml\n{BLOCK}\n")
+    s = load_scenario(write(tmp_path / "sub", "leaf.yaml", "base: ../root.yaml\n"))
+    assert resolve_resource(s.environment, "environments", Path(s.source)) == env.resolve()
+
+
+BAD_INHERITANCE = [
+    ({"a.yaml": "base: b\n" + BLOCK, "b.yaml": "base: a\n"}, "a.yaml", ["a.yaml: base:", "cycle", "a -> b -> a"]),
+    ({"a.yaml": "base: a\n" + BLOCK}, "a.yaml", ["a.yaml: base:", "cycle", "a -> a"]),
+    ({"a.yaml": "base: no_such_diagram\n" + BLOCK}, "a.yaml", ["a.yaml: base:", "no_such_diagram", "available diagrams", "paper"]),
+    ({"a.yaml": "base: [b]\n" + BLOCK}, "a.yaml", ["a.yaml: base:", "name or path"]),
+    ({"a.yaml": "base: b\nduratoin: 3\n", "b.yaml": BLOCK}, "a.yaml", ["a.yaml: duratoin: unknown key", "allowed keys: base, name"]),
+    ({"a.yaml": "base: b\n", "b.yaml": "duratoin: 3\n" + BLOCK}, "a.yaml", ["b.yaml: duratoin: unknown key"]),
+    ({"a.yaml": "base: b\n", "b.yaml": "blocks: {c: !StandingPid {}}"}, "a.yaml", ["b.yaml: blocks.c", "!StandingPid"]),
+    ({"a.yaml": "base: b\nblocks: {c: !StandingPd {kp: 1}}\n", "b.yaml": BLOCK}, "a.yaml", ["a.yaml: blocks.c.kp: unknown key"]),
+    ({"a.yaml": "base: b\nblocks: {d: null}\n", "b.yaml": BLOCK}, "a.yaml", ["a.yaml: blocks.d", "no slot 'd'", "c"]),
+    ({"a.yaml": "blocks: {d: null, c: !StandingPd {}}\n"}, "a.yaml", ["a.yaml: blocks.d", "names no base"]),
+    ({"a.yaml": "base: b\nblocks: {c: null}\n", "b.yaml": BLOCK}, "a.yaml", ["a.yaml: blocks: no blocks"]),
+    ({"a.yaml": "base: b\n", "b.yaml": "- 1\n- 2\n"}, "a.yaml", ["b.yaml: expected a mapping"]),
+]
+
+
+@pytest.mark.parametrize("files,top,needles", BAD_INHERITANCE, ids=[n[-1] for _, _, n in BAD_INHERITANCE])
+def test_bad_inheritance_gives_one_line_naming_the_file_that_holds_the_mistake(tmp_path, files, top, needles):
+    for name, text in files.items():
+        write(tmp_path, name, text)
+    with pytest.raises(ConfigError) as info:
+        load_scenario(tmp_path / top)
+    message = str(info.value)
+    assert "\n" not in message
+    for needle in needles:
+        assert needle in message, message
+
+
+def test_an_overlay_cannot_name_a_base():
+    with pytest.raises(ConfigError, match="base: only a diagram file"):
+        load_scenario("standing", ["base: paper"])
