@@ -147,6 +147,7 @@ def cmd_optimize(args: argparse.Namespace) -> int:
         write_variant,
     )
     from hydrowalk.optimize.gait_problem import OptimizationConfig, check_config, make_spec
+    from hydrowalk.outputs import write_atomic
     from hydrowalk.scenario import load_scenario, resolve_resource
     from hydrowalk.yaml_io import dump_yaml, load_typed_file, merge, parse_yaml
 
@@ -160,8 +161,19 @@ def cmd_optimize(args: argparse.Namespace) -> int:
             data = merge(data, parse_yaml(text, f"--set {text!r}") or {})
         config = load_typed(OptimizationConfig, data, "--set")
     check_config(config, args.config or "--set")
-    if not args.out and not args.score:
+    if args.out is None and not args.score:
         raise ConfigError("hydrowalk optimize: --out: required (the reference file to write), unless --score")
+    if args.out is not None and not args.score:
+        from hydrowalk.optimize.cmaes import CHECKPOINT
+        from hydrowalk.outputs import output_path
+
+        out = output_path(args.out, "--out", (".yaml",), ".yaml")
+        _announce(out, args.out, "--out")
+        args.out = str(out)
+        work = Path(args.work_dir or out.parent / "logs" / out.stem)
+        if args.resume and not (work / CHECKPOINT).is_file():
+            raise ConfigError(f"--resume: no checkpoint {work / CHECKPOINT}; run without --resume to start afresh, or give the run's --work-dir")
+        output_path(str(work / "result.json"), "--work-dir", (".json",))
     overlays = [f"target: {{sagittal_speed: {args.speed!r}}}"]
     scenario = load_scenario(args.diagram, overlays)
     start_name = args.start or config.start_reference or (scenario.controllers[0] if scenario.controllers else "")
@@ -219,7 +231,8 @@ def cmd_optimize(args: argparse.Namespace) -> int:
         result = optimize(spec, x0, config.cma, work, executor, resume=args.resume, bounds=(lo, hi), on_best=on_best)
     finally:
         executor.shutdown()
-    (work / "result.json").write_text(
+    write_atomic(
+        work / "result.json",
         json.dumps(
             {
                 "best_f": result.best_f,
@@ -295,10 +308,14 @@ def cmd_report(args: argparse.Namespace) -> int:
 
 def cmd_envelope(args: argparse.Namespace) -> int:
     from hydrowalk.bench.envelope import code_fingerprint, make_cells, run_envelope, source_commit, summarize
+    from hydrowalk.outputs import output_path, write_atomic
     from hydrowalk.scenario import resolve_resource
 
     for name in filter(None, [args.diagram, args.baseline]):
         resolve_resource(name, "diagrams")
+    default_name = "envelope_partial.json" if args.max_cells or args.sweeps else "envelope_quick.json" if args.quick else "envelope.json"
+    out = output_path(args.out if args.out is not None else str(Path("bench/results") / default_name), "--out", (".json",), ".json")
+    _announce(out, args.out, "--out")
     cells = make_cells(args.diagram, args.baseline or None, tuple(args.seeds), args.duration, args.quick)
     if args.sweeps:
         cells = [c for c in cells if c.sweep in args.sweeps]
@@ -322,10 +339,7 @@ def cmd_envelope(args: argparse.Namespace) -> int:
         }
     )
     summary["results"] = results
-    default_name = "envelope_partial.json" if args.max_cells or args.sweeps else "envelope_quick.json" if args.quick else "envelope.json"
-    out = Path(args.out or Path("bench/results") / default_name)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(summary, indent=1) + "\n")
+    write_atomic(out, json.dumps(summary, indent=1) + "\n")
     passed = sum(row["seeds_passed"] for row in summary["rows"])  # judged by today's rule, cached cells too
     print(f"{passed}/{len(results)} cells passed; wrote {out}", file=sys.stderr)
     return EXIT_OK
@@ -366,9 +380,30 @@ def _load(args: argparse.Namespace):
     return scenario, environment
 
 
+METRICS_SUFFIXES, RECORD_SUFFIXES, PLOT_SUFFIXES = (".json",), (".html",), (".png", ".svg", ".pdf")
+
+
+def _announce(path: Path, given: str | None, flag: str) -> None:
+    if given is not None and str(path) != given:
+        print(f"{flag}: writing {path} (the suffix decides the format)", file=sys.stderr)
+
+
 def cmd_run(args: argparse.Namespace) -> int:
+    from hydrowalk.outputs import output_path, write_atomic
     from hydrowalk.runner import run_scenario
 
+    # Every output is checked before anything is built: a run that cannot write fails now, not after the simulation.
+    outputs = {}
+    for flag, given, suffixes in (
+        ("--metrics", args.metrics, METRICS_SUFFIXES),
+        ("--record", args.record, RECORD_SUFFIXES),
+        ("--plot", args.plot, PLOT_SUFFIXES),
+    ):
+        if given is not None:
+            outputs[flag] = output_path(given, flag, suffixes, suffixes[0])
+            _announce(outputs[flag], given, flag)
+    if len(set(outputs.values())) < len(outputs):
+        raise ConfigError(f"{', '.join(outputs)}: two outputs name the same file; give each its own")
     scenario, environment = _load(args)
     meshcat = None
     if args.meshcat or args.record:
@@ -380,20 +415,22 @@ def cmd_run(args: argparse.Namespace) -> int:
     result = run_scenario(scenario, environment, meshcat=meshcat, record=bool(args.record), progress=not args.quiet)
     metrics = result.metrics
     written = []
-    if args.metrics:
-        path = Path(args.metrics)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(json.dumps(metrics, indent=2) + "\n")
-        written.append(path)
-    if args.plot:
-        from hydrowalk.viz.plot import plot_run
+    try:
+        if "--metrics" in outputs:
+            written.append(write_atomic(outputs["--metrics"], json.dumps(metrics, indent=2) + "\n"))
+        if "--plot" in outputs:
+            from hydrowalk.viz.plot import plot_run
 
-        written.append(plot_run(result.logs, scenario, metrics, args.plot))
-    if args.record and meshcat is not None:
-        path = Path(args.record)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(meshcat.StaticHtml())
-        written.append(path)
+            written.append(plot_run(result.logs, scenario, metrics, outputs["--plot"]))
+        if "--record" in outputs and meshcat is not None:
+            written.append(write_atomic(outputs["--record"], meshcat.StaticHtml()))
+    except OSError as e:
+        failed = Path(e.filename) if getattr(e, "filename", None) else None
+        where = f" in {failed.parent}" if failed else ""
+        print(f"hydrowalk: error: cannot write the outputs{where} ({e.strerror or e}); files already there are left as they were", file=sys.stderr)
+        for path in written:
+            print(f"wrote {path}", file=sys.stderr)
+        return EXIT_ERROR
     if not args.quiet:
         print(json.dumps(metrics, indent=2))
     for path in written:
@@ -416,22 +453,23 @@ def cmd_run(args: argparse.Namespace) -> int:
 
 def cmd_graph(args: argparse.Namespace) -> int:
     from hydrowalk.builder import build_diagram
+    from hydrowalk.outputs import output_path, write_atomic
 
+    out = output_path(args.out, "--out", (".svg", ".png", ".dot"), ".svg")
+    _announce(out, args.out, "--out")
+    fmt = out.suffix.lstrip(".").lower()
+    if fmt != "dot" and not shutil.which("dot"):
+        out = output_path(str(out.with_suffix(".dot")), "--out", (".dot",))
+        print(f"graphviz 'dot' not found (apt-get install graphviz): writing DOT to {out} instead", file=sys.stderr)
+        fmt = "dot"
     scenario, environment = _load(args)
     built = build_diagram(scenario, environment)
     dot = built.diagram.GetGraphvizString(max_depth=1)
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fmt = out.suffix.lstrip(".").lower()
-    if fmt not in ("svg", "png", "dot"):
-        raise ConfigError(f"--out {args.out}: unknown format .{fmt}; allowed: .svg, .png, .dot")
-    if fmt != "dot" and shutil.which("dot"):
-        subprocess.run(["dot", f"-T{fmt}", "-o", str(out)], input=dot.encode(), check=True)
+    if fmt != "dot":
+        rendered = subprocess.run(["dot", f"-T{fmt}"], input=dot.encode(), capture_output=True, check=True).stdout
+        write_atomic(out, rendered)
     else:
-        if fmt != "dot":
-            out = out.with_suffix(".dot")
-            print("graphviz 'dot' not found (apt-get install graphviz): writing DOT instead", file=sys.stderr)
-        out.write_text(dot)
+        write_atomic(out, dot)
     print(f"wrote {out}", file=sys.stderr)
     return EXIT_OK
 
@@ -456,8 +494,10 @@ def cmd_blocks(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    out = Path(args.out or f"bench/results/{args.suite}.json")
-    out.parent.mkdir(parents=True, exist_ok=True)
+    from hydrowalk.outputs import output_path, write_atomic
+
+    out = output_path(args.out if args.out is not None else f"bench/results/{args.suite}.json", "--out", (".json",), ".json")
+    _announce(out, args.out, "--out")
     if args.suite == "liquid":
         from hydrowalk.bench.liquid import run_liquid_bench
 
@@ -465,9 +505,10 @@ def cmd_bench(args: argparse.Namespace) -> int:
     else:
         from hydrowalk.bench.performance import markdown_table, run_performance_bench
 
+        table = output_path(str(out.with_suffix(".md")), "--out (its table)", (".md",))
         result = run_performance_bench(quick=args.quick)
-        out.with_suffix(".md").write_text(markdown_table(result))
-    out.write_text(json.dumps(result, indent=2) + "\n")
+        write_atomic(table, markdown_table(result))
+    write_atomic(out, json.dumps(result, indent=2) + "\n")
     print(json.dumps(result, indent=2))
     print(f"wrote {out}", file=sys.stderr)
     return EXIT_OK
@@ -499,6 +540,9 @@ def main(argv: list[str] | None = None) -> int:
     except ConfigError as e:
         print(f"hydrowalk: error: {e}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print(f"hydrowalk: interrupted (Ctrl-C) during '{args.command}'", file=sys.stderr)
+        return EXIT_INTERRUPTED
 
 
 if __name__ == "__main__":

@@ -1,10 +1,12 @@
 """The run plot: speed against target, feet against the water surface, liquid forces."""
 
+import io
 from pathlib import Path
 
 import numpy as np
 
 from hydrowalk.metrics import FOOT_REST_HEIGHT, character_frame_velocity
+from hydrowalk.outputs import write_atomic
 from hydrowalk.scenario import Scenario
 from hydrowalk.targets import target_at
 
@@ -62,6 +64,8 @@ def plot_run(logs: dict[str, np.ndarray], scenario: Scenario, metrics: dict, pat
     axes[-1].set_xlabel("time [s]")
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
+    image = io.BytesIO()
+    fig.savefig(image, dpi=110, format=path.suffix.lstrip(".").lower() or "png")
+    write_atomic(path, image.getvalue())
     plt.close(fig)
     return path
