@@ -140,7 +140,18 @@ def build_diagram(
             providers[name] = (slot, port)
 
     sizes = {n: p.size() for n, (_, p) in providers.items() if p.get_data_type() == PortDataType.kVectorValued}
-    telemetry = builder.AddSystem(Telemetry(plant, model, scenario.fall.check_period, scenario.fall.pelvis_height, sizes))
+    fall = scenario.fall
+    telemetry = builder.AddSystem(
+        Telemetry(
+            plant,
+            model,
+            fall.check_period,
+            fall.pelvis_height,
+            sizes,
+            launch_height=fall.max_pelvis_height,
+            launch_foot_height=fall.max_foot_height,
+        )
+    )
 
     for slot, system in [*blocks.items(), ("telemetry", telemetry)]:
         optional = getattr(system, "optional_inputs", frozenset())

@@ -78,6 +78,20 @@ def validate_environment(env: Environment, where: str) -> None:
             raise ConfigError(f"{where}: {key}: {value} must be >= {low}")
 
     check("ground.friction", env.ground.friction)
+    check("ground.x_start", env.ground.x_start, -math.inf)
+    numbers(where, "ground.size", env.ground.size, 2, "[length along x, width along y] in m, both > 0", low=1e-3)
+    numbers(where, "ground.color", env.ground.color, 4, "[red, green, blue, alpha], each in [0, 1]", low=0.0, high=1.0)
+    numbers(where, "pool.x_range", env.pool.x_range, 2, "[start, end] along x in m, start < end")
+    if env.pool.x_range[0] >= env.pool.x_range[1]:
+        raise ConfigError(f"{where}: pool.x_range: {env.pool.x_range!r} must be [start, end] with start < end [m]")
+    for key in ("width", "wall_height", "wall_thickness"):
+        value = getattr(env.pool, key)
+        check(f"pool.{key}", value)
+        if value <= 0:
+            raise ConfigError(f"{where}: pool.{key}: {value} must be > 0 [m]")
+    for i, change in enumerate(liq.schedule):
+        if math.isfinite(change.time) and change.time < 0:
+            raise ConfigError(f"{where}: liquid.schedule[{i}].time: {change.time} must be >= 0 s (the run starts at 0; put values in force from the start in liquid.height/density/viscosity)")
     check_liquid(liq, where)
     last_t = -math.inf
     for i, push in enumerate(env.pushes):
@@ -91,9 +105,12 @@ def validate_environment(env: Environment, where: str) -> None:
                 raise ConfigError(f"{where}: pushes[{i}].{key}: must be > 0")
         if push.direction not in DIRECTIONS:
             raise ConfigError(f"{where}: pushes[{i}].direction: {push.direction!r}; allowed: {', '.join(DIRECTIONS)}")
-    if env.pool.enabled:
-        check("pool.width", env.pool.width)
-        check("pool.wall_height", env.pool.wall_height)
+
+
+def numbers(where: str, key: str, values: list[float], count: int, meaning: str, low: float = -math.inf, high: float = math.inf) -> None:
+    """Raise ConfigError unless ``values`` is ``count`` finite numbers in [low, high]."""
+    if len(values) != count or not all(math.isfinite(v) and low <= v <= high for v in values):
+        raise ConfigError(f"{where}: {key}: {values!r} must be {count} numbers: {meaning}")
 
 
 def load_environment(path: Path | str, overlay: str | None = None) -> Environment:

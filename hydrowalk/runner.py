@@ -15,6 +15,7 @@ from pydrake.systems.analysis import Simulator
 import hydrowalk
 from hydrowalk.builder import BuiltDiagram, build_diagram
 from hydrowalk.environment import Environment
+from hydrowalk.liquid.surface import LiquidTimeline
 from hydrowalk.metrics import compute_metrics, liquid_settling, push_metrics
 from hydrowalk.model.poses import set_start_state
 from hydrowalk.pushes import launch, park_balls
@@ -39,6 +40,23 @@ def drake_version() -> str:
 def environment_height(env: Environment) -> float:
     liquid = env.liquid
     return float(max((k[1] for k in liquid.profile), default=liquid.height)) if liquid.profile else float(liquid.height)
+
+
+def liquid_at_start(env: Environment) -> dict:
+    """The liquid in force at t = 0 (a schedule change at 0 s included) and the schedule beside it:
+    ``water_height`` is the highest surface above the floor [m], ``liquid_schedule`` lists the
+    values in force after each change."""
+    timeline = LiquidTimeline(env.liquid)
+    height, density, viscosity = timeline.state_at(0.0)
+    return {
+        "water_height": timeline.max_surface(height),
+        "density": density,
+        "viscosity": viscosity,
+        "liquid_schedule": [
+            {"time": t, "water_height": timeline.max_surface(h), "density": rho, "viscosity": mu}
+            for t, (h, rho, mu) in zip(timeline.times, timeline.states, strict=True)
+        ],
+    }
 
 
 def start_velocity(scenario: Scenario) -> float:
@@ -142,9 +160,7 @@ def run_scenario(
     metrics["liquid_settling"] = liquid_settling(logs, [c.time for c in liquid.schedule])
     metrics.update(
         {
-            "water_height": environment_height(environment),
-            "density": liquid.density,
-            "viscosity": liquid.viscosity,
+            **liquid_at_start(environment),
             "environment": environment.name,
             "diagram": scenario.name or Path(getattr(scenario, "source", "")).stem,
             "seed": scenario.seed,

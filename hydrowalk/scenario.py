@@ -64,7 +64,8 @@ class PlantSettings:
     time_step: float = 5e-4
     """Plant time step [s] (the paper: 5e-4)."""
     contact_model: str = "point"
-    """Drake contact model: point, hydroelastic, hydroelastic_with_fallback."""
+    """Drake contact model: point or hydroelastic_with_fallback (which falls back to point contact:
+    the geometry carries no hydroelastic properties, so plain hydroelastic is refused). Default point."""
     discrete_contact_approximation: str = "lagged"
     """Drake discrete contact approximation: lagged, sap, similar."""
     penetration_allowance: float = 1e-3
@@ -96,7 +97,13 @@ class FallDetection:
     """When a run counts as fallen and stops."""
 
     pelvis_height: float = 0.55
-    """The pelvis origin below this height above the floor means fallen [m]."""
+    """The pelvis origin below this height above the floor means fallen [m]. Default 0.55."""
+    max_pelvis_height: float = 3.0
+    """The pelvis origin above this height means the body was thrown or floated out of the
+    liquid (status ``launched``) [m]. Default 3.0."""
+    max_foot_height: float = 0.5
+    """Both feet above this height above the floor at once means the body left the ground
+    (status ``launched``; a swing foot of a walk stays below 0.3 m) [m]. Default 0.5."""
     check_period: float = 0.01
     """How often fall, divergence and logs are sampled [s]."""
 
@@ -316,6 +323,14 @@ def validate_scenario(s: Scenario, where: str) -> None:
             raise ConfigError(f"{where}: {key}: {v} must be a finite number in [{low}, {high}]")
 
     finite("duration", s.duration, 0.0, 1e5)
+    if not 0 <= s.seed <= 2**31 - 1:
+        raise ConfigError(f"{where}: seed: {s.seed} must be an integer in [0, {2**31 - 1}]")
+    finite("plant.stiction_tolerance", s.plant.stiction_tolerance, 1e-8, 1.0)
+    finite("fall.pelvis_height", s.fall.pelvis_height, 0.05, 2.0)
+    finite("fall.max_pelvis_height", s.fall.max_pelvis_height, 0.5, 100.0)
+    finite("fall.max_foot_height", s.fall.max_foot_height, 0.05, 100.0)
+    if s.fall.max_pelvis_height <= s.fall.pelvis_height:
+        raise ConfigError(f"{where}: fall.max_pelvis_height: {s.fall.max_pelvis_height} must be above fall.pelvis_height {s.fall.pelvis_height}")
     finite("plant.time_step", s.plant.time_step, 1e-5, 0.01)
     finite("plant.penetration_allowance", s.plant.penetration_allowance, 1e-6, 0.1)
     finite("target.sagittal_speed", s.target.sagittal_speed, -3.0, 3.0)
@@ -326,7 +341,12 @@ def validate_scenario(s: Scenario, where: str) -> None:
     finite("start.x", s.start.x, -1e4, 1e4)
     finite("start.sagittal_velocity", s.start.sagittal_velocity, -3.0, 3.0)
     finite("fall.check_period", s.fall.check_period, 1e-4, 1.0)
-    models = ("point", "hydroelastic", "hydroelastic_with_fallback")
+    models = ("point", "hydroelastic_with_fallback")
+    if s.plant.contact_model == "hydroelastic":
+        raise ConfigError(
+            f"{where}: plant.contact_model: 'hydroelastic' cannot work here: the character's and the floor's geometry carry"
+            f" no hydroelastic properties, so no contact would form; allowed: {', '.join(models)}"
+        )
     if s.plant.contact_model not in models:
         raise ConfigError(f"{where}: plant.contact_model: {s.plant.contact_model!r}; allowed: {', '.join(models)}")
     approximations = ("lagged", "sap", "similar")

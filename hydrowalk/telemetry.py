@@ -45,7 +45,7 @@ OPTIONAL_VECTOR_INPUTS: dict[str, str] = {
 @dataclasses.dataclass
 class RunStatus:
     status: str = "ok"
-    """ok, fell, diverged or error."""
+    """ok, fell, launched, diverged, error or interrupted."""
     reason: str = ""
     time: float | None = None
     """When the run ended early [s]."""
@@ -76,7 +76,14 @@ class Telemetry(LeafSystem):
     optional_inputs = frozenset(OPTIONAL_VECTOR_INPUTS)
 
     def __init__(
-        self, plant: MultibodyPlant, model: CharacterModel, period: float, fall_height: float, vector_sizes: dict[str, int]
+        self,
+        plant: MultibodyPlant,
+        model: CharacterModel,
+        period: float,
+        fall_height: float,
+        vector_sizes: dict[str, int],
+        launch_height: float = math.inf,
+        launch_foot_height: float = math.inf,
     ) -> None:
         super().__init__()
         self.set_name("telemetry")
@@ -85,6 +92,8 @@ class Telemetry(LeafSystem):
         self._plant_context = plant.CreateDefaultContext()
         self._nx = plant.num_positions() + plant.num_velocities()
         self._fall_height = fall_height
+        self._launch_height = launch_height
+        self._launch_foot_height = launch_foot_height
         self._state = self.DeclareVectorInputPort("state", self._nx)
         self._contacts = self.DeclareAbstractInputPort("contact_results", AbstractValue.Make(ContactResults()))
         self._vector_inputs = {}
@@ -179,6 +188,21 @@ class Telemetry(LeafSystem):
             return self._end(t, "fell", f"pelvis at {X_pelvis.translation()[2]:.2f} m, below {self._fall_height} m")
         if banned:
             return self._end(t, "fell", f"{banned} touched the ground")
+        lowest_foot = min(p[2] for p in self.rows["feet"][-1])
+        if lowest_foot > self._launch_foot_height:
+            return self._end(
+                t,
+                "launched",
+                f"both feet above {self._launch_foot_height} m (the lower at {lowest_foot:.2f} m): the body left the ground"
+                " (buoyancy above its weight, or thrown)",
+            )
+        if X_pelvis.translation()[2] > self._launch_height:
+            return self._end(
+                t,
+                "launched",
+                f"pelvis at {X_pelvis.translation()[2]:.2f} m, above {self._launch_height} m: the body left the ground"
+                " (buoyancy above its weight, or thrown)",
+            )
         return EventStatus.Succeeded()
 
     def _end(self, t: float, status: str, reason: str) -> EventStatus:

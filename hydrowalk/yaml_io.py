@@ -29,7 +29,21 @@ class Tagged:
 
 
 class _Loader(yaml.SafeLoader):
-    pass
+    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict:
+        # PyYAML keeps the last of two equal keys; a repeated key is almost always a mistake.
+        seen: set = set()
+        for key_node, _ in node.value:
+            if key_node.tag == "tag:yaml.org,2002:merge":
+                continue
+            key = self.construct_object(key_node, deep=True)
+            if not isinstance(key, typing.Hashable):
+                continue
+            if key in seen:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"duplicate key {key!r} (each key may appear once in a mapping)", key_node.start_mark
+                )
+            seen.add(key)
+        return super().construct_mapping(node, deep=deep)
 
 
 # YAML 1.1 reads "1e-3" as a string; accept the exponent forms people write.
@@ -93,11 +107,19 @@ def dump_yaml(data: Any) -> str:
 
 def read_yaml_file(path: Path) -> Any:
     try:
-        text = path.read_text()
+        raw = path.read_bytes()
     except FileNotFoundError:
         raise ConfigError(f"{path}: no such file") from None
+    except IsADirectoryError:
+        raise ConfigError(f"{path}: is a folder, not a YAML file") from None
     except OSError as e:
         raise ConfigError(f"{path}: cannot read ({e.strerror})") from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise ConfigError(f"{path}: not UTF-8 text (byte {e.start} is 0x{raw[e.start]:02x}); a YAML file is UTF-8 text") from None
+    if "\x00" in text:
+        raise ConfigError(f"{path}: holds a NUL byte; a YAML file is text") from None
     data = parse_yaml(text, str(path))
     return {} if data is None else data
 
@@ -110,9 +132,43 @@ def load_typed(schema: type, data: Any, where: str) -> Any:
     if problem is not None:
         raise ConfigError(f"{where}: {problem}")
     try:
-        return yaml_load_typed(schema=schema, data=dump_yaml(data)) if data else schema()
+        loaded = yaml_load_typed(schema=schema, data=dump_yaml(data)) if data else schema()
     except Exception as e:
         raise ConfigError(f"{where}: {str(e).splitlines()[0]}") from None
+    problem = non_finite(loaded, "")
+    if problem is not None:
+        raise ConfigError(f"{where}: {problem}")
+    return loaded
+
+
+def non_finite(value: Any, path: str) -> str | None:
+    """'key.path: value is not a finite number' for the first NaN or infinity in a loaded config,
+    or None. An infinity is allowed in a number field whose own default is infinite (an explicit
+    'no limit')."""
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        for f in dataclasses.fields(value):
+            v = getattr(value, f.name)
+            if isinstance(v, float) and math.isinf(v) and f.default is not dataclasses.MISSING and f.default == v:
+                continue
+            problem = non_finite(v, _join(path, f.name))
+            if problem:
+                return problem
+        return None
+    if isinstance(value, dict):
+        for k, v in value.items():
+            problem = non_finite(v, _join(path, str(k)))
+            if problem:
+                return problem
+        return None
+    if isinstance(value, (list, tuple)):
+        for i, v in enumerate(value):
+            problem = non_finite(v, f"{path}[{i}]")
+            if problem:
+                return problem
+        return None
+    if isinstance(value, float) and not math.isfinite(value):
+        return f"{path or 'value'}: {value} is not a finite number"
+    return None
 
 
 def load_typed_file(schema: type, path: Path, overlay: str | list[str] | None = None) -> Any:

@@ -55,6 +55,12 @@ class JointPd:
         if config.pose not in POSES:
             raise ConfigError(f"{where}.pose: {config.pose!r}; allowed: {', '.join(POSES)}")
         self._nv = plant.num_velocities()
+        known = {spec.name for spec in model.spec.joints} | {spec.name.removeprefix("l_").removeprefix("r_") for spec in model.spec.joints}
+        for key, kp_kd in config.gains.items():
+            if key not in known:
+                raise ConfigError(f"{where}.gains.{key}: no such joint; allowed: {', '.join(sorted(known))}")
+            if len(kp_kd) != 2 or not all(np.isfinite(kp_kd)) or min(kp_kd) < 0:
+                raise ConfigError(f"{where}.gains.{key}: {kp_kd!r} must be [kp, kd], finite and both >= 0")
         q_target = pose_positions(plant, model, config.pose)
         ball_q, ball_v, scalar_q, scalar_v = [], [], [], []
         ball_gains, scalar_gains = [], []
