@@ -99,7 +99,15 @@ def build_parser() -> argparse.ArgumentParser:
     env.add_argument("--diagram", default="paper", help="diagram to sweep (default: paper)")
     env.add_argument("--baseline", default="coros2010", help="baseline diagram for the pool-ramp ablation ('' for none)")
     env.add_argument("--seeds", type=_count(0, 2**31 - 1), nargs="+", default=[0, 1, 2], help="seeds per condition")
-    env.add_argument("--duration", type=_finite(0.01, 600.0), default=30.0, help="simulated time per cell [s]")
+    env.add_argument("--duration", type=_finite(0.01, 600.0), help="simulated time per cell [s] (default 30, 60 with --random)")
+    env.add_argument(
+        "--random",
+        type=_count(1, 10**6),
+        metavar="N",
+        help="N runs drawn uniformly from the paper's domain (speeds, depth, liquid, one event) instead of the grid",
+    )
+    env.add_argument("--rng-seed", type=_count(0, 2**31 - 1), default=0, help="seed of the --random draws (default 0)")
+    env.add_argument("--dask", metavar="tcp://HOST:PORT", help="run the cells on this Dask scheduler instead of local processes")
     env.add_argument("--quick", action="store_true", help="a small subset (sagittal 0.3/0.6/0.9 m/s in 0 and 0.5 m)")
     env.add_argument("--workers", type=_count(1, 1024), help="parallel workers (default: all cores)")
     env.add_argument("--max-cells", type=_count(1, 10**6), help="only the first N cells (smoke runs)")
@@ -296,6 +304,11 @@ def cmd_envelope(args: argparse.Namespace) -> int:
     from hydrowalk.bench.envelope import code_fingerprint, make_cells, run_envelope, source_commit, summarize
     from hydrowalk.scenario import resolve_resource
 
+    if args.dask and not args.dask.startswith(("tcp://", "tls://", "inproc://", "ucx://")):
+        raise ConfigError(f"--dask: {args.dask!r} is not a scheduler address; expected tcp://HOST:PORT")
+    if args.random:
+        return _random_envelope(args)
+    args.duration = args.duration or 30.0
     for name in filter(None, [args.diagram, args.baseline]):
         resolve_resource(name, "diagrams")
     cells = make_cells(args.diagram, args.baseline or None, tuple(args.seeds), args.duration, args.quick)
@@ -304,7 +317,7 @@ def cmd_envelope(args: argparse.Namespace) -> int:
     if args.max_cells:
         cells = cells[: args.max_cells]
     t0 = time.perf_counter()
-    results = run_envelope(cells, Path(args.cache), args.workers)
+    results = run_envelope(cells, Path(args.cache), args.workers, dask_address=args.dask)
     summary = summarize(results)
     summary.update(
         {
@@ -327,6 +340,40 @@ def cmd_envelope(args: argparse.Namespace) -> int:
     out.write_text(json.dumps(summary, indent=1) + "\n")
     passed = sum(row["seeds_passed"] for row in summary["rows"])  # judged by today's rule, cached cells too
     print(f"{passed}/{len(results)} cells passed; wrote {out}", file=sys.stderr)
+    return EXIT_OK
+
+
+def _random_envelope(args: argparse.Namespace) -> int:
+    from hydrowalk.bench.envelope import RANDOM_DURATION, code_fingerprint, make_random_cells, run_envelope, source_commit, summarize_random
+    from hydrowalk.scenario import resolve_resource
+
+    resolve_resource(args.diagram, "diagrams")
+    duration = args.duration or RANDOM_DURATION
+    cells = make_random_cells(args.diagram, args.random, args.rng_seed, duration)
+    if args.max_cells:
+        cells = cells[: args.max_cells]
+    t0 = time.perf_counter()
+    results = run_envelope(cells, Path(args.cache), args.workers, dask_address=args.dask)
+    summary = {
+        "random": summarize_random(results),
+        "diagram": args.diagram,
+        "rng_seed": args.rng_seed,
+        "duration": duration,
+        "cells": len(cells),
+        "workers": args.workers,
+        "dask": args.dask,
+        "wall_time": time.perf_counter() - t0,
+        "cell_wall_time": sum(r.get("cell_wall_time", 0.0) for r in results),
+        "code_fingerprint": code_fingerprint(),
+        "commit": source_commit(),
+        "results": results,
+    }
+    out = Path(args.out or Path("bench/results") / f"envelope_random_{args.random}_s{args.rng_seed}.json")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(summary, indent=1) + "\n")
+    r = summary["random"]
+    low, high = r["pass_rate_95"]
+    print(f"{r['passed']}/{r['runs']} random runs passed ({100 * r['pass_rate']:.1f} %, 95 % interval {100 * low:.1f}-{100 * high:.1f} %); wrote {out}", file=sys.stderr)
     return EXIT_OK
 
 

@@ -2,6 +2,7 @@
 
 import json
 
+import numpy as np
 import pytest
 
 from hydrowalk.bench import envelope
@@ -149,3 +150,188 @@ def test_a_report_states_the_ramp_start_its_results_were_run_with():
     assert approach_time_of(older) == 0.5
     assert approach_time_of([result("sagittal", [approach(0.3)])]) == APPROACH_TIME
     assert approach_time_of([result("ramp", ["target: {sagittal_speed: 0.6}"])]) is None
+
+
+# The randomized envelope: the sampler's domain, its determinism and the summary statistics.
+
+RANDOM_DRAWS = 400
+
+
+def _conditions(rng_seed: int = 0, count: int = RANDOM_DRAWS) -> list[dict]:
+    return [envelope.sample_condition(rng_seed, i) for i in range(count)]
+
+
+def test_random_conditions_stay_inside_the_paper_domain():
+    for c in _conditions():
+        assert envelope.in_domain(c["height"], c["sagittal"], c["coronal"], c["density"], c["viscosity"]), c
+        event = c["event"]
+        assert event["kind"] in envelope.EVENT_KINDS
+        if event["kind"] == "none":
+            assert set(event) == {"kind"}
+            continue
+        assert envelope.EVENT_EARLIEST <= event["time"] <= envelope.RANDOM_DURATION - envelope.EVENT_MARGIN
+        if event["kind"] == "speed":
+            assert envelope.in_domain(c["height"], event["sagittal_speed"], event["coronal_speed"], c["density"], c["viscosity"])
+        elif event["kind"] == "liquid":
+            assert envelope.in_domain(c["height"], c["sagittal"], c["coronal"], event["density"], event["viscosity"])
+        elif event["kind"] == "height":
+            assert abs(event["height"] - c["height"]) <= envelope.MAX_HEIGHT_CHANGE + 1e-9
+            # The speeds in force stay allowed at the new depth (fast or wide walks stay below the knee).
+            assert envelope.in_domain(event["height"], c["sagittal"], c["coronal"], c["density"], c["viscosity"])
+        else:
+            assert envelope.BALL_SPEED_RANGE[0] <= event["speed"] <= envelope.BALL_SPEED_RANGE[1]
+            assert event["direction"] in envelope.PUSH_DIRECTIONS
+
+
+def test_random_draws_cover_the_domain_and_only_the_allowed_corners():
+    cs = _conditions()
+    heights = np.array([c["height"] for c in cs])
+    sagittal = np.array([c["sagittal"] for c in cs])
+    coronal = np.array([c["coronal"] for c in cs])
+    drag = np.array([c["density"] / 1000.0 * c["viscosity"] for c in cs])
+    # Uniform depth: about a quarter of the draws in each quarter of [0, 1] m (400 draws: sd about 0.02).
+    counts, _ = np.histogram(heights, bins=4, range=(0.0, 1.0))
+    assert np.all(np.abs(counts / len(cs) - 0.25) < 0.08)
+    shallow = heights <= envelope.SHALLOW_HEIGHT
+    assert sagittal[shallow].max() > 0.9 and sagittal[~shallow].max() <= 0.8
+    assert np.abs(coronal[shallow]).max() > 0.15 and np.abs(coronal[~shallow]).max() <= 0.1
+    assert drag.max() <= envelope.MAX_DRAG_FACTOR and drag.max() > 2.8
+    kinds = [c["event"]["kind"] for c in cs]
+    assert all(40 < kinds.count(k) < 120 for k in envelope.EVENT_KINDS)
+
+
+def test_density_viscosity_draws_are_uniform_under_the_drag_bound():
+    """The allowed region is {1000 <= rho <= 1500, 1 <= mu <= 3, rho mu <= 3000}: its area splits
+    at mu = 2 into a full rectangle (500 x 1) and the part under the hyperbola, so the share of
+    draws with mu < 2 is 500 / (500 + integral_2^3 (3000/mu - 1000) dmu)."""
+    upper = 3000.0 * np.log(1.5) - 1000.0
+    expected = 500.0 / (500.0 + upper)
+    mu = np.array([c["viscosity"] for c in _conditions(rng_seed=7, count=2000)])
+    assert abs(np.mean(mu < 2.0) - expected) < 0.035
+
+
+def test_random_stream_is_fixed_by_the_rng_seed_and_extends_with_n():
+    assert _conditions(3, 50) == _conditions(3, 50)
+    assert _conditions(3, 50) != _conditions(4, 50)
+    small = envelope.make_random_cells("paper", 10, 5)
+    large = envelope.make_random_cells("paper", 30, 5)
+    assert [c.key() for c in large[:10]] == [c.key() for c in small]
+    assert len({c.key() for c in large}) == 30
+
+
+def test_random_cell_sets_the_targets_liquid_and_event_from_the_start():
+    from hydrowalk.environment import load_environment
+    from hydrowalk.scenario import load_scenario, resolve_resource
+    from hydrowalk.targets import target_at
+
+    conditions = {c["event"]["kind"]: c for c in _conditions(count=60)}
+    for kind, c in conditions.items():
+        cell = envelope.random_cell(c, "paper")
+        scenario = load_scenario(cell.diagram, [*cell.overlays, f"duration: {cell.duration}", f"seed: {cell.seed}"])
+        env = load_environment(resolve_resource(cell.environment, "environments"), list(cell.environment_overlays))
+        # The diagram's own start is kept: no approach ramp, the condition's targets from t = 0.
+        assert scenario.start.pose == "walking" and scenario.target.max_speed_rate == 0.0
+        assert np.allclose(target_at(scenario.target, 0.0)[:2], [c["sagittal"], c["coronal"]])
+        assert env.liquid.height == c["height"] and env.liquid.density == c["density"] and env.liquid.viscosity == c["viscosity"]
+        event = c["event"]
+        if kind == "speed":
+            assert np.allclose(target_at(scenario.target, event["time"] + 1e-6)[:2], [event["sagittal_speed"], event["coronal_speed"]])
+        if kind in ("liquid", "height"):
+            (change,) = env.liquid.schedule
+            assert change.time == event["time"]
+            assert (change.height, change.density) == ((event["height"], None) if kind == "height" else (None, event["density"]))
+        if kind == "ball":
+            (push,) = env.pushes
+            assert (push.time, push.mass, push.speed, push.direction) == (event["time"], 5.0, event["speed"], event["direction"])
+        if kind == "none":
+            assert not env.pushes and not env.liquid.schedule and not scenario.target.schedule
+
+
+def test_wilson_interval_bounds_solve_the_score_equation():
+    """Each Wilson bound p solves (k/n - p)^2 = z^2 p (1 - p) / n; at k = 0 the upper bound is z^2 / (n + z^2)."""
+    z = envelope.WILSON_Z
+    for k, n in ((0, 10), (3, 10), (291, 300), (300, 300), (1, 1)):
+        low, high = envelope.wilson_interval(k, n)
+        assert 0.0 <= low <= k / n <= high <= 1.0
+        for p in (low, high):
+            assert (k / n - p) ** 2 == pytest.approx(z * z * p * (1 - p) / n, abs=1e-12)
+    assert envelope.wilson_interval(0, 10)[1] == pytest.approx(z * z / (10 + z * z))
+    assert envelope.wilson_interval(300, 300)[0] == pytest.approx(300 / (300 + z * z))
+    assert envelope.wilson_interval(0, 0) == (0.0, 1.0)
+
+
+def _random_result(index: int, metrics: dict, kind: str = "none", event_time: float | None = None) -> dict:
+    labels = [("index", index), ("height", 0.5), ("sagittal", 0.6), ("event_kind", kind)]
+    if event_time is not None:
+        labels.append(("event_time", event_time))
+    return {"cell": {"sweep": "random", "labels": labels}, "metrics": metrics}
+
+
+def test_random_summary_counts_passes_and_groups_failures_by_cause():
+    walk = {"status": "ok", "target_sagittal_speed": 0.6, "sagittal_speed_error": 0.01, "target_coronal_speed": 0.1, "coronal_speed_error": 0.02}
+    singular = {"status": "diverged", "fall_time": 5.1, "reason": "ball joint r_hip reached pitch 1.43 rad, near its singularity"}
+    results = [
+        _random_result(0, walk),
+        _random_result(1, {**walk, "coronal_speed_error": 0.06}),
+        _random_result(2, {"status": "fell", "fall_time": 2.3, "reason": "pelvis at 0.41 m, below 0.55 m"}),
+        _random_result(3, singular, "speed", 20.0),
+        _random_result(4, {**singular, "fall_time": 31.0}, "liquid", 20.0),
+        _random_result(5, {**walk, "sagittal_speed_error": 0.3, "pushes": [{"steps_to_recover": 4, "time_to_recover": None}]}, "ball", 15.0),
+        _random_result(6, {**walk, "pushes": [{"steps_to_recover": None, "time_to_recover": None}]}, "ball", 15.0),
+        _random_result(7, {"status": "fell", "fall_time": 12.0, "reason": "l_knee touched the ground"}),
+    ]
+    s = envelope.summarize_random(results)
+    # A ball run is judged on its recovery, not on the second-half error.
+    assert s["runs"] == 8 and s["passed"] == 2 and s["pass_rate"] == 0.25
+    assert s["pass_rate_95"] == list(envelope.wilson_interval(2, 8))
+    causes = {f["cause"]: f for f in s["failures"]}
+    assert causes["diverged: r_hip at its singular pitch"]["count"] == 2
+    assert [r["after_event"] for r in causes["diverged: r_hip at its singular pitch"]["runs"]] == [False, True]
+    assert causes["fell: pelvis low"]["runs"][0]["time"] == 2.3
+    assert causes["fell: l_knee touched the ground"]["count"] == 1
+    assert causes["stood: coronal error above 0.05 m/s"]["runs"][0]["index"] == 1
+    assert causes["stood: not back within 0.05 m/s after the ball"]["runs"][0]["index"] == 6
+    assert s["failures"][0]["count"] == 2  # the largest group first
+    assert s["by_event"]["ball"] == {"runs": 2, "passed": 1} and s["by_event"]["none"] == {"runs": 4, "passed": 1}
+    assert sum(f["count"] for f in s["failures"]) == s["runs"] - s["passed"]
+
+
+def test_random_envelope_runs_end_to_end_and_resumes(tmp_path):
+    from hydrowalk.cli import main
+
+    out = tmp_path / "random.json"
+    argv = ["envelope", "--random", "2", "--rng-seed", "4", "--diagram", "standing", "--duration", "0.3",
+            "--workers", "2", "--cache", str(tmp_path / "cache"), "--out", str(out)]
+    assert main(argv) == 0
+    data = json.loads(out.read_text())
+    assert data["rng_seed"] == 4 and data["cells"] == 2 and len(data["results"]) == 2
+    assert [dict(r["cell"]["labels"])["index"] for r in data["results"]] == [0, 1]
+    # Standing still walks at no target speed: every run fails and its failure is counted once.
+    assert data["random"]["passed"] == 0 and sum(f["count"] for f in data["random"]["failures"]) == 2
+    cached = list((tmp_path / "cache").rglob("*.json"))
+    assert len(cached) == 2
+    stamps = [p.stat().st_mtime_ns for p in cached]
+    assert main(argv) == 0
+    assert [p.stat().st_mtime_ns for p in cached] == stamps
+    assert json.loads(out.read_text())["results"] == data["results"]
+
+
+def test_dask_cluster_runs_the_same_cells_into_the_same_cache(tmp_path, monkeypatch):
+    distributed = pytest.importorskip("distributed")
+    cells = [Cell("sagittal", "standing", "dry", seed, 0.2, ("target: {sagittal_speed: 0.0}",), (), (("speed", 0.0),)) for seed in (0, 1)]
+    local = run_envelope(cells, tmp_path / "local", workers=2, progress=False)
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        remote = run_envelope(cells, tmp_path / "dask", progress=False, dask_address=cluster.scheduler_address)
+
+    def timeless(results: list[dict]) -> list[dict]:
+        drop = {"wall_time", "real_time_factor"}
+        return [{"key": r["key"], "passed": r["passed"], "metrics": {k: v for k, v in r["metrics"].items() if k not in drop}} for r in results]
+
+    assert remote[0]["metrics"]["status"] == "ok"
+    assert timeless(remote) == timeless(local)
+    # The client wrote the cache: a local sweep over the same folder starts no worker.
+    def no_pool(*args, **kwargs):
+        raise AssertionError("no pool should start for cached cells")
+
+    monkeypatch.setattr(envelope.concurrent.futures, "ProcessPoolExecutor", no_pool)
+    assert timeless(run_envelope(cells, tmp_path / "dask", progress=False)) == timeless(local)
