@@ -9,7 +9,7 @@ environment: water_0.5
 controllers: [bip_walk_simbicon]
 duration: 20.0
 target: {sagittal_speed: 0.6}
-start: {pose: walking, sagittal_velocity: 0.7, at_target_speed: true}  # moving at the target speed, not 0.7 m/s: docs/PAPER.md cause 18
+start: {pose: walking, sagittal_velocity: 0.7, at_target_speed: true, approach_speed: 0.6}  # moving at the walk-in's 0.6 m/s (docs/PAPER.md cause 18), then to the run's targets from 5 s: docs/ROBUSTNESS.md, start state
 blocks:
   sensors: !CharacterSensors {}
   gait_phase: !GaitPhase {start_phase: 0.2}

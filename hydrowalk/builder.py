@@ -26,7 +26,7 @@ from hydrowalk.model.plant import CharacterModel, add_character, add_ground, exc
 from hydrowalk.pushes import Ball, add_balls
 from hydrowalk.registry import REGISTRY
 from hydrowalk.scenario import Scenario
-from hydrowalk.targets import TargetSource
+from hydrowalk.targets import TargetSource, commanded_target
 from hydrowalk.telemetry import Telemetry
 
 PLANT_OUTPUTS = ("state", "body_poses", "body_spatial_velocities", "contact_results")
@@ -121,7 +121,7 @@ def build_diagram(
         "body_spatial_velocities": ("plant", plant.get_body_spatial_velocities_output_port()),
         "contact_results": ("plant", plant.get_contact_results_output_port()),
     }
-    targets = builder.AddSystem(TargetSource(scenario.target))
+    targets = builder.AddSystem(TargetSource(commanded_target(scenario)))
     providers["target"] = ("targets", targets.get_output_port())
 
     blocks: dict[str, System] = {}

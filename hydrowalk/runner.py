@@ -19,7 +19,7 @@ from hydrowalk.metrics import compute_metrics, liquid_settling, push_metrics
 from hydrowalk.model.poses import set_start_state
 from hydrowalk.pushes import launch, park_balls
 from hydrowalk.scenario import Scenario
-from hydrowalk.targets import target_at
+from hydrowalk.targets import commanded_target, target_at
 
 
 @dataclasses.dataclass
@@ -42,10 +42,12 @@ def environment_height(env: Environment) -> float:
 
 
 def start_velocity(scenario: Scenario) -> float:
-    """The forward velocity every body starts with [m/s]: the target's first speed with
-    ``start.at_target_speed``, else ``start.sagittal_velocity``."""
+    """The forward velocity every body starts with [m/s]: the target's first speed (the walk-in's,
+    ``start.approach_speed``, if set) with ``start.at_target_speed``, else ``start.sagittal_velocity``."""
     start = scenario.start
-    return float(scenario.target.sagittal_speed if start.at_target_speed else start.sagittal_velocity)
+    if not start.at_target_speed:
+        return float(start.sagittal_velocity)
+    return float(start.approach_speed if start.approach_speed is not None else scenario.target.sagittal_speed)
 
 
 def run_scenario(
@@ -123,7 +125,8 @@ def run_scenario(
         visualizer.PublishRecording()
     logs = built.telemetry.arrays()
     sim_time = float(context.get_time())
-    final_target = target_at(scenario.target, scenario.duration)
+    target = commanded_target(scenario)
+    final_target = target_at(target, scenario.duration)
     metrics: dict = {
         "status": status,
         "fell": status == "fell",
@@ -136,8 +139,8 @@ def run_scenario(
         "target_sagittal_speed": float(final_target[0]),
         "target_coronal_speed": float(final_target[1]),
     }
-    metrics.update(compute_metrics(logs, scenario.target, scenario.fall.check_period))
-    metrics.update(push_metrics(logs, scenario.target, pushes))
+    metrics.update(compute_metrics(logs, target, scenario.fall.check_period))
+    metrics.update(push_metrics(logs, target, pushes))
     liquid = environment.liquid
     metrics["liquid_settling"] = liquid_settling(logs, [c.time for c in liquid.schedule])
     metrics.update(

@@ -89,6 +89,15 @@ class Start:
     in deep water (docs/PAPER.md cause 18). Default false."""
     joint_noise: float = 0.005
     """Standard deviation of a seeded perturbation of every joint angle [rad]."""
+    approach_speed: float | None = None
+    """Walk off at this sagittal target (coronal 0) and move to the run's own first targets from
+    ``approach_time`` at ``approach_rate`` [m/s]; null = the run's targets from t = 0. The start
+    pose is one mid-stride state: from it only speeds near the one it was made for hold their
+    first steps (docs/ROBUSTNESS.md, start state). Default null."""
+    approach_time: float = 5.0
+    """When the commanded speeds leave ``approach_speed`` [s]. Default 5."""
+    approach_rate: float = 0.25
+    """How fast they then move to the run's targets [m/s per s]. Default 0.25."""
 
 
 @dataclasses.dataclass
@@ -221,6 +230,10 @@ def validate_scenario(s: Scenario, where: str) -> None:
     finite("start.joint_noise", s.start.joint_noise, 0.0, 0.2)
     finite("start.x", s.start.x, -1e4, 1e4)
     finite("start.sagittal_velocity", s.start.sagittal_velocity, -3.0, 3.0)
+    if s.start.approach_speed is not None:
+        finite("start.approach_speed", s.start.approach_speed, -3.0, 3.0)
+    finite("start.approach_time", s.start.approach_time, 0.0, 1e4)
+    finite("start.approach_rate", s.start.approach_rate, 1e-3, 100.0)
     finite("fall.check_period", s.fall.check_period, 1e-4, 1.0)
     models = ("point", "hydroelastic", "hydroelastic_with_fallback")
     if s.plant.contact_model not in models:

@@ -1,9 +1,35 @@
 """``TargetSource``: the run's targets (sagittal speed, coronal speed, step width) over time."""
 
+import dataclasses
+
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, LeafSystem
 
-from hydrowalk.scenario import Target
+from hydrowalk.scenario import Scenario, Target
+
+
+@dataclasses.dataclass
+class ApproachedTarget(Target):
+    """A run's targets behind the diagram's walk-in (``start.approach_speed``): until
+    ``approach_time`` the speeds are (approach_speed, 0), then they move to the run's own targets
+    at ``approach_rate``; the run's schedule is followed as given once the walk-in has caught up."""
+
+    approach_speed: float = 0.6
+    """Sagittal target of the walk-in [m/s]."""
+    approach_time: float = 5.0
+    """When the walk-in ends [s]."""
+    approach_rate: float = 0.25
+    """Rate of the move to the run's targets [m/s per s]."""
+
+
+def commanded_target(scenario: Scenario) -> Target:
+    """The targets a run commands: ``scenario.target`` behind the start's walk-in, if any. A walk-in
+    at the run's own first speeds (coronal 0) changes nothing and is left out."""
+    target, start = scenario.target, scenario.start
+    if start.approach_speed is None or (start.approach_speed == target.sagittal_speed and target.coronal_speed == 0.0):
+        return target
+    fields = {f.name: getattr(target, f.name) for f in dataclasses.fields(Target)}
+    return ApproachedTarget(**fields, approach_speed=start.approach_speed, approach_time=start.approach_time, approach_rate=start.approach_rate)
 
 
 def target_at(target: Target, t: float) -> np.ndarray:
@@ -30,6 +56,9 @@ def target_at(target: Target, t: float) -> np.ndarray:
         t_last = change.time
     if rate > 0 and t_last is not None:
         value[:2] = _ramp(value[:2], goal[:2], rate * (t - t_last))
+    if isinstance(target, ApproachedTarget):
+        walk_in = np.array([target.approach_speed, 0.0])
+        value[:2] = _ramp(walk_in, value[:2], target.approach_rate * max(0.0, t - target.approach_time))
     return value
 
 

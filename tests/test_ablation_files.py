@@ -22,11 +22,12 @@ def test_paper_and_coros2010_have_the_same_slots_in_the_same_order():
     swapped = {slot for slot in paper.blocks if type(paper.blocks[slot]) is not type(coros.blocks[slot])}
     assert swapped == {"combiner", "foot_placement", "compensator", "velocity_controller"}
     assert paper.controllers == coros.controllers and paper.target == coros.target
-    # One start setting differs: paper.yaml starts moving at its target speed, which holds its
+    # Two start settings differ: paper.yaml starts moving at its target speed, which holds its
     # start in deep water, while coros2010.yaml keeps the 0.7 m/s its dry results were measured
-    # with (it loses dry runs either way it is changed: docs/PAPER.md cause 18).
+    # with (it loses dry runs either way it is changed: docs/PAPER.md cause 18); and paper.yaml
+    # walks in at 0.6 m/s before it moves to a run's own speeds (docs/ROBUSTNESS.md).
     assert paper.start.at_target_speed and not coros.start.at_target_speed
-    assert dataclasses.replace(paper.start, at_target_speed=False) == coros.start
+    assert dataclasses.replace(paper.start, at_target_speed=False, approach_speed=None) == coros.start
 
 
 def test_the_shipped_optimizer_diagram_is_paper_yaml_with_one_reference():
@@ -40,7 +41,8 @@ def test_the_shipped_optimizer_diagram_is_paper_yaml_with_one_reference():
             assert type(single.blocks[slot]).__name__ == "SingleReference"
         else:
             assert paper.blocks[slot] == single.blocks[slot], f"slot {slot}: paper_optimize_shipped.yaml differs from paper.yaml"
-    assert (paper.start, paper.controllers, paper.target, paper.environment, paper.plant) == (
+    # The walk-in (start.approach_speed) is left out: the optimizer measures a gait from the start at its own speed.
+    assert (dataclasses.replace(paper.start, approach_speed=None), paper.controllers, paper.target, paper.environment, paper.plant) == (
         single.start,
         single.controllers,
         single.target,

@@ -46,3 +46,38 @@ def test_a_change_during_a_ramp_starts_from_where_the_ramp_is():
     assert target_at(t, 21.0)[0] == pytest.approx(0.6)
     assert target_at(t, 21.2)[0] == pytest.approx(0.54)
     assert target_at(t, 22.0)[0] == pytest.approx(0.5)
+
+
+def test_walk_in_holds_its_speed_then_ramps_to_the_runs_targets_and_follows_the_schedule():
+    from hydrowalk.scenario import Scenario, Start
+    from hydrowalk.targets import commanded_target
+
+    run = Target(sagittal_speed=0.2, coronal_speed=-0.1, schedule=[TargetChange(time=30.0, sagittal_speed=0.8)])
+    scenario = Scenario(target=run, start=Start(approach_speed=0.6, approach_time=5.0, approach_rate=0.25))
+    t = commanded_target(scenario)
+    np.testing.assert_allclose(target_at(t, 0.0)[:2], [0.6, 0.0])
+    np.testing.assert_allclose(target_at(t, 4.99)[:2], [0.6, 0.0])
+    # 0.25 m/s per s from 5 s: 0.4 m/s down takes 1.6 s, 0.1 m/s sideways 0.4 s.
+    np.testing.assert_allclose(target_at(t, 5.8)[:2], [0.6 - 0.2, -0.1])
+    np.testing.assert_allclose(target_at(t, 5.2)[:2], [0.55, -0.05])
+    np.testing.assert_allclose(target_at(t, 6.6)[:2], [0.2, -0.1])
+    # The run's own schedule still jumps once the walk-in has caught up.
+    np.testing.assert_allclose(target_at(t, 29.99)[:2], [0.2, -0.1])
+    np.testing.assert_allclose(target_at(t, 30.0)[:2], [0.8, -0.1])
+    # A walk-in at the run's own first speeds is no walk-in at all.
+    same = Scenario(target=Target(sagittal_speed=0.6), start=Start(approach_speed=0.6))
+    assert commanded_target(same) is same.target
+
+
+def test_a_user_speed_on_paper_yaml_commands_what_the_speeds_acceptance_cells_command():
+    """`hydrowalk run paper --speed v` walks in like tools/acceptance.py's speed cells (start at
+    0.6 m/s, ramp at 0.25 m/s per s from 5 s), so those 60 s cells are that command's runs."""
+    from hydrowalk.scenario import load_scenario
+    from hydrowalk.targets import commanded_target
+
+    times = np.arange(0.0, 60.0, 0.01)
+    for v in (0.2, 0.8):
+        user = load_scenario("paper", [f"target: {{sagittal_speed: {v}}}"])
+        cell = load_scenario("paper", [f"target: {{sagittal_speed: 0.6, coronal_speed: 0.0, max_speed_rate: 0.25, schedule: [{{time: 5.0, sagittal_speed: {v}, coronal_speed: 0.0}}]}}"])
+        a, b = commanded_target(user), commanded_target(cell)
+        np.testing.assert_allclose([target_at(a, x) for x in times], [target_at(b, x) for x in times], atol=1e-12)

@@ -6,7 +6,7 @@ import numpy as np
 
 from hydrowalk.metrics import FOOT_REST_HEIGHT, character_frame_velocity
 from hydrowalk.scenario import Scenario
-from hydrowalk.targets import target_at
+from hydrowalk.targets import commanded_target, target_at
 
 
 def plot_run(logs: dict[str, np.ndarray], scenario: Scenario, metrics: dict, path: Path | str) -> Path:
@@ -27,7 +27,7 @@ def plot_run(logs: dict[str, np.ndarray], scenario: Scenario, metrics: dict, pat
     ax = axes[0]
     if len(t):
         sag, cor = character_frame_velocity(logs["com_velocity"], logs["heading"])
-        targets = np.array([target_at(scenario.target, x) for x in t])
+        targets = np.array([target_at(commanded_target(scenario), x) for x in t])
         ax.plot(t, sag, color="tab:blue", lw=1.2, label="COM sagittal speed")
         ax.plot(t, targets[:, 0], color="tab:blue", lw=1.5, ls="--", label="target sagittal")
         ax.plot(t, cor, color="tab:orange", lw=1.0, alpha=0.8, label="COM coronal speed")
