@@ -52,14 +52,19 @@ def measure_yaw_grip(
     spheres: list[tuple[np.ndarray, float]],
     load: float,
     friction: float = 0.8,
+    gripping: list[bool] | None = None,
     torque_rate: float | None = None,
     time_step: float = 5e-4,
     sample: float = 1e-3,
 ) -> GripResult:
     """Ramp a yaw torque on a body loaded by ``load`` [N] that stands on ``spheres`` and return the
     torque it held. The body's mass centre is above the spheres' centroid, so the load is shared
-    equally by a symmetric set; the torque grows at ``torque_rate`` [N m/s] (default: the
-    Coulomb limit of equal loads per 2 s)."""
+    equally by a symmetric set; spheres with ``gripping`` false are frictionless (they carry load
+    but hold nothing, as the unloaded half of a rolled sole). The body then turns about the
+    load-weighted centroid of the gripping spheres, which is where the Coulomb limit takes its
+    arms. The torque grows at ``torque_rate`` [N m/s] (default: the limit of the four-sphere
+    sole per 2 s)."""
+    gripping = gripping if gripping is not None else [True] * len(spheres)
     centres = np.array([c for c, _ in spheres])
     centroid = centres.mean(axis=0)
     radius = max(r for _, r in spheres)
@@ -70,7 +75,8 @@ def measure_yaw_grip(
     mass = load / GRAVITY
     body = plant.AddRigidBody("sole", SpatialInertia(mass, centroid, UnitInertia.SolidBox(0.16, 0.09, 0.07).ShiftFromCenterOfMass(-centroid)))
     for k, (centre, r) in enumerate(spheres):
-        plant.RegisterCollisionGeometry(body, RigidTransform(centre), Sphere(r), f"sphere_{k}", CoulombFriction(friction, friction))
+        mu = friction if gripping[k] else 0.0
+        plant.RegisterCollisionGeometry(body, RigidTransform(centre), Sphere(r), f"sphere_{k}", CoulombFriction(mu, mu))
     add_ground(plant, friction)
     plant.Finalize()
     builder.ExportInput(plant.get_applied_spatial_force_input_port(), "applied")
@@ -105,9 +111,10 @@ def measure_yaw_grip(
         else:
             loads = loads_now
     X = plant.EvalBodyPoseInWorld(plant_context, body)
-    axis = (X @ centroid)[:2]
-    arms = [float(np.linalg.norm((X @ c)[:2] - axis)) for c, _ in spheres]
-    limit = friction * float(np.dot(loads, arms))
+    grip = np.array(gripping, float) * loads
+    points = np.array([(X @ c)[:2] for c, _ in spheres])
+    axis = grip @ points / max(grip.sum(), 1e-12)
+    limit = friction * float(np.dot(grip, np.linalg.norm(points - axis, axis=1)))
     return GripResult(load, float(held if held is not None else np.nan), limit, [float(v) for v in loads])
 
 
@@ -124,3 +131,34 @@ def _sphere_loads(plant, plant_context, count: int, scene_graph) -> np.ndarray:
             if "sphere_" in name:
                 loads[int(name.rsplit("_", 1)[1])] += abs(sign * info.contact_force()[2])
     return loads
+
+
+CASES = {
+    "four sole spheres (flat sole)": [True, True, True, True],
+    "heel pair only (sole rolled onto its heel)": [True, True, False, False],
+    "one heel sphere (sole on its heel edge)": [True, False, False, False],
+}
+"""Which of the Bip sole's spheres (heel inner/outer, front inner/outer, as in bip.yaml) grip."""
+
+
+def main() -> None:
+    """Write bench/results/sole_yaw_grip.json: the held yaw torque of each case at 300 and 600 N."""
+    import json
+    import sys
+    from pathlib import Path
+
+    out = Path(sys.argv[1] if len(sys.argv) > 1 else "bench/results/sole_yaw_grip.json")
+    spheres = sole_spheres()
+    rows = []
+    for name, gripping in CASES.items():
+        for load in (300.0, 600.0):
+            r = measure_yaw_grip(spheres, load, gripping=gripping)
+            rows.append({"case": name, "load": load, "held_torque": r.held_torque, "coulomb_limit": r.coulomb_limit, "sphere_loads": r.sphere_loads})
+            print(f"{name:45s} {load:5.0f} N: held {r.held_torque:6.2f} N m, Coulomb limit {r.coulomb_limit:6.2f} N m", file=sys.stderr)
+    doc = {"command": "python -m hydrowalk.bench.sole_grip", "friction": 0.8, "slip_rate": SLIP_RATE, "spheres": [[*c.tolist(), r] for c, r in spheres], "rows": rows}
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(doc, indent=1) + "\n")
+
+
+if __name__ == "__main__":
+    main()
