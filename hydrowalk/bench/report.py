@@ -207,6 +207,7 @@ def write_report(results_dir: Path, docs_dir: Path) -> Path:
             err = "—" if r["sagittal_speed_error"] is None else f"{r['sagittal_speed_error']:.3f}"
             lines.append(f"| {r['diagram']} | {r['fall_rate']:.2f} | {err} | {r['recovery_steps']:.1f} | {', '.join(r['statuses'])} |")
         lines.append("")
+    lines += random_section(results_dir)
     if perf:
         from hydrowalk.bench.performance import markdown_table
 
@@ -214,6 +215,35 @@ def write_report(results_dir: Path, docs_dir: Path) -> Path:
     out = docs_dir / "RESULTS.md"
     out.write_text("\n".join(lines) + "\n")
     return out
+
+
+def random_section(results_dir: Path) -> list[str]:
+    """The randomized envelope's summary from the largest ``envelope_random_*.json`` in the
+    folder (judged again from its runs' metrics), or nothing without one."""
+    from hydrowalk.bench.envelope import summarize_random
+
+    docs = [json.loads(p.read_text()) for p in sorted(results_dir.glob("envelope_random_*.json"))]
+    docs = [d for d in docs if d.get("results")]
+    if not docs:
+        return []
+    doc = max(docs, key=lambda d: (len(d["results"]), -d.get("rng_seed", 0)))
+    r = summarize_random(doc["results"])
+    low, high = r["pass_rate_95"]
+    lines = ["## Randomized envelope (`hydrowalk envelope --random`)", ""]
+    lines.append(
+        f"{r['passed']} of {r['runs']} runs passed ({100 * r['pass_rate']:.1f} %, Wilson 95 % interval {100 * low:.1f}–{100 * high:.1f} %):"
+        f" diagram `{doc['diagram']}`, rng seed {doc['rng_seed']}, {doc['duration']:g} s each, wall time {doc['wall_time'] / 60:.1f} min,"
+        f" code at commit {doc.get('commit')} (fingerprint {doc.get('code_fingerprint')}). Domain, events and pass rule: [ROBUSTNESS.md](ROBUSTNESS.md)."
+    )
+    lines += ["", "| event | runs | passed |", "|---|---:|---:|"]
+    lines += [f"| {kind} | {v['runs']} | {v['passed']} |" for kind, v in r["by_event"].items()]
+    if r["failures"]:
+        lines += ["", "| cause | runs | run index: end time [s] (event) |", "|---|---:|---|"]
+        for f in r["failures"]:
+            ends = ", ".join(f"{x['index']}: {_num(x['time'], '.1f')} ({x['event']})" for x in f["runs"])
+            lines.append(f"| {f['cause']} | {f['count']} | {ends} |")
+    lines.append("")
+    return lines
 
 
 def _num(v: float | None, fmt: str = ".3f") -> str:
