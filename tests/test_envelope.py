@@ -335,3 +335,10 @@ def test_dask_cluster_runs_the_same_cells_into_the_same_cache(tmp_path, monkeypa
 
     monkeypatch.setattr(envelope.concurrent.futures, "ProcessPoolExecutor", no_pool)
     assert timeless(run_envelope(cells, tmp_path / "dask", progress=False)) == timeless(local)
+
+
+def test_a_dask_address_without_a_scheme_is_bad_input(capsys):
+    from hydrowalk.cli import main
+
+    assert main(["envelope", "--random", "2", "--dask", "localhost:8786"]) == 2
+    assert "--dask: 'localhost:8786' is not a scheduler address" in capsys.readouterr().err
