@@ -9,7 +9,7 @@ environment: water_0.5
 controllers: [bip_walk_simbicon]
 duration: 20.0
 target: {sagittal_speed: 0.6}
-start: {pose: walking, sagittal_velocity: 0.7, at_target_speed: true}  # moving at the target speed, not 0.7 m/s: docs/PAPER.md#start-at-the-target-speed
+start: {pose: walking, sagittal_velocity: 0.7, at_target_speed: true, approach_speed: 0.6}  # walks in at 0.6 m/s, then moves to the run's targets from 5 s (docs/ROBUSTNESS.md#start-state-one-mid-stride-pose-for-every-speed)
 blocks:
   sensors: !CharacterSensors {}
   gait_phase: !GaitPhase {start_phase: 0.2}

@@ -7,7 +7,7 @@
 base: paper
 name: paper_optimize
 description: The paper's controller driven by one reference (the optimizer's candidate) instead of the blend of the grid.
-start: {at_target_speed: false}
+start: {at_target_speed: false, approach_speed: null}
 blocks:
   combiner: !SingleReference {}
   pd: !PdTracking {stance_knee_weight_exponent: 0.0, stance_knee_full_weight_share: 1.0}  # constant-gain stance knee

@@ -7,3 +7,4 @@ name: paper_optimize_shipped
 description: paper.yaml's controller driven by one reference (the optimizer's candidate) instead of the blend of the grid.
 blocks:
   combiner: !SingleReference {}
+start: {approach_speed: null}  # a candidate is measured from a start at its own speed, without the walk-in

@@ -7,4 +7,4 @@ name: paper_ramp
 description: The paper's controller walking from dry ground into 0.5 m of water along a pool ramp and out again.
 environment: pool_ramp
 duration: 32.0
-start: {at_target_speed: false}  # starts at 0.7 m/s on dry ground
+start: {at_target_speed: false, approach_speed: null}  # starts at 0.7 m/s on dry ground
