@@ -21,8 +21,9 @@ from pydrake.systems.framework import Diagram, DiagramBuilder, InputPort, Output
 from hydrowalk.build_context import BuildContext
 from hydrowalk.environment import Environment, floor_extent
 from hydrowalk.errors import ConfigError
-from hydrowalk.model.character import CharacterSpec, load_character
+from hydrowalk.model.character import CharacterSpec
 from hydrowalk.model.plant import CharacterModel, add_character, add_ground, exclude_self_collisions
+from hydrowalk.model.sdformat import BIP_SDF_PATH, add_sdf_character
 from hydrowalk.pushes import Ball, add_balls
 from hydrowalk.registry import REGISTRY
 from hydrowalk.scenario import Scenario
@@ -96,14 +97,24 @@ def build_diagram(
     scenario: Scenario,
     environment: Environment,
     meshcat: Meshcat | None = None,
-    character: CharacterSpec | None = None,
+    character: CharacterSpec | Path | str | None = None,
 ) -> BuiltDiagram:
+    """The diagram of ``scenario`` in ``environment``.
+
+    ``character`` is the character to build: by default the Bip's SDFormat file parsed by
+    Drake (``hydrowalk/model/bip.sdf``); an SDFormat path made by
+    ``hydrowalk.model.sdformat.character_sdf``; or a ``CharacterSpec`` built by hand
+    (``hydrowalk.model.plant.add_character``).
+    """
     source = getattr(scenario, "source", "scenario")
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(make_plant_config(scenario), builder)
     plant.set_name("plant")
     scene_graph.set_name("scene_graph")
-    model = add_character(plant, character or load_character(), scene_graph)
+    if isinstance(character, CharacterSpec):
+        model = add_character(plant, character, scene_graph)
+    else:
+        model = add_sdf_character(plant, character or BIP_SDF_PATH, scene_graph)
     add_scene(plant, environment)
     bodies = model.body_names()
     for i, push in enumerate(environment.pushes):
