@@ -40,6 +40,7 @@ import numpy as np
 from hydrowalk._jit import njit
 from hydrowalk.control.rotations import axis_angle_to_matrix3, matmul3
 from hydrowalk.errors import ConfigError
+from hydrowalk.model.control_map import load_character_control
 from hydrowalk.yaml_io import load_typed_file
 
 ROLES = (
@@ -61,34 +62,15 @@ ROLES = (
 )
 """Trajectory targets: the pelvis (root) and the joints by stance/swing side."""
 
-ROLE_JOINTS_LEFT_STANCE = {
-    "pelvis_torso": "pelvis_torso",
-    "torso_head": "torso_head",
-    "stance_hip": "l_hip",
-    "swing_hip": "r_hip",
-    "stance_knee": "l_knee",
-    "swing_knee": "r_knee",
-    "stance_ankle": "l_ankle",
-    "swing_ankle": "r_ankle",
-    "stance_shoulder": "l_shoulder",
-    "swing_shoulder": "r_shoulder",
-    "stance_elbow": "l_elbow",
-    "swing_elbow": "r_elbow",
-    "stance_toe": "l_toe",
-    "swing_toe": "r_toe",
-}
+CHARACTER_CONTROL = load_character_control()
+"""The Bip's controller map (``hydrowalk/model/bip_control.yaml``): roles, mirror map, soles."""
+ROLE_JOINTS_LEFT_STANCE = CHARACTER_CONTROL.roles_left_stance
 """Which joint each role drives while the left leg is the stance leg."""
 
 
 def role_joint(role: str, stance: int) -> str:
-    """Joint name of ``role`` for stance 0 (left) or 1 (right)."""
-    name = ROLE_JOINTS_LEFT_STANCE[role]
-    if stance == 1:
-        if name.startswith("l_"):
-            return "r_" + name[2:]
-        if name.startswith("r_"):
-            return "l_" + name[2:]
-    return name
+    """Joint name of ``role`` for stance 0 (left) or 1 (right, the mirror image)."""
+    return CHARACTER_CONTROL.role_joint(role, stance)
 
 
 FRAMES = ("local", "character")
