@@ -84,8 +84,35 @@ class Ellipsoid:
         return 4.0 / 3.0 * math.pi * float(np.prod(self.radii))
 
 
-Shape = Union[Sphere, Capsule, Cylinder, Box, Ellipsoid]  # noqa: UP007 - typing.Union is what yaml_load_typed reads
-SHAPE_TYPES: tuple[type, ...] = (Sphere, Capsule, Cylinder, Box, Ellipsoid)
+@dataclasses.dataclass
+class Mesh:
+    """A closed triangle surface (a solid): vertices and outward-wound faces in the body frame.
+
+    Faces list vertex indices counter-clockwise seen from outside. Meshes and convex
+    hulls read from a SceneGraph become this shape (``hydrowalk.liquid.scene_geometry``).
+    """
+
+    vertices: list[list[float]] = dataclasses.field(default_factory=list)
+    """Vertex positions in the body frame [m]."""
+    faces: list[list[int]] = dataclasses.field(default_factory=list)
+    """Triangles as three vertex indices each, outward normal by the right-hand rule."""
+
+    def triangles(self) -> np.ndarray:
+        """Corner positions, faces x 3 corners x 3 [m]."""
+        return np.asarray(self.vertices, float)[np.asarray(self.faces, dtype=np.int64)]
+
+    def volume(self) -> float:
+        t = self.triangles()
+        return float(np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])).sum() / 6.0)
+
+    def centroid(self) -> np.ndarray:
+        t = self.triangles()
+        signed = np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])) / 6.0
+        return (signed[:, None] * t.sum(axis=1)).sum(axis=0) / (4.0 * signed.sum())
+
+
+Shape = Union[Sphere, Capsule, Cylinder, Box, Ellipsoid, Mesh]  # noqa: UP007 - typing.Union is what yaml_load_typed reads
+SHAPE_TYPES: tuple[type, ...] = (Sphere, Capsule, Cylinder, Box, Ellipsoid, Mesh)
 
 
 def rotation_from_rpy(rpy: list[float]) -> np.ndarray:
@@ -122,6 +149,8 @@ def contains(shape: Shape, points: np.ndarray) -> np.ndarray:
     if isinstance(shape, Ellipsoid):
         local = (p - shape.center) @ rotation_from_rpy(shape.rpy)
         return np.sum((local / np.asarray(shape.radii)) ** 2, axis=1) <= 1.0
+    if isinstance(shape, Mesh):
+        return _winding_number(shape.triangles(), p) > 0.5
     raise TypeError(f"unknown shape {type(shape).__name__}")
 
 
@@ -137,4 +166,24 @@ def bounding_radius(shape: Shape) -> tuple[np.ndarray, float]:
         return np.asarray(shape.center, float), 0.5 * float(np.linalg.norm(shape.size))
     if isinstance(shape, Ellipsoid):
         return np.asarray(shape.center, float), float(max(shape.radii))
+    if isinstance(shape, Mesh):
+        v = np.asarray(shape.vertices, float)
+        centre = 0.5 * (v.min(axis=0) + v.max(axis=0))
+        return centre, float(np.linalg.norm(v - centre, axis=1).max())
     raise TypeError(f"unknown shape {type(shape).__name__}")
+
+
+def _winding_number(triangles: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Generalized winding number of a closed triangle surface at each point (1 inside, 0 outside)."""
+    total = np.zeros(len(points))
+    for start in range(0, len(triangles), 256):
+        t = triangles[start : start + 256]
+        a = t[None, :, 0] - points[:, None]
+        b = t[None, :, 1] - points[:, None]
+        c = t[None, :, 2] - points[:, None]
+        la, lb, lc = (np.linalg.norm(x, axis=2) for x in (a, b, c))
+        numerator = np.einsum("pti,pti->pt", a, np.cross(b, c))
+        denominator = la * lb * lc + np.einsum("pti,pti->pt", a, b) * lc + np.einsum("pti,pti->pt", b, c) * la
+        denominator += np.einsum("pti,pti->pt", c, a) * lb
+        total += 2.0 * np.arctan2(numerator, denominator).sum(axis=1)
+    return total / (4.0 * math.pi)

@@ -20,6 +20,10 @@ Methods, by shape:
 * capsule: the exact cylinder plus two hemispherical caps, each integrated by
   Gauss-Legendre quadrature in the latitude angle, split where a section becomes
   fully wet or dry (found in closed form), so the quadrature only sees smooth pieces.
+* mesh (a closed triangle surface): exact, as the box. Each triangle is one packed
+  row: clipped against the plane and coned to the point of the plane nearest the
+  body origin, the same apex for every triangle of the body, so the rows' signed
+  sums are the volume and moment of the mesh's immersed part.
 
 Shapes are packed once into rows of a float array (``pack_shapes``) so the per-step
 kernel runs without Python objects; the functions are compiled by numba when present.
@@ -29,17 +33,20 @@ import math
 
 import numpy as np
 
-from hydrowalk.geometry import Box, Capsule, Cylinder, Ellipsoid, Shape, Sphere, rotation_from_rpy
+from hydrowalk.geometry import Box, Capsule, Cylinder, Ellipsoid, Mesh, Shape, Sphere, rotation_from_rpy
 from hydrowalk.liquid._jit import njit
 
 SHAPE_ELLIPSOID = 0
 SHAPE_BOX = 1
 SHAPE_CAPSULE = 2
 SHAPE_CYLINDER = 3
+SHAPE_TRIANGLE = 4
 SHAPE_ROW = 20
 """Row layout of a packed shape: 0 kind, 1 body (position in the volumes list), 2 full volume,
 3:6 full centroid; ellipsoid 6:15 C = R diag(radii) (row-major); box 6:15 R (row-major),
-15:18 half sizes; capsule and cylinder 6:9 end a, 9:12 unit axis u, 12 length, 13 radius."""
+15:18 half sizes; capsule and cylinder 6:9 end a, 9:12 unit axis u, 12 length, 13 radius;
+triangle of a mesh (one row per face) 2 signed volume of the cone from the body origin,
+3:6 that cone's centroid, 6:15 corners v0, v1, v2."""
 
 # Vertices of the box [-b, b]^3 are indexed i + 2 j + 4 k (i, j, k = 0 for -b, 1 for +b);
 # each face lists its corners counter-clockwise seen from outside.
@@ -48,8 +55,21 @@ _BOX_FACES = np.array(
 )
 
 
+def _pack_mesh(shape: Mesh, body: int) -> np.ndarray:
+    triangles = shape.triangles()
+    rows = np.zeros((len(triangles), SHAPE_ROW))
+    rows[:, 0] = SHAPE_TRIANGLE
+    rows[:, 1] = body
+    rows[:, 2] = np.einsum("ij,ij->i", triangles[:, 0], np.cross(triangles[:, 1], triangles[:, 2])) / 6.0
+    rows[:, 3:6] = triangles.sum(axis=1) / 4.0
+    rows[:, 6:15] = triangles.reshape(-1, 9)
+    return rows
+
+
 def pack_shapes(shapes: list[Shape], body: int) -> np.ndarray:
-    """Rows (len(shapes) x SHAPE_ROW) describing ``shapes`` of body number ``body``."""
+    """Rows (one per shape, one per triangle of a mesh) x SHAPE_ROW describing ``shapes`` of body number ``body``."""
+    meshes = [_pack_mesh(shape, body) for shape in shapes if isinstance(shape, Mesh)]
+    shapes = [shape for shape in shapes if not isinstance(shape, Mesh)]
     rows = np.zeros((len(shapes), SHAPE_ROW))
     for i, shape in enumerate(shapes):
         row = rows[i]
@@ -78,7 +98,7 @@ def pack_shapes(shapes: list[Shape], body: int) -> np.ndarray:
             row[13] = shape.radius
         else:
             raise TypeError(f"unknown shape {type(shape).__name__}")
-    return rows
+    return np.concatenate([rows, *meshes]) if meshes else rows
 
 
 @njit
@@ -433,6 +453,38 @@ def capsule_cut(
 
 
 @njit
+def triangle_cut(row: np.ndarray, n0: float, n1: float, n2: float, d: float) -> tuple[float, float, float, float]:
+    """Signed (V, Mx, My, Mz) of one mesh triangle's part below n.p <= d, coned to the apex d n."""
+    a0, a1, a2 = d * n0, d * n1, d * n2
+    polygon = np.empty((4, 3))
+    count = 0
+    for k in range(3):
+        i, j = 6 + 3 * k, 6 + 3 * ((k + 1) % 3)
+        di = d - (n0 * row[i] + n1 * row[i + 1] + n2 * row[i + 2])
+        dj = d - (n0 * row[j] + n1 * row[j + 1] + n2 * row[j + 2])
+        if di >= 0.0:
+            polygon[count, 0], polygon[count, 1], polygon[count, 2] = row[i] - a0, row[i + 1] - a1, row[i + 2] - a2
+            count += 1
+        if (di > 0.0 and dj < 0.0) or (di < 0.0 and dj > 0.0):
+            s = di / (di - dj)
+            polygon[count, 0] = row[i] + s * (row[j] - row[i]) - a0
+            polygon[count, 1] = row[i + 1] + s * (row[j + 1] - row[i + 1]) - a1
+            polygon[count, 2] = row[i + 2] + s * (row[j + 2] - row[i + 2]) - a2
+            count += 1
+    volume = m0 = m1 = m2 = 0.0
+    for k in range(1, count - 1):
+        x0, y0, z0 = polygon[0, 0], polygon[0, 1], polygon[0, 2]
+        x1, y1, z1 = polygon[k, 0], polygon[k, 1], polygon[k, 2]
+        x2, y2, z2 = polygon[k + 1, 0], polygon[k + 1, 1], polygon[k + 1, 2]
+        tet = (x0 * (y1 * z2 - z1 * y2) - y0 * (x1 * z2 - z1 * x2) + z0 * (x1 * y2 - y1 * x2)) / 6.0
+        volume += tet
+        m0 += tet * (x0 + x1 + x2)
+        m1 += tet * (y0 + y1 + y2)
+        m2 += tet * (z0 + z1 + z2)
+    return volume, a0 * volume + 0.25 * m0, a1 * volume + 0.25 * m1, a2 * volume + 0.25 * m2
+
+
+@njit
 def shape_cut(
     row: np.ndarray, n0: float, n1: float, n2: float, d: float, nodes: np.ndarray, weights: np.ndarray
 ) -> tuple[float, float, float, float]:
@@ -444,6 +496,8 @@ def shape_cut(
         return box_cut(row, n0, n1, n2, d)
     if kind == SHAPE_CAPSULE:
         return capsule_cut(row, n0, n1, n2, d, nodes, weights)
+    if kind == SHAPE_TRIANGLE:
+        return triangle_cut(row, n0, n1, n2, d)
     return cylinder_cut(row[6], row[7], row[8], row[9], row[10], row[11], row[12], row[13], n0, n1, n2, d)
 
 
@@ -463,7 +517,9 @@ def immersed_part(
     n = np.asarray(normal, float)
     n = n / np.linalg.norm(n)
     nodes, weights = quadrature_rule(quadrature_order)
-    row = pack_shapes([shape], 0)[0]
-    volume, mx, my, mz = shape_cut(row, float(n[0]), float(n[1]), float(n[2]), float(offset), nodes, weights)
+    volume = mx = my = mz = 0.0
+    for row in pack_shapes([shape], 0):
+        v, x, y, z = shape_cut(row, float(n[0]), float(n[1]), float(n[2]), float(offset), nodes, weights)
+        volume, mx, my, mz = volume + v, mx + x, my + y, mz + z
     centre = np.array([mx, my, mz]) / volume if volume > 0.0 else np.full(3, np.nan)
     return volume, centre

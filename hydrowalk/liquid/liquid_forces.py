@@ -5,21 +5,27 @@ Buoyancy F_B = rho g V_i acts at the centre of buoyancy of each body's immersed 
 F_D = 1/2 rho v^2 A_n Cd mu acts on every wet surface element that faces the flow
 (``hydrowalk.liquid.surface_elements``), v relative to the liquid's current. The
 equations, conventions and measured cost are in docs/LIQUID.md.
+
+The block works on any MultibodyPlant: ``add_liquid`` chooses bodies by model
+instance or name and reads their volume from the SceneGraph
+(``hydrowalk.liquid.scene_geometry``); in a hydrowalk diagram the character's own
+volume shapes are the default.
 """
 
 import dataclasses
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from operator import itemgetter
-from typing import Any
+from typing import Any, Optional
 
 import numpy as np
 from pydrake.common.value import AbstractValue
+from pydrake.geometry import SceneGraph
 from pydrake.math import RigidTransform
 from pydrake.multibody.math import SpatialForce, SpatialVelocity
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce, MultibodyPlant
-from pydrake.multibody.tree import BodyIndex, RigidBody
-from pydrake.systems.framework import BasicVector, Context, LeafSystem, ValueProducer
+from pydrake.multibody.tree import BodyIndex, ModelInstanceIndex, RigidBody
+from pydrake.systems.framework import BasicVector, Context, DiagramBuilder, LeafSystem, ValueProducer
 
 from hydrowalk.build_context import BuildContext
 from hydrowalk.errors import ConfigError
@@ -27,14 +33,25 @@ from hydrowalk.geometry import Shape, bounding_radius
 from hydrowalk.liquid.immersion import pack_shapes, quadrature_rule
 from hydrowalk.liquid.kernel import BODY_SIZE, ELEMENT_ROWS, OUT_SIZE, STEP_SIZE, evaluate
 from hydrowalk.liquid.medium import Liquid
+from hydrowalk.liquid.scene_geometry import ROLES, plant_volumes
 from hydrowalk.liquid.surface import LiquidTimeline, check_liquid
 from hydrowalk.liquid.surface_elements import SurfaceElements, sample_body
 from hydrowalk.registry import REGISTRY
 
 
 @dataclasses.dataclass
+class LiquidBodyOptions:
+    """Options of one body that replace the block's own (null: the block's value)."""
+
+    element_size: Optional[float] = None  # noqa: UP045 - typing.Optional is what yaml_load_typed reads
+    """Edge length of this body's drag elements [m]; allowed 0.002 to 0.5. Default null."""
+    drag_coefficient: Optional[float] = None  # noqa: UP045
+    """Drag coefficient Cd of this body's elements [-]; allowed >= 0. Default null."""
+
+
+@dataclasses.dataclass
 class LiquidForces:
-    """Buoyancy and per-element drag of the environment's liquid on every body of the character."""
+    """Buoyancy and per-element drag of the environment's liquid on the chosen bodies (default: every body of the character)."""
 
     element_size: float = 0.02
     """Edge length of the drag surface elements [m] (paper: 2 cm). Default 0.02; allowed 0.002 to 0.5."""
@@ -46,6 +63,15 @@ class LiquidForces:
     """Apply drag (off for ablations). Default true."""
     cap_quadrature_order: int = 8
     """Gauss-Legendre nodes per smooth piece when integrating a capsule's hemispherical cap [-]. Default 8."""
+    geometry: str = "character"
+    """Where each body's volume comes from: ``character`` (the character file's volume shapes) or the
+    SceneGraph geometry of a role: ``proximity``, ``illustration``, ``perception``. Default character."""
+    model_instances: list[str] = dataclasses.field(default_factory=list)
+    """Model instances whose bodies feel the liquid (SceneGraph geometry only); empty: the character's. Default []."""
+    bodies: list[str] = dataclasses.field(default_factory=list)
+    """Bodies that feel the liquid, by name (``instance::name`` where ambiguous); empty: all. Default []."""
+    body_options: dict[str, LiquidBodyOptions] = dataclasses.field(default_factory=dict)
+    """Per-body element size and drag coefficient, by body name. Default {}."""
 
 
 @dataclasses.dataclass
@@ -148,6 +174,7 @@ class LiquidForcesSystem(LeafSystem):
         liquid: Liquid,
         config: LiquidForces | None = None,
         where: str = "LiquidForces",
+        body_options: Mapping[str, LiquidBodyOptions] | None = None,
     ) -> None:
         LeafSystem.__init__(self)
         config = config or LiquidForces()
@@ -173,7 +200,9 @@ class LiquidForcesSystem(LeafSystem):
         self.body_names = [body.name() for body in bodies]
         self._pick = _pick([int(i) for i in self.body_indices])
         self._num_bodies = nb = len(bodies)
-        self._pack(plant, bodies, shapes_per_body, config)
+        options = dict(config.body_options if body_options is None else body_options)
+        self._check_body_options(options, self.body_names, where)
+        self._pack(plant, bodies, shapes_per_body, config, options)
 
         # Ports.
         self._poses_port = self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
@@ -236,6 +265,8 @@ class LiquidForcesSystem(LeafSystem):
 
         number("element_size", config.element_size, 0.002, 0.5)
         number("drag_coefficient", config.drag_coefficient, 0.0)
+        if config.geometry not in ("character", *ROLES):
+            raise ConfigError(f"{where}: geometry: {config.geometry!r}; allowed: character, {', '.join(ROLES)}")
         if (
             isinstance(config.cap_quadrature_order, bool)
             or not isinstance(config.cap_quadrature_order, int)
@@ -245,8 +276,26 @@ class LiquidForcesSystem(LeafSystem):
                 f"{where}: cap_quadrature_order: {config.cap_quadrature_order!r} must be an integer in [2, 64]"
             )
 
+    @staticmethod
+    def _check_body_options(options: Mapping[str, LiquidBodyOptions], names: list[str], where: str) -> None:
+        for name, option in options.items():
+            key = f"body_options.{name}"
+            if name not in names:
+                raise ConfigError(f"{where}: {key}: no such body in the liquid; bodies: {', '.join(names)}")
+            for field, low, high in (("element_size", 0.002, 0.5), ("drag_coefficient", 0.0, math.inf)):
+                value = getattr(option, field)
+                if value is not None and (
+                    isinstance(value, bool) or not isinstance(value, (int, float)) or not low <= value <= high
+                ):
+                    raise ConfigError(f"{where}: {key}.{field}: {value!r} must be null or a number in [{low}, {high}]")
+
     def _pack(
-        self, plant: MultibodyPlant, bodies: list[RigidBody], shapes_per_body: list[list[Shape]], config: LiquidForces
+        self,
+        plant: MultibodyPlant,
+        bodies: list[RigidBody],
+        shapes_per_body: list[list[Shape]],
+        config: LiquidForces,
+        options: Mapping[str, LiquidBodyOptions],
     ) -> None:
         nb = len(bodies)
         parent_joint_origin = {}
@@ -268,16 +317,28 @@ class LiquidForcesSystem(LeafSystem):
             self._bodies[b, 0:3] = centre
             self._bodies[b, 3] = max(float(np.linalg.norm(c - centre)) + r for c, r in spheres) * (1 + 1e-9) + 1e-9
             self._bodies[b, 4:7] = parent_joint_origin.get(int(body.index()), np.zeros(3))
-            elements = sample_body(shapes, config.element_size)
+            option = options.get(body.name(), LiquidBodyOptions())
+            size = config.element_size if option.element_size is None else option.element_size
+            elements = sample_body(shapes, size)
             element_parts.append(elements)
             element_start.append(element_start[-1] + len(elements))
-            shape_rows.append(pack_shapes(shapes, b))
-            shape_start.append(shape_start[-1] + len(shapes))
+            rows = pack_shapes(shapes, b)
+            shape_rows.append(rows)
+            shape_start.append(shape_start[-1] + len(rows))
         elements = SurfaceElements.concatenate(element_parts)
         self.elements_per_body = [len(e) for e in element_parts]
         self._elements = np.zeros((ELEMENT_ROWS, len(elements)))
         self._elements[0:3] = elements.centres.T
         self._elements[3:6] = (elements.normals * elements.areas[:, None]).T
+        # Drag is linear in Cd a: a body's own Cd scales its elements' areas (the block's Cd is then 1).
+        coefficients = [options.get(body.name(), LiquidBodyOptions()).drag_coefficient for body in bodies]
+        self._drag_scale = np.ones(nb)
+        drag_coefficient = config.drag_coefficient
+        if any(c is not None for c in coefficients):
+            self._drag_scale = np.array([config.drag_coefficient if c is None else c for c in coefficients], float)
+            for b in range(nb):
+                self._elements[3:6, element_start[b] : element_start[b + 1]] *= self._drag_scale[b]
+            drag_coefficient = 1.0
         self._element_start = np.asarray(element_start, dtype=np.int64)
         self._shapes = np.ascontiguousarray(np.concatenate(shape_rows))
         self._shape_start = np.asarray(shape_start, dtype=np.int64)
@@ -286,7 +347,7 @@ class LiquidForcesSystem(LeafSystem):
         self._highest_knot = float(self._profile[:, 1].max())
         self._reference_height = self._timeline.reference_height
         self._step = np.zeros(STEP_SIZE)
-        self._step[3] = config.drag_coefficient
+        self._step[3] = drag_coefficient
         self._step[4:7] = self._current
         self._step[7:10] = self._gravity
         self._step[10] = 1.0 if config.buoyancy else 0.0
@@ -301,6 +362,8 @@ class LiquidForcesSystem(LeafSystem):
         """Drag elements of body number ``body`` (position in ``volumes``), body frame."""
         cols = slice(self._element_start[body], self._element_start[body + 1])
         scaled = self._elements[3:6, cols].T
+        if self._drag_scale[body] not in (0.0, 1.0):
+            scaled = scaled / self._drag_scale[body]
         areas = np.linalg.norm(scaled, axis=1)
         return SurfaceElements(self._elements[0:3, cols].T.copy(), scaled / areas[:, None], areas)
 
@@ -398,12 +461,60 @@ class LiquidForcesSystem(LeafSystem):
 
 
 def make_liquid_forces(config: LiquidForces, ctx: BuildContext) -> LiquidForcesSystem:
-    """The block for the character in ``ctx.model`` and the liquid of ``ctx.environment``."""
+    """The block for the bodies chosen by ``config`` (default: the character in ``ctx.model``) and
+    the liquid of ``ctx.environment``."""
     where = f"{ctx.source}: blocks.{ctx.slot}" if ctx.slot else ctx.source
-    volumes = {ctx.model.bodies[body.name]: body.volume for body in ctx.model.spec.bodies}
+    if config.geometry == "character":
+        if config.model_instances:
+            raise ConfigError(f"{where}: model_instances: needs geometry: proximity, illustration or perception (the character file has one instance)")
+        names = [body.name for body in ctx.model.spec.bodies]
+        for name in config.bodies:
+            if name not in names:
+                raise ConfigError(f"{where}: bodies: {name!r} is not a body of the character; bodies: {', '.join(names)}")
+        chosen = [body for body in ctx.model.spec.bodies if not config.bodies or body.name in config.bodies]
+        volumes = {ctx.model.bodies[body.name]: body.volume for body in chosen}
+    else:
+        instances = config.model_instances or [ctx.plant.GetModelInstanceName(ctx.model.instance)]
+        try:
+            volumes = plant_volumes(ctx.plant, ctx.scene_graph, instances, config.bodies, config.geometry)
+        except ConfigError as error:
+            raise ConfigError(f"{where}: {error}") from None
     system = LiquidForcesSystem(ctx.plant, volumes, ctx.environment.liquid, config, where)
     if ctx.slot:
         system.set_name(ctx.slot)
+    return system
+
+
+def add_liquid(
+    builder: DiagramBuilder,
+    plant: MultibodyPlant,
+    scene_graph: SceneGraph,
+    liquid: Liquid,
+    config: LiquidForces | None = None,
+    *,
+    model_instances: Iterable[str | ModelInstanceIndex] = (),
+    bodies: Iterable[str] = (),
+    role: str = "proximity",
+    shapes: Mapping[str, Sequence[Shape]] | None = None,
+    body_options: Mapping[str, LiquidBodyOptions] | None = None,
+    connect_forces: bool = True,
+) -> LiquidForcesSystem:
+    """Add buoyancy and drag of ``liquid`` on bodies of a finalized ``plant`` to ``builder``.
+
+    Bodies are those of ``model_instances`` (all when empty), or only those named in
+    ``bodies``; each body's volume is ``shapes[name]`` where given, else its SceneGraph
+    geometry of ``role``. The system reads the plant's ``body_poses`` and
+    ``body_spatial_velocities`` and, with ``connect_forces``, drives its
+    ``applied_spatial_force`` input (leave it off to combine with other forces yourself).
+    """
+    config = config or LiquidForces()
+    volumes = plant_volumes(plant, scene_graph, model_instances, bodies, role, shapes)
+    system = builder.AddSystem(LiquidForcesSystem(plant, volumes, liquid, config, body_options=body_options))
+    system.set_name("liquid")
+    builder.Connect(plant.get_body_poses_output_port(), system.GetInputPort("body_poses"))
+    builder.Connect(plant.get_body_spatial_velocities_output_port(), system.GetInputPort("body_spatial_velocities"))
+    if connect_forces:
+        builder.Connect(system.GetOutputPort("applied_spatial_force"), plant.get_applied_spatial_force_input_port())
     return system
 
 

@@ -14,6 +14,8 @@ Sampling per shape:
   affine map, patch areas by 3 x 3 Gauss quadrature of the surface Jacobian.
 * box: a grid on each face; cylinder and capsule side: an axial x azimuthal grid;
   cylinder ends: rings of sectors with exact areas.
+* mesh: each triangle split into k x k similar triangles (k from its longest edge),
+  exact areas and the face's normal.
 """
 
 import dataclasses
@@ -21,7 +23,7 @@ import math
 
 import numpy as np
 
-from hydrowalk.geometry import Box, Capsule, Cylinder, Ellipsoid, Shape, Sphere, contains, rotation_from_rpy
+from hydrowalk.geometry import Box, Capsule, Cylinder, Ellipsoid, Mesh, Shape, Sphere, contains, rotation_from_rpy
 
 
 @dataclasses.dataclass
@@ -196,8 +198,31 @@ def _cap(centre: np.ndarray, pole: np.ndarray, radius: float, element_size: floa
     return SurfaceElements(centre + radius * directions, directions, areas)
 
 
+def _mesh(shape: Mesh, element_size: float) -> SurfaceElements:
+    centres, normals, areas = [], [], []
+    for v0, v1, v2 in shape.triangles():
+        cross = np.cross(v1 - v0, v2 - v0)
+        area = 0.5 * float(np.linalg.norm(cross))
+        if area == 0.0:
+            continue
+        k = _count(max(np.linalg.norm(v1 - v0), np.linalg.norm(v2 - v1), np.linalg.norm(v0 - v2)), element_size)
+        e1, e2 = (v1 - v0) / k, (v2 - v0) / k
+        for i in range(k):
+            for j in range(k - i):
+                # Upward sub-triangle (i, j) and, where it fits, the inverted one beside it.
+                centres.append(v0 + (i + 1 / 3) * e1 + (j + 1 / 3) * e2)
+                if i + j < k - 1:
+                    centres.append(v0 + (i + 2 / 3) * e1 + (j + 2 / 3) * e2)
+        count = k * k
+        normals += [cross / (2.0 * area)] * count
+        areas += [area / count] * count
+    return SurfaceElements(np.asarray(centres, float).reshape(-1, 3), np.asarray(normals, float).reshape(-1, 3), np.asarray(areas, float))
+
+
 def sample_shape(shape: Shape, element_size: float) -> SurfaceElements:
     """Surface patches of one shape (body frame)."""
+    if isinstance(shape, Mesh):
+        return _mesh(shape, element_size)
     if isinstance(shape, Sphere):
         return _sphere(shape, element_size)
     if isinstance(shape, Ellipsoid):
@@ -242,4 +267,7 @@ def surface_area(shape: Shape) -> float:
         return 2 * math.pi * shape.radius * shape.length() + 2 * math.pi * shape.radius**2
     if isinstance(shape, Ellipsoid):
         return float(_ellipsoid(shape, min(shape.radii) / 40).areas.sum())
+    if isinstance(shape, Mesh):
+        t = shape.triangles()
+        return 0.5 * float(np.linalg.norm(np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0]), axis=1).sum())
     raise TypeError(f"unknown shape {type(shape).__name__}")
