@@ -7,8 +7,8 @@ numba compiles it (``hydrowalk.liquid._jit``). What it does per body:
    a body wholly above the surface (or below the floor) is skipped.
 2. Buoyancy: the horizontal plane at the surface height under the body origin, seen
    in body coordinates (normal = third row of R, the world's up in the body), cuts
-   every shape exactly (``immersion``); the part below the floor z = 0 is removed the
-   same way. F_B = -rho V g at the centre of buoyancy M / V.
+   every shape exactly (``immersion``; a mesh is one packed row per triangle); the part
+   below the floor z = 0 is removed the same way. F_B = -rho V g at the centre of buoyancy M / V.
 3. Drag: in body coordinates, for each surface element with centre c, normal n and area a
    (precomputed, stored as c and a n), u = V + W x c is its velocity relative to the
    liquid. An element is wet when its world height is in [0, h(x)), and only elements
