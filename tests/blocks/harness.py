@@ -1,0 +1,115 @@
+"""Build one registered block alone, the way the diagram builder makes it, for FixValue / Eval tests."""
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+from pydrake.multibody.plant import AddMultibodyPlant
+from pydrake.systems.framework import DiagramBuilder, System
+
+from hydrowalk.build_context import BuildContext
+from hydrowalk.builder import add_scene, make_plant_config
+from hydrowalk.control.sensors import sensors_from_plant
+from hydrowalk.environment import Environment, load_environment
+from hydrowalk.model.character import load_character
+from hydrowalk.model.plant import add_character
+from hydrowalk.model.poses import pose_positions
+from hydrowalk.registry import REGISTRY
+from hydrowalk.scenario import Scenario
+
+ROOT = Path(__file__).resolve().parents[2]
+REFERENCE = ROOT / "controllers" / "bip_walk_simbicon.yaml"
+
+
+@dataclasses.dataclass
+class Alone:
+    """A block built by its registered factory, with the plant it was built against."""
+
+    system: System
+    plant: object
+    model: object
+    plant_context: object
+    keep: tuple = ()
+
+    def context(self):
+        return self.system.CreateDefaultContext()
+
+    def fix(self, context, **values) -> None:
+        for name, value in values.items():
+            self.system.GetInputPort(name).FixValue(context, np.asarray(value, float))
+
+    def eval(self, context, port: str) -> np.ndarray:
+        return np.array(self.system.GetOutputPort(port).Eval(context), copy=True)
+
+    def latch(self, context) -> None:
+        """Run the block's periodic update once (its output then reads the latched state)."""
+        state = self.system.EvalUniquePeriodicDiscreteUpdate(context)
+        for i in range(state.num_groups()):
+            context.SetDiscreteState(i, state.get_vector(i).CopyToVector())
+
+    def ports(self) -> tuple[list[str], list[str]]:
+        s = self.system
+        return [s.get_input_port(i).get_name() for i in range(s.num_input_ports())], [
+            s.get_output_port(i).get_name() for i in range(s.num_output_ports())
+        ]
+
+
+def environment(name: str = "dry") -> Environment:
+    return Environment(name="dry") if name == "dry" else load_environment(ROOT / "environments" / f"{name}.yaml")
+
+
+def build_alone(config, env: Environment | None = None, scenario: Scenario | None = None) -> Alone:
+    """Make ``config``'s block with its registered factory against a Bip plant in ``env``."""
+    env = env or Environment(name="dry")
+    scenario = scenario or Scenario(controllers=[str(REFERENCE)])
+    builder = DiagramBuilder()
+    plant, scene_graph = AddMultibodyPlant(make_plant_config(scenario), builder)
+    model = add_character(plant, load_character(), scene_graph)
+    add_scene(plant, env)
+    plant.Finalize()
+    ctx = BuildContext(builder, plant, scene_graph, model, env, scenario, None, "block", "test.yaml")
+    system = REGISTRY.for_config(config).factory(config, ctx)
+    # The plant and scene graph alone, so that the plant's contact results can be evaluated.
+    diagram = builder.Build()
+    root = diagram.CreateDefaultContext()
+    return Alone(system, plant, model, plant.GetMyMutableContextFromRoot(root), (diagram, root))
+
+
+def pose_plant(alone: Alone, pose: str = "walking", q_extra: np.ndarray | None = None, v: np.ndarray | None = None, height: float = 1.0):
+    """Put the plant in ``pose`` with the pelvis at ``height``; optional joint offsets and velocities."""
+    plant, ctx = alone.plant, alone.plant_context
+    q = pose_positions(plant, alone.model, pose)
+    q[4:7] = [0.0, 0.0, height]
+    if q_extra is not None:
+        q[7:] += q_extra
+    plant.SetPositions(ctx, q)
+    plant.SetVelocities(ctx, np.zeros(plant.num_velocities()) if v is None else v)
+    return ctx
+
+
+def sensors_of(alone: Alone, skeleton, **kwargs) -> np.ndarray:
+    return sensors_from_plant(alone.plant, alone.plant_context, skeleton, **kwargs)
+
+
+def hermite_catmull_rom(knots, t: float) -> float:
+    """Cartwheel-3d's Catmull-Rom written out as cubic Hermite segments: values held outside the
+    knots, end tangents from repeating the end knots, tangent (p2 - p0) / 2 on the unit segment."""
+    k = np.asarray(knots, float)
+    x, y = k[:, 0], k[:, 1]
+    if len(x) == 1 or t <= x[0]:
+        return float(y[0])
+    if t >= x[-1]:
+        return float(y[-1])
+    i = int(np.searchsorted(x, t, side="right") - 1)
+    p0, p1, p2, p3 = y[max(i - 1, 0)], y[i], y[i + 1], y[min(i + 2, len(y) - 1)]
+    s = (t - x[i]) / (x[i + 1] - x[i])
+    m1, m2 = 0.5 * (p2 - p0), 0.5 * (p3 - p1)
+    return float(p1 * (2 * s**3 - 3 * s**2 + 1) + m1 * (s**3 - 2 * s**2 + s) + p2 * (-2 * s**3 + 3 * s**2) + m2 * (s**3 - s**2))
+
+
+def body_rotation(alone: Alone, name: str) -> np.ndarray:
+    return alone.plant.EvalBodyPoseInWorld(alone.plant_context, alone.model.bodies[name]).rotation().matrix()
+
+
+def body_position(alone: Alone, name: str) -> np.ndarray:
+    return alone.plant.EvalBodyPoseInWorld(alone.plant_context, alone.model.bodies[name]).translation()
