@@ -113,3 +113,32 @@ def body_rotation(alone: Alone, name: str) -> np.ndarray:
 
 def body_position(alone: Alone, name: str) -> np.ndarray:
     return alone.plant.EvalBodyPoseInWorld(alone.plant_context, alone.model.bodies[name]).translation()
+
+
+def chain_force_by_finite_differences(alone: Alone, joint: str, chain: dict[str, float], F: np.ndarray, foot: str, eps: float = 1e-6) -> np.ndarray:
+    """Generalized forces on ``joint``'s velocities that realise force F at the point
+    sum_b w_b p_b (weights ``chain``, bodies by name) with ``foot`` held fixed: the rate of that
+    point relative to the foot per unit joint velocity, dotted with F (both in the foot frame)."""
+    plant, model, pc = alone.plant, alone.model, alone.plant_context
+    q0 = plant.GetPositions(pc).copy()
+
+    def point() -> tuple[np.ndarray, np.ndarray]:
+        X_WF = plant.EvalBodyPoseInWorld(pc, model.bodies[foot])
+        c = sum(w * (X_WF.inverse() @ plant.EvalBodyPoseInWorld(pc, model.bodies[b]).translation()) for b, w in chain.items())
+        return c, X_WF.rotation().matrix()
+
+    out = []
+    sl = model.velocity_slice(joint)
+    for k in range(sl.start, sl.stop):
+        v = np.zeros(plant.num_velocities())
+        v[k] = 1.0
+        plant.SetPositions(pc, q0)
+        _, R_WF = point()
+        qdot = plant.MapVelocityToQDot(pc, v)
+        plant.SetPositions(pc, q0 + eps * qdot)
+        up, _ = point()
+        plant.SetPositions(pc, q0 - eps * qdot)
+        down, _ = point()
+        out.append((up - down) / (2 * eps) @ (R_WF.T @ F))
+    plant.SetPositions(pc, q0)
+    return np.array(out)

@@ -47,7 +47,7 @@ def test_placement_is_the_ipm_closed_form_and_the_profile_interpolates_from_lift
     h = com[2] - foot[2]
     d = np.array([0.8, 0.1]) * np.sqrt(h / GRAVITY + np.array([0.8, 0.1]) ** 2 / (4 * GRAVITY**2))
     outward = -1.0 if stance == 0 else 1.0
-    P = com[:2] + [d[0] - 0.05 * target[0], d[1] - 0.1 * target[1] + outward * 0.5 * target[2]]
+    P = com[:2] + np.array([d[0] - 0.05 * target[0], d[1] - 0.1 * target[1] + outward * 0.5 * target[2]])
     np.testing.assert_allclose(out[:2], (1 - s) * lift_off[:2] + s * P, atol=1e-9)
     # Height: the profile's lift above the resting ankle height; one more centimetre of lift, one more centimetre.
     alone.fix(ctx, swing_foot_reference=[h_lift + 0.01, s, h_lift + 0.01, s])
