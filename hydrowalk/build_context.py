@@ -1,7 +1,7 @@
 """What a block factory receives when the diagram builder makes its system."""
 
 import dataclasses
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from pydrake.geometry import Meshcat, SceneGraph
 from pydrake.multibody.plant import MultibodyPlant
@@ -9,6 +9,9 @@ from pydrake.systems.framework import DiagramBuilder
 
 from hydrowalk.environment import Environment
 from hydrowalk.model.plant import CharacterModel
+
+if TYPE_CHECKING:
+    from hydrowalk.control.skeleton import Skeleton
 
 
 @dataclasses.dataclass
@@ -19,6 +22,8 @@ class BuildContext:
     their own plant contexts, but must not connect ports themselves: the builder
     wires ports by name. ``slot`` is the block's key in the diagram file, used as
     the system's name and in error messages as ``source: blocks.<slot>``.
+    ``skeleton`` is the character's index arrays, built once per diagram and shared
+    by every block (read-only); None where a caller builds a single block by hand.
     """
 
     builder: DiagramBuilder
@@ -30,3 +35,4 @@ class BuildContext:
     meshcat: Meshcat | None
     slot: str
     source: str
+    skeleton: "Skeleton | None" = None

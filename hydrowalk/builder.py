@@ -19,6 +19,7 @@ from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, Multibod
 from pydrake.systems.framework import Diagram, DiagramBuilder, InputPort, OutputPort, PortDataType, System
 
 from hydrowalk.build_context import BuildContext
+from hydrowalk.control.skeleton import Skeleton
 from hydrowalk.environment import Environment, floor_extent
 from hydrowalk.errors import ConfigError
 from hydrowalk.model.character import CharacterSpec, load_character
@@ -124,10 +125,11 @@ def build_diagram(
     targets = builder.AddSystem(TargetSource(scenario.target))
     providers["target"] = ("targets", targets.get_output_port())
 
+    skeleton = Skeleton(plant, model)  # one for all blocks: its index arrays are read-only
     blocks: dict[str, System] = {}
     for slot, config in scenario.blocks.items():
         block_type = REGISTRY.for_config(config)
-        ctx = BuildContext(builder, plant, scene_graph, model, environment, scenario, meshcat, slot, source)
+        ctx = BuildContext(builder, plant, scene_graph, model, environment, scenario, meshcat, slot, source, skeleton)
         system = block_type.factory(config, ctx)
         system.set_name(slot)
         builder.AddSystem(system)

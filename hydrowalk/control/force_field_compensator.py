@@ -86,9 +86,11 @@ class ForceFieldCompensatorSystem(LeafSystem):
 
     optional_inputs = frozenset({"buoyancy_force", "buoyancy_center", "drag_force", "drag_torque_about_parent", "liquid_state"})
 
-    def __init__(self, plant, model, config: ForceFieldCompensator, liquid_bodies: list[str] | None = None) -> None:
+    def __init__(
+        self, plant, model, config: ForceFieldCompensator, liquid_bodies: list[str] | None = None, skeleton: Skeleton | None = None
+    ) -> None:
         super().__init__()
-        sk = self.skeleton = Skeleton(plant, model)
+        sk = self.skeleton = skeleton or Skeleton(plant, model)
         self._cfg = config
         self._C = chain_matrices(sk, config.stance_chain, config.include_root)
         self._W = np.zeros((sk.n_bodies, 3))
@@ -291,7 +293,7 @@ def make_force_field_compensator(config: ForceFieldCompensator, ctx: BuildContex
         raise ConfigError(f"{where}.drag_stance_yaw: {config.drag_stance_yaw!r}; allowed: 0 to 1")
     if not (math.isfinite(config.drag_baseline) and 0.0 <= config.drag_baseline <= 1e5):
         raise ConfigError(f"{where}.drag_baseline: {config.drag_baseline!r}; allowed: 0 to 1e5 kg/m^3 (water: 1000)")
-    return ForceFieldCompensatorSystem(ctx.plant, ctx.model, config, [b.name for b in ctx.model.spec.bodies])
+    return ForceFieldCompensatorSystem(ctx.plant, ctx.model, config, [b.name for b in ctx.model.spec.bodies], skeleton=ctx.skeleton)
 
 
 REGISTRY.add(ForceFieldCompensator, make_force_field_compensator)

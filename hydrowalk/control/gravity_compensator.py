@@ -84,9 +84,9 @@ class GravityCompensatorSystem(LeafSystem):
         - compensation_torque
     """
 
-    def __init__(self, plant, model, config: GravityCompensator) -> None:
+    def __init__(self, plant, model, config: GravityCompensator, skeleton: Skeleton | None = None) -> None:
         super().__init__()
-        sk = self.skeleton = Skeleton(plant, model)
+        sk = self.skeleton = skeleton or Skeleton(plant, model)
         self._C = chain_matrices(sk, config.stance_chain, config.include_root)
         self._F = np.zeros((sk.n_bodies, 3))
         self._F[:, 2] = sk.masses * GRAVITY * config.gain
@@ -117,7 +117,7 @@ class GravityCompensatorSystem(LeafSystem):
 def make_gravity_compensator(config: GravityCompensator, ctx: BuildContext) -> GravityCompensatorSystem:
     if config.stance_chain not in STANCE_CHAINS:
         raise ConfigError(f"{ctx.source}: blocks.{ctx.slot}.stance_chain: {config.stance_chain!r}; allowed: {', '.join(STANCE_CHAINS)}")
-    return GravityCompensatorSystem(ctx.plant, ctx.model, config)
+    return GravityCompensatorSystem(ctx.plant, ctx.model, config, skeleton=ctx.skeleton)
 
 
 REGISTRY.add(GravityCompensator, make_gravity_compensator)

@@ -98,9 +98,9 @@ class ImmersedIpmSystem(LeafSystem):
 
     optional_inputs = frozenset({"recovery", "swing_foot_reference"})
 
-    def __init__(self, plant, model, config: ImmersedIpm, reference: CompiledReference) -> None:
+    def __init__(self, plant, model, config: ImmersedIpm, reference: CompiledReference, skeleton: Skeleton | None = None) -> None:
         super().__init__()
-        sk = self.skeleton = Skeleton(plant, model)
+        sk = self.skeleton = skeleton or Skeleton(plant, model)
         self._cfg = config
         self._ref = reference
         self._T = reference.step_time
@@ -291,7 +291,7 @@ def make_immersed_ipm(config: ImmersedIpm, ctx: BuildContext) -> ImmersedIpmSyst
         if len(lim) != 2 or lim[0] > lim[1]:
             raise ConfigError(f"{where}.{key}: {lim!r}; allowed: [min, max] with min <= max")
     ref = CompiledReference(scenario_reference(ctx, override=config.reference))
-    return ImmersedIpmSystem(ctx.plant, ctx.model, config, ref)
+    return ImmersedIpmSystem(ctx.plant, ctx.model, config, ref, skeleton=ctx.skeleton)
 
 
 REGISTRY.add(ImmersedIpm, make_immersed_ipm)

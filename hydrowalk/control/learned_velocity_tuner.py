@@ -223,9 +223,9 @@ class LearnedVelocityTunerSystem(LeafSystem):
         - learned_velocity_curves
     """
 
-    def __init__(self, plant, model, config: LearnedVelocityTuner) -> None:
+    def __init__(self, plant, model, config: LearnedVelocityTuner, skeleton: Skeleton | None = None) -> None:
         super().__init__()
-        sk = self.skeleton = Skeleton(plant, model)
+        sk = self.skeleton = skeleton or Skeleton(plant, model)
         self._cfg = config
         self._k = k = config.key_points
         self.state_layout = S = StateLayout(k)
@@ -558,7 +558,7 @@ def make_learned_velocity_tuner(config: LearnedVelocityTuner, ctx: BuildContext)
         raise ConfigError(f"{where}.max_coronal_curve: {config.max_coronal_curve!r}; allowed: > 0 m/s (.inf: unbounded, the paper)")
     if not math.isfinite(config.coronal_lean):
         raise ConfigError(f"{where}.coronal_lean: {config.coronal_lean!r}; allowed: a finite speed [m/s] (0: none, the paper)")
-    return LearnedVelocityTunerSystem(ctx.plant, ctx.model, config)
+    return LearnedVelocityTunerSystem(ctx.plant, ctx.model, config, skeleton=ctx.skeleton)
 
 
 REGISTRY.add(LearnedVelocityTuner, make_learned_velocity_tuner)

@@ -91,9 +91,9 @@ class LinearIpmSystem(LeafSystem):
     """``swing_foot_reference`` (issue 5, ``!ReferenceCombiner``): [h(phi), s(phi), h(phi + dt/T), s(phi + dt/T)]
     replacing the reference's own swing-foot lift and horizontal fraction."""
 
-    def __init__(self, plant, model, config: LinearIpm, reference: CompiledReference) -> None:
+    def __init__(self, plant, model, config: LinearIpm, reference: CompiledReference, skeleton: Skeleton | None = None) -> None:
         super().__init__()
-        sk = self.skeleton = Skeleton(plant, model)
+        sk = self.skeleton = skeleton or Skeleton(plant, model)
         self._cfg = config
         self._ref = reference
         self._T = reference.step_time
@@ -184,7 +184,7 @@ class LinearIpmSystem(LeafSystem):
 
 def make_linear_ipm(config: LinearIpm, ctx: BuildContext) -> LinearIpmSystem:
     ref = CompiledReference(scenario_reference(ctx, override=config.reference))
-    return LinearIpmSystem(ctx.plant, ctx.model, config, ref)
+    return LinearIpmSystem(ctx.plant, ctx.model, config, ref, skeleton=ctx.skeleton)
 
 
 REGISTRY.add(LinearIpm, make_linear_ipm)

@@ -105,9 +105,9 @@ class PdTrackingSystem(LeafSystem):
 
     optional_inputs = frozenset({"swing_leg_targets", "buoyancy_force"})
 
-    def __init__(self, plant, model, config: PdTracking, gains: dict[str, Gains]) -> None:
+    def __init__(self, plant, model, config: PdTracking, gains: dict[str, Gains], skeleton: Skeleton | None = None) -> None:
         super().__init__()
-        sk = self.skeleton = Skeleton(plant, model)
+        sk = self.skeleton = skeleton or Skeleton(plant, model)
         self._cfg = config
         s = config.gain_scale
         self._kp = np.array([gains[n].kp for n in sk.joint_names]) * s
@@ -319,7 +319,7 @@ def make_pd_tracking(config: PdTracking, ctx: BuildContext) -> PdTrackingSystem:
             raise ConfigError(f"{ctx.source}: blocks.{ctx.slot}.{key}: {value!r}; allowed: {lo:g} to {hi:g}")
     ref = scenario_reference(ctx, override=config.reference)
     CompiledReference(ref)
-    return PdTrackingSystem(ctx.plant, ctx.model, config, ref.gains)
+    return PdTrackingSystem(ctx.plant, ctx.model, config, ref.gains, skeleton=ctx.skeleton)
 
 
 REGISTRY.add(PdTracking, make_pd_tracking)

@@ -100,10 +100,9 @@ class PoseTargetsSystem(LeafSystem):
     optional_inputs = frozenset({"reference_angles"})
     """``reference_angles`` (issue 5, ``!ReferenceCombiner``): blended component angles replacing the reference's own."""
 
-    def __init__(self, plant, model, config: PoseTargets, reference: CompiledReference) -> None:
+    def __init__(self, plant, model, config: PoseTargets, reference: CompiledReference, skeleton: Skeleton | None = None) -> None:
         super().__init__()
-        sk = self.skeleton = Skeleton(plant, model)
-        sk.foot_bodies = (sk.b("l_foot"), sk.b("r_foot"))
+        sk = self.skeleton = skeleton or Skeleton(plant, model)
         self.reference = reference
         self._heading = config.heading
         self.layout = JointTargetLayout(sk.n_dofs, sk.n_joints)
@@ -203,7 +202,7 @@ def pose_targets_kernel(
 
 def make_pose_targets(config: PoseTargets, ctx: BuildContext) -> PoseTargetsSystem:
     ref = CompiledReference(scenario_reference(ctx, override=config.reference))
-    return PoseTargetsSystem(ctx.plant, ctx.model, config, ref)
+    return PoseTargetsSystem(ctx.plant, ctx.model, config, ref, skeleton=ctx.skeleton)
 
 
 REGISTRY.add(PoseTargets, make_pose_targets)

@@ -70,10 +70,11 @@ class BlendedReferenceSystem(LeafSystem):
 
     optional_inputs = frozenset({"surface_height_at_root", "target"})
 
-    def __init__(self, plant, model, standard: CompiledReference, grid: ReferenceGrid, period: float = 1e-3) -> None:
+    def __init__(
+        self, plant, model, standard: CompiledReference, grid: ReferenceGrid, period: float = 1e-3, skeleton: Skeleton | None = None
+    ) -> None:
         super().__init__()
-        sk = self.skeleton = Skeleton(plant, model)
-        sk.foot_bodies = (sk.b("l_foot"), sk.b("r_foot"))
+        sk = self.skeleton = skeleton or Skeleton(plant, model)
         self.standard = standard
         self.grid = grid
         self._flat = [c for row in grid.compiled for c in row]
@@ -148,7 +149,7 @@ def make_reference_combiner(config: ReferenceCombiner, ctx: BuildContext) -> Ble
         if not files:
             files = find_variant_files(config.pattern)
     grid = load_grid(standard_ref, files, f"{where}.pattern {config.pattern!r}")
-    return BlendedReferenceSystem(ctx.plant, ctx.model, CompiledReference(standard_ref), grid, config.period)
+    return BlendedReferenceSystem(ctx.plant, ctx.model, CompiledReference(standard_ref), grid, config.period, skeleton=ctx.skeleton)
 
 
 REGISTRY.add(ReferenceCombiner, make_reference_combiner)

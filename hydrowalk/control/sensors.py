@@ -125,9 +125,9 @@ class CharacterSensorsSystem(LeafSystem):
         - sensors
     """
 
-    def __init__(self, plant, model, config: CharacterSensors) -> None:
+    def __init__(self, plant, model, config: CharacterSensors, skeleton: Skeleton | None = None) -> None:
         super().__init__()
-        self.skeleton = Skeleton(plant, model)
+        self.skeleton = skeleton or Skeleton(plant, model)
         self.layout = SensorLayout(self.skeleton.n_bodies)
         self._plant = plant
         self._idx = [int(i) for i in self.skeleton.plant_body_index]
@@ -218,7 +218,7 @@ def pack_sensors(M: np.ndarray, C: np.ndarray, masses: np.ndarray, forces: np.nd
 
 
 def make_character_sensors(config: CharacterSensors, ctx: BuildContext) -> CharacterSensorsSystem:
-    return CharacterSensorsSystem(ctx.plant, ctx.model, config)
+    return CharacterSensorsSystem(ctx.plant, ctx.model, config, skeleton=ctx.skeleton)
 
 
 REGISTRY.add(CharacterSensors, make_character_sensors)

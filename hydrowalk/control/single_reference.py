@@ -31,7 +31,7 @@ class SingleReference:
 def make_single_reference(config: SingleReference, ctx: BuildContext) -> BlendedReferenceSystem:
     ref = CompiledReference(scenario_reference(ctx, override=config.reference))
     grid = ReferenceGrid(np.zeros(1), np.zeros(1), [[ref]], [[]])
-    return BlendedReferenceSystem(ctx.plant, ctx.model, ref, grid, config.period)
+    return BlendedReferenceSystem(ctx.plant, ctx.model, ref, grid, config.period, skeleton=ctx.skeleton)
 
 
 REGISTRY.add(SingleReference, make_single_reference)

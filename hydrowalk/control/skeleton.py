@@ -1,6 +1,7 @@
 """Precomputed index arrays and batched kinematics of the character for the walking blocks.
 
-``Skeleton`` is built once per block from the finalized plant and ``CharacterModel``.
+``Skeleton`` is built once per diagram from the finalized plant and ``CharacterModel`` and
+handed to every block factory as ``BuildContext.skeleton`` (read-only: blocks never change it).
 The per-step operations run as numba kernels over its fixed index arrays (module end;
 the blocks' own kernels call them too); ``*_numpy`` methods keep the batched numpy
 versions as their references (tests/test_control_fast_paths.py).
@@ -152,6 +153,8 @@ class Skeleton:
                     subtree[j] |= subtree[k]
         self.subtree = subtree
         self.root_body = self.body_index[spec.root]
+        # The feet (left, right), for the blocks that work relative to the stance foot.
+        self.foot_bodies = tuple(self.body_index[n] for n in ("l_foot", "r_foot") if n in self.body_index)
         self.root_children = np.array([j for j in range(self.n_joints) if self.parent[j] == self.root_body], dtype=int)
         # For the kernels: type code and (hinges) axis of every joint, in joint order.
         codes = {"ball": BALL, "universal": UNIVERSAL, "revolute": HINGE}

@@ -211,9 +211,9 @@ class SwingIkSystem(LeafSystem):
         - swing_leg_targets
     """
 
-    def __init__(self, plant, model, config: SwingIk) -> None:
+    def __init__(self, plant, model, config: SwingIk, skeleton: Skeleton | None = None) -> None:
         super().__init__()
-        sk = self.skeleton = Skeleton(plant, model)
+        sk = self.skeleton = skeleton or Skeleton(plant, model)
         self._cfg = config
         self._hips = (sk.j("l_hip"), sk.j("r_hip"))
         knee, ankle = sk.j("l_knee"), sk.j("l_ankle")
@@ -255,7 +255,7 @@ class SwingIkSystem(LeafSystem):
 
 
 def make_swing_ik(config: SwingIk, ctx: BuildContext) -> SwingIkSystem:
-    return SwingIkSystem(ctx.plant, ctx.model, config)
+    return SwingIkSystem(ctx.plant, ctx.model, config, skeleton=ctx.skeleton)
 
 
 REGISTRY.add(SwingIk, make_swing_ik)

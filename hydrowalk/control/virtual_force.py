@@ -118,9 +118,9 @@ class VirtualForceSystem(LeafSystem):
 
     optional_inputs = frozenset({"start_weight"})
 
-    def __init__(self, plant, model, config: VirtualForce) -> None:
+    def __init__(self, plant, model, config: VirtualForce, skeleton: Skeleton | None = None) -> None:
         super().__init__()
-        sk = self.skeleton = Skeleton(plant, model)
+        sk = self.skeleton = skeleton or Skeleton(plant, model)
         self._cfg = config
         self._legs = []
         for side in ("l", "r"):
@@ -261,7 +261,7 @@ class VirtualForceSystem(LeafSystem):
 
 
 def make_virtual_force(config: VirtualForce, ctx: BuildContext) -> VirtualForceSystem:
-    return VirtualForceSystem(ctx.plant, ctx.model, config)
+    return VirtualForceSystem(ctx.plant, ctx.model, config, skeleton=ctx.skeleton)
 
 
 REGISTRY.add(VirtualForce, make_virtual_force)
