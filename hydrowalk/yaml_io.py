@@ -167,7 +167,7 @@ def non_finite(value: Any, path: str) -> str | None:
                 return problem
         return None
     if isinstance(value, float) and not math.isfinite(value):
-        return f"{path or 'value'}: {value} is not a finite number"
+        return f"{path or 'value'}: {value} is not a finite number (allowed: a finite value)"
     return None
 
 
