@@ -51,10 +51,9 @@ def test_two_producers_of_one_signal_are_refused(tmp_path):
 
 
 def _assert_one_line_error_on_paper(overlay: str, key: str) -> None:
-    """Building paper.yaml with ``overlay`` fails with one line naming the file, ``key`` and the allowed values."""
-    scenario = load_scenario(ROOT / "diagrams" / "paper.yaml", [overlay])
+    """Loading or building paper.yaml with ``overlay`` fails with one line naming the file, ``key`` and the allowed values."""
     with pytest.raises(ConfigError) as info:
-        build_diagram(scenario, Environment(name="dry"))
+        build_diagram(load_scenario(ROOT / "diagrams" / "paper.yaml", [overlay]), Environment(name="dry"))
     message = str(info.value)
     assert "\n" not in message and "paper.yaml" in message and key in message and "allowed:" in message
 
