@@ -37,11 +37,6 @@ def drake_version() -> str:
         return "unknown"
 
 
-def environment_height(env: Environment) -> float:
-    liquid = env.liquid
-    return float(max((k[1] for k in liquid.profile), default=liquid.height)) if liquid.profile else float(liquid.height)
-
-
 def liquid_at_start(env: Environment) -> dict:
     """The liquid in force at t = 0 (a schedule change at 0 s included) and the schedule beside it:
     ``water_height`` is the highest surface above the floor [m], ``liquid_schedule`` lists the

@@ -200,7 +200,10 @@ class ReferenceController:
 
 
 def _check_knots(knots: list[list[float]], where: str, phase: bool = True) -> np.ndarray:
-    a = np.asarray(knots, float) if knots else np.zeros((0, 2))
+    try:
+        a = np.asarray(knots, float) if knots else np.zeros((0, 2))
+    except (TypeError, ValueError):  # ragged rows
+        a = np.zeros((0, 3))
     if a.ndim != 2 or a.shape[1] != 2 or not np.all(np.isfinite(a)):
         raise ConfigError(f"{where}: {knots!r} must be a list of [phi, value] pairs of finite numbers")
     if len(a) == 0:
