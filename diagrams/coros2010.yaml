@@ -8,7 +8,7 @@ base: paper
 name: coros2010
 description: Coros 2010 controller (IPM foot placement, swing IK, gravity compensation, virtual force) on dry ground.
 environment: dry
-start: {at_target_speed: false}
+start: {at_target_speed: false, approach_speed: null}
 blocks:
   combiner: !SingleReference {}
   foot_placement: !LinearIpm {alpha: 0.15, alpha_coronal: 0.12}

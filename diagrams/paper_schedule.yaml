@@ -9,4 +9,4 @@ target:
   schedule:
   - {time: 20.0, sagittal_speed: 0.7}
   - {time: 40.0, sagittal_speed: 0.4}
-start: {at_target_speed: false}  # starts at 0.7 m/s
+start: {at_target_speed: false, approach_speed: null}  # starts at 0.7 m/s

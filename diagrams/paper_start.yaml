@@ -9,7 +9,7 @@ target:
   max_speed_rate: 0.5  # m/s per s: 0 -> 0.6 m/s over 1.2 s once the walk has started
   schedule:
   - {time: 0.6, sagittal_speed: 0.6}
-start: {pose: standing, sagittal_velocity: 0.0, at_target_speed: false}
+start: {pose: standing, sagittal_velocity: 0.0, at_target_speed: false, approach_speed: null}
 blocks:
   start: !WeightShiftStart {}
   gait_phase: !GaitPhase {start_phase: 0.0}  # the first step starts at the beginning of its phase

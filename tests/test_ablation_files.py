@@ -126,18 +126,20 @@ def test_coros2010_is_paper_yaml_with_four_blocks_swapped():
     swapped = {slot for slot in paper.blocks if type(paper.blocks[slot]) is not type(coros.blocks[slot])}
     assert swapped == {"combiner", "foot_placement", "compensator", "velocity_controller"}
     # paper.yaml weakens the stance knee where buoyancy carries over 15 % of the weight
-    # (docs/PAPER.md causes 15 and 20); coros2010.yaml, measured on dry ground, keeps the paper's PD.
+    # (docs/PAPER.md#stance-knee-gain-scaled-by-the-weight-on-the-legs); coros2010.yaml, measured on dry ground, keeps the paper's PD.
     knee = REGISTRY.get("PdTracking").config_type()
     assert coros.blocks["pd"] == dataclasses.replace(
         paper.blocks["pd"],
         stance_knee_weight_exponent=knee.stance_knee_weight_exponent,
         stance_knee_full_weight_share=knee.stance_knee_full_weight_share,
     )
-    # One start setting differs: paper.yaml starts moving at its target speed, which holds its
-    # start in deep water, while coros2010.yaml keeps the 0.7 m/s its dry results were measured
-    # with (docs/PAPER.md cause 18).
+    # Two start settings differ: paper.yaml starts moving at its target speed, which holds its
+    # start in deep water, and walks in at 0.6 m/s before it moves to a run's own speeds
+    # (docs/ROBUSTNESS.md), while coros2010.yaml keeps the direct 0.7 m/s start its dry results
+    # were measured with (docs/PAPER.md#start-at-the-target-speed).
     assert paper.start.at_target_speed and not coros.start.at_target_speed
-    assert dataclasses.replace(paper.start, at_target_speed=False) == coros.start
+    assert paper.start.approach_speed is not None and coros.start.approach_speed is None
+    assert dataclasses.replace(paper.start, at_target_speed=False, approach_speed=None) == coros.start
 
 
 def test_the_shipped_optimizer_diagram_is_paper_yaml_with_one_reference():
@@ -151,7 +153,9 @@ def test_the_shipped_optimizer_diagram_is_paper_yaml_with_one_reference():
             assert type(single.blocks[slot]).__name__ == "SingleReference"
         else:
             assert paper.blocks[slot] == single.blocks[slot], f"slot {slot}: paper_optimize_shipped.yaml differs from paper.yaml"
-    assert (paper.start, paper.controllers, paper.target, paper.environment, paper.plant, paper.duration) == (
+    # The walk-in (start.approach_speed) is left out: a candidate is measured from a start at its own speed.
+    assert single.start.approach_speed is None
+    assert (dataclasses.replace(paper.start, approach_speed=None), paper.controllers, paper.target, paper.environment, paper.plant, paper.duration) == (
         single.start,
         single.controllers,
         single.target,
