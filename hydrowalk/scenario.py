@@ -381,5 +381,10 @@ def validate_scenario(s: Scenario, where: str) -> None:
                 finite(f"target.schedule[{i}].{key}", v, -3.0, 3.0)
         if c.step_width is not None:
             finite(f"target.schedule[{i}].step_width", c.step_width, 0.0, 0.6)
+    for slot, config in s.blocks.items():
+        # every periodic block hands its period to Drake, which rejects a period <= 0 with an assertion
+        period = getattr(config, "period", None)
+        if isinstance(period, (int, float)) and not isinstance(period, bool):
+            finite(f"blocks.{slot}.period", period, 1e-5, 1.0)
     if not s.blocks:
         raise ConfigError(f"{where}: blocks: no blocks; add at least a controller, e.g. 'blocks: {{controller: !StandingPd {{}}}}'")

@@ -258,3 +258,7 @@ def test_a_body_lifted_out_of_deep_dense_liquid_ends_launched_not_ok(tmp_path, c
     assert code == EXIT_FELL
     assert data["status"] == "launched", data["reason"]
     assert "left the ground" in data["reason"]
+
+
+def test_a_block_period_drake_would_reject_is_one_line(capsys, no_simulation):
+    one_line_exit_2(["run", "paper", "--set", "blocks: {gait_phase: {period: 0.0}}"], capsys, ["blocks.gait_phase.period", "0.0", "[1e-05, 1.0]"])

@@ -94,6 +94,7 @@ def _container(root: Any, path: tuple) -> Any:
 
 
 def _copy(node: Any) -> Any:
+    """A deep copy: mutations never touch the shipped documents or the strategies' sample values."""
     if isinstance(node, Tagged):
         return Tagged(node.tag, _copy(node.value))
     if isinstance(node, dict):
@@ -112,18 +113,18 @@ def documents(draw, kind: str) -> bytes:
         action = draw(st.sampled_from(["replace", "replace", "replace", "delete", "add", "root"]))
         if action == "root" or not where:
             if action == "root":
-                doc = draw(VALUES)
+                doc = _copy(draw(VALUES))
             continue
         parent = _container(doc, where[:-1])
         key = where[-1]
         if action == "replace":
-            parent[key] = draw(VALUES)
+            parent[key] = _copy(draw(VALUES))
         elif action == "delete":
             del parent[key]
         elif action == "add" and isinstance(parent, dict):
-            parent[draw(st.sampled_from(["extra", "blocks", "base", "liquid", "time", "gains", "schedule"]))] = draw(VALUES)
+            parent[draw(st.sampled_from(["extra", "blocks", "base", "liquid", "time", "gains", "schedule"]))] = _copy(draw(VALUES))
         elif action == "add" and isinstance(parent, list):
-            parent.append(draw(VALUES))
+            parent.append(_copy(draw(VALUES)))
     data = dump_yaml(doc).encode()
     corruption = draw(st.sampled_from(["none", "none", "none", "truncate", "double_line", "bad_byte"]))
     if corruption == "truncate" and data:
