@@ -57,6 +57,7 @@ from pydrake.systems.framework import BasicVector, Context, DiscreteValues, Leaf
 
 from hydrowalk._jit import njit
 from hydrowalk.build_context import BuildContext
+from hydrowalk.control.catmull_rom import catmull_rom_uniform, horner, segment_coefficients, uniform_segment
 from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import Skeleton, clamp, joint_positions_kernel, torque_to_generalized_kernel
@@ -181,18 +182,6 @@ class StateLayout:
         o += 1
         self.delta = take(2)
         self.size = o
-
-
-def catmull_rom_uniform(values: np.ndarray, phi: float) -> np.ndarray:
-    """Catmull-Rom through (rows of) ``values`` at k uniformly spaced phases in [0, 1] (end knots repeated)."""
-    v = np.atleast_2d(values)
-    k = v.shape[1]
-    x = clamp(phi, 0.0, 1.0) * (k - 1)
-    i = min(int(x), k - 2)
-    s = x - i
-    p0, p1, p2, p3 = v[:, max(i - 1, 0)], v[:, i], v[:, i + 1], v[:, min(i + 2, k - 1)]
-    m1, m2 = 0.5 * (p2 - p0), 0.5 * (p3 - p1)
-    return p1 + s * (m1 + s * (-3 * p1 - 2 * m1 + 3 * p2 - m2 + s * (2 * p1 + m1 - 2 * p2 + m2)))
 
 
 def learn_step(curve: np.ndarray, observed: np.ndarray, seen: np.ndarray) -> tuple[np.ndarray, float]:
@@ -389,20 +378,17 @@ class LearnedVelocityTunerSystem(LeafSystem):
         return np.array([c * f0 - s * f1, s * f0 + c * f1, 0.0])
 
     def _target_velocity(self, x: np.ndarray, phi: float, target: np.ndarray, stance: int) -> tuple[float, float]:
-        """``target_velocity`` as two floats (Catmull-Rom of both curves written out)."""
+        """``target_velocity`` as two floats (both curves evaluated on Python floats)."""
         S, k = self.state_layout, self._k
         coronal = (1.0 if stance == 0 else -1.0) * float(target[1])
         if x[S.valid] < 0.5:
             return float(target[0]), coronal
-        t = clamp(phi, 0.0, 1.0) * (k - 1)
-        i = min(int(t), k - 2)
-        s = t - i
+        i, s = uniform_segment(phi, k)
         curves, offset = x[S.curves].tolist(), x[S.offset].tolist()
         out = []
         for row in (0, k):
-            p0, p1, p2, p3 = curves[row + max(i - 1, 0)], curves[row + i], curves[row + i + 1], curves[row + min(i + 2, k - 1)]
-            m1, m2 = 0.5 * (p2 - p0), 0.5 * (p3 - p1)
-            out.append(p1 + s * (m1 + s * (-3 * p1 - 2 * m1 + 3 * p2 - m2 + s * (2 * p1 + m1 - 2 * p2 + m2))))
+            p = curves[row + max(i - 1, 0)], curves[row + i], curves[row + i + 1], curves[row + min(i + 2, k - 1)]
+            out.append(horner(*segment_coefficients(*p), s))
         sagittal = float(target[0]) if self._cfg.sagittal_relative_to_target else 0.0
         coronal_offset = -offset[1] if self._cfg.coronal_offset_per_stride and stance == 1 else offset[1]
         return out[0] + offset[0] + sagittal, out[1] + coronal_offset + coronal - self._cfg.coronal_lean
