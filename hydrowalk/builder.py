@@ -153,6 +153,8 @@ def build_diagram(
                 raise ConfigError(
                     f"{source}: blocks.{slot}: input '{name}' has no block producing it; outputs available: {', '.join(sorted(providers))}"
                 )
+        if hasattr(system, "set_connected_inputs"):
+            system.set_connected_inputs({name for name in _inputs(system) if name in providers})
     for name in PLANT_INPUTS:
         if name in providers:
             port = plant.get_applied_generalized_force_input_port() if name == "applied_generalized_force" else plant.get_applied_spatial_force_input_port()

@@ -80,6 +80,7 @@ def run_scenario(
     bar = _progress_bar(scenario.duration, progress)
     try:
         simulator.Initialize()
+        warm_up(built, context)
         chunk = 0.25
         t0 = wallclock.perf_counter()
         while context.get_time() < scenario.duration - 1e-9:
@@ -157,6 +158,19 @@ def run_scenario(
     order = ["status", "fell", "fall_time"]
     metrics = {k: _jsonable(metrics[k]) for k in order + [k for k in metrics if k not in order]}
     return RunResult(metrics, logs, built)
+
+
+def warm_up(built: BuiltDiagram, context) -> None:
+    """Evaluate every block's outputs once in ``context`` before the timed loop.
+
+    The first evaluation of a numba kernel compiles it (or loads it from numba's disk cache),
+    which would otherwise land in the first simulated tick and in the run's wall time. The
+    values computed are the ones the first step computes anyway (Drake's caches hold them
+    until the state changes), so the run itself is unchanged."""
+    for system in built.blocks.values():
+        system_context = system.GetMyContextFromRoot(context)
+        for i in range(system.num_output_ports()):
+            system.get_output_port(i).Eval(system_context)
 
 
 def _first_line(e: BaseException) -> str:

@@ -20,6 +20,7 @@ from pydrake.multibody.plant import ContactResults, MultibodyPlant
 from pydrake.systems.framework import Context, EventStatus, LeafSystem
 
 from hydrowalk.model.plant import CharacterModel
+from hydrowalk.ports import ConnectedInputs
 
 SINGULAR_PITCH_MARGIN = 0.15
 """A ball joint's |pitch| above pi/2 minus this margin counts as diverged [rad]."""
@@ -51,7 +52,7 @@ class RunStatus:
     """When the run ended early [s]."""
 
 
-class Telemetry(LeafSystem):
+class Telemetry(ConnectedInputs, LeafSystem):
     """Logs and fall detection.
 
     .. pydrake_system::
@@ -143,7 +144,7 @@ class Telemetry(LeafSystem):
         self._log("joint_positions", x[self._joint_q].copy())
         self._log("joint_velocities", x[self._joint_v].copy())
         for name, port in self._vector_inputs.items():
-            if port.HasValue(context):
+            if self.has_input(port, context):
                 self._log(name, port.Eval(context).copy())
         # Every channel gets this sample's row before any check below ends the run.
         contacts: ContactResults = self._contacts.Eval(context)

@@ -91,3 +91,29 @@ def test_the_liquid_block_feeds_its_buoyancy_to_the_pd_which_keeps_its_gains_on_
             assert port.HasValue(context), name
             gain = pd.stance_knee_gain(port.Eval(context))
             assert (gain == 1.0) if dry else (0.5 < gain < 0.95), (name, env_name, gain)
+
+
+def test_blocks_share_one_skeleton_and_know_their_connected_inputs_as_drake_does():
+    """One Skeleton per diagram; every block's ``has_input`` agrees with Drake's ``HasValue`` on every input."""
+    from pydrake.systems.framework import InputPort
+
+    scenario = load_scenario("paper", ["duration: 0.01"])
+    built = build_diagram(scenario, load_environment(ROOT / "environments" / "water_0.5.yaml"))
+    skeletons = {id(b.skeleton) for b in built.blocks.values() if hasattr(b, "skeleton")}
+    assert len(skeletons) == 1 and len([b for b in built.blocks.values() if hasattr(b, "skeleton")]) >= 7
+    context = built.diagram.CreateDefaultContext()
+    asked = 0
+    for system in [*built.blocks.values(), built.telemetry]:
+        if not hasattr(system, "has_input"):
+            continue
+        sc = system.GetMyContextFromRoot(context)
+        held = [v for v in vars(system).values() if isinstance(v, InputPort)]
+        held += [p for v in vars(system).values() if isinstance(v, (list, dict)) for p in (v.values() if isinstance(v, dict) else v) if isinstance(p, InputPort)]
+        for port in [*held, *(system.get_input_port(i) for i in range(system.num_input_ports()))]:
+            assert system.has_input(port, sc) == port.HasValue(sc), f"{system.get_name()}.{port.get_name()}"
+            asked += 1
+    assert asked > 20
+    # Connected optional inputs are answered without asking Drake: the tuner's recovery feeds the IPM.
+    ipm = built.blocks["foot_placement"]
+    assert id(ipm._recovery) in ipm._connected_input_ids
+    assert id(built.blocks["torque_limiter"]._start_weight) not in built.blocks["torque_limiter"]._connected_input_ids

@@ -7,6 +7,7 @@ Configurations (each at dt 5e-4 and 1e-3, real-time factor = median of ``repeats
 The headline is the ratio of the full stack's wall time to the bare plant's.
 """
 
+import os
 import platform
 import statistics
 import time
@@ -85,7 +86,16 @@ def _rtf(diagram: str, height: float, dt: float, duration: float, repeats: int, 
     return entry
 
 
+def load_average() -> list[float] | None:
+    """The machine's 1, 5 and 15 minute load averages (None where the OS has none)."""
+    try:
+        return [round(x, 2) for x in os.getloadavg()]
+    except (AttributeError, OSError):
+        return None
+
+
 def run_performance_bench(quick: bool = False) -> dict:
+    load_before = load_average()
     repeats = 1 if quick else 3
     duration = 2.0 if quick else 6.0
     walking = [d for d in ("paper", "coros2010") if d in {p.stem for p in list_resources("diagrams")}]
@@ -110,6 +120,7 @@ def run_performance_bench(quick: bool = False) -> dict:
         "python": platform.python_version(),
         "drake": drake_version(),
         "quick": quick,
+        "load_average": {"before": load_before, "after": load_average()},
         "walking_diagram": walking[0] if walking else None,
         "rows": rows,
         "wall_time_ratio_to_bare": headline,
@@ -131,4 +142,16 @@ def markdown_table(result: dict) -> str:
             f"| {r['config']} | {r['diagram']} | {r['water_height']} | {r['time_step']:g} | {r['real_time_factor']:.2f}× | "
             f"{'' if ratio is None else f'{ratio:.2f}'} | {r['status']} | {', '.join(f'{k} {v:.0f}' for k, v in blocks)} |"
         )
+    load = result.get("load_average") or {}
+    if load:
+        lines.insert(1, f"Load average (1, 5, 15 min) before: {load.get('before')}, after: {load.get('after')} on {os.cpu_count()} CPUs")
+    blocks = sorted({b for r in result["rows"] for b in r.get("block_us", {})})
+    costed = [r for r in result["rows"] if r.get("block_us")]
+    if costed:
+        lines += ["", "Per-block cost [µs per evaluation of all its outputs, inputs already computed]:", ""]
+        lines.append("| block | " + " | ".join(f"{r['config']} {r['water_height']} m dt {r['time_step']:g}" for r in costed) + " |")
+        lines.append("|---|" + "---:|" * len(costed))
+        for b in blocks:
+            cells = [f"{r['block_us'][b]:.0f}" if b in r["block_us"] else "" for r in costed]
+            lines.append(f"| {b} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"

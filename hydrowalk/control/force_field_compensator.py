@@ -33,6 +33,7 @@ from hydrowalk.control.gravity_compensator import STANCE_CHAINS, chain_matrices
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import GRAVITY, Skeleton, cross, joint_positions_kernel, torque_to_generalized_kernel
 from hydrowalk.errors import ConfigError
+from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
 
@@ -66,7 +67,7 @@ class ForceFieldCompensator:
     foot rolled onto its front (docs/PAPER.md cause 13). Default 0 (none of it)."""
 
 
-class ForceFieldCompensatorSystem(LeafSystem):
+class ForceFieldCompensatorSystem(ConnectedInputs, LeafSystem):
     """Gravity-and-buoyancy compensation torques.
 
     .. pydrake_system::
@@ -207,7 +208,7 @@ class ForceFieldCompensatorSystem(LeafSystem):
         sv = self._sl.unpack(self._sensors.Eval(context))
         stance = round(float(self._phase.Eval(context)[0]))
         buoyancy = center = None
-        if self._buoyancy.HasValue(context) and self._center.HasValue(context):
+        if self.has_input(self._buoyancy, context) and self.has_input(self._center, context):
             buoyancy = self._buoyancy.Eval(context).reshape(-1, 3)
             center = self._center.Eval(context).reshape(-1, 3)
             if not self._same_rows:
@@ -215,9 +216,9 @@ class ForceFieldCompensatorSystem(LeafSystem):
         drag = drag_torque = None
         share = 0.0
         if self._cfg.drag_gain > 0:  # the liquid's state is read only when a baseline needs it
-            needs_state = self._cfg.drag_baseline > 0 and self._liquid_state.HasValue(context)
+            needs_state = self._cfg.drag_baseline > 0 and self.has_input(self._liquid_state, context)
             share = self.drag_share(self._liquid_state.Eval(context) if needs_state else None)
-        if share > 0 and self._drag.HasValue(context) and self._drag_torque.HasValue(context):
+        if share > 0 and self.has_input(self._drag, context) and self.has_input(self._drag_torque, context):
             drag = share * self._drag.Eval(context).reshape(-1, 3)[self._rows]
             drag_torque = share * self._drag_torque.Eval(context).reshape(-1, 3)[self._rows]
         tau = self.joint_torques(sv.R, sv.p, stance, buoyancy, center, drag, drag_torque)

@@ -19,6 +19,7 @@ from hydrowalk.build_context import BuildContext
 from hydrowalk.control.reference import scenario_reference
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.errors import ConfigError
+from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
 GAIT_PHASE_SIZE = 4
@@ -44,7 +45,7 @@ class GaitPhase:
     """Update period [s]."""
 
 
-class GaitPhaseSystem(LeafSystem):
+class GaitPhaseSystem(ConnectedInputs, LeafSystem):
     """Finite-state stance/phase tracker.
 
     .. pydrake_system::
@@ -82,7 +83,7 @@ class GaitPhaseSystem(LeafSystem):
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
         stance, t_start, step, _ = context.get_discrete_state(0).get_value()
         t = context.get_time()
-        if self._start_weight.HasValue(context) and self._start_weight.Eval(context)[0] >= 1.0:
+        if self.has_input(self._start_weight, context) and self._start_weight.Eval(context)[0] >= 1.0:
             discrete_state.set_value(0, np.array([stance, t - self._cfg.start_phase * self._T, step, 0.0]))
             return
         phi = (t - t_start) / self._T

@@ -41,6 +41,7 @@ from hydrowalk.control.reference import CompiledReference, ReferenceStack, scena
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import GRAVITY, Skeleton, clamp
 from hydrowalk.errors import ConfigError
+from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
 SWING_FOOT_REFERENCE_SIZE = 4
@@ -79,7 +80,7 @@ class ImmersedIpm(IpmPlacement):
     """The falling phase cannot start before this phase (the previous step's fall may last past the strike) [-]. Default 0."""
 
 
-class ImmersedIpmSystem(LeafSystem):
+class ImmersedIpmSystem(ConnectedInputs, LeafSystem):
     """Swing-foot target: user trajectory while rising, IPM while falling or recovering.
 
     .. pydrake_system::
@@ -247,8 +248,8 @@ class ImmersedIpmSystem(LeafSystem):
         discrete_state.set_value(0, self.next_state(x, self._sensors.Eval(context), self._phase.Eval(context), self._target.Eval(context)))
 
     def _inputs(self, context: Context):
-        recovery = bool(self._recovery.HasValue(context) and self._recovery.Eval(context)[0] > 0.5)
-        profile = self._swing_ref.Eval(context) if self._swing_ref.HasValue(context) else None
+        recovery = bool(self.has_input(self._recovery, context) and self._recovery.Eval(context)[0] > 0.5)
+        profile = self._swing_ref.Eval(context) if self.has_input(self._swing_ref, context) else None
         return recovery, profile
 
     def _calc(self, context: Context, output: BasicVector) -> None:

@@ -27,6 +27,7 @@ from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
 from hydrowalk.control.reference import CompiledReference, scenario_reference
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import GRAVITY, Skeleton, clamp, heading_of, yaw_matrix
+from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
 SWING_FOOT_TARGET_SIZE = 6
@@ -72,7 +73,7 @@ class LinearIpm(IpmPlacement):
     """Inverted-pendulum foot placement corrected by -alpha V_d (Coros 2010)."""
 
 
-class LinearIpmSystem(LeafSystem):
+class LinearIpmSystem(ConnectedInputs, LeafSystem):
     """Swing-foot target from the IPM and the reference swing-foot trajectory.
 
     .. pydrake_system::
@@ -178,7 +179,7 @@ class LinearIpmSystem(LeafSystem):
         lift_off = x[:3]
         if x[3] < 0.5 or gp[3] > 0.5:
             lift_off = self.ankle_position(self._sl.unpack(sensors), 1 - round(gp[0]))
-        profile = self._swing_ref.Eval(context) if self._swing_ref.HasValue(context) else None
+        profile = self._swing_ref.Eval(context) if self.has_input(self._swing_ref, context) else None
         output.SetFromVector(self.evaluate(sensors, gp, self._target.Eval(context), lift_off, profile))
 
 

@@ -42,6 +42,7 @@ from hydrowalk.control.rotations import matmul3, matmul3_nt, rotation_log3
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import GRAVITY, Skeleton, q_to_rotations_kernel, torque_to_generalized_kernel
 from hydrowalk.errors import ConfigError
+from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
 SWING_LEG_TARGET_SIZE = 9
@@ -87,7 +88,7 @@ class PdTracking:
     schedules in 0.25 m (docs/PAPER.md cause 15). Default 1 (the gain is w^p)."""
 
 
-class PdTrackingSystem(LeafSystem):
+class PdTrackingSystem(ConnectedInputs, LeafSystem):
     """Joint targets -> PD torques (generalized forces, size nv).
 
     .. pydrake_system::
@@ -165,8 +166,8 @@ class PdTrackingSystem(LeafSystem):
         return tau
 
     def _calc(self, context: Context, output: BasicVector) -> None:
-        swing = self._swing.Eval(context) if self._swing.HasValue(context) else None
-        weighed = self._cfg.stance_knee_weight_exponent != 0.0 and self._buoyancy.HasValue(context)
+        swing = self._swing.Eval(context) if self.has_input(self._swing, context) else None
+        weighed = self._cfg.stance_knee_weight_exponent != 0.0 and self.has_input(self._buoyancy, context)
         buoyancy = self._buoyancy.Eval(context) if weighed else None  # no pull on the liquid block when off
         sv = self._sl.unpack(self._sensors.Eval(context))
         tau = self._joint_torques(sv, round(float(self._phase.Eval(context)[0])), self._targets.Eval(context), swing, self.stance_knee_gain(buoyancy))

@@ -29,6 +29,7 @@ from hydrowalk.control.reference import ROLES, CompiledReference, role_joint, sc
 from hydrowalk.control.rotations import matmul3, matmul3_tn
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import Skeleton, clamp, rotations_to_q_kernel, yaw_matrix
+from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
 
@@ -83,7 +84,7 @@ class PoseTargets:
     """Desired heading (yaw of the pelvis) [rad]; 0 walks along world +x."""
 
 
-class PoseTargetsSystem(LeafSystem):
+class PoseTargetsSystem(ConnectedInputs, LeafSystem):
     """Reference trajectories -> joint targets.
 
     .. pydrake_system::
@@ -138,7 +139,7 @@ class PoseTargetsSystem(LeafSystem):
         return out
 
     def _calc(self, context: Context, output: BasicVector) -> None:
-        angles = self._angles.Eval(context) if self._angles.HasValue(context) else None
+        angles = self._angles.Eval(context) if self.has_input(self._angles, context) else None
         output.SetFromVector(self.evaluate(self._sensors.Eval(context), self._phase.Eval(context), angles))
 
 

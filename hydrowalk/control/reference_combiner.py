@@ -34,6 +34,7 @@ from hydrowalk.control.reference import CompiledReference, ReferenceStack, scena
 from hydrowalk.control.reference_set import ReferenceGrid, find_variant_files, grid_weights, load_grid
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import Skeleton, clamp
+from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
 
@@ -51,7 +52,7 @@ class ReferenceCombiner:
     """Update period of the weights' state [s] (match GaitPhase). Default 1e-3."""
 
 
-class BlendedReferenceSystem(LeafSystem):
+class BlendedReferenceSystem(ConnectedInputs, LeafSystem):
     """Blended component angles and swing-foot trajectory of a grid of references.
 
     .. pydrake_system::
@@ -98,8 +99,8 @@ class BlendedReferenceSystem(LeafSystem):
         return grid_weights(speed, height, self.grid.speeds, self.grid.heights).ravel()
 
     def _conditions(self, context: Context) -> tuple[float, float]:
-        speed = float(self._target.Eval(context)[0]) if self._target.HasValue(context) else 0.0
-        height = float(self._height.Eval(context)[0]) if self._height.HasValue(context) else 0.0
+        speed = float(self._target.Eval(context)[0]) if self.has_input(self._target, context) else 0.0
+        height = float(self._height.Eval(context)[0]) if self.has_input(self._height, context) else 0.0
         return speed, height
 
     def current_weights(self, context: Context) -> np.ndarray:

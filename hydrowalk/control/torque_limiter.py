@@ -34,6 +34,7 @@ from hydrowalk.build_context import BuildContext
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.errors import ConfigError
 from hydrowalk.model.plant import CharacterModel
+from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
 
@@ -54,7 +55,7 @@ class TorqueLimiter:
     """Feet carrying less vertical force than this are left alone [N]."""
 
 
-class TorqueLimiterSystem(LeafSystem):
+class TorqueLimiterSystem(ConnectedInputs, LeafSystem):
     """Torque sum + limits + zero-order hold.
 
     .. pydrake_system::
@@ -116,9 +117,9 @@ class TorqueLimiterSystem(LeafSystem):
     def _total(self, context: Context) -> np.ndarray:
         total = np.zeros(self._nv)
         for port in self._inputs:
-            if port.HasValue(context):
+            if self.has_input(port, context):
                 total += port.Eval(context)
-        if self._start_weight.HasValue(context):
+        if self.has_input(self._start_weight, context):
             w = float(self._start_weight.Eval(context)[0])
             if w > 0.0:
                 total *= 1.0 - w

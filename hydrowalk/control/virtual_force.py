@@ -50,6 +50,7 @@ from hydrowalk.build_context import BuildContext
 from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import Skeleton, clamp, cross, heading_of, yaw_matrix
+from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
 
@@ -99,7 +100,7 @@ class VirtualForce:
     """Update period of the step averages (match GaitPhase) [s]. Default 1e-3."""
 
 
-class VirtualForceSystem(LeafSystem):
+class VirtualForceSystem(ConnectedInputs, LeafSystem):
     """Virtual force speed control.
 
     .. pydrake_system::
@@ -172,7 +173,7 @@ class VirtualForceSystem(LeafSystem):
         x = context.get_discrete_state(0).get_value()
         sv = self._sl.unpack(self._sensors.Eval(context))
         event = self._phase.Eval(context)[3] > 0.5
-        starting = self._start_weight.HasValue(context) and self._start_weight.Eval(context)[0] > 0.0
+        starting = self.has_input(self._start_weight, context) and self._start_weight.Eval(context)[0] > 0.0
         discrete_state.set_value(0, self.step_update(x, sv, self._target.Eval(context), event, starting))
 
     def _targets(self, context: Context) -> np.ndarray:

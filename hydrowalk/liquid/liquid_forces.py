@@ -29,6 +29,7 @@ from hydrowalk.liquid.kernel import BODY_SIZE, ELEMENT_ROWS, OUT_SIZE, STEP_SIZE
 from hydrowalk.liquid.medium import Liquid
 from hydrowalk.liquid.surface import LiquidTimeline, check_liquid
 from hydrowalk.liquid.surface_elements import SurfaceElements, sample_body
+from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
 
@@ -92,7 +93,7 @@ def _pick(indices: list[int]) -> Any:
     return itemgetter(*indices)
 
 
-class LiquidForcesSystem(LeafSystem):
+class LiquidForcesSystem(ConnectedInputs, LeafSystem):
     """Buoyancy and drag of a liquid with a free surface on bodies of a MultibodyPlant.
 
     .. pydrake_system::
@@ -314,7 +315,7 @@ class LiquidForcesSystem(LeafSystem):
     # ----- per-step evaluation --------------------------------------------------------
 
     def _liquid_state(self, context: Context) -> tuple[float, float, float, bool]:
-        if self._parameters_port.HasValue(context):
+        if self.has_input(self._parameters_port, context):
             height, density, viscosity = self._parameters_port.Eval(context)
             finite = math.isfinite(height) and math.isfinite(density) and math.isfinite(viscosity)
             return float(height), max(0.0, float(density)), max(0.0, float(viscosity)), finite

@@ -1,0 +1,91 @@
+"""Where a walk's wall time goes: cProfile of a diagram's simulated loop, per plant step.
+
+    .venv/bin/python tools/profile_walk.py paper --water-height 1.0 --duration 2
+    .venv/bin/python tools/profile_walk.py paper --water-height 1.0 --time-step 1e-3 --json out/profile.json
+
+The diagram is built and its kernels are compiled (a 0.05 s run) before the profiled run, so
+the profile holds the loop alone. Printed: plant steps and controller ticks, framework calls
+(``Eval``, ``HasValue``, ``SetFromVector``) per plant step, and the functions with the most
+time of their own, as microseconds per plant step and share of the profiled wall time. The
+profiler adds its own cost to every Python call (roughly doubling it), so read the shares, not
+the absolute numbers; `hydrowalk bench` measures speed.
+"""
+
+import argparse
+import cProfile
+import json
+import pstats
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from hydrowalk.environment import Environment  # noqa: E402
+from hydrowalk.liquid.medium import Liquid  # noqa: E402
+from hydrowalk.runner import run_scenario  # noqa: E402
+from hydrowalk.scenario import load_scenario  # noqa: E402
+
+FRAMEWORK_CALLS = ("Eval", "HasValue", "SetFromVector", "get_discrete_state")
+
+
+def profile_walk(diagram: str, water_height: float, duration: float, time_step: float, top: int = 25) -> dict:
+    overlay = [f"duration: {duration}", f"plant: {{time_step: {time_step}}}"]
+    environment = Environment(name=f"water_{water_height}" if water_height > 0 else "dry", liquid=Liquid(height=water_height))
+    run_scenario(load_scenario(diagram, ["duration: 0.05", f"plant: {{time_step: {time_step}}}"]), environment, progress=False)
+    scenario = load_scenario(diagram, overlay)
+    profiler = cProfile.Profile()
+    profiler.enable()
+    result = run_scenario(scenario, environment, progress=False)
+    profiler.disable()
+    stats = pstats.Stats(profiler)
+    sim_time = result.metrics["sim_time"]
+    steps = max(round(sim_time / time_step), 1)
+    total = stats.total_tt
+    rows = []
+    for (file, line, name), (_, calls, own, cumulative, _) in stats.stats.items():
+        where = name if file == "~" else f"{Path(file).name}:{line}({name})"
+        rows.append({"function": where, "calls_per_step": calls / steps, "own_us_per_step": 1e6 * own / steps,
+                     "cumulative_us_per_step": 1e6 * cumulative / steps, "own_share": own / total})  # fmt: skip
+    rows.sort(key=lambda r: -r["own_us_per_step"])
+    framework = {}
+    for (_, _, name), (_, calls, _own, _, _) in stats.stats.items():
+        for call in FRAMEWORK_CALLS:
+            if name.endswith(f".{call}>"):
+                framework[call] = framework.get(call, 0.0) + calls / steps
+    return {
+        "diagram": diagram,
+        "water_height": water_height,
+        "time_step": time_step,
+        "sim_time": sim_time,
+        "status": result.metrics["status"],
+        "plant_steps": steps,
+        "profiled_wall_time": total,
+        "framework_calls_per_step": framework,
+        "top": rows[:top],
+    }
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("diagram", nargs="?", default="paper")
+    parser.add_argument("--water-height", type=float, default=1.0)
+    parser.add_argument("--duration", type=float, default=2.0)
+    parser.add_argument("--time-step", type=float, default=5e-4)
+    parser.add_argument("--top", type=int, default=25)
+    parser.add_argument("--json", type=Path, help="also write the result here")
+    args = parser.parse_args()
+    result = profile_walk(args.diagram, args.water_height, args.duration, args.time_step, args.top)
+    print(f"{result['diagram']} in {result['water_height']} m, dt {result['time_step']:g}: {result['plant_steps']} plant steps, "
+          f"status {result['status']}, profiled wall time {result['profiled_wall_time']:.2f} s")  # fmt: skip
+    print("framework calls per plant step: " + ", ".join(f"{k} {v:.1f}" for k, v in result["framework_calls_per_step"].items()))
+    print(f"{'own µs/step':>12} {'share':>6} {'calls/step':>10}  function")
+    for r in result["top"]:
+        print(f"{r['own_us_per_step']:12.1f} {100 * r['own_share']:5.1f}% {r['calls_per_step']:10.2f}  {r['function']}")
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(result, indent=1) + "\n")
+
+
+if __name__ == "__main__":
+    main()
