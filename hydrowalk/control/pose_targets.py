@@ -99,7 +99,7 @@ class PoseTargetsSystem(ConnectedInputs, LeafSystem):
     """
 
     optional_inputs = frozenset({"reference_angles"})
-    """``reference_angles`` (issue 5, ``!ReferenceCombiner``): blended component angles replacing the reference's own."""
+    """``reference_angles`` (from ``!ReferenceCombiner``): blended component angles replacing the reference's own."""
 
     def __init__(self, plant, model, config: PoseTargets, reference: CompiledReference, skeleton: Skeleton | None = None) -> None:
         super().__init__()
