@@ -4,7 +4,7 @@
     .venv/bin/python tools/profile_walk.py paper --water-height 1.0 --time-step 1e-3 --json out/profile.json
 
 The diagram is built and its kernels are compiled (a 0.05 s run) before the profiled run, so
-the profile holds the loop alone. Printed: plant steps and controller ticks, framework calls
+the profile holds the run alone (its setup, the loop and the metrics). Printed: plant steps and controller ticks, framework calls
 (``Eval``, ``HasValue``, ``SetFromVector``) per plant step, and the functions with the most
 time of their own, as microseconds per plant step and share of the profiled wall time. The
 profiler adds its own cost to every Python call (roughly doubling it), so read the shares, not
@@ -21,6 +21,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from hydrowalk.builder import build_diagram  # noqa: E402
 from hydrowalk.environment import Environment  # noqa: E402
 from hydrowalk.liquid.medium import Liquid  # noqa: E402
 from hydrowalk.runner import run_scenario  # noqa: E402
@@ -34,9 +35,10 @@ def profile_walk(diagram: str, water_height: float, duration: float, time_step: 
     environment = Environment(name=f"water_{water_height}" if water_height > 0 else "dry", liquid=Liquid(height=water_height))
     run_scenario(load_scenario(diagram, ["duration: 0.05", f"plant: {{time_step: {time_step}}}"]), environment, progress=False)
     scenario = load_scenario(diagram, overlay)
+    built = build_diagram(scenario, environment)
     profiler = cProfile.Profile()
     profiler.enable()
-    result = run_scenario(scenario, environment, progress=False)
+    result = run_scenario(scenario, environment, progress=False, built=built)
     profiler.disable()
     stats = pstats.Stats(profiler)
     sim_time = result.metrics["sim_time"]
