@@ -86,6 +86,12 @@ def build_parser() -> argparse.ArgumentParser:
 
     sub.add_parser("blocks", help="list the block tags a diagram file can use, with their fields")
 
+    example = sub.add_parser("example", help="run a pool example: models hydrowalk did not build, in its liquid")
+    example.add_argument("example", help="example file (hydrowalk/examples/*.yaml) or its name, e.g. floating_hulls")
+    example.add_argument("--duration", type=float, help="simulated time [s] (default: the file's)")
+    example.add_argument("--metrics", type=Path, help="write the report (JSON) here")
+    example.add_argument("--quiet", action="store_true", help="print nothing but errors")
+
     bench = sub.add_parser("bench", help="performance benchmarks written to JSON (not tests)")
     bench.add_argument(
         "--suite",
@@ -435,6 +441,32 @@ def cmd_graph(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def cmd_example(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from hydrowalk.examples.pool_example import build_pool_example, load_pool_example, run_pool_example
+
+    example, path = load_pool_example(args.example)
+    if args.duration is not None:
+        if not (math.isfinite(args.duration) and args.duration > 0):
+            raise ConfigError(f"--duration: {args.duration!r} must be a number > 0")
+        example.duration = args.duration
+    report = run_pool_example(build_pool_example(example, path))
+    if args.metrics:
+        args.metrics.parent.mkdir(parents=True, exist_ok=True)
+        args.metrics.write_text(json.dumps(report, indent=1) + "\n")
+    if not args.quiet:
+        for name, model in report["models"].items():
+            x, y, z = model["position"]
+            roll, pitch, _ = model["rpy"]
+            print(f"{name}: at ({x:.3f}, {y:.3f}, {z:.3f}) m, roll {math.degrees(roll):.1f} deg, pitch {math.degrees(pitch):.1f} deg")
+        print(
+            f"{report['example']}: {report['status']} after {report['sim_time']:.2f} s; buoyancy {report['total_buoyancy']:.1f} N, "
+            f"drag {np.linalg.norm(report['total_drag']):.2f} N, floor load {report['ground_normal_force']:.1f} N"
+        )
+    return 0 if report["status"] == "ok" else EXIT_FELL
+
+
 def cmd_blocks(args: argparse.Namespace) -> int:
     import dataclasses
 
@@ -483,6 +515,7 @@ def main(argv: list[str] | None = None) -> int:
         "run": cmd_run,
         "graph": cmd_graph,
         "blocks": cmd_blocks,
+        "example": cmd_example,
         "bench": cmd_bench,
         "envelope": cmd_envelope,
         "optimize": cmd_optimize,

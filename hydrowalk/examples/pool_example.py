@@ -271,7 +271,8 @@ def run_pool_example(built: BuiltPoolExample) -> dict:
     bodies = _body_report(built, liquid_context) if status == "ok" else {}
     drag_power = float(built.liquid.GetOutputPort("drag_power").Eval(liquid_context)[0]) if status == "ok" else 0.0
     contact = plant.get_contact_results_output_port().Eval(plant_context)
-    normal = sum(float(contact.point_pair_contact_info(i).contact_force()[2]) for i in range(contact.num_point_pair_contacts()))
+    # Each pair's force acts on its body B; only its size matters for the floor's total.
+    normal = abs(sum(float(contact.point_pair_contact_info(i).contact_force()[2]) for i in range(contact.num_point_pair_contacts())))
     return {
         "example": example.name,
         "status": status,
