@@ -454,7 +454,7 @@ def cmd_example(args: argparse.Namespace) -> int:
     report = run_pool_example(build_pool_example(example, path))
     if args.metrics:
         args.metrics.parent.mkdir(parents=True, exist_ok=True)
-        args.metrics.write_text(json.dumps(report, indent=1) + "\n")
+        args.metrics.write_text(json.dumps(report) + "\n")
     if not args.quiet:
         for name, model in report["models"].items():
             x, y, z = model["position"]
