@@ -1,12 +1,14 @@
 """The run plot: speed against target, feet against the water surface, liquid forces."""
 
+import io
 from pathlib import Path
 
 import numpy as np
 
 from hydrowalk.metrics import FOOT_REST_HEIGHT, character_frame_velocity
+from hydrowalk.outputs import write_atomic
 from hydrowalk.scenario import Scenario
-from hydrowalk.targets import target_at
+from hydrowalk.targets import commanded_target, target_at
 
 
 def plot_run(logs: dict[str, np.ndarray], scenario: Scenario, metrics: dict, path: Path | str) -> Path:
@@ -27,7 +29,7 @@ def plot_run(logs: dict[str, np.ndarray], scenario: Scenario, metrics: dict, pat
     ax = axes[0]
     if len(t):
         sag, cor = character_frame_velocity(logs["com_velocity"], logs["heading"])
-        targets = np.array([target_at(scenario.target, x) for x in t])
+        targets = np.array([target_at(commanded_target(scenario), x) for x in t])
         ax.plot(t, sag, color="tab:blue", lw=1.2, label="COM sagittal speed")
         ax.plot(t, targets[:, 0], color="tab:blue", lw=1.5, ls="--", label="target sagittal")
         ax.plot(t, cor, color="tab:orange", lw=1.0, alpha=0.8, label="COM coronal speed")
@@ -62,6 +64,8 @@ def plot_run(logs: dict[str, np.ndarray], scenario: Scenario, metrics: dict, pat
     axes[-1].set_xlabel("time [s]")
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
+    image = io.BytesIO()
+    fig.savefig(image, dpi=110, format=path.suffix.lstrip(".").lower() or "png")
+    write_atomic(path, image.getvalue())
     plt.close(fig)
     return path
