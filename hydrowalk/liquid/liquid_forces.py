@@ -464,6 +464,7 @@ def make_liquid_forces(config: LiquidForces, ctx: BuildContext) -> LiquidForcesS
     """The block for the bodies chosen by ``config`` (default: the character in ``ctx.model``) and
     the liquid of ``ctx.environment``."""
     where = f"{ctx.source}: blocks.{ctx.slot}" if ctx.slot else ctx.source
+    LiquidForcesSystem._check_config(config, where)
     if config.geometry == "character":
         if config.model_instances:
             raise ConfigError(f"{where}: model_instances: needs geometry: proximity, illustration or perception (the character file has one instance)")
