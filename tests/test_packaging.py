@@ -13,6 +13,10 @@ def test_wheel_ships_the_default_yaml(tmp_path):
     (wheel,) = tmp_path.glob("hydrowalk-*.whl")
     names = set(zipfile.ZipFile(wheel).namelist())
     assert "hydrowalk/model/bip.yaml" in names
+    assert {"hydrowalk/model/bip.sdf", "hydrowalk/model/bip_control.yaml"} <= names
+    examples = ROOT / "hydrowalk" / "examples"
+    local_examples = {str(p.relative_to(ROOT)) for p in [*examples.glob("*.yaml"), *examples.glob("models/*")]}
+    assert local_examples and local_examples <= names, f"examples: {sorted(local_examples - names)} not in the wheel"
     for kind in ("diagrams", "environments", "controllers"):
         shipped = {Path(n).name for n in names if n.startswith(f"hydrowalk/data/{kind}/")}
         local = {p.name for p in (ROOT / kind).glob("*.yaml")}
