@@ -207,3 +207,28 @@ def test_the_bip_read_from_its_scene_graph_feels_the_same_liquid():
     assert character["immersed_volume"].sum() > 0.02 and np.abs(character["drag_force"]).sum() > 1.0
     for name in character:
         np.testing.assert_allclose(illustration[name], character[name], rtol=1e-9, atol=1e-9)
+
+
+def test_geometry_marked_by_a_property_chooses_the_volume():
+    """("hydrowalk", "volume") False drops a geometry (overlapping contact spheres); role "marked"
+    reads only the geometries where it is True, whatever their role."""
+    from pydrake.geometry import GeometryInstance, IllustrationProperties, ProximityProperties
+
+    builder = DiagramBuilder()
+    plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 1e-3)
+    body = plant.AddRigidBody("foot", SpatialInertia.SolidSphereWithDensity(1000.0, 0.1))
+    plant.RegisterCollisionGeometry(body, RigidTransform(), DrakeBox(0.2, 0.1, 0.05), "sole", CoulombFriction(0.5, 0.5))
+    spike = ProximityProperties()
+    spike.AddProperty("hydrowalk", "volume", False)
+    spike.AddProperty("material", "coulomb_friction", CoulombFriction(0.5, 0.5))
+    plant.RegisterCollisionGeometry(body, RigidTransform([0.1, 0, -0.025]), DrakeSphere(0.01), "spike", spike)
+    hull = IllustrationProperties()
+    hull.AddProperty("hydrowalk", "volume", True)
+    instance = GeometryInstance(RigidTransform(), DrakeEllipsoid(0.12, 0.06, 0.04), "hull")
+    instance.set_illustration_properties(hull)
+    plant.Finalize()
+    scene_graph.RegisterGeometry(plant.get_source_id(), plant.GetBodyFrameIdOrThrow(body.index()), instance)
+    proximity = plant_volumes(plant, scene_graph, role="proximity")[body]
+    assert [type(s).__name__ for s in proximity] == ["Box"]
+    marked = plant_volumes(plant, scene_graph, role="marked")[body]
+    assert [type(s).__name__ for s in marked] == ["Ellipsoid"] and marked[0].volume() == pytest.approx(CalcVolume(DrakeEllipsoid(0.12, 0.06, 0.04)))

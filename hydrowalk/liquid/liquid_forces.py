@@ -65,7 +65,8 @@ class LiquidForces:
     """Gauss-Legendre nodes per smooth piece when integrating a capsule's hemispherical cap [-]. Default 8."""
     geometry: str = "character"
     """Where each body's volume comes from: ``character`` (the character file's volume shapes) or the
-    SceneGraph geometry of a role: ``proximity``, ``illustration``, ``perception``. Default character."""
+    SceneGraph geometry of a role: ``proximity``, ``illustration``, ``perception``, or ``marked``
+    (geometries whose property (hydrowalk, volume) is True). Default character."""
     model_instances: list[str] = dataclasses.field(default_factory=list)
     """Model instances whose bodies feel the liquid (SceneGraph geometry only); empty: the character's. Default []."""
     bodies: list[str] = dataclasses.field(default_factory=list)

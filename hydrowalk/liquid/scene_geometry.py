@@ -12,7 +12,9 @@ geometries of one role into the liquid's volume shapes, in the body frame:
 
 The shapes of one body must not overlap (their buoyancy adds up), which is the usual
 case for a body's collision geometry but not guaranteed: give a body's shapes
-yourself (``shapes``) where its geometry overlaps.
+yourself (``shapes``), or mark geometries with the property ``("hydrowalk", "volume")``:
+``False`` leaves a geometry out of the liquid's volume, and role ``marked`` reads only
+the geometries (of any role) where it is ``True``.
 """
 
 from collections.abc import Iterable, Mapping, Sequence
@@ -33,8 +35,10 @@ from pydrake.multibody.tree import ModelInstanceIndex, RigidBody
 from hydrowalk.errors import ConfigError
 from hydrowalk.geometry import Box, Capsule, Cylinder, Ellipsoid, Mesh, Shape, Sphere
 
-ROLES = {"proximity": Role.kProximity, "illustration": Role.kIllustration, "perception": Role.kPerception}
-"""Geometry roles a body's volume can be read from."""
+ROLES = {"proximity": Role.kProximity, "illustration": Role.kIllustration, "perception": Role.kPerception, "marked": None}
+"""Geometry roles a body's volume can be read from (``marked``: geometries whose property
+``(VOLUME_GROUP, VOLUME_PROPERTY)`` is True, in any role)."""
+VOLUME_GROUP, VOLUME_PROPERTY = "hydrowalk", "volume"
 
 
 def _segment(X: RigidTransform, length: float) -> tuple[list[float], list[float]]:
@@ -85,6 +89,18 @@ def shape_from_geometry(shape, X_BG: RigidTransform, name: str = "geometry") -> 
     raise ConfigError(f"{name}: {type(shape).__name__} has no finite volume the liquid can use; allowed: Sphere, Box, Cylinder, Capsule, Ellipsoid, Convex, Mesh")
 
 
+def _marked(inspector: SceneGraphInspector, geometry) -> bool | None:
+    """The geometry's (hydrowalk, volume) property in any of its roles, None if unset."""
+    for properties in (
+        inspector.GetProximityProperties(geometry),
+        inspector.GetIllustrationProperties(geometry),
+        inspector.GetPerceptionProperties(geometry),
+    ):
+        if properties is not None and properties.HasProperty(VOLUME_GROUP, VOLUME_PROPERTY):
+            return bool(properties.GetProperty(VOLUME_GROUP, VOLUME_PROPERTY))
+    return None
+
+
 def body_shapes(plant: MultibodyPlant, inspector: SceneGraphInspector, body: RigidBody, role: str = "proximity") -> list[Shape]:
     """The liquid's shapes of one body from its geometries of ``role`` (body frame)."""
     if role not in ROLES:
@@ -93,7 +109,11 @@ def body_shapes(plant: MultibodyPlant, inspector: SceneGraphInspector, body: Rig
     if frame is None:
         return []
     shapes = []
-    for geometry in inspector.GetGeometries(frame, ROLES[role]):
+    if role == "marked":
+        geometries = [g for g in inspector.GetGeometries(frame) if _marked(inspector, g) is True]
+    else:
+        geometries = [g for g in inspector.GetGeometries(frame, ROLES[role]) if _marked(inspector, g) is not False]
+    for geometry in geometries:
         name = inspector.GetName(geometry)
         shapes.append(shape_from_geometry(inspector.GetShape(geometry), inspector.GetPoseInFrame(geometry), name))
     return shapes
