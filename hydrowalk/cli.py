@@ -1,7 +1,6 @@
 """The ``hydrowalk`` command line."""
 
 import argparse
-import dataclasses
 import json
 import math
 import shlex
@@ -134,59 +133,15 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def cmd_optimize(args: argparse.Namespace) -> int:
-    from hydrowalk.optimize.cmaes import optimize
     from hydrowalk.optimize.executors import make_executor
-    from hydrowalk.optimize.gait_params import (
-        bounds,
-        parameter_vector,
-        reference_to_yaml,
-        variant_of,
-        with_parameters,
-        write_reference,
-        write_variant,
-    )
-    from hydrowalk.optimize.gait_problem import OptimizationConfig, check_config, make_spec
-    from hydrowalk.scenario import load_scenario, resolve_resource
-    from hydrowalk.yaml_io import dump_yaml, load_typed_file, merge, parse_yaml
+    from hydrowalk.optimize.run import load_config, optimize_gait, prepare, score
 
-    if args.config:
-        config = load_typed_file(OptimizationConfig, Path(args.config), args.set)
-    else:
-        from hydrowalk.yaml_io import load_typed
-
-        data: dict = {}
-        for text in args.set:
-            data = merge(data, parse_yaml(text, f"--set {text!r}") or {})
-        config = load_typed(OptimizationConfig, data, "--set")
-    check_config(config, args.config or "--set")
+    config = load_config(args.config, args.set)
     if not args.out and not args.score:
         raise ConfigError("hydrowalk optimize: --out: required (the reference file to write), unless --score")
-    overlays = [f"target: {{sagittal_speed: {args.speed!r}}}"]
-    scenario = load_scenario(args.diagram, overlays)
-    start_name = args.start or config.start_reference or (scenario.controllers[0] if scenario.controllers else "")
-    if not start_name:
-        raise ConfigError(f"{scenario.source}: controllers: empty; give --start REFERENCE")
-    start_path = resolve_resource(start_name, "controllers", Path(scenario.source))
-    start, variant_roles = _start_reference(start_path, scenario, config)
-    x0 = parameter_vector(start, config.free, args.config or "--set")
-    lo, hi = bounds(start, config.free)
-    config_yaml = dump_yaml(dataclasses.asdict(config))
-    start_yaml = reference_to_yaml(start) if variant_roles is not None else start_path.read_text()
-    partner_yaml = _blend_partner(config, scenario, args.speed)
-    spec = make_spec(
-        str(scenario.source),
-        overlays,
-        scenario.environment,
-        [f"liquid: {{height: {args.water_height!r}, profile: []}}"],
-        start_yaml,
-        config_yaml,
-        partner_yaml,
-    )
+    run = prepare(args.diagram, args.speed, args.water_height, config, args.config or "--set", args.start or "")
     if args.score:
-        from hydrowalk.optimize.problems import evaluate
-
-        fitness, details = evaluate(spec, x0)
-        print(json.dumps({"reference": str(start_path), "speed": args.speed, "water_height": args.water_height, "fitness": fitness, "details": details}))
+        print(json.dumps(score(run)))
         return EXIT_OK
     out = Path(args.out)
     work = Path(args.work_dir or out.parent / "logs" / out.stem)
@@ -195,93 +150,16 @@ def cmd_optimize(args: argparse.Namespace) -> int:
         if sys.argv and sys.argv[0].endswith("hydrowalk")
         else f"hydrowalk optimize {args.diagram} --speed {args.speed} --water-height {args.water_height} --out {args.out}"
     )
-
-    def on_best(x, f, info):
-        ref = with_parameters(start, config.free, x)
-        ref.name = out.stem
-        ref.description = f"optimized for {args.speed} m/s in {args.water_height} m of water (eq. 2, weights {config.weights})"
-        header = (
-            f"Optimized by: {command}\nStart: {start_path.name}; seed {config.cma.seed}; best fitness {f:.6g}; details {json.dumps(info)}"
-        )
-        if variant_roles is None:
-            write_reference(ref, out, header)
-        else:
-            ref.source = f"hydrowalk optimize (CMA-ES, eq. 2) from {start_path.name}"
-            write_variant(
-                variant_of(ref, variant_roles, args.speed, args.water_height),
-                out,
-                header + "\nVariant of the diagram's standard controller: lists only what differs.",
-            )
-
     executor = make_executor("serial" if args.serial else "process", args.workers, args.dask)
     try:
-        result = optimize(spec, x0, config.cma, work, executor, resume=args.resume, bounds=(lo, hi), on_best=on_best)
+        result = optimize_gait(run, out, work, executor, command, resume=args.resume)
     finally:
         executor.shutdown()
-    (work / "result.json").write_text(
-        json.dumps(
-            {
-                "best_f": result.best_f,
-                "best_info": result.best_info,
-                "start_f": result.start_f,
-                "generations": result.generations,
-                "evaluations": result.evaluations,
-                "wall_time": result.wall_time,
-                "command": command,
-            },
-            indent=1,
-        )
-        + "\n"
-    )
     print(
         f"best fitness {result.best_f:.6g} after {result.generations} generations ({result.evaluations} evaluations, {result.wall_time:.0f} s); wrote {out} and {work}",
         file=sys.stderr,
     )
     return EXIT_OK
-
-
-def _blend_partner(config, scenario, speed: float) -> str:
-    """The blend check's partner variant as text (checked here, so a typo fails before any run)."""
-    blend = config.blend
-    if not blend.partner:
-        if blend.speeds:
-            raise ConfigError("optimization config: blend.speeds: needs blend.partner (the neighbouring speed's variant file)")
-        return ""
-    from hydrowalk.control.reference_set import load_variant
-    from hydrowalk.scenario import resolve_resource
-
-    path = resolve_resource(blend.partner, "controllers", Path(scenario.source))
-    partner = load_variant(path)
-    if not blend.speeds:
-        raise ConfigError(f"optimization config: blend.speeds: empty; allowed: target speeds between {speed} and {partner.speed} m/s")
-    low, high = sorted((float(speed), float(partner.speed)))
-    if low == high:
-        raise ConfigError(f"optimization config: blend.partner: {path} has speed {partner.speed}, the speed being optimized; allowed: a neighbouring grid speed")
-    for v in blend.speeds:
-        if not low <= v <= high:
-            raise ConfigError(f"optimization config: blend.speeds: {v} outside [{low}, {high}]; allowed: speeds between the two gaits'")
-    return path.read_text()
-
-
-def _start_reference(path: Path, scenario, config) -> tuple:
-    """The complete starting reference, and the roles to write back when ``path`` is a variant
-    (``controllers/walk_v*_h*.yaml``: merged onto the diagram's standard controller; the result is
-    written as a variant again, holding the variant's roles and the free ones). ``None`` roles:
-    ``path`` is a complete reference."""
-    from hydrowalk.control.reference import load_reference
-    from hydrowalk.control.reference_set import load_variant, merge_variant
-    from hydrowalk.scenario import resolve_resource
-    from hydrowalk.yaml_io import parse_yaml
-
-    data = parse_yaml(path.read_text(), str(path)) or {}
-    if "gains" in data or "step_time" in data:
-        return load_reference(path), None
-    if not scenario.controllers:
-        raise ConfigError(f"{path}: a variant needs the diagram's standard controller; {scenario.source}: controllers: is empty")
-    standard = load_reference(resolve_resource(scenario.controllers[0], "controllers", Path(scenario.source)))
-    variant = load_variant(path)
-    merged = merge_variant(standard, variant, str(path))
-    return merged, {t.joint for t in variant.trajectories} | set(config.free.roles)
 
 
 def cmd_report(args: argparse.Namespace) -> int:

@@ -16,13 +16,13 @@ class Ground:
     """The flat floor at z = 0."""
 
     friction: float = 0.8
-    """Coulomb friction coefficient (static = dynamic) [-]."""
+    """Coulomb friction coefficient (static = dynamic) [-]. Default 0.8."""
     size: list[float] = dataclasses.field(default_factory=lambda: [60.0, 20.0])
-    """Drawn extent of the floor along x and y [m] (the contact half-space is infinite)."""
+    """Drawn extent of the floor along x and y [m] (the contact half-space is infinite). Default [60, 20]."""
     x_start: float = -5.0
-    """Where the drawn floor (and open water) begins along x; it extends size[0] forward [m]."""
+    """Where the drawn floor (and open water) begins along x; it extends size[0] forward [m]. Default -5."""
     color: list[float] = dataclasses.field(default_factory=lambda: [0.55, 0.55, 0.5, 1.0])
-    """RGBA of the floor."""
+    """RGBA of the floor, each 0 to 1 [-]. Default [0.55, 0.55, 0.5, 1]."""
 
 
 def floor_extent(ground: Ground) -> tuple[tuple[float, float], tuple[float, float]]:
@@ -36,15 +36,15 @@ class Pool:
     """Visible pool walls around the liquid (they collide with the character and balls)."""
 
     enabled: bool = False
-    """Draw and collide the pool walls."""
+    """Draw and collide the pool walls. Default false."""
     x_range: list[float] = dataclasses.field(default_factory=lambda: [-2.0, 40.0])
-    """Extent of the pool along world x [m]."""
+    """Extent of the pool along world x [m]. Default [-2, 40]."""
     width: float = 4.0
-    """Inner width of the pool along world y, centred on y = 0 [m]."""
+    """Inner width of the pool along world y, centred on y = 0 [m]. Default 4."""
     wall_height: float = 1.4
-    """Height of the walls above the floor [m]."""
+    """Height of the walls above the floor [m]. Default 1.4."""
     wall_thickness: float = 0.1
-    """Wall thickness [m]."""
+    """Wall thickness [m]. Default 0.1."""
 
 
 @dataclasses.dataclass
@@ -52,9 +52,9 @@ class Environment:
     """Everything around the character."""
 
     name: str = ""
-    """Short name, shown in metrics."""
+    """Short name, shown in metrics. Default empty."""
     description: str = ""
-    """One line for people."""
+    """One line for people. Default empty."""
     ground: Ground = dataclasses.field(default_factory=Ground)
     """The floor."""
     pool: Pool = dataclasses.field(default_factory=Pool)
@@ -62,7 +62,7 @@ class Environment:
     liquid: Liquid = dataclasses.field(default_factory=Liquid)
     """The liquid (height 0 = dry ground)."""
     pushes: list[Push] = dataclasses.field(default_factory=list)
-    """Balls thrown at the character, in time order."""
+    """Balls thrown at the character, in time order. Default none."""
 
 
 def validate_environment(env: Environment, where: str) -> None:

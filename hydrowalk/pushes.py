@@ -27,19 +27,19 @@ class Push:
     """A ball thrown at the character."""
 
     time: float = 5.0
-    """Launch time [s]; the ball meets the body about launch_distance / speed later."""
+    """Launch time [s]; the ball meets the body about launch_distance / speed later. Default 5."""
     mass: float = 5.0
-    """Ball mass [kg]."""
+    """Ball mass [kg]. Default 5."""
     radius: float = 0.1
-    """Ball radius [m]."""
+    """Ball radius [m]. Default 0.1."""
     speed: float = 5.4
-    """Horizontal speed of the ball [m/s]."""
+    """Horizontal speed of the ball [m/s]. Default 5.4."""
     direction: str = "front"
-    """Side the ball comes from, in the character's frame: front, back, left, right."""
+    """Side the ball comes from, in the character's frame: front, back, left, right. Default front."""
     target: str = "torso"
-    """Body the ball is aimed at."""
+    """Body the ball is aimed at. Default torso."""
     launch_distance: float = 1.0
-    """Horizontal distance from the target body's centre at launch [m]."""
+    """Horizontal distance from the target body's centre at launch [m]. Default 1."""
 
 
 @dataclasses.dataclass

@@ -31,13 +31,13 @@ class TargetChange:
     """A step change of the targets at a given simulated time."""
 
     time: float = 0.0
-    """When the change takes effect [s]."""
+    """When the change takes effect [s]. Default 0."""
     sagittal_speed: float | None = None
-    """New forward COM speed target [m/s]; unchanged when null."""
+    """New forward COM speed target [m/s]; unchanged when null. Default none."""
     coronal_speed: float | None = None
-    """New sideways COM speed target, +y = left [m/s]; unchanged when null."""
+    """New sideways COM speed target, +y = left [m/s]; unchanged when null. Default none."""
     step_width: float | None = None
-    """New step width [m]; unchanged when null."""
+    """New step width [m]; unchanged when null. Default none."""
 
 
 @dataclasses.dataclass
@@ -45,13 +45,13 @@ class Target:
     """What the controller is asked to do."""
 
     sagittal_speed: float = 0.6
-    """Forward COM speed in the character frame [m/s]."""
+    """Forward COM speed in the character frame [m/s]. Default 0.6."""
     coronal_speed: float = 0.0
-    """Sideways COM speed in the character frame, +y = left [m/s]."""
+    """Sideways COM speed in the character frame, +y = left [m/s]. Default 0."""
     step_width: float = 0.1
-    """Lateral distance between the feet [m]."""
+    """Lateral distance between the feet [m]. Default 0.1."""
     schedule: list[TargetChange] = dataclasses.field(default_factory=list)
-    """Step changes over time, in time order."""
+    """Step changes over time, in time order. Default none."""
     max_speed_rate: float = 0.0
     """The commanded speeds follow a schedule change at most this fast (a ramp instead of a jump)
     [m/s per s]; 0 = jumps. Default 0."""
@@ -62,15 +62,15 @@ class PlantSettings:
     """The MultibodyPlant's discrete solver and contact."""
 
     time_step: float = 5e-4
-    """Plant time step [s] (the paper: 5e-4)."""
+    """Plant time step [s] (the paper: 5e-4). Default 0.0005."""
     contact_model: str = "point"
-    """Drake contact model: point, hydroelastic, hydroelastic_with_fallback."""
+    """Drake contact model: point, hydroelastic, hydroelastic_with_fallback. Default point."""
     discrete_contact_approximation: str = "lagged"
-    """Drake discrete contact approximation: lagged, sap, similar."""
+    """Drake discrete contact approximation: lagged, sap, similar. Default lagged."""
     penetration_allowance: float = 1e-3
-    """Point contact stiffness is chosen so the resting character sinks about this much [m]."""
+    """Point contact stiffness is chosen so the resting character sinks about this much [m]. Default 0.001."""
     stiction_tolerance: float = 1e-4
-    """Regularised friction: slip speed below which contact sticks [m/s]."""
+    """Regularised friction: slip speed below which contact sticks [m/s]. Default 0.0001."""
 
 
 @dataclasses.dataclass
@@ -78,17 +78,16 @@ class Start:
     """The initial state."""
 
     pose: str = "standing"
-    """Named start pose of the character (see hydrowalk.model.poses): standing."""
+    """Named start pose of the character (see hydrowalk.model.poses): standing. Default standing."""
     x: float = 0.0
-    """Initial pelvis position along world x [m]."""
+    """Initial pelvis position along world x [m]. Default 0."""
     sagittal_velocity: float = 0.0
-    """Initial forward velocity of every body [m/s] (0 = start from rest); unused with ``at_target_speed``."""
+    """Initial forward velocity of every body [m/s] (0 = start from rest); unused with ``at_target_speed``. Default 0."""
     at_target_speed: bool = False
     """Start moving at the target's first sagittal speed (``target.sagittal_speed``) instead of
-    ``sagittal_velocity``: a mid-stride start faster than the walk it starts loses its first steps
-    in deep water (docs/PAPER.md cause 18). Default false."""
+    ``sagittal_velocity`` (docs/PARAMETERS.md). Default false."""
     joint_noise: float = 0.005
-    """Standard deviation of a seeded perturbation of every joint angle [rad]."""
+    """Standard deviation of a seeded perturbation of every joint angle [rad]. Default 0.005."""
 
 
 @dataclasses.dataclass
@@ -96,9 +95,9 @@ class FallDetection:
     """When a run counts as fallen and stops."""
 
     pelvis_height: float = 0.55
-    """The pelvis origin below this height above the floor means fallen [m]."""
+    """The pelvis origin below this height above the floor means fallen [m]. Default 0.55."""
     check_period: float = 0.01
-    """How often fall, divergence and logs are sampled [s]."""
+    """How often fall, divergence and logs are sampled [s]. Default 0.01."""
 
 
 @dataclasses.dataclass
@@ -106,17 +105,17 @@ class Scenario:
     """One runnable diagram: blocks, environment, targets and run settings."""
 
     name: str = ""
-    """Short name, shown in metrics and diagram graphs."""
+    """Short name, shown in metrics and diagram graphs. Default empty."""
     description: str = ""
-    """One line for people."""
+    """One line for people. Default empty."""
     environment: str = "dry"
-    """Environment file: a name in environments/ (``water_0.5``) or a path relative to this file."""
+    """Environment file: a name in environments/ (``water_0.5``) or a path relative to this file. Default dry."""
     controllers: list[str] = dataclasses.field(default_factory=list)
-    """Reference controller files: names in controllers/ or paths relative to this file."""
+    """Reference controller files: names in controllers/ or paths relative to this file. Default none."""
     duration: float = 10.0
-    """Simulated time [s]."""
+    """Simulated time [s]. Default 10."""
     seed: int = 0
-    """Seed of every random choice (start-state perturbation); same seed, same result."""
+    """Seed of every random choice (start-state perturbation); same seed, same result [-]. Default 0."""
     target: Target = dataclasses.field(default_factory=Target)
     """Targets for the controller."""
     plant: PlantSettings = dataclasses.field(default_factory=PlantSettings)
@@ -126,7 +125,7 @@ class Scenario:
     fall: FallDetection = dataclasses.field(default_factory=FallDetection)
     """Fall detection and logging period."""
     blocks: dict[str, object] = dataclasses.field(default_factory=dict)
-    """Slot name -> block config chosen by tag (``!StandingPd {...}``); see ``hydrowalk blocks``."""
+    """Slot name -> block config chosen by tag (``!StandingPd {...}``); see ``hydrowalk blocks``. Default none."""
 
 
 @dataclasses.dataclass

@@ -43,16 +43,16 @@ def test_unknown_role_is_one_line():
 def test_optimizing_a_variant_writes_a_variant_that_merges_back_to_the_candidate(tmp_path):
     """``hydrowalk optimize --start walk_v*_h*``: the variant is merged onto the diagram's standard,
     optimized as a complete reference, and written back as a variant of that standard."""
-    from hydrowalk.cli import _start_reference
     from hydrowalk.control.reference_set import load_variant, merge_variant
     from hydrowalk.optimize.gait_params import variant_of, write_variant
     from hydrowalk.optimize.gait_problem import OptimizationConfig
+    from hydrowalk.optimize.run import start_reference
     from hydrowalk.scenario import load_scenario
 
     scenario = load_scenario("diagrams/paper_optimize.yaml")
     config = OptimizationConfig()
     start_path = resolve_resource("walk_v0.7_h0.50", "controllers")
-    start, roles = _start_reference(start_path, scenario, config)
+    start, roles = start_reference(start_path, scenario, config)
     standard = load_reference(REF)
     assert roles is not None and set(config.free.roles) <= roles
     # The merged start holds the variant's knots where it has them and the standard's elsewhere.
@@ -74,9 +74,9 @@ def test_optimizing_a_variant_writes_a_variant_that_merges_back_to_the_candidate
 
 
 def test_a_complete_reference_starts_as_itself():
-    from hydrowalk.cli import _start_reference
     from hydrowalk.optimize.gait_problem import OptimizationConfig
+    from hydrowalk.optimize.run import start_reference
     from hydrowalk.scenario import load_scenario
 
-    ref, roles = _start_reference(REF, load_scenario("diagrams/paper_optimize.yaml"), OptimizationConfig())
+    ref, roles = start_reference(REF, load_scenario("diagrams/paper_optimize.yaml"), OptimizationConfig())
     assert roles is None and ref == load_reference(REF)

@@ -7,9 +7,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hydrowalk.optimize.cmaes import CHECKPOINT, CmaSettings, optimize
+from hydrowalk.optimize.cmaes import CHECKPOINT, optimize
 from hydrowalk.optimize.executors import SerialExecutor, make_executor
 from hydrowalk.optimize.problems import ProblemSpec, evaluate
+from hydrowalk.optimize.settings import CmaSettings
 
 ROSEN = ProblemSpec("rosenbrock")
 SETTINGS = CmaSettings(sigma0=0.3, max_generations=3, seed=5)
@@ -92,7 +93,8 @@ def test_a_worker_reuses_its_diagram_without_leaking_state():
 KILL_SCRIPT = """
 import sys
 import numpy as np
-from hydrowalk.optimize.cmaes import CmaSettings, optimize
+from hydrowalk.optimize.cmaes import optimize
+from hydrowalk.optimize.settings import CmaSettings
 from hydrowalk.optimize.executors import SerialExecutor
 from hydrowalk.optimize.problems import ProblemSpec
 optimize(ProblemSpec("sphere", (("sleep", "0.02"),)), np.zeros(3), CmaSettings(sigma0=0.4, max_generations=6, seed=9),
@@ -302,3 +304,29 @@ def test_extra_speeds_add_the_candidates_own_walks_at_those_targets(recorded_run
     assert [v for v, _, _ in seen] == [0.7, 0.7, 0.8, 0.5]
     assert seen[2][1] == seen[3][1] == seen[1][1]  # the candidate's file
     assert all(grid == [0.0] for _, _, grid in seen)  # alone (!SingleReference), never blended
+
+
+def test_the_optimize_package_imports_without_a_cycle():
+    """Every import between hydrowalk.optimize modules, at module level or inside functions, forms a DAG."""
+    import ast
+    import graphlib
+
+    package = Path(__file__).resolve().parents[1] / "hydrowalk" / "optimize"
+    graph: dict[str, set[str]] = {}
+    for path in package.glob("*.py"):
+        name = f"hydrowalk.optimize.{path.stem}"
+        edges = graph.setdefault(name, set())
+        for node in ast.walk(ast.parse(path.read_text())):
+            targets = [node.module or ""] if isinstance(node, ast.ImportFrom) else [a.name for a in getattr(node, "names", [])] if isinstance(node, ast.Import) else []
+            edges.update(t for t in targets if t.startswith("hydrowalk.optimize.") and t != name)
+    assert len(graph) >= 7
+    list(graphlib.TopologicalSorter(graph).static_order())  # raises CycleError on a cycle
+
+
+def test_workers_register_a_problem_kind_from_the_module_the_spec_names():
+    from hydrowalk.optimize.gait_problem import make_spec
+
+    spec = make_spec("diagrams/paper.yaml", [], "water_0.5", [], "", "")
+    assert spec.kind == "gait" and spec.module == "hydrowalk.optimize.gait_problem"
+    with pytest.raises(KeyError, match="'no_such_kind' is not registered"):
+        evaluate(ProblemSpec("no_such_kind"), np.zeros(1))

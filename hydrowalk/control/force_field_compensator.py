@@ -56,14 +56,11 @@ class ForceFieldCompensator:
     """Bodies whose drag is compensated (with drag_gain > 0): swing_leg or all. Default swing_leg."""
     drag_baseline: float = 0.0
     """Density x viscosity factor of the liquid whose drag the reference gaits already carry
-    [kg/m^3] (water: 1000): only the drag beyond it is compensated, the share
-    max(0, 1 - baseline / (rho mu)) of the measured drag, with rho and mu from the liquid block's
-    ``liquid_state``. 0 compensates all of it. Default 0."""
+    [kg/m^3] (water: 1000): only the share max(0, 1 - baseline / (rho mu)) of the measured drag
+    is compensated (rho, mu from ``liquid_state``); 0 compensates all of it. Default 0."""
     drag_stance_yaw: float = 0.0
     """Fraction of the vertical (yaw) component of the drag compensation kept on the stance
-    chain's joints [-]. The swing leg's drag has a yaw moment about the stance foot that only
-    the sole's friction could hold; put on the stance hip, it spun the stance leg whenever the
-    foot rolled onto its front (docs/PAPER.md cause 13). Default 0 (none of it)."""
+    chain's joints [-] (docs/PARAMETERS.md). Default 0."""
 
 
 class ForceFieldCompensatorSystem(LeafSystem):

@@ -29,19 +29,19 @@ class GaitPhase:
     """Stance side and phase from foot strikes."""
 
     step_time: float = 0.0
-    """Step time T [s]; 0 = the reference controller's."""
+    """Step time T [s]; 0 = the reference controller's. Default 0."""
     min_phase: float = 0.5
-    """No stance swap before this phase [-]."""
+    """No stance swap before this phase [-]. Default 0.5."""
     timeout_phase: float = 1.5
-    """Swap at this phase even without a strike [-]."""
+    """Swap at this phase even without a strike [-]. Default 1.5."""
     strike_force: float = 20.0
-    """Vertical force on the swing foot + toes that counts as a strike [N]."""
+    """Vertical force on the swing foot + toes that counts as a strike [N]. Default 20."""
     start_stance: int = 0
-    """Stance at t = 0: 0 left, 1 right."""
+    """Stance at t = 0: 0 left, 1 right [-]. Default 0."""
     start_phase: float = 0.0
-    """Phase at t = 0 (a mid-stride start begins at, e.g., 0.2) [-]."""
+    """Phase at t = 0 (a mid-stride start begins at, e.g., 0.2) [-]. Default 0."""
     period: float = 1e-3
-    """Update period [s]."""
+    """Update period [s]. Default 0.001."""
 
 
 class GaitPhaseSystem(LeafSystem):

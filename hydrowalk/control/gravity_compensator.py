@@ -42,11 +42,11 @@ class GravityCompensator:
     """Torques that cancel gravity on each body through the chain to the stance leg."""
 
     stance_chain: str = "hip"
-    """How far down the stance leg the weights are carried: none, hip, knee, ankle."""
+    """How far down the stance leg the weights are carried: none, hip, knee, ankle. Default hip."""
     include_root: bool = False
-    """Also compensate the pelvis's own weight (through the stance leg)."""
+    """Also compensate the pelvis's own weight (through the stance leg). Default false."""
     gain: float = 1.0
-    """Fraction of the weights compensated [-]."""
+    """Fraction of the weights compensated [-]. Default 1."""
 
 
 def chain_matrices(sk: Skeleton, stance_chain: str, include_root: bool) -> np.ndarray:

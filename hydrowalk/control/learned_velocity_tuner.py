@@ -79,40 +79,19 @@ class LearnedVelocityTuner:
     coronal_recovery_threshold: float = 0.25
     """The same on the coronal axis [m/s]. Default 0.25."""
     sagittal_relative_to_target: bool = True
-    """Hold the sagittal curve relative to the target speed, as the coronal one (the target velocity
-    is then V_d + curve(phi) + K_off): a new target speed moves the whole curve at once instead of
-    waiting for eq. (1) to relearn it with K_off bounded by the force (found here: 0.7 -> 0.4 m/s
-    took 9 steps, now 2). With a constant target both forms give the same numbers. Default true (false: the
-    paper's literal curve of absolute speeds)."""
+    """Hold the sagittal curve relative to the target speed, as the coronal one (target velocity
+    V_d + curve(phi) + K_off), so a new target speed moves the whole curve at once; false is the
+    paper's curve of absolute speeds (docs/PARAMETERS.md). Default true."""
     coronal_offset_per_stride: bool = False
-    """Hold the coronal K_off in world terms: update it at each step end from the mean error of
-    the last two steps (a stride) and apply it with the stance's mirror sign. A mirror-symmetric
-    sway has a non-zero mean in the mirrored frame of one step, so the default per-step
-    mirrored error never averages out and K_off winds up at about -0.005 m/s a step to its
-    bound in every walk; over a stride a symmetric sway's error is 0 and a sideways drift's is
-    the drift (docs/PAPER.md cause 16). Default false: the wound-up offset is what the shipped
-    gaits walk with. With true `paper.yaml` drifts less (dry speed error <= 0.004 m/s instead of
-    0.012), but it loses all three 60 s runs in a liquid 3x more viscous (the default holds 3/3),
-    and the 0.7 -> 0.4 m/s switch settles in 6 / 5 / 6 steps instead of 5 / 3 / 4."""
+    """Hold the coronal K_off in world terms: update it at each step end from the mean error of the
+    last two steps (a stride) and apply it with the stance's mirror sign; false updates it per step
+    in the stance-mirrored frame (docs/PARAMETERS.md). Default false."""
     max_coronal_curve: float = math.inf
-    """Bound of each coronal key point (relative to the target) after eq. (1) [m/s]. Eq. (1) moves the
-    curve towards what was observed, and the force then drives the walk towards the curve: a lateral
-    zigzag the feet do not stop is learned a little more each step (below the recovery threshold), and
-    the learned target demands it (found on dry ground at 0.3 and 0.5 m/s: key points 0.4-0.7 m/s
-    where a steady 0.6 m/s walk learns at most 0.12; docs/PAPER.md cause 17). 0.15 walks both 60 s;
-    with the stance-knee gain of ``!PdTracking`` as well, 0.6 m/s holds at every height in 15/15
-    runs, but one of three 0.7 -> 0.4 m/s switches then settles in 6 steps instead of 5; and over 60 s
-    (session 11) the sway still grows with the key points at the bound: dry 0.8 and 1.0 m/s and 0.5 m
-    of water at 0.2 m/s diverge as without it (docs/PAPER.md cause 18). So it is opt-in. Default inf
-    (the paper)."""
+    """Bound of each coronal key point (relative to the target) after eq. (1) [m/s]; inf = no bound,
+    the paper (docs/PARAMETERS.md). Default inf."""
     coronal_lean: float = 0.0
     """Constant coronal target velocity towards the swing side, added in the stance-mirrored frame (the
-    force gets kv x lean x M towards the next foot's side) [m/s]. The per-step coronal K_off winds up
-    to its bound in every walk (docs/PAPER.md cause 16): in water towards the swing side, which the
-    shipped gaits walk with, on dry ground at 0.7 m/s towards the stance side, which narrows the steps
-    until they cross (cause 19). With ``coronal_offset_per_stride`` K_off only corrects drift, and this
-    lean makes the push explicit: `paper.yaml` uses 0.06 with the stride law (0.16, the bound, also held
-    a 3x more viscous liquid in one 30 s run but lost the dry walks at 0.2-0.5 m/s). Default 0 (the paper)."""
+    force gets kv x lean x M towards the next foot's side) [m/s]; 0 = the paper (docs/PARAMETERS.md). Default 0."""
     max_recovery_steps: int = 5
     """More recovery steps in a row than this reset the curves to the constant target [-]. Default 5 (paper)."""
     max_offset: float = 0.5
@@ -127,8 +106,7 @@ class LearnedVelocityTuner:
     coronal_com_offset: float = 0.0
     """Where the coronal position term wants the COM: this share of half the target step width
     from the stance foot towards the swing side [-] (as ``!VirtualForce``'s; 0 = over the stance
-    foot). Default 0: the grid's gaits were optimized with it; 1 lost 2 of 3 runs at 0.75 m and
-    2 of 3 starts from standing in 0.5 m (docs/PAPER.md cause 11)."""
+    foot; docs/PARAMETERS.md). Default 0."""
     max_sagittal: float = 60.0
     """Bound of the sagittal force [N]. Default 60."""
     max_coronal: float = 100.0

@@ -52,39 +52,29 @@ class PdTracking:
     """Constant-gain PD on every joint with SIMBICON root control through the hips."""
 
     reference: str = ""
-    """Reference controller file holding the gains; empty = the scenario's first ``controllers`` entry."""
+    """Reference controller file holding the gains; empty = the scenario's first ``controllers`` entry. Default empty."""
     gain_scale: float = 1.0
-    """Multiplies every kp and kd [-] (1 = the reference's gains)."""
+    """Multiplies every kp and kd [-] (1 = the reference's gains). Default 1."""
     min_contact_force: float = 5.0
-    """Below this total vertical foot force the root is not controlled [N]."""
+    """Below this total vertical foot force the root is not controlled [N]. Default 5."""
     yaw_grip: float = 0.02
     """While the stance sole is rolled onto its heel or its front (the other half carries less
-    than ``grip_share`` of the load), the stance hip's vertical (yaw) torque is bounded by
-    yaw_grip x the stance foot's vertical force: two spheres 3.5 cm either side of the
-    sole's middle hold about friction 0.8 x 3.5 cm x load, so the stance foot does not
-    spin [m]; 0 = no bound. (See ``yaw_grip_flat`` for the flat foot.)"""
+    than ``grip_share`` of the load), the stance hip's yaw torque is bounded by yaw_grip x the
+    stance foot's vertical force [m]; 0 = no bound (docs/PARAMETERS.md). Default 0.02."""
     yaw_grip_flat: float = 0.06
     """The same bound while heel and front both carry load and the stance foot spins faster than
-    ``grip_spin_rate`` [m]: the four sole spheres, 7.4 cm from the sole's middle, hold about
-    friction 0.8 x 7.4 cm x load; 0 = no bound. Without it a 3x more viscous liquid spun the
-    stance leg (docs/PAPER.md cause 13)."""
+    ``grip_spin_rate`` [m]; 0 = no bound (docs/PARAMETERS.md). Default 0.06."""
     grip_spin_rate: float = 0.5
     """Vertical angular speed of the stance foot above which it counts as spinning, so that
-    ``yaw_grip_flat`` applies [rad/s]; 0 = whenever the foot is flat."""
+    ``yaw_grip_flat`` applies [rad/s]; 0 = whenever the foot is flat. Default 0.5."""
     grip_share: float = 0.15
-    """Share of the stance foot's load that heel and front must each carry to count as flat [-]."""
+    """Share of the stance foot's load that heel and front must each carry to count as flat [-]. Default 0.15."""
     stance_knee_weight_exponent: float = 0.0
     """p in the stance knee's gain w^p, w the share of the weight left after buoyancy [-]; 0 = the
-    reference's gain at every depth. Landing on a bent knee, the full-gain stance knee straightened
-    at its torque limit and, with a fifth of the weight carried by the water in 0.75 m, threw the
-    body into a flight phase in which the stance foot spun; p = 1 holds that start in 10/10 seeds
-    (6/10 with 0) but costs a seed of the 3x viscous run and slows the 0.7 -> 0.4 m/s switch in
-    0.25 m (docs/PAPER.md cause 15). Default 0 (opt-in)."""
+    reference's gain at every depth (docs/PARAMETERS.md). Default 0."""
     stance_knee_full_weight_share: float = 1.0
     """Weight share w at and above which the stance knee keeps its full gain; below it the gain is
-    (w / this)^p [-], so shallow water leaves the knee alone. 0.85 with p = 2 held the 0.75 m and
-    1.0 m starts in 10/10 seeds each and kept the liquid-change results, but lost 1 of 3 speed
-    schedules in 0.25 m (docs/PAPER.md cause 15). Default 1 (the gain is w^p)."""
+    (w / this)^p [-], so shallow water leaves the knee alone; 1 gives w^p (docs/PARAMETERS.md). Default 1."""
 
 
 class PdTrackingSystem(LeafSystem):

@@ -78,9 +78,9 @@ class PoseTargets:
     """Joint targets from the reference controller's trajectories at the current phase."""
 
     reference: str = ""
-    """Reference controller file; empty = the scenario's first ``controllers`` entry."""
+    """Reference controller file; empty = the scenario's first ``controllers`` entry. Default empty."""
     heading: float = 0.0
-    """Desired heading (yaw of the pelvis) [rad]; 0 walks along world +x."""
+    """Desired heading (yaw of the pelvis) [rad]; 0 walks along world +x. Default 0."""
 
 
 class PoseTargetsSystem(LeafSystem):

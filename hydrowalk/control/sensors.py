@@ -108,7 +108,7 @@ class CharacterSensors:
     """Body poses, velocities, COM and foot forces in one vector (read once per tick)."""
 
     heel_toe_split: float = -0.015
-    """Contact points behind this x in the foot frame count as heel [m] (the foot COM is at 0)."""
+    """Contact points behind this x in the foot frame count as heel [m] (the foot COM is at 0). Default -0.015."""
 
 
 class CharacterSensorsSystem(LeafSystem):

@@ -32,13 +32,14 @@ class StandingPd:
     """Hold a named pose with joint-space PD and the character's torque limits."""
 
     pose: str = "standing"
-    """Pose to hold (hydrowalk.model.poses): standing."""
+    """Pose to hold (hydrowalk.model.poses): standing. Default standing."""
     gains: dict[str, list[float]] = dataclasses.field(default_factory=lambda: {k: list(v) for k, v in DEFAULT_GAINS.items()})
-    """[kp, kd] per joint, keyed by joint name or by name without the l_/r_ side [N m/rad, N m s/rad]."""
+    """[kp, kd] per joint, keyed by joint name or by name without the l_/r_ side [N m/rad, N m s/rad].
+    Default pelvis_torso [500, 50], torso_head [200, 20], shoulder [100, 10], elbow [30, 3], hip [1000, 100], knee [1000, 100], ankle [2000, 8], toe [50, 0.5]."""
     stability_limit: float = 0.4
     """Explicit PD is stable while kd dt / I and kp dt^2 / I stay below about 0.5, I the DOF's
     effective inertia 1 / (M^-1)_ii in the pose (floating base free, no contact): each DOF's
-    gains are capped at this fraction [-]; 0 disables the cap."""
+    gains are capped at this fraction [-]; 0 disables the cap. Default 0.4."""
 
 
 class JointPd:

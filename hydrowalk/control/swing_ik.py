@@ -39,15 +39,15 @@ class SwingIk:
     """Two-link IK of the swing hip and knee towards the swing-foot target."""
 
     max_reach: float = 0.995
-    """Largest hip-target distance as a fraction of the straight leg [-]."""
+    """Largest hip-target distance as a fraction of the straight leg [-]. Default 0.995."""
     min_reach: float = 0.3
-    """Smallest hip-target distance as a fraction of the straight leg [-]."""
+    """Smallest hip-target distance as a fraction of the straight leg [-]. Default 0.3."""
     dt: float = 1e-3
-    """Look-ahead for the desired joint velocities [s]."""
+    """Look-ahead for the desired joint velocities [s]. Default 0.001."""
     max_rate: float = 5.0
-    """Bound of each desired joint velocity [rad/s]."""
+    """Bound of each desired joint velocity [rad/s]. Default 5."""
     start_phase: float = 0.0
-    """IK drives the swing leg from this phase on (before it, the reference's targets) [-]."""
+    """IK drives the swing leg from this phase on (before it, the reference's targets) [-]. Default 0."""
 
 
 def two_link_ik(

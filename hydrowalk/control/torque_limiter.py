@@ -42,16 +42,16 @@ class TorqueLimiter:
     """Sum of torque contributions, clamped to the effort limits, latched every period."""
 
     period: float = 1e-3
-    """Controller period: the torque is held between updates [s] (0 = no latch, every plant step)."""
+    """Controller period: the torque is held between updates [s] (0 = no latch, every plant step). Default 0.001."""
     limit_scale: float = 1.0
-    """Multiplies the character's effort limits [-]."""
+    """Multiplies the character's effort limits [-]. Default 1."""
     keep_cop_in_sole: bool = False
     """Bound each loaded foot's ankle pitch and roll torques so that its centre of pressure stays
     inside the sole (module docstring). Default off: the paper's controller has no such bound."""
     cop_margin: float = 0.01
-    """How far inside the sole's edges the centre of pressure is kept [m]."""
+    """How far inside the sole's edges the centre of pressure is kept [m]. Default 0.01."""
     cop_min_load: float = 30.0
-    """Feet carrying less vertical force than this are left alone [N]."""
+    """Feet carrying less vertical force than this are left alone [N]. Default 30."""
 
 
 class TorqueLimiterSystem(LeafSystem):

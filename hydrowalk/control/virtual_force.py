@@ -58,34 +58,32 @@ class VirtualForce:
     """Virtual COM force towards the target speeds, through the stance leg and back."""
 
     kv_sagittal: float = 30.0
-    """Sagittal speed gain [1/s]."""
+    """Sagittal speed gain [1/s]. Default 30."""
     kv_coronal: float = 9.0
-    """Coronal speed gain [1/s]."""
+    """Coronal speed gain [1/s]. Default 9."""
     kd_coronal: float = 20.0
-    """Coronal position gain on the COM offset from the stance foot [1/s^2]."""
+    """Coronal position gain on the COM offset from the stance foot [1/s^2]. Default 20."""
     coronal_com_offset: float = 1.0
     """Where the coronal position term wants the COM: this share of half the target step width
-    from the stance foot towards the swing side [-]. 1 is Cartwheel-3d's comOffsetCoronal; 0
-    pulls the COM over the stance foot (found here: at 0.3 m/s, 0 with kd_coronal 20 saturated
-    the coronal force and swayed the walk laterally over 6-step cycles at 0.29 m/s rms; 1 brought
-    that to 0.09 m/s, docs/CONTROL.md cause 10). Default 1."""
+    from the stance foot towards the swing side [-]; 1 is Cartwheel-3d's comOffsetCoronal, 0 pulls
+    the COM over the stance foot (docs/PARAMETERS.md). Default 1."""
     max_sagittal: float = 60.0
-    """Bound of the sagittal force [N]."""
+    """Bound of the sagittal force [N]. Default 60."""
     max_coronal: float = 100.0
-    """Bound of the coronal force [N]."""
+    """Bound of the coronal force [N]. Default 100."""
     back_share: float = 0.5
-    """Fraction of the back's J^T torque applied at pelvis_torso [-]."""
+    """Fraction of the back's J^T torque applied at pelvis_torso [-]. Default 0.5."""
     max_ankle_roll: float = 20.0
-    """Bound of the stance ankle's roll torque [N m]."""
+    """Bound of the stance ankle's roll torque [N m]. Default 20."""
     max_ankle_pitch: float = 30.0
-    """Bound of the stance ankle's pitch torque [N m]."""
+    """Bound of the stance ankle's pitch torque [N m]. Default 30."""
     min_heel_share: float = 0.2
     """A toes-down ankle push is dropped while the heel carries less than this share of
-    the stance foot's force: the sole would roll onto its toes and spin [-]."""
+    the stance foot's force: the sole would roll onto its toes and spin [-]. Default 0.2."""
     toe_force: float = 10.0
-    """Toe contact force above which the ankle may push in pitch [N]."""
+    """Toe contact force above which the ankle may push in pitch [N]. Default 10."""
     min_contact_force: float = 20.0
-    """No virtual force while the stance foot carries less than this [N]."""
+    """No virtual force while the stance foot carries less than this [N]. Default 20."""
     step_integral_sagittal: float = 0.3
     """Step-end gain of the sagittal speed offset [-] (0 = Coros 2010's P law). Default 0.3."""
     step_integral_coronal: float = 0.3

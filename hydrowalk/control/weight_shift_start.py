@@ -56,22 +56,22 @@ class WeightShiftStart:
     """Start walking from standing: shift the weight over the first stance foot, then hand over."""
 
     shift_time: float = 0.6
-    """Duration of the weight shift (a smoothstep from the standing pose) [s]."""
+    """Duration of the weight shift (a smoothstep from the standing pose) [s]. Default 0.6."""
     hold_time: float = 0.0
-    """Time the shifted pose is held before the hand-over [s]."""
+    """Time the shifted pose is held before the hand-over [s]. Default 0."""
     blend_time: float = 0.1
-    """Duration of the hand-over blend to the walking controller [s]."""
+    """Duration of the hand-over blend to the walking controller [s]. Default 0.1."""
     weight_share: float = 0.5
     """Lateral position of the centre of mass at the hand-over: 0 between the feet, 1 above
-    the stance foot [-]."""
+    the stance foot [-]. Default 0.5."""
     forward_shift: float = 0.03
-    """Forward move of the centre of mass during the shift [m]."""
+    """Forward move of the centre of mass during the shift [m]. Default 0.03."""
     pose: str = "standing"
-    """Pose the shift starts from (hydrowalk.model.poses); the run should start in it."""
+    """Pose the shift starts from (hydrowalk.model.poses); the run should start in it. Default standing."""
     gains: dict[str, list[float]] = dataclasses.field(default_factory=lambda: {k: list(v) for k, v in DEFAULT_GAINS.items()})
-    """[kp, kd] per joint, as ``!StandingPd`` [N m/rad, N m s/rad]."""
+    """[kp, kd] per joint, as ``!StandingPd`` [N m/rad, N m s/rad]. Default pelvis_torso [500, 50], torso_head [200, 20], shoulder [100, 10], elbow [30, 3], hip [1000, 100], knee [1000, 100], ankle [2000, 8], toe [50, 0.5]."""
     stability_limit: float = 0.4
-    """Per-DOF gain cap, as ``!StandingPd`` [-]."""
+    """Per-DOF gain cap, as ``!StandingPd`` [-]. Default 0.4."""
 
     @property
     def handover_time(self) -> float:

@@ -29,7 +29,6 @@ from pathlib import Path
 import numpy as np
 
 from hydrowalk.errors import ConfigError
-from hydrowalk.optimize.cmaes import CmaSettings
 from hydrowalk.optimize.gait_params import FreeKnots, variant_of, with_parameters, write_reference, write_variant
 from hydrowalk.optimize.objective import (
     PAPER_IPM_OFFSET_WEIGHT,
@@ -42,6 +41,7 @@ from hydrowalk.optimize.objective import (
     penalty,
 )
 from hydrowalk.optimize.problems import ProblemSpec, problem_kind
+from hydrowalk.optimize.settings import CmaSettings
 
 
 @dataclasses.dataclass
@@ -223,7 +223,7 @@ def make_spec(
         ("config", config_yaml),
         ("blend_partner", partner_yaml),
     )
-    return ProblemSpec("gait", payload)
+    return ProblemSpec("gait", payload, module=__name__)
 
 
 @problem_kind("gait")

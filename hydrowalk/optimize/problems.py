@@ -7,6 +7,7 @@ spec, and reuses it for every later vector (the per-process memo below).
 
 import dataclasses
 import hashlib
+import importlib
 import pickle
 from collections.abc import Callable
 from typing import Any
@@ -20,6 +21,9 @@ class ProblemSpec:
     """Key into PROBLEM_KINDS."""
     payload: tuple[tuple[str, str], ...] = ()
     """Named texts (YAML) and settings the kind needs, as (key, value) pairs."""
+    module: str = ""
+    """Module whose import registers ``kind`` (a worker process imports it on first use); empty =
+    a kind defined here."""
 
     def key(self) -> str:
         return hashlib.sha256(pickle.dumps(self)).hexdigest()
@@ -46,9 +50,10 @@ def evaluate(spec: ProblemSpec, x: np.ndarray) -> tuple[float, dict[str, Any]]:
     key = spec.key()
     evaluator = _EVALUATORS.get(key)
     if evaluator is None:
+        if spec.kind not in PROBLEM_KINDS and spec.module:
+            importlib.import_module(spec.module)
         if spec.kind not in PROBLEM_KINDS:
-            import hydrowalk.optimize.gait_problem  # noqa: F401 - registers the gait kind
-
+            raise KeyError(f"optimization problem kind {spec.kind!r} is not registered; known: {', '.join(sorted(PROBLEM_KINDS))}")
         evaluator = PROBLEM_KINDS[spec.kind](spec)
         _EVALUATORS[key] = evaluator
     return evaluator(np.asarray(x, dtype=float))

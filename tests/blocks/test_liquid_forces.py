@@ -1,0 +1,65 @@
+"""!LiquidForces alone on the Bip: Archimedes per body, nothing in the dry, drag against the motion
+that scales with density, viscosity and speed squared, and the liquid's state as configured."""
+
+import numpy as np
+import pytest
+from pydrake.common.value import AbstractValue
+
+from hydrowalk.environment import Environment
+from hydrowalk.liquid.liquid_forces import LiquidForces
+from hydrowalk.liquid.medium import Liquid
+from hydrowalk.model.poses import set_start_state
+from tests.blocks.harness import build_alone
+
+G = 9.81
+
+
+def liquid_block(height: float, density: float = 1000.0, viscosity: float = 1.0):
+    return build_alone(LiquidForces(element_size=0.04), env=Environment(name="test", liquid=Liquid(height=height, density=density, viscosity=viscosity)))
+
+
+def evaluate(alone, velocity=(0.0, 0.0, 0.0)):
+    plant, pc = alone.plant, alone.plant_context
+    set_start_state(plant, pc, alone.model, "walking")
+    v = np.zeros(plant.num_velocities())
+    v[3:6] = velocity
+    plant.SetVelocities(pc, v)
+    ctx = alone.context()
+    alone.system.GetInputPort("body_poses").FixValue(ctx, AbstractValue.Make(plant.get_body_poses_output_port().Eval(pc)))
+    alone.system.GetInputPort("body_spatial_velocities").FixValue(
+        ctx, AbstractValue.Make(plant.get_body_spatial_velocities_output_port().Eval(pc))
+    )
+    return ctx
+
+
+def test_archimedes_per_body_and_nothing_on_dry_ground():
+    deep = liquid_block(3.0)
+    ctx = evaluate(deep)
+    volume = deep.eval(ctx, "immersed_volume")
+    buoyancy = deep.eval(ctx, "buoyancy_force").reshape(-1, 3)
+    assert np.all(volume > 0)
+    np.testing.assert_allclose(buoyancy[:, 2], 1000.0 * G * volume, rtol=1e-9)
+    np.testing.assert_allclose(buoyancy[:, :2], 0.0, atol=1e-12)
+    # Fully immersed (surface 3 m, head below 2 m): about the body's own density, a little under 1 t/m^3 x volume.
+    mass = deep.plant.CalcTotalMass(deep.plant_context, [deep.model.instance])
+    assert 0.8 < mass / volume.sum() / 1000.0 < 1.3
+    assert deep.eval(ctx, "surface_height_at_root")[0] == pytest.approx(3.0)
+    np.testing.assert_allclose(deep.eval(ctx, "liquid_state"), [3.0, 1000.0, 1.0])
+    dry = liquid_block(0.0)
+    ctx = evaluate(dry, velocity=(1.0, 0.0, 0.0))
+    for port in ("immersed_volume", "buoyancy_force", "drag_force"):
+        np.testing.assert_array_equal(dry.eval(ctx, port), 0.0)
+
+
+def test_drag_opposes_the_motion_and_scales_with_rho_mu_and_v_squared():
+    base = liquid_block(3.0)
+    at_rest = base.eval(evaluate(base), "drag_force")
+    np.testing.assert_allclose(at_rest, 0.0, atol=1e-12)
+    u = np.array([0.5, 0.2, 0.0])
+    drag = base.eval(evaluate(base, u), "drag_force").reshape(-1, 3).sum(axis=0)
+    assert drag @ u < 0
+    assert base.eval(evaluate(base, u), "drag_power")[0] == pytest.approx(drag @ u, rel=1e-9)
+    faster = base.eval(evaluate(base, 2 * u), "drag_force").reshape(-1, 3).sum(axis=0)
+    np.testing.assert_allclose(faster, 4 * drag, rtol=1e-9)
+    thick = liquid_block(3.0, density=1500.0, viscosity=3.0)
+    np.testing.assert_allclose(thick.eval(evaluate(thick, u), "drag_force").reshape(-1, 3).sum(axis=0), 4.5 * drag, rtol=1e-9)
