@@ -1,4 +1,4 @@
-# Two commands: `make demo` and `make test`. Each creates .venv on first use.
+# Two commands: `make demo` and `make test` (the suite on two worker processes). Each creates .venv on first use.
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
@@ -17,7 +17,7 @@ demo: $(STAMP)
 	$(VENV)/bin/hydrowalk run diagrams/demo.yaml --record out/demo.html --plot out/demo.png --metrics out/demo.json
 
 test: $(STAMP)
-	$(VENV)/bin/pytest -q
+	$(VENV)/bin/pytest -q -n 2
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .

@@ -6,7 +6,9 @@ dataclass by ``pydrake.common.yaml.yaml_load_typed``. When that fails, the data 
 walked against the schema to name the file, the key and what is allowed.
 """
 
+import copy
 import dataclasses
+import functools
 import math
 import re
 import types
@@ -91,15 +93,24 @@ def dump_yaml(data: Any) -> str:
     return yaml.dump(data, Dumper=_Dumper, sort_keys=False, default_flow_style=False)
 
 
-def read_yaml_file(path: Path) -> Any:
+def _read_text(path: Path) -> str:
     try:
-        text = path.read_text()
+        return path.read_text()
     except FileNotFoundError:
         raise ConfigError(f"{path}: no such file") from None
     except OSError as e:
         raise ConfigError(f"{path}: cannot read ({e.strerror})") from None
-    data = parse_yaml(text, str(path))
+
+
+def read_yaml_file(path: Path) -> Any:
+    data = parse_yaml(_read_text(path), str(path))
     return {} if data is None else data
+
+
+@functools.lru_cache(maxsize=256)
+def _load_typed_text(schema: type, where: str, text: str) -> Any:
+    data = parse_yaml(text, where)
+    return load_typed(schema, {} if data is None else data, where)
 
 
 def load_typed(schema: type, data: Any, where: str) -> Any:
@@ -116,8 +127,12 @@ def load_typed(schema: type, data: Any, where: str) -> Any:
 
 
 def load_typed_file(schema: type, path: Path, overlay: str | list[str] | None = None) -> Any:
-    data = read_yaml_file(path)
     overlays = [overlay] if isinstance(overlay, str) else (overlay or [])
+    if not overlays:
+        # A file read again (each block loads the scenario's reference controller) is parsed once
+        # per process: keyed by its text, so an edited file is read anew.
+        return copy.deepcopy(_load_typed_text(schema, str(path), _read_text(path)))
+    data = read_yaml_file(path)
     for i, text in enumerate(overlays):
         extra = parse_yaml(text, f"overlay {i + 1} ({text!r})")
         if extra is not None and not isinstance(extra, dict):

@@ -1,4 +1,4 @@
-"""Every shipped diagram builds with every shipped environment; wiring errors are one line."""
+"""Wiring errors are one line (every shipped diagram is built and run in tests/test_smoke.py)."""
 
 from pathlib import Path
 
@@ -12,18 +12,6 @@ from hydrowalk.model.poses import set_start_state
 from hydrowalk.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
-DIAGRAMS = sorted((ROOT / "diagrams").glob("*.yaml"))
-ENVIRONMENTS = sorted((ROOT / "environments").glob("*.yaml"))
-
-
-@pytest.mark.parametrize("diagram", DIAGRAMS, ids=lambda p: p.stem)
-def test_diagram_builds_with_every_environment(diagram):
-    scenario = load_scenario(diagram)
-    for env_path in ENVIRONMENTS:
-        built = build_diagram(scenario, load_environment(env_path))
-        names = {s.get_name() for s in built.diagram.GetSystems()}
-        assert {"plant", "scene_graph", "telemetry", "targets"} <= names
-        assert set(scenario.blocks) <= names
 
 
 def test_a_block_input_without_a_producer_is_a_one_line_error(tmp_path, monkeypatch):

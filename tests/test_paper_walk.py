@@ -1,4 +1,4 @@
-"""Integration: the paper's diagram builds, wires every block, and (long) walks in 0.5 m of water."""
+"""Integration: the paper's diagram builds, wires every block, and walks a minute in 0.5 m of water."""
 
 from pathlib import Path
 
@@ -50,14 +50,17 @@ def test_paper_and_coros2010_share_their_common_slots():
     } <= common
 
 
-@pytest.mark.long
-def test_walks_20_seconds_in_half_a_metre_of_water_at_0_6_m_s():
+def test_walks_60_seconds_in_half_a_metre_of_water_at_0_6_m_s():
+    """The acceptance walk, in every default test run: paper.yaml at 0.6 m/s in 0.5 m of water for a
+    minute (about 100 foot strikes) without falling, at the target speed within 0.03 m/s."""
     from hydrowalk.runner import run_scenario
 
-    scenario = load_scenario("diagrams/paper.yaml", ["duration: 20.0", "environment: water_0.5", "target: {sagittal_speed: 0.6}"])
+    scenario = load_scenario("diagrams/paper.yaml", ["duration: 60.0", "environment: water_0.5", "target: {sagittal_speed: 0.6}"])
     m = run_scenario(scenario, _env(scenario), progress=False).metrics
     assert m["status"] == "ok", m["reason"]
-    assert m["foot_strikes"] >= 20
+    assert m["sim_time"] == pytest.approx(60.0, abs=1e-6)
+    assert abs(m["mean_sagittal_speed"] - 0.6) <= 0.03
+    assert m["foot_strikes"] >= 80
 
 
 @pytest.mark.long
