@@ -78,12 +78,21 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--metrics", metavar="FILE.json", help="write the metrics JSON (also printed to stdout)")
     run.add_argument("--quiet", action="store_true", help="no progress bar, no metrics on stdout")
 
+    live = sub.add_parser("live", help="drive a diagram from the browser: speed, water, density, viscosity, balls (docs/LIVE.md)")
+    live.add_argument("diagram", nargs="?", default="paper", help="diagram file or name (default: paper)")
+    live.add_argument("--environment", default="live_pool", help="environment file or name (default: live_pool, a long pool)")
+    live.add_argument("--port", type=_count(1, 65535), help="Meshcat port (default: the first free one from 7000; the next free one if taken)")
+    live.add_argument("--rate", type=_finite(0.0, 100.0), default=1.0, help="simulated seconds per real second; 0 = as fast as possible")
+    live.add_argument("--duration", type=_finite(0.0, 1e7), help="stop after this much simulated time [s] (default: Stop or Ctrl-C)")
+    live.add_argument("--log", metavar="FILE.jsonl", help="write one JSON line per gait step")
+
     graph = sub.add_parser("graph", help="draw a diagram's block wiring (SVG/PNG with Graphviz, else DOT)")
     graph.add_argument("diagram")
     graph.add_argument("--out", default="out/diagram.svg", help="output file: .svg, .png or .dot")
     graph.add_argument("--environment")
 
-    sub.add_parser("blocks", help="list the block tags a diagram file can use, with their fields")
+    blocks = sub.add_parser("blocks", help="list the block tags a diagram file can use, with their fields; or show one diagram resolved")
+    blocks.add_argument("diagram", nargs="?", help="show this diagram with its base chain resolved and every block setting spelled out")
 
     bench = sub.add_parser("bench", help="performance benchmarks written to JSON (not tests)")
     bench.add_argument(
@@ -98,7 +107,15 @@ def build_parser() -> argparse.ArgumentParser:
     env.add_argument("--diagram", default="paper", help="diagram to sweep (default: paper)")
     env.add_argument("--baseline", default="coros2010", help="baseline diagram for the pool-ramp ablation ('' for none)")
     env.add_argument("--seeds", type=_count(0, 2**31 - 1), nargs="+", default=[0, 1, 2], help="seeds per condition")
-    env.add_argument("--duration", type=_finite(0.01, 600.0), default=30.0, help="simulated time per cell [s]")
+    env.add_argument("--duration", type=_finite(0.01, 600.0), help="simulated time per cell [s] (default 30, 60 with --random)")
+    env.add_argument(
+        "--random",
+        type=_count(1, 10**6),
+        metavar="N",
+        help="N runs drawn uniformly from the paper's domain (speeds, depth, liquid, one event) instead of the grid",
+    )
+    env.add_argument("--rng-seed", type=_count(0, 2**31 - 1), default=0, help="seed of the --random draws (default 0)")
+    env.add_argument("--dask", metavar="tcp://HOST:PORT", help="run the cells on this Dask scheduler instead of local processes")
     env.add_argument("--quick", action="store_true", help="a small subset (sagittal 0.3/0.6/0.9 m/s in 0 and 0.5 m)")
     env.add_argument("--workers", type=_count(1, 1024), help="parallel workers (default: all cores)")
     env.add_argument("--max-cells", type=_count(1, 10**6), help="only the first N cells (smoke runs)")
@@ -137,8 +154,19 @@ def cmd_optimize(args: argparse.Namespace) -> int:
     from hydrowalk.optimize.run import load_config, optimize_gait, prepare, score
 
     config = load_config(args.config, args.set)
-    if not args.out and not args.score:
+    if args.out is None and not args.score:
         raise ConfigError("hydrowalk optimize: --out: required (the reference file to write), unless --score")
+    if args.out is not None and not args.score:
+        from hydrowalk.optimize.cmaes import CHECKPOINT
+        from hydrowalk.outputs import output_path
+
+        out = output_path(args.out, "--out", (".yaml",), ".yaml")
+        _announce(out, args.out, "--out")
+        args.out = str(out)
+        work = Path(args.work_dir or out.parent / "logs" / out.stem)
+        if args.resume and not (work / CHECKPOINT).is_file():
+            raise ConfigError(f"--resume: no checkpoint {work / CHECKPOINT}; run without --resume to start afresh, or give the run's --work-dir")
+        output_path(str(work / "result.json"), "--work-dir", (".json",))
     run = prepare(args.diagram, args.speed, args.water_height, config, args.config or "--set", args.start or "")
     if args.score:
         print(json.dumps(score(run)))
@@ -172,17 +200,26 @@ def cmd_report(args: argparse.Namespace) -> int:
 
 def cmd_envelope(args: argparse.Namespace) -> int:
     from hydrowalk.bench.envelope import code_fingerprint, make_cells, run_envelope, source_commit, summarize
+    from hydrowalk.outputs import output_path, write_atomic
     from hydrowalk.scenario import resolve_resource
 
+    if args.dask and not args.dask.startswith(("tcp://", "tls://", "inproc://", "ucx://")):
+        raise ConfigError(f"--dask: {args.dask!r} is not a scheduler address; expected tcp://HOST:PORT")
+    if args.random:
+        return _random_envelope(args)
+    args.duration = args.duration or 30.0
     for name in filter(None, [args.diagram, args.baseline]):
         resolve_resource(name, "diagrams")
+    default_name = "envelope_partial.json" if args.max_cells or args.sweeps else "envelope_quick.json" if args.quick else "envelope.json"
+    out = output_path(args.out if args.out is not None else str(Path("bench/results") / default_name), "--out", (".json",), ".json")
+    _announce(out, args.out, "--out")
     cells = make_cells(args.diagram, args.baseline or None, tuple(args.seeds), args.duration, args.quick)
     if args.sweeps:
         cells = [c for c in cells if c.sweep in args.sweeps]
     if args.max_cells:
         cells = cells[: args.max_cells]
     t0 = time.perf_counter()
-    results = run_envelope(cells, Path(args.cache), args.workers)
+    results = run_envelope(cells, Path(args.cache), args.workers, dask_address=args.dask)
     summary = summarize(results)
     summary.update(
         {
@@ -199,12 +236,43 @@ def cmd_envelope(args: argparse.Namespace) -> int:
         }
     )
     summary["results"] = results
-    default_name = "envelope_partial.json" if args.max_cells or args.sweeps else "envelope_quick.json" if args.quick else "envelope.json"
-    out = Path(args.out or Path("bench/results") / default_name)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(summary, indent=1) + "\n")
+    write_atomic(out, json.dumps(summary, indent=1) + "\n")
     passed = sum(row["seeds_passed"] for row in summary["rows"])  # judged by today's rule, cached cells too
     print(f"{passed}/{len(results)} cells passed; wrote {out}", file=sys.stderr)
+    return EXIT_OK
+
+
+def _random_envelope(args: argparse.Namespace) -> int:
+    from hydrowalk.bench.envelope import RANDOM_DURATION, code_fingerprint, make_random_cells, run_envelope, source_commit, summarize_random
+    from hydrowalk.scenario import resolve_resource
+
+    resolve_resource(args.diagram, "diagrams")
+    duration = args.duration or RANDOM_DURATION
+    cells = make_random_cells(args.diagram, args.random, args.rng_seed, duration)
+    if args.max_cells:
+        cells = cells[: args.max_cells]
+    t0 = time.perf_counter()
+    results = run_envelope(cells, Path(args.cache), args.workers, dask_address=args.dask)
+    summary = {
+        "random": summarize_random(results),
+        "diagram": args.diagram,
+        "rng_seed": args.rng_seed,
+        "duration": duration,
+        "cells": len(cells),
+        "workers": args.workers,
+        "dask": args.dask,
+        "wall_time": time.perf_counter() - t0,
+        "cell_wall_time": sum(r.get("cell_wall_time", 0.0) for r in results),
+        "code_fingerprint": code_fingerprint(),
+        "commit": source_commit(),
+        "results": results,
+    }
+    out = Path(args.out or Path("bench/results") / f"envelope_random_{args.random}_s{args.rng_seed}.json")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(summary, indent=1) + "\n")
+    r = summary["random"]
+    low, high = r["pass_rate_95"]
+    print(f"{r['passed']}/{r['runs']} random runs passed ({100 * r['pass_rate']:.1f} %, 95 % interval {100 * low:.1f}-{100 * high:.1f} %); wrote {out}", file=sys.stderr)
     return EXIT_OK
 
 
@@ -243,9 +311,30 @@ def _load(args: argparse.Namespace):
     return scenario, environment
 
 
+METRICS_SUFFIXES, RECORD_SUFFIXES, PLOT_SUFFIXES = (".json",), (".html",), (".png", ".svg", ".pdf")
+
+
+def _announce(path: Path, given: str | None, flag: str) -> None:
+    if given is not None and str(path) != given:
+        print(f"{flag}: writing {path} (the suffix decides the format)", file=sys.stderr)
+
+
 def cmd_run(args: argparse.Namespace) -> int:
+    from hydrowalk.outputs import output_path, write_atomic
     from hydrowalk.runner import run_scenario
 
+    # Every output is checked before anything is built: a run that cannot write fails now, not after the simulation.
+    outputs = {}
+    for flag, given, suffixes in (
+        ("--metrics", args.metrics, METRICS_SUFFIXES),
+        ("--record", args.record, RECORD_SUFFIXES),
+        ("--plot", args.plot, PLOT_SUFFIXES),
+    ):
+        if given is not None:
+            outputs[flag] = output_path(given, flag, suffixes, suffixes[0])
+            _announce(outputs[flag], given, flag)
+    if len(set(outputs.values())) < len(outputs):
+        raise ConfigError(f"{', '.join(outputs)}: two outputs name the same file; give each its own")
     scenario, environment = _load(args)
     meshcat = None
     if args.meshcat or args.record:
@@ -257,20 +346,22 @@ def cmd_run(args: argparse.Namespace) -> int:
     result = run_scenario(scenario, environment, meshcat=meshcat, record=bool(args.record), progress=not args.quiet)
     metrics = result.metrics
     written = []
-    if args.metrics:
-        path = Path(args.metrics)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(json.dumps(metrics, indent=2) + "\n")
-        written.append(path)
-    if args.plot:
-        from hydrowalk.viz.plot import plot_run
+    try:
+        if "--metrics" in outputs:
+            written.append(write_atomic(outputs["--metrics"], json.dumps(metrics, indent=2) + "\n"))
+        if "--plot" in outputs:
+            from hydrowalk.viz.plot import plot_run
 
-        written.append(plot_run(result.logs, scenario, metrics, args.plot))
-    if args.record and meshcat is not None:
-        path = Path(args.record)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(meshcat.StaticHtml())
-        written.append(path)
+            written.append(plot_run(result.logs, scenario, metrics, outputs["--plot"]))
+        if "--record" in outputs and meshcat is not None:
+            written.append(write_atomic(outputs["--record"], meshcat.StaticHtml()))
+    except OSError as e:
+        failed = Path(e.filename) if getattr(e, "filename", None) else None
+        where = f" in {failed.parent}" if failed else ""
+        print(f"hydrowalk: error: cannot write the outputs{where} ({e.strerror or e}); files already there are left as they were", file=sys.stderr)
+        for path in written:
+            print(f"wrote {path}", file=sys.stderr)
+        return EXIT_ERROR
     if not args.quiet:
         print(json.dumps(metrics, indent=2))
     for path in written:
@@ -291,24 +382,32 @@ def cmd_run(args: argparse.Namespace) -> int:
     return EXIT_OK if metrics["status"] == "ok" else EXIT_FELL
 
 
+def cmd_live(args: argparse.Namespace) -> int:
+    from hydrowalk.live.session import serve
+
+    scenario, environment = _load(args)
+    return serve(scenario, environment, args.port, args.rate, args.duration, args.log)
+
+
 def cmd_graph(args: argparse.Namespace) -> int:
     from hydrowalk.builder import build_diagram
+    from hydrowalk.outputs import output_path, write_atomic
 
+    out = output_path(args.out, "--out", (".svg", ".png", ".dot"), ".svg")
+    _announce(out, args.out, "--out")
+    fmt = out.suffix.lstrip(".").lower()
+    if fmt != "dot" and not shutil.which("dot"):
+        out = output_path(str(out.with_suffix(".dot")), "--out", (".dot",))
+        print(f"graphviz 'dot' not found (apt-get install graphviz): writing DOT to {out} instead", file=sys.stderr)
+        fmt = "dot"
     scenario, environment = _load(args)
     built = build_diagram(scenario, environment)
     dot = built.diagram.GetGraphvizString(max_depth=1)
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fmt = out.suffix.lstrip(".").lower()
-    if fmt not in ("svg", "png", "dot"):
-        raise ConfigError(f"--out {args.out}: unknown format .{fmt}; allowed: .svg, .png, .dot")
-    if fmt != "dot" and shutil.which("dot"):
-        subprocess.run(["dot", f"-T{fmt}", "-o", str(out)], input=dot.encode(), check=True)
+    if fmt != "dot":
+        rendered = subprocess.run(["dot", f"-T{fmt}"], input=dot.encode(), capture_output=True, check=True).stdout
+        write_atomic(out, rendered)
     else:
-        if fmt != "dot":
-            out = out.with_suffix(".dot")
-            print("graphviz 'dot' not found (apt-get install graphviz): writing DOT instead", file=sys.stderr)
-        out.write_text(dot)
+        write_atomic(out, dot)
     print(f"wrote {out}", file=sys.stderr)
     return EXIT_OK
 
@@ -318,6 +417,11 @@ def cmd_blocks(args: argparse.Namespace) -> int:
 
     from hydrowalk.registry import REGISTRY
 
+    if args.diagram:
+        from hydrowalk.scenario import load_scenario, scenario_to_yaml
+
+        print(scenario_to_yaml(load_scenario(args.diagram)), end="")
+        return EXIT_OK
     for tag in REGISTRY.tags():
         bt = REGISTRY.get(tag)
         print(f"!{tag}  ({bt.config_type.__module__})  {bt.summary}")
@@ -328,8 +432,10 @@ def cmd_blocks(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    out = Path(args.out or f"bench/results/{args.suite}.json")
-    out.parent.mkdir(parents=True, exist_ok=True)
+    from hydrowalk.outputs import output_path, write_atomic
+
+    out = output_path(args.out if args.out is not None else f"bench/results/{args.suite}.json", "--out", (".json",), ".json")
+    _announce(out, args.out, "--out")
     if args.suite == "liquid":
         from hydrowalk.bench.liquid import run_liquid_bench
 
@@ -337,9 +443,10 @@ def cmd_bench(args: argparse.Namespace) -> int:
     else:
         from hydrowalk.bench.performance import markdown_table, run_performance_bench
 
+        table = output_path(str(out.with_suffix(".md")), "--out (its table)", (".md",))
         result = run_performance_bench(quick=args.quick)
-        out.with_suffix(".md").write_text(markdown_table(result))
-    out.write_text(json.dumps(result, indent=2) + "\n")
+        write_atomic(table, markdown_table(result))
+    write_atomic(out, json.dumps(result, indent=2) + "\n")
     print(json.dumps(result, indent=2))
     print(f"wrote {out}", file=sys.stderr)
     return EXIT_OK
@@ -359,6 +466,7 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     handlers = {
         "run": cmd_run,
+        "live": cmd_live,
         "graph": cmd_graph,
         "blocks": cmd_blocks,
         "bench": cmd_bench,
@@ -371,6 +479,9 @@ def main(argv: list[str] | None = None) -> int:
     except ConfigError as e:
         print(f"hydrowalk: error: {e}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print(f"hydrowalk: interrupted (Ctrl-C) during '{args.command}'", file=sys.stderr)
+        return EXIT_INTERRUPTED
 
 
 if __name__ == "__main__":

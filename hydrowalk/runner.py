@@ -15,11 +15,12 @@ from pydrake.systems.analysis import Simulator
 import hydrowalk
 from hydrowalk.builder import BuiltDiagram, build_diagram
 from hydrowalk.environment import Environment
+from hydrowalk.liquid.surface import LiquidTimeline
 from hydrowalk.metrics import compute_metrics, liquid_settling, push_metrics
 from hydrowalk.model.poses import set_start_state
 from hydrowalk.pushes import launch, park_balls
 from hydrowalk.scenario import Scenario
-from hydrowalk.targets import target_at
+from hydrowalk.targets import commanded_target, target_at
 
 
 @dataclasses.dataclass
@@ -41,11 +42,30 @@ def environment_height(env: Environment) -> float:
     return float(max((k[1] for k in liquid.profile), default=liquid.height)) if liquid.profile else float(liquid.height)
 
 
+def liquid_at_start(env: Environment) -> dict:
+    """The liquid in force at t = 0 (a schedule change at 0 s included) and the schedule beside it:
+    ``water_height`` is the highest surface above the floor [m], ``liquid_schedule`` lists the
+    values in force after each change."""
+    timeline = LiquidTimeline(env.liquid)
+    height, density, viscosity = timeline.state_at(0.0)
+    return {
+        "water_height": timeline.max_surface(height),
+        "density": density,
+        "viscosity": viscosity,
+        "liquid_schedule": [
+            {"time": t, "water_height": timeline.max_surface(h), "density": rho, "viscosity": mu}
+            for t, (h, rho, mu) in zip(timeline.times, timeline.states, strict=True)
+        ],
+    }
+
+
 def start_velocity(scenario: Scenario) -> float:
-    """The forward velocity every body starts with [m/s]: the target's first speed with
-    ``start.at_target_speed``, else ``start.sagittal_velocity``."""
+    """The forward velocity every body starts with [m/s]: the target's first speed (the walk-in's,
+    ``start.approach_speed``, if set) with ``start.at_target_speed``, else ``start.sagittal_velocity``."""
     start = scenario.start
-    return float(scenario.target.sagittal_speed if start.at_target_speed else start.sagittal_velocity)
+    if not start.at_target_speed:
+        return float(start.sagittal_velocity)
+    return float(start.approach_speed if start.approach_speed is not None else scenario.target.sagittal_speed)
 
 
 def run_scenario(
@@ -123,7 +143,8 @@ def run_scenario(
         visualizer.PublishRecording()
     logs = built.telemetry.arrays()
     sim_time = float(context.get_time())
-    final_target = target_at(scenario.target, scenario.duration)
+    target = commanded_target(scenario)
+    final_target = target_at(target, scenario.duration)
     metrics: dict = {
         "status": status,
         "fell": status == "fell",
@@ -136,15 +157,13 @@ def run_scenario(
         "target_sagittal_speed": float(final_target[0]),
         "target_coronal_speed": float(final_target[1]),
     }
-    metrics.update(compute_metrics(logs, scenario.target, scenario.fall.check_period))
-    metrics.update(push_metrics(logs, scenario.target, pushes))
+    metrics.update(compute_metrics(logs, target, scenario.fall.check_period))
+    metrics.update(push_metrics(logs, target, pushes))
     liquid = environment.liquid
     metrics["liquid_settling"] = liquid_settling(logs, [c.time for c in liquid.schedule])
     metrics.update(
         {
-            "water_height": environment_height(environment),
-            "density": liquid.density,
-            "viscosity": liquid.viscosity,
+            **liquid_at_start(environment),
             "environment": environment.name,
             "diagram": scenario.name or Path(getattr(scenario, "source", "")).stem,
             "seed": scenario.seed,

@@ -24,6 +24,7 @@ from hydrowalk.optimize.gait_params import (
 )
 from hydrowalk.optimize.gait_problem import OptimizationConfig, check_config, make_spec
 from hydrowalk.optimize.problems import ProblemSpec, evaluate
+from hydrowalk.outputs import write_atomic
 from hydrowalk.scenario import Scenario, load_scenario, resolve_resource
 from hydrowalk.yaml_io import dump_yaml, load_typed, load_typed_file, merge, parse_yaml
 
@@ -164,5 +165,5 @@ def optimize_gait(run: GaitRun, out: Path, work: Path, executor, command: str, r
         "wall_time": result.wall_time,
         "command": command,
     }
-    (work / "result.json").write_text(json.dumps(summary, indent=1) + "\n")
+    write_atomic(work / "result.json", json.dumps(summary, indent=1) + "\n")
     return result
