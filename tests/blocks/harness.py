@@ -9,6 +9,7 @@ from pydrake.systems.framework import DiagramBuilder, System
 
 from hydrowalk.build_context import BuildContext
 from hydrowalk.builder import add_scene, make_plant_config
+from hydrowalk.control.reference import FEEDBACK_AXES
 from hydrowalk.control.sensors import sensors_from_plant
 from hydrowalk.environment import Environment, load_environment
 from hydrowalk.model.character import load_character
@@ -141,4 +142,21 @@ def chain_force_by_finite_differences(alone: Alone, joint: str, chain: dict[str,
         down, _ = point()
         out.append((up - down) / (2 * eps) @ (R_WF.T @ F))
     plant.SetPositions(pc, q0)
+    return np.array(out)
+
+
+def expected_angles(ref, phi: float, d: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Every component of the reference file in file order: spline x speed scale + cd d + cv v (clamped)."""
+    out = []
+    for t in ref.trajectories:
+        for c in t.components:
+            base = hermite_catmull_rom(c.knots, phi)
+            if c.v_scale:
+                vs = np.asarray(c.v_scale, float)
+                base *= float(np.interp(v[0], vs[:, 0], vs[:, 1]))
+            f = c.feedback
+            if f is not None:
+                a = FEEDBACK_AXES.index(f.axis)
+                base += f.cd * np.clip(d[a], *f.d_limits) + f.cv * np.clip(v[a], *f.v_limits)
+            out.append(base)
     return np.array(out)

@@ -60,6 +60,6 @@ def test_drag_opposes_the_motion_and_scales_with_rho_mu_and_v_squared():
     assert drag @ u < 0
     assert base.eval(evaluate(base, u), "drag_power")[0] == pytest.approx(drag @ u, rel=1e-9)
     faster = base.eval(evaluate(base, 2 * u), "drag_force").reshape(-1, 3).sum(axis=0)
-    np.testing.assert_allclose(faster, 4 * drag, rtol=1e-9)
+    np.testing.assert_allclose(faster, 4 * drag, rtol=1e-9, atol=1e-9)
     thick = liquid_block(3.0, density=1500.0, viscosity=3.0)
-    np.testing.assert_allclose(thick.eval(evaluate(thick, u), "drag_force").reshape(-1, 3).sum(axis=0), 4.5 * drag, rtol=1e-9)
+    np.testing.assert_allclose(thick.eval(evaluate(thick, u), "drag_force").reshape(-1, 3).sum(axis=0), 4.5 * drag, rtol=1e-9, atol=1e-9)

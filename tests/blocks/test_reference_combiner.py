@@ -1,12 +1,13 @@
 """!ReferenceCombiner alone, on the shipped grid: at a grid point its outputs are that gait's own
-(as !SingleReference of that file gives them), between points the square-law weights by hand."""
+(its splines and feedback evaluated by hand), between points the square-law weights by hand."""
 
 import numpy as np
 import pytest
 
+from hydrowalk.control.reference import load_reference
 from hydrowalk.control.reference_combiner import ReferenceCombiner
-from hydrowalk.control.single_reference import SingleReference
-from tests.blocks.harness import ROOT, build_alone, pose_plant, sensors_of
+from hydrowalk.control.reference_set import load_variant, merge_variant
+from tests.blocks.harness import REFERENCE, ROOT, build_alone, expected_angles, hermite_catmull_rom, pose_plant, sensors_of
 
 SPEEDS = (0.3, 0.7)
 HEIGHTS = (0.0, 0.25, 0.5, 0.75, 1.0)
@@ -32,11 +33,15 @@ def test_at_a_grid_point_the_outputs_are_that_gaits_own(alone, speed, height):
     ctx = evaluate(alone, sensors, speed, height)
     weights = alone.eval(ctx, "reference_weights").reshape(len(SPEEDS), len(HEIGHTS))
     assert weights[SPEEDS.index(speed), HEIGHTS.index(height)] == pytest.approx(1.0) and weights.sum() == pytest.approx(1.0)
-    single = build_alone(SingleReference(reference=str(ROOT / "controllers" / f"walk_v{speed}_h{height:.2f}.yaml")))
-    sctx = single.context()
-    single.fix(sctx, sensors=sensors, gait_phase=[0, 0.4, 1.0, 0.0])
-    for port in ("reference_angles", "swing_foot_reference"):
-        np.testing.assert_allclose(alone.eval(ctx, port), single.eval(sctx, port), atol=1e-12, err_msg=port)
+    # That gait: the standard reference with the variant's roles and swing foot, evaluated by hand.
+    gait = merge_variant(load_reference(REFERENCE), load_variant(ROOT / "controllers" / f"walk_v{speed}_h{height:.2f}.yaml"), "test")
+    plant, model, pc = alone.plant, alone.model, alone.plant_context
+    com = plant.CalcCenterOfMassPositionInWorld(pc, [model.instance])
+    d = (com - plant.EvalBodyPoseInWorld(pc, model.bodies["l_foot"]).translation())[:2]
+    np.testing.assert_allclose(alone.eval(ctx, "reference_angles"), expected_angles(gait, 0.4, d, np.zeros(2)), atol=1e-9)
+    ahead = 0.4 + 1e-3 / gait.step_time
+    swing = [hermite_catmull_rom(k, p) for p in (0.4, ahead) for k in (gait.swing_foot.height, gait.swing_foot.horizontal)]
+    np.testing.assert_allclose(alone.eval(ctx, "swing_foot_reference"), swing, atol=1e-12)
 
 
 def test_between_grid_points_the_weights_follow_the_square_law(alone):

@@ -3,31 +3,14 @@
 import numpy as np
 import pytest
 
-from hydrowalk.control.reference import FEEDBACK_AXES, load_reference
+from hydrowalk.control.reference import load_reference
 from hydrowalk.control.single_reference import SingleReference
-from tests.blocks.harness import REFERENCE, build_alone, hermite_catmull_rom, pose_plant, sensors_of
+from tests.blocks.harness import REFERENCE, build_alone, expected_angles, hermite_catmull_rom, pose_plant, sensors_of
 
 
 @pytest.fixture(scope="module")
 def alone():
     return build_alone(SingleReference())
-
-
-def expected_angles(ref, phi: float, d: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """Every component of the reference file in file order: spline x speed scale + cd d + cv v (clamped)."""
-    out = []
-    for t in ref.trajectories:
-        for c in t.components:
-            base = hermite_catmull_rom(c.knots, phi)
-            if c.v_scale:
-                vs = np.asarray(c.v_scale, float)
-                base *= float(np.interp(v[0], vs[:, 0], vs[:, 1]))
-            f = c.feedback
-            if f is not None:
-                a = FEEDBACK_AXES.index(f.axis)
-                base += f.cd * np.clip(d[a], *f.d_limits) + f.cv * np.clip(v[a], *f.v_limits)
-            out.append(base)
-    return np.array(out)
 
 
 @pytest.mark.parametrize("stance", [0, 1])
