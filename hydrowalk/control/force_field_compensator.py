@@ -144,48 +144,29 @@ class ForceFieldCompensatorSystem(LeafSystem):
     ) -> np.ndarray:
         """World joint torques (n_joints, 3): body rotations R, COMs p, buoyancy forces and centres, drag
         forces and their torques about each body's parent joint (all (n_bodies, 3))."""
-        if drag is None or drag_torque is None or self._cfg.drag_gain <= 0:
-            sk = self.skeleton
-            tau = np.empty((sk.n_joints, 3))
-            has_buoyancy = buoyancy is not None and center is not None
-            b = np.ascontiguousarray(buoyancy, dtype=float) if has_buoyancy else self._no_buoyancy
-            c = np.ascontiguousarray(center, dtype=float) if has_buoyancy else self._no_buoyancy
-            force_field_torques(
-                R, p, self._C[stance], self._W, b, c, self._cfg.buoyancy_gain, has_buoyancy, sk.parent, sk.pos_in_parent, tau
-            )
-            return tau
-        return self.joint_torques_numpy(R, p, stance, buoyancy, center, drag, drag_torque)
+        sk = self.skeleton
+        tau = np.empty((sk.n_joints, 3))
+        has_buoyancy = buoyancy is not None and center is not None
+        b = np.ascontiguousarray(buoyancy, dtype=float) if has_buoyancy else self._no_buoyancy
+        c = np.ascontiguousarray(center, dtype=float) if has_buoyancy else self._no_buoyancy
+        force_field_torques(R, p, self._C[stance], self._W, b, c, self._cfg.buoyancy_gain, has_buoyancy, sk.parent, sk.pos_in_parent, tau)
+        if drag is not None and drag_torque is not None and self._cfg.drag_gain > 0:
+            tau += self.drag_torques(R, p, stance, drag, drag_torque)
+        return tau
 
-    def joint_torques_numpy(
-        self,
-        R: np.ndarray,
-        p: np.ndarray,
-        stance: int,
-        buoyancy: np.ndarray | None = None,
-        center: np.ndarray | None = None,
-        drag: np.ndarray | None = None,
-        drag_torque: np.ndarray | None = None,
-    ) -> np.ndarray:
-        """``joint_torques`` in batched numpy: the path with drag, and the reference of the kernel (tests)."""
+    def drag_torques(self, R: np.ndarray, p: np.ndarray, stance: int, drag: np.ndarray, drag_torque: np.ndarray) -> np.ndarray:
+        """The drag part of ``joint_torques``: ``drag_gain`` of the drag on the compensated bodies,
+        carried along the chains, without the yaw part on the stance chain beyond ``drag_stance_yaw``."""
         sk, C = self.skeleton, self._C[stance]
         pj = sk.joint_positions_world(R, p)
-        A = C @ cross(p, self._W)
-        B = C @ self._W
-        if buoyancy is not None and center is not None:
-            Fb = -self._cfg.buoyancy_gain * buoyancy
-            A = A + C @ cross(center, Fb)
-            B = B + C @ Fb
-        if drag is not None and drag_torque is not None and self._cfg.drag_gain > 0:
-            mask = self._drag_mask[stance][:, None]
-            Fd = -self._cfg.drag_gain * drag * mask
-            pJ = np.where((self._parent_joint >= 0)[:, None], pj[np.maximum(self._parent_joint, 0)], p)
-            A_drag = C @ (cross(pJ, Fd) - self._cfg.drag_gain * drag_torque * mask)
-            B_drag = C @ Fd
-            tau_drag = A_drag - cross(pj, B_drag)
-            chain = self._stance_chain_joints[stance]
-            tau_drag[chain, 2] *= self._cfg.drag_stance_yaw
-            return A - cross(pj, B) + tau_drag
-        return A - cross(pj, B)
+        mask = self._drag_mask[stance][:, None]
+        Fd = -self._cfg.drag_gain * drag * mask
+        pJ = np.where((self._parent_joint >= 0)[:, None], pj[np.maximum(self._parent_joint, 0)], p)
+        A_drag = C @ (cross(pJ, Fd) - self._cfg.drag_gain * drag_torque * mask)
+        B_drag = C @ Fd
+        tau_drag = A_drag - cross(pj, B_drag)
+        tau_drag[self._stance_chain_joints[stance], 2] *= self._cfg.drag_stance_yaw
+        return tau_drag
 
     def drag_share(self, liquid_state: np.ndarray | None) -> float:
         """Share of the measured drag that ``drag_gain`` applies to: 1 without a baseline, else the

@@ -3,8 +3,8 @@
 ``Skeleton`` is built once per diagram from the finalized plant and ``CharacterModel`` and
 handed to every block factory as ``BuildContext.skeleton`` (read-only: blocks never change it).
 The per-step operations run as numba kernels over its fixed index arrays (module end;
-the blocks' own kernels call them too); ``*_numpy`` methods keep the batched numpy
-versions as their references (tests/test_control_fast_paths.py).
+the blocks' own kernels call them too); tests/test_control_kinematics.py checks them against
+the plant's own kinematics and Jacobians.
 
 Conventions
 -----------
@@ -27,7 +27,7 @@ import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 
 from hydrowalk._jit import njit
-from hydrowalk.control.rotations import axis_angle_to_matrix3, matmul3, matrix_to_rpy, matrix_to_rpy3, rpy_to_matrix, rpy_to_matrix3
+from hydrowalk.control.rotations import axis_angle_to_matrix3, matmul3, matrix_to_rpy3, rpy_to_matrix3
 from hydrowalk.model.plant import CharacterModel
 
 GRAVITY = 9.81
@@ -136,13 +136,8 @@ class Skeleton:
         self.dof_joint = np.array(dof_joint, dtype=int)
         self.dof_body = np.array(dof_body, dtype=int)
         self.dof_axis = np.array(dof_axis, float)
-        self.ball = np.array([j for j, t in enumerate(self.joint_types) if t == "ball"], dtype=int)
-        self.universal = np.array([j for j, t in enumerate(self.joint_types) if t == "universal"], dtype=int)
         self.hinge = np.array([j for j, t in enumerate(self.joint_types) if t == "revolute"], dtype=int)
         self.dof_offset = self.q_start - 7  # first joint-coordinate index of each joint
-        self.ball_q = self.dof_offset[self.ball][:, None] + np.arange(3)[None]
-        self.universal_q = self.dof_offset[self.universal][:, None] + np.arange(2)[None]
-        self.hinge_q = self.dof_offset[self.hinge]
         self.hinge_axis = np.array([spec.joints[j].axis for j in self.hinge], float).reshape(-1, 3)
         # Chain bookkeeping: for each joint, the set of bodies in its subtree (child side).
         subtree = np.zeros((self.n_joints, self.n_bodies), dtype=bool)
@@ -201,48 +196,6 @@ class Skeleton:
         """Joint coordinates (28,) -> relative rotations R_PC (14, 3, 3)."""
         out = np.empty((self.n_joints, 3, 3))
         q_to_rotations_kernel(np.ascontiguousarray(q, dtype=float), self.joint_code, self.dof_offset, self.R_PF, self.joint_axis, out)
-        return out
-
-    def rotations_to_q_numpy(self, R_rel: np.ndarray) -> np.ndarray:
-        """``rotations_to_q`` in batched numpy (the reference of the kernel, for tests)."""
-        q = np.zeros(self.n_dofs)
-        if self.ball.size:
-            F = self.R_PF[self.ball]
-            R_FM = np.transpose(F, (0, 2, 1)) @ R_rel[self.ball] @ F
-            q[self.ball_q] = matrix_to_rpy(R_FM)
-        if self.universal.size:
-            F = self.R_PF[self.universal]
-            R_FM = np.transpose(F, (0, 2, 1)) @ R_rel[self.universal] @ F
-            q[self.universal_q[:, 0]] = np.arctan2(R_FM[:, 2, 1], R_FM[:, 1, 1])
-            q[self.universal_q[:, 1]] = np.arctan2(R_FM[:, 0, 2], R_FM[:, 0, 0])
-        if self.hinge.size:
-            # Pure rotation about the hinge axis a: sin = vee(R - R^T) / 2 . a, cos = (trace - 1) / 2.
-            Rh = R_rel[self.hinge]
-            a = self.hinge_axis
-            sin = 0.5 * (
-                (Rh[:, 2, 1] - Rh[:, 1, 2]) * a[:, 0] + (Rh[:, 0, 2] - Rh[:, 2, 0]) * a[:, 1] + (Rh[:, 1, 0] - Rh[:, 0, 1]) * a[:, 2]
-            )
-            cos = 0.5 * (Rh[:, 0, 0] + Rh[:, 1, 1] + Rh[:, 2, 2] - 1.0)
-            q[self.hinge_q] = np.arctan2(sin, cos)
-        return q
-
-    def q_to_rotations_numpy(self, q: np.ndarray) -> np.ndarray:
-        """``q_to_rotations`` in batched numpy (the reference of the kernel, for tests)."""
-        out = np.empty((self.n_joints, 3, 3))
-        if self.ball.size:
-            F = self.R_PF[self.ball]
-            out[self.ball] = F @ rpy_to_matrix(q[self.ball_q]) @ np.transpose(F, (0, 2, 1))
-        if self.universal.size:
-            F = self.R_PF[self.universal]
-            a, b = q[self.universal_q[:, 0]], q[self.universal_q[:, 1]]
-            ca, sa, cb, sb = np.cos(a), np.sin(a), np.cos(b), np.sin(b)
-            R_FM = np.zeros((len(a), 3, 3))
-            R_FM[:, 0, 0], R_FM[:, 0, 2] = cb, sb
-            R_FM[:, 1, 0], R_FM[:, 1, 1], R_FM[:, 1, 2] = sa * sb, ca, -sa * cb
-            R_FM[:, 2, 0], R_FM[:, 2, 1], R_FM[:, 2, 2] = -ca * sb, sa, ca * cb
-            out[self.universal] = F @ R_FM @ np.transpose(F, (0, 2, 1))
-        if self.hinge.size:
-            out[self.hinge] = axis_angle_to_matrix(self.hinge_axis * q[self.hinge_q][:, None])
         return out
 
     def clamp_q(self, q: np.ndarray) -> np.ndarray:

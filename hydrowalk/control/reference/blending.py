@@ -81,13 +81,6 @@ class CompiledReference:
         """Angle of every component at phase ``phi`` with left-stance d, v (sagittal, coronal)."""
         return self._stack.blend_angles(self._one, phi, d, v)
 
-    def component_angles_numpy(self, phi: float, d: np.ndarray, v: np.ndarray) -> np.ndarray:
-        """``component_angles`` in batched numpy (the reference of the kernel, for tests)."""
-        base = self.knots.catmull_rom(np.array(phi)) * self.v_scale.linear(np.array(v[0]))
-        dd = np.minimum(np.maximum(d[self.fb_axis], self.fb_lim[:, 0]), self.fb_lim[:, 1])
-        vv = np.minimum(np.maximum(v[self.fb_axis], self.fb_lim[:, 2]), self.fb_lim[:, 3])
-        return base + self.fb[:, 0] * dd + self.fb[:, 1] * vv
-
     def role_rotations(self, phi: float, d: np.ndarray, v: np.ndarray) -> np.ndarray:
         """(n_roles, 3, 3) target rotations of every role, written for left stance."""
         return self.compose(self.component_angles(phi, d, v))
