@@ -11,6 +11,7 @@ from hydrowalk.build_context import BuildContext
 from hydrowalk.builder import add_scene, make_plant_config
 from hydrowalk.control.reference import FEEDBACK_AXES
 from hydrowalk.control.sensors import sensors_from_plant
+from hydrowalk.control.skeleton import Skeleton
 from hydrowalk.environment import Environment, load_environment
 from hydrowalk.model.character import load_character
 from hydrowalk.model.plant import add_character
@@ -59,7 +60,7 @@ def environment(name: str = "dry") -> Environment:
     return Environment(name="dry") if name == "dry" else load_environment(ROOT / "environments" / f"{name}.yaml")
 
 
-def build_alone(config, env: Environment | None = None, scenario: Scenario | None = None) -> Alone:
+def build_alone(config, env: Environment | None = None, scenario: Scenario | None = None, meshcat=None) -> Alone:
     """Make ``config``'s block with its registered factory against a Bip plant in ``env``."""
     env = env or Environment(name="dry")
     scenario = scenario or Scenario(controllers=[str(REFERENCE)])
@@ -68,7 +69,7 @@ def build_alone(config, env: Environment | None = None, scenario: Scenario | Non
     model = add_character(plant, load_character(), scene_graph)
     add_scene(plant, env)
     plant.Finalize()
-    ctx = BuildContext(builder, plant, scene_graph, model, env, scenario, None, "block", "test.yaml")
+    ctx = BuildContext(builder, plant, scene_graph, model, env, scenario, meshcat, "block", "test.yaml", Skeleton(plant, model))
     system = REGISTRY.for_config(config).factory(config, ctx)
     # The plant and scene graph alone, so that the plant's contact results can be evaluated.
     diagram = builder.Build()

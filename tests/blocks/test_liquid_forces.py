@@ -63,3 +63,36 @@ def test_drag_opposes_the_motion_and_scales_with_rho_mu_and_v_squared():
     np.testing.assert_allclose(faster, 4 * drag, rtol=1e-9, atol=1e-9)
     thick = liquid_block(3.0, density=1500.0, viscosity=3.0)
     np.testing.assert_allclose(thick.eval(evaluate(thick, u), "drag_force").reshape(-1, 3).sum(axis=0), 4.5 * drag, rtol=1e-9, atol=1e-9)
+
+
+def test_the_applied_wrench_is_buoyancy_at_its_centre_plus_drag():
+    """The plant gets, per body, the buoyancy and the drag: in sum the same forces, and the same
+    moment about the world origin as the buoyancy at its centres plus the drag at the parent joints
+    with its torques about them."""
+    from pydrake.multibody.tree import BodyIndex
+
+    alone = liquid_block(0.8)
+    u = np.array([0.4, 0.0, 0.1])
+    ctx = evaluate(alone, u)
+    plant, pc = alone.plant, alone.plant_context
+    wrenches = alone.system.GetOutputPort("applied_spatial_force").Eval(ctx)
+    buoyancy = alone.eval(ctx, "buoyancy_force").reshape(-1, 3)
+    center = alone.eval(ctx, "buoyancy_center").reshape(-1, 3)
+    drag = alone.eval(ctx, "drag_force").reshape(-1, 3)
+    drag_torque = alone.eval(ctx, "drag_torque_about_parent").reshape(-1, 3)
+    force, moment = np.zeros(3), np.zeros(3)
+    for w in wrenches:
+        X = plant.EvalBodyPoseInWorld(pc, plant.get_body(BodyIndex(int(w.body_index))))
+        point = X @ w.p_BoBq_B
+        force += w.F_Bq_W.translational()
+        moment += w.F_Bq_W.rotational() + np.cross(point, w.F_Bq_W.translational())
+    np.testing.assert_allclose(force, buoyancy.sum(axis=0) + drag.sum(axis=0), atol=1e-9)
+    model = alone.model
+    expected = np.cross(center, buoyancy).sum(axis=0)
+    for i, name in enumerate(model.body_names()):
+        body = model.bodies[name]
+        joint = next((j for j in model.joints.values() if j.child_body().index() == body.index()), None)
+        origin = plant.EvalBodyPoseInWorld(pc, body).translation() if joint is None else joint.frame_on_child().CalcPoseInWorld(pc).translation()
+        expected += np.cross(origin, drag[i]) + drag_torque[i]
+    np.testing.assert_allclose(moment, expected, atol=1e-8)
+    assert alone.eval(ctx, "input_not_finite")[0] == 0.0

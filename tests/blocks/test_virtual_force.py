@@ -78,3 +78,27 @@ def test_torques_are_the_jacobian_transpose_of_the_chain_points(stance):
     other = "rl"[stance]
     for joint in (f"{other}_hip", f"{other}_knee", f"{other}_ankle", "l_shoulder", "r_elbow"):
         np.testing.assert_array_equal(tau[model.velocity_slice(joint)], 0.0)
+
+
+def test_step_integral_moves_the_speed_offset_by_the_steps_mean_error():
+    """A step walked 0.1 m/s slower than the target and 0.05 m/s to the right: at the strike the
+    offset moves by k_step x the step's mean error per axis, and the force then aims at target + offset."""
+    cfg = VirtualForce(**UNFILTERED, step_integral_sagittal=0.3, step_integral_coronal=0.2)
+    alone = build_alone(cfg)
+    sensors = walking_state(alone, 0, com_velocity=(0.5, -0.05, 0.0))
+    ctx = alone.context()
+    target = np.array([0.6, 0.0, 0.1])
+    alone.fix(ctx, sensors=sensors, target=target)
+    for phi in np.linspace(0.0, 0.95, 40):
+        alone.fix(ctx, gait_phase=[0, phi, 0, 0])
+        alone.latch(ctx)
+    np.testing.assert_array_equal(alone.eval(ctx, "speed_offset"), 0.0)
+    alone.fix(ctx, gait_phase=[1, 0.0, 1, 1])
+    alone.latch(ctx)
+    np.testing.assert_allclose(alone.eval(ctx, "speed_offset"), [0.3 * 0.1, 0.2 * 0.05], atol=1e-12)
+    # With the offset, the force is the one for a target moved by it.
+    shifted = build_alone(cfg)
+    sctx = shifted.context()
+    shifted.fix(sctx, sensors=sensors, gait_phase=[0, 0.5, 0, 0], target=target + [0.03, 0.01, 0.0])
+    alone.fix(ctx, gait_phase=[0, 0.5, 0, 0])
+    np.testing.assert_allclose(alone.eval(ctx, "virtual_force"), shifted.eval(sctx, "virtual_force"), atol=1e-9)
