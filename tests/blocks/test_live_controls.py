@@ -7,8 +7,8 @@ import pytest
 from pydrake.geometry import Meshcat
 
 from hydrowalk.environment import Environment
-from hydrowalk.live.controls import CORONAL, DENSITY, SAGITTAL, THROW, VISCOSITY, WATER_HEIGHT, LiveControls
 from hydrowalk.liquid.medium import Liquid
+from hydrowalk.live.controls import CORONAL, DENSITY, SAGITTAL, THROW, VISCOSITY, WATER_HEIGHT, LiveControls
 from hydrowalk.scenario import Scenario, Target
 from tests.blocks.harness import REFERENCE, build_alone
 

@@ -99,6 +99,6 @@ def test_step_integral_moves_the_speed_offset_by_the_steps_mean_error():
     # With the offset, the force is the one for a target moved by it.
     shifted = build_alone(cfg)
     sctx = shifted.context()
-    shifted.fix(sctx, sensors=sensors, gait_phase=[0, 0.5, 0, 0], target=target + [0.03, 0.01, 0.0])
+    shifted.fix(sctx, sensors=sensors, gait_phase=[0, 0.5, 0, 0], target=target + np.array([0.03, 0.01, 0.0]))
     alone.fix(ctx, gait_phase=[0, 0.5, 0, 0])
     np.testing.assert_allclose(alone.eval(ctx, "virtual_force"), shifted.eval(sctx, "virtual_force"), atol=1e-9)
