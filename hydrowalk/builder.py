@@ -19,14 +19,16 @@ from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, Multibod
 from pydrake.systems.framework import Diagram, DiagramBuilder, InputPort, OutputPort, PortDataType, System
 
 from hydrowalk.build_context import BuildContext
+from hydrowalk.control.skeleton import Skeleton
 from hydrowalk.environment import Environment, floor_extent
 from hydrowalk.errors import ConfigError
-from hydrowalk.model.character import CharacterSpec, load_character
+from hydrowalk.model.character import CharacterSpec
 from hydrowalk.model.plant import CharacterModel, add_character, add_ground, exclude_self_collisions
+from hydrowalk.model.sdformat import BIP_SDF_PATH, add_sdf_character
 from hydrowalk.pushes import Ball, add_balls
 from hydrowalk.registry import REGISTRY
 from hydrowalk.scenario import Scenario
-from hydrowalk.targets import TargetSource
+from hydrowalk.targets import TargetSource, commanded_target
 from hydrowalk.telemetry import Telemetry
 
 PLANT_OUTPUTS = ("state", "body_poses", "body_spatial_velocities", "contact_results")
@@ -96,21 +98,30 @@ def build_diagram(
     scenario: Scenario,
     environment: Environment,
     meshcat: Meshcat | None = None,
-    character: CharacterSpec | None = None,
+    character: CharacterSpec | Path | str | None = None,
     recorder: Meshcat | None = None,
     view_period: float = 1 / 32.0,
 ) -> BuiltDiagram:
-    """The diagram of ``scenario`` in ``environment``. ``meshcat`` shows it (with the water and a
-    camera following the character), drawn every ``view_period`` of simulated time [s];
+    """The diagram of ``scenario`` in ``environment``.
+
+    ``character`` is the character to build: by default the Bip's SDFormat file parsed by
+    Drake (``hydrowalk/model/bip.sdf``); an SDFormat path made by
+    ``hydrowalk.model.sdformat.character_sdf``; or a ``CharacterSpec`` built by hand
+    (``hydrowalk.model.plant.add_character``). ``meshcat`` shows the diagram (with the water and
+    a camera following the character), drawn every ``view_period`` of simulated time [s];
     ``recorder``, a second Meshcat that no browser needs to watch, gets the same drawing every
     1/32 s for recordings (``hydrowalk live`` saves replays from it, and draws its page on the
-    wall clock with forced publishes and a long ``view_period``)."""
+    wall clock with forced publishes and a long ``view_period``).
+    """
     source = getattr(scenario, "source", "scenario")
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(make_plant_config(scenario), builder)
     plant.set_name("plant")
     scene_graph.set_name("scene_graph")
-    model = add_character(plant, character or load_character(), scene_graph)
+    if isinstance(character, CharacterSpec):
+        model = add_character(plant, character, scene_graph)
+    else:
+        model = add_sdf_character(plant, character or BIP_SDF_PATH, scene_graph)
     add_scene(plant, environment)
     bodies = model.body_names()
     for i, push in enumerate(environment.pushes):
@@ -128,13 +139,14 @@ def build_diagram(
         "body_spatial_velocities": ("plant", plant.get_body_spatial_velocities_output_port()),
         "contact_results": ("plant", plant.get_contact_results_output_port()),
     }
-    targets = builder.AddSystem(TargetSource(scenario.target))
+    targets = builder.AddSystem(TargetSource(commanded_target(scenario)))
     providers["target"] = ("targets", targets.get_output_port())
 
+    skeleton = Skeleton(plant, model)  # one for all blocks: its index arrays are read-only
     blocks: dict[str, System] = {}
     for slot, config in scenario.blocks.items():
         block_type = REGISTRY.for_config(config)
-        ctx = BuildContext(builder, plant, scene_graph, model, environment, scenario, meshcat, slot, source)
+        ctx = BuildContext(builder, plant, scene_graph, model, environment, scenario, meshcat, slot, source, skeleton)
         system = block_type.factory(config, ctx)
         system.set_name(slot)
         builder.AddSystem(system)
@@ -147,7 +159,18 @@ def build_diagram(
             providers[name] = (slot, port)
 
     sizes = {n: p.size() for n, (_, p) in providers.items() if p.get_data_type() == PortDataType.kVectorValued}
-    telemetry = builder.AddSystem(Telemetry(plant, model, scenario.fall.check_period, scenario.fall.pelvis_height, sizes))
+    fall = scenario.fall
+    telemetry = builder.AddSystem(
+        Telemetry(
+            plant,
+            model,
+            fall.check_period,
+            fall.pelvis_height,
+            sizes,
+            launch_height=fall.max_pelvis_height,
+            launch_foot_height=fall.max_foot_height,
+        )
+    )
 
     for slot, system in [*blocks.items(), ("telemetry", telemetry)]:
         optional = getattr(system, "optional_inputs", frozenset())
@@ -158,6 +181,8 @@ def build_diagram(
                 raise ConfigError(
                     f"{source}: blocks.{slot}: input '{name}' has no block producing it; outputs available: {', '.join(sorted(providers))}"
                 )
+        if hasattr(system, "set_connected_inputs"):
+            system.set_connected_inputs({name for name in _inputs(system) if name in providers})
     for name in PLANT_INPUTS:
         if name in providers:
             port = plant.get_applied_generalized_force_input_port() if name == "applied_generalized_force" else plant.get_applied_spatial_force_input_port()

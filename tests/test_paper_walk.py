@@ -1,4 +1,4 @@
-"""Integration: the paper's diagram builds, wires every block, and (long) walks in 0.5 m of water."""
+"""Integration: the paper's diagram builds, wires every block, and walks a minute in 0.5 m of water."""
 
 from pathlib import Path
 
@@ -50,20 +50,23 @@ def test_paper_and_coros2010_share_their_common_slots():
     } <= common
 
 
-@pytest.mark.long
-def test_walks_20_seconds_in_half_a_metre_of_water_at_0_6_m_s():
+def test_walks_60_seconds_in_half_a_metre_of_water_at_0_6_m_s():
+    """The acceptance walk, in every default test run: paper.yaml at 0.6 m/s in 0.5 m of water for a
+    minute (about 100 foot strikes) without falling, at the target speed within 0.03 m/s."""
     from hydrowalk.runner import run_scenario
 
-    scenario = load_scenario("diagrams/paper.yaml", ["duration: 20.0", "environment: water_0.5", "target: {sagittal_speed: 0.6}"])
+    scenario = load_scenario("diagrams/paper.yaml", ["duration: 60.0", "environment: water_0.5", "target: {sagittal_speed: 0.6}"])
     m = run_scenario(scenario, _env(scenario), progress=False).metrics
     assert m["status"] == "ok", m["reason"]
-    assert m["foot_strikes"] >= 20
+    assert m["sim_time"] == pytest.approx(60.0, abs=1e-6)
+    assert abs(m["mean_sagittal_speed"] - 0.6) <= 0.03
+    assert m["foot_strikes"] >= 80
 
 
 @pytest.mark.long
 @pytest.mark.parametrize("environment", ["water_0.75", "water_1.0"])
 def test_walks_20_seconds_in_deep_water_with_the_optimized_gaits(environment):
-    """The CMA-ES gaits of controllers/walk_v*_h0.75 / h1.00 (issue 6): above the knee and at hip depth."""
+    """The CMA-ES gaits of controllers/walk_v*_h0.75 / h1.00: above the knee and at hip depth."""
     from hydrowalk.runner import run_scenario
 
     scenario = load_scenario("diagrams/paper.yaml", ["duration: 20.0", f"environment: {environment}", "target: {sagittal_speed: 0.6}"])

@@ -33,6 +33,7 @@ from hydrowalk.control.gravity_compensator import STANCE_CHAINS, chain_matrices
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import GRAVITY, Skeleton, cross, joint_positions_kernel, torque_to_generalized_kernel
 from hydrowalk.errors import ConfigError
+from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
 
@@ -56,17 +57,14 @@ class ForceFieldCompensator:
     """Bodies whose drag is compensated (with drag_gain > 0): swing_leg or all. Default swing_leg."""
     drag_baseline: float = 0.0
     """Density x viscosity factor of the liquid whose drag the reference gaits already carry
-    [kg/m^3] (water: 1000): only the drag beyond it is compensated, the share
-    max(0, 1 - baseline / (rho mu)) of the measured drag, with rho and mu from the liquid block's
-    ``liquid_state``. 0 compensates all of it. Default 0."""
+    [kg/m^3] (water: 1000): only the share max(0, 1 - baseline / (rho mu)) of the measured drag
+    is compensated (rho, mu from ``liquid_state``); 0 compensates all of it. Default 0."""
     drag_stance_yaw: float = 0.0
     """Fraction of the vertical (yaw) component of the drag compensation kept on the stance
-    chain's joints [-]. The swing leg's drag has a yaw moment about the stance foot that only
-    the sole's friction could hold; put on the stance hip, it spun the stance leg whenever the
-    foot rolled onto its front (docs/PAPER.md cause 13). Default 0 (none of it)."""
+    chain's joints [-] (docs/PARAMETERS.md). Default 0."""
 
 
-class ForceFieldCompensatorSystem(LeafSystem):
+class ForceFieldCompensatorSystem(ConnectedInputs, LeafSystem):
     """Gravity-and-buoyancy compensation torques.
 
     .. pydrake_system::
@@ -86,9 +84,11 @@ class ForceFieldCompensatorSystem(LeafSystem):
 
     optional_inputs = frozenset({"buoyancy_force", "buoyancy_center", "drag_force", "drag_torque_about_parent", "liquid_state"})
 
-    def __init__(self, plant, model, config: ForceFieldCompensator, liquid_bodies: list[str] | None = None) -> None:
+    def __init__(
+        self, plant, model, config: ForceFieldCompensator, liquid_bodies: list[str] | None = None, skeleton: Skeleton | None = None
+    ) -> None:
         super().__init__()
-        sk = self.skeleton = Skeleton(plant, model)
+        sk = self.skeleton = skeleton or Skeleton(plant, model)
         self._cfg = config
         self._C = chain_matrices(sk, config.stance_chain, config.include_root)
         self._W = np.zeros((sk.n_bodies, 3))
@@ -145,48 +145,29 @@ class ForceFieldCompensatorSystem(LeafSystem):
     ) -> np.ndarray:
         """World joint torques (n_joints, 3): body rotations R, COMs p, buoyancy forces and centres, drag
         forces and their torques about each body's parent joint (all (n_bodies, 3))."""
-        if drag is None or drag_torque is None or self._cfg.drag_gain <= 0:
-            sk = self.skeleton
-            tau = np.empty((sk.n_joints, 3))
-            has_buoyancy = buoyancy is not None and center is not None
-            b = np.ascontiguousarray(buoyancy, dtype=float) if has_buoyancy else self._no_buoyancy
-            c = np.ascontiguousarray(center, dtype=float) if has_buoyancy else self._no_buoyancy
-            force_field_torques(
-                R, p, self._C[stance], self._W, b, c, self._cfg.buoyancy_gain, has_buoyancy, sk.parent, sk.pos_in_parent, tau
-            )
-            return tau
-        return self.joint_torques_numpy(R, p, stance, buoyancy, center, drag, drag_torque)
+        sk = self.skeleton
+        tau = np.empty((sk.n_joints, 3))
+        has_buoyancy = buoyancy is not None and center is not None
+        b = np.ascontiguousarray(buoyancy, dtype=float) if has_buoyancy else self._no_buoyancy
+        c = np.ascontiguousarray(center, dtype=float) if has_buoyancy else self._no_buoyancy
+        force_field_torques(R, p, self._C[stance], self._W, b, c, self._cfg.buoyancy_gain, has_buoyancy, sk.parent, sk.pos_in_parent, tau)
+        if drag is not None and drag_torque is not None and self._cfg.drag_gain > 0:
+            tau += self.drag_torques(R, p, stance, drag, drag_torque)
+        return tau
 
-    def joint_torques_numpy(
-        self,
-        R: np.ndarray,
-        p: np.ndarray,
-        stance: int,
-        buoyancy: np.ndarray | None = None,
-        center: np.ndarray | None = None,
-        drag: np.ndarray | None = None,
-        drag_torque: np.ndarray | None = None,
-    ) -> np.ndarray:
-        """``joint_torques`` in batched numpy: the path with drag, and the reference of the kernel (tests)."""
+    def drag_torques(self, R: np.ndarray, p: np.ndarray, stance: int, drag: np.ndarray, drag_torque: np.ndarray) -> np.ndarray:
+        """The drag part of ``joint_torques``: ``drag_gain`` of the drag on the compensated bodies,
+        carried along the chains, without the yaw part on the stance chain beyond ``drag_stance_yaw``."""
         sk, C = self.skeleton, self._C[stance]
         pj = sk.joint_positions_world(R, p)
-        A = C @ cross(p, self._W)
-        B = C @ self._W
-        if buoyancy is not None and center is not None:
-            Fb = -self._cfg.buoyancy_gain * buoyancy
-            A = A + C @ cross(center, Fb)
-            B = B + C @ Fb
-        if drag is not None and drag_torque is not None and self._cfg.drag_gain > 0:
-            mask = self._drag_mask[stance][:, None]
-            Fd = -self._cfg.drag_gain * drag * mask
-            pJ = np.where((self._parent_joint >= 0)[:, None], pj[np.maximum(self._parent_joint, 0)], p)
-            A_drag = C @ (cross(pJ, Fd) - self._cfg.drag_gain * drag_torque * mask)
-            B_drag = C @ Fd
-            tau_drag = A_drag - cross(pj, B_drag)
-            chain = self._stance_chain_joints[stance]
-            tau_drag[chain, 2] *= self._cfg.drag_stance_yaw
-            return A - cross(pj, B) + tau_drag
-        return A - cross(pj, B)
+        mask = self._drag_mask[stance][:, None]
+        Fd = -self._cfg.drag_gain * drag * mask
+        pJ = np.where((self._parent_joint >= 0)[:, None], pj[np.maximum(self._parent_joint, 0)], p)
+        A_drag = C @ (cross(pJ, Fd) - self._cfg.drag_gain * drag_torque * mask)
+        B_drag = C @ Fd
+        tau_drag = A_drag - cross(pj, B_drag)
+        tau_drag[self._stance_chain_joints[stance], 2] *= self._cfg.drag_stance_yaw
+        return tau_drag
 
     def drag_share(self, liquid_state: np.ndarray | None) -> float:
         """Share of the measured drag that ``drag_gain`` applies to: 1 without a baseline, else the
@@ -205,7 +186,7 @@ class ForceFieldCompensatorSystem(LeafSystem):
         sv = self._sl.unpack(self._sensors.Eval(context))
         stance = round(float(self._phase.Eval(context)[0]))
         buoyancy = center = None
-        if self._buoyancy.HasValue(context) and self._center.HasValue(context):
+        if self.has_input(self._buoyancy, context) and self.has_input(self._center, context):
             buoyancy = self._buoyancy.Eval(context).reshape(-1, 3)
             center = self._center.Eval(context).reshape(-1, 3)
             if not self._same_rows:
@@ -213,9 +194,9 @@ class ForceFieldCompensatorSystem(LeafSystem):
         drag = drag_torque = None
         share = 0.0
         if self._cfg.drag_gain > 0:  # the liquid's state is read only when a baseline needs it
-            needs_state = self._cfg.drag_baseline > 0 and self._liquid_state.HasValue(context)
+            needs_state = self._cfg.drag_baseline > 0 and self.has_input(self._liquid_state, context)
             share = self.drag_share(self._liquid_state.Eval(context) if needs_state else None)
-        if share > 0 and self._drag.HasValue(context) and self._drag_torque.HasValue(context):
+        if share > 0 and self.has_input(self._drag, context) and self.has_input(self._drag_torque, context):
             drag = share * self._drag.Eval(context).reshape(-1, 3)[self._rows]
             drag_torque = share * self._drag_torque.Eval(context).reshape(-1, 3)[self._rows]
         tau = self.joint_torques(sv.R, sv.p, stance, buoyancy, center, drag, drag_torque)
@@ -291,7 +272,7 @@ def make_force_field_compensator(config: ForceFieldCompensator, ctx: BuildContex
         raise ConfigError(f"{where}.drag_stance_yaw: {config.drag_stance_yaw!r}; allowed: 0 to 1")
     if not (math.isfinite(config.drag_baseline) and 0.0 <= config.drag_baseline <= 1e5):
         raise ConfigError(f"{where}.drag_baseline: {config.drag_baseline!r}; allowed: 0 to 1e5 kg/m^3 (water: 1000)")
-    return ForceFieldCompensatorSystem(ctx.plant, ctx.model, config, [b.name for b in ctx.model.spec.bodies])
+    return ForceFieldCompensatorSystem(ctx.plant, ctx.model, config, [b.name for b in ctx.model.spec.bodies], skeleton=ctx.skeleton)
 
 
 REGISTRY.add(ForceFieldCompensator, make_force_field_compensator)

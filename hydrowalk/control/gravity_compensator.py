@@ -42,11 +42,11 @@ class GravityCompensator:
     """Torques that cancel gravity on each body through the chain to the stance leg."""
 
     stance_chain: str = "hip"
-    """How far down the stance leg the weights are carried: none, hip, knee, ankle."""
+    """How far down the stance leg the weights are carried: none, hip, knee, ankle. Default hip."""
     include_root: bool = False
-    """Also compensate the pelvis's own weight (through the stance leg)."""
+    """Also compensate the pelvis's own weight (through the stance leg). Default false."""
     gain: float = 1.0
-    """Fraction of the weights compensated [-]."""
+    """Fraction of the weights compensated [-]. Default 1."""
 
 
 def chain_matrices(sk: Skeleton, stance_chain: str, include_root: bool) -> np.ndarray:
@@ -84,9 +84,9 @@ class GravityCompensatorSystem(LeafSystem):
         - compensation_torque
     """
 
-    def __init__(self, plant, model, config: GravityCompensator) -> None:
+    def __init__(self, plant, model, config: GravityCompensator, skeleton: Skeleton | None = None) -> None:
         super().__init__()
-        sk = self.skeleton = Skeleton(plant, model)
+        sk = self.skeleton = skeleton or Skeleton(plant, model)
         self._C = chain_matrices(sk, config.stance_chain, config.include_root)
         self._F = np.zeros((sk.n_bodies, 3))
         self._F[:, 2] = sk.masses * GRAVITY * config.gain
@@ -117,7 +117,7 @@ class GravityCompensatorSystem(LeafSystem):
 def make_gravity_compensator(config: GravityCompensator, ctx: BuildContext) -> GravityCompensatorSystem:
     if config.stance_chain not in STANCE_CHAINS:
         raise ConfigError(f"{ctx.source}: blocks.{ctx.slot}.stance_chain: {config.stance_chain!r}; allowed: {', '.join(STANCE_CHAINS)}")
-    return GravityCompensatorSystem(ctx.plant, ctx.model, config)
+    return GravityCompensatorSystem(ctx.plant, ctx.model, config, skeleton=ctx.skeleton)
 
 
 REGISTRY.add(GravityCompensator, make_gravity_compensator)

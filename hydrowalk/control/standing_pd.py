@@ -32,13 +32,14 @@ class StandingPd:
     """Hold a named pose with joint-space PD and the character's torque limits."""
 
     pose: str = "standing"
-    """Pose to hold (hydrowalk.model.poses): standing."""
+    """Pose to hold (hydrowalk.model.poses): standing. Default standing."""
     gains: dict[str, list[float]] = dataclasses.field(default_factory=lambda: {k: list(v) for k, v in DEFAULT_GAINS.items()})
-    """[kp, kd] per joint, keyed by joint name or by name without the l_/r_ side [N m/rad, N m s/rad]."""
+    """[kp, kd] per joint, keyed by joint name or by name without the l_/r_ side [N m/rad, N m s/rad].
+    Default pelvis_torso [500, 50], torso_head [200, 20], shoulder [100, 10], elbow [30, 3], hip [1000, 100], knee [1000, 100], ankle [2000, 8], toe [50, 0.5]."""
     stability_limit: float = 0.4
     """Explicit PD is stable while kd dt / I and kp dt^2 / I stay below about 0.5, I the DOF's
     effective inertia 1 / (M^-1)_ii in the pose (floating base free, no contact): each DOF's
-    gains are capped at this fraction [-]; 0 disables the cap."""
+    gains are capped at this fraction [-]; 0 disables the cap. Default 0.4."""
 
 
 class JointPd:
@@ -55,6 +56,12 @@ class JointPd:
         if config.pose not in POSES:
             raise ConfigError(f"{where}.pose: {config.pose!r}; allowed: {', '.join(POSES)}")
         self._nv = plant.num_velocities()
+        known = {spec.name for spec in model.spec.joints} | {spec.name.removeprefix("l_").removeprefix("r_") for spec in model.spec.joints}
+        for key, kp_kd in config.gains.items():
+            if key not in known:
+                raise ConfigError(f"{where}.gains.{key}: no such joint; allowed: {', '.join(sorted(known))}")
+            if len(kp_kd) != 2 or not all(np.isfinite(kp_kd)) or min(kp_kd) < 0:
+                raise ConfigError(f"{where}.gains.{key}: {kp_kd!r} must be [kp, kd], finite and both >= 0")
         q_target = pose_positions(plant, model, config.pose)
         ball_q, ball_v, scalar_q, scalar_v = [], [], [], []
         ball_gains, scalar_gains = [], []

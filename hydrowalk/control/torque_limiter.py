@@ -34,6 +34,7 @@ from hydrowalk.build_context import BuildContext
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.errors import ConfigError
 from hydrowalk.model.plant import CharacterModel
+from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
 
@@ -42,19 +43,19 @@ class TorqueLimiter:
     """Sum of torque contributions, clamped to the effort limits, latched every period."""
 
     period: float = 1e-3
-    """Controller period: the torque is held between updates [s] (0 = no latch, every plant step)."""
+    """Controller period: the torque is held between updates [s] (0 = no latch, every plant step). Default 0.001."""
     limit_scale: float = 1.0
-    """Multiplies the character's effort limits [-]."""
+    """Multiplies the character's effort limits [-]. Default 1."""
     keep_cop_in_sole: bool = False
     """Bound each loaded foot's ankle pitch and roll torques so that its centre of pressure stays
     inside the sole (module docstring). Default off: the paper's controller has no such bound."""
     cop_margin: float = 0.01
-    """How far inside the sole's edges the centre of pressure is kept [m]."""
+    """How far inside the sole's edges the centre of pressure is kept [m]. Default 0.01."""
     cop_min_load: float = 30.0
-    """Feet carrying less vertical force than this are left alone [N]."""
+    """Feet carrying less vertical force than this are left alone [N]. Default 30."""
 
 
-class TorqueLimiterSystem(LeafSystem):
+class TorqueLimiterSystem(ConnectedInputs, LeafSystem):
     """Torque sum + limits + zero-order hold.
 
     .. pydrake_system::
@@ -116,9 +117,9 @@ class TorqueLimiterSystem(LeafSystem):
     def _total(self, context: Context) -> np.ndarray:
         total = np.zeros(self._nv)
         for port in self._inputs:
-            if port.HasValue(context):
+            if self.has_input(port, context):
                 total += port.Eval(context)
-        if self._start_weight.HasValue(context):
+        if self.has_input(self._start_weight, context):
             w = float(self._start_weight.Eval(context)[0])
             if w > 0.0:
                 total *= 1.0 - w
