@@ -56,7 +56,8 @@ def main() -> int:
         print(json.dumps(rows[-1]), flush=True)
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    result = {"command": "python tools/live_rate.py " + " ".join(f"--{k.replace('_', '-')} {v}" for k, v in vars(args).items() if k != "out"),
+    heights = " ".join(f"{h:g}" for h in args.heights)
+    result = {"command": f"python tools/live_rate.py --heights {heights} --duration {args.duration:g}",
               "cpu": platform.processor() or platform.machine(), "cores": os.cpu_count(), "diagram": "paper", "environment": "live_pool",
               "rate_requested": 0, "rows": rows}  # fmt: skip
     out.write_text(json.dumps(result, indent=1) + "\n")

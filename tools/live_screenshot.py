@@ -34,10 +34,11 @@ def main() -> int:
                 args=["--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader", "--disable-gpu"],
             )
             page = browser.new_page(viewport={"width": 1280, "height": 860})
+            page.set_default_timeout(300_000)  # a browser rendering on a busy CPU answers slowly
             page.goto(url)
-            page.get_by_text("Open Controls").click(timeout=180_000)
+            page.get_by_text("Open Controls").click()
             box = page.locator("li.cr", has_text="Water height [m]").locator("input").first
-            box.wait_for(timeout=120_000)
+            box.wait_for()
             box.fill(str(args.water_height))
             box.press("Enter")
             thrown = False

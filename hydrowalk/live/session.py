@@ -34,7 +34,7 @@ PAUSE, RESET, FOLLOW, SAVE, STOP = "Pause", "Reset", "Follow camera", "Save repl
 BUTTON_KEYS = {PAUSE: "Space", RESET: "KeyR", FOLLOW: "KeyC", SAVE: "KeyO", STOP: "Escape"}
 FRAME = 1.0 / 32.0
 """Simulated time advanced between two looks at the page [s]."""
-DRAW_RATE = 15.0
+DRAW_RATE = 10.0
 """At most this many page updates per wall-clock second: a browser without a GPU (headless
 Chromium renders on the CPU) falls behind, and stops answering, when every simulated frame
 of a fast run is drawn."""
