@@ -88,9 +88,10 @@ def test_drive_the_live_page_from_chromium(tmp_path):
                 args=["--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader", "--disable-gpu"],
             )
             page = browser.new_page(viewport={"width": 1000, "height": 1400})
+            page.set_default_timeout(120_000)
             page.goto(url)
-            page.get_by_text("Open Controls").click(timeout=180_000)
-            page.locator("li.cr", has_text="Sagittal speed [m/s]").wait_for(timeout=60_000)
+            page.get_by_text("Open Controls").click()
+            page.locator("li.cr", has_text="Sagittal speed [m/s]").wait_for()
             # Let it walk two steps at the diagram's speed before changing anything.
             _wait(lambda: len(_log(log_path)) >= 2, "two logged steps", deadline, process)
             before = len(_log(log_path))
@@ -126,7 +127,7 @@ def test_drive_the_live_page_from_chromium(tmp_path):
             process.wait()
     replay = tmp_path / said("saved replay: ").split(": ", 1)[1].strip()
     assert replay.exists() and replay.stat().st_size > 100_000
-    # The existing replay check: a real browser renders the saved HTML with the character in view.
+    # The replay test's check (its screenshot helper): a real browser renders the saved HTML with the character in view.
     shot = tmp_path / "replay.png"
     _screenshot(replay, shot)
     import matplotlib.image
@@ -135,5 +136,7 @@ def test_drive_the_live_page_from_chromium(tmp_path):
     rgb = (matplotlib.image.imread(shot)[:, :, :3] * 255).astype(int)
     h, w, _ = rgb.shape
     centre = rgb[h // 6 : 5 * h // 6, w // 4 : 3 * w // 4]
-    shirt = (centre[..., 2] > centre[..., 0] + 40) & (centre[..., 2] > centre[..., 1] + 15)
+    r, g, b = centre[..., 0], centre[..., 1], centre[..., 2]
+    # The Bip's dark blue shirt; the water is blue too, but light (red above 90 where it is lit).
+    shirt = (b > r + 40) & (b > g + 15) & (r < 90)
     assert np.count_nonzero(shirt) > 300, f"only {np.count_nonzero(shirt)} shirt-blue pixels near the centre"
