@@ -31,13 +31,13 @@ class TargetChange:
     """A step change of the targets at a given simulated time."""
 
     time: float = 0.0
-    """When the change takes effect [s]."""
+    """When the change takes effect [s]. Default 0."""
     sagittal_speed: float | None = None
-    """New forward COM speed target [m/s]; unchanged when null."""
+    """New forward COM speed target [m/s]; unchanged when null. Default none."""
     coronal_speed: float | None = None
-    """New sideways COM speed target, +y = left [m/s]; unchanged when null."""
+    """New sideways COM speed target, +y = left [m/s]; unchanged when null. Default none."""
     step_width: float | None = None
-    """New step width [m]; unchanged when null."""
+    """New step width [m]; unchanged when null. Default none."""
 
 
 @dataclasses.dataclass
@@ -45,13 +45,13 @@ class Target:
     """What the controller is asked to do."""
 
     sagittal_speed: float = 0.6
-    """Forward COM speed in the character frame [m/s]."""
+    """Forward COM speed in the character frame [m/s]. Default 0.6."""
     coronal_speed: float = 0.0
-    """Sideways COM speed in the character frame, +y = left [m/s]."""
+    """Sideways COM speed in the character frame, +y = left [m/s]. Default 0."""
     step_width: float = 0.1
-    """Lateral distance between the feet [m]."""
+    """Lateral distance between the feet [m]. Default 0.1."""
     schedule: list[TargetChange] = dataclasses.field(default_factory=list)
-    """Step changes over time, in time order."""
+    """Step changes over time, in time order. Default none."""
     max_speed_rate: float = 0.0
     """The commanded speeds follow a schedule change at most this fast (a ramp instead of a jump)
     [m/s per s]; 0 = jumps. Default 0."""
@@ -62,16 +62,16 @@ class PlantSettings:
     """The MultibodyPlant's discrete solver and contact."""
 
     time_step: float = 5e-4
-    """Plant time step [s] (the paper: 5e-4)."""
+    """Plant time step [s] (the paper: 5e-4). Default 0.0005."""
     contact_model: str = "point"
     """Drake contact model: point or hydroelastic_with_fallback (which falls back to point contact:
     the geometry carries no hydroelastic properties, so plain hydroelastic is refused). Default point."""
     discrete_contact_approximation: str = "lagged"
-    """Drake discrete contact approximation: lagged, sap, similar."""
+    """Drake discrete contact approximation: lagged, sap, similar. Default lagged."""
     penetration_allowance: float = 1e-3
-    """Point contact stiffness is chosen so the resting character sinks about this much [m]."""
+    """Point contact stiffness is chosen so the resting character sinks about this much [m]. Default 0.001."""
     stiction_tolerance: float = 1e-4
-    """Regularised friction: slip speed below which contact sticks [m/s]."""
+    """Regularised friction: slip speed below which contact sticks [m/s]. Default 0.0001."""
 
 
 @dataclasses.dataclass
@@ -79,22 +79,20 @@ class Start:
     """The initial state."""
 
     pose: str = "standing"
-    """Named start pose of the character (see hydrowalk.model.poses): standing."""
+    """Named start pose of the character (see hydrowalk.model.poses): standing. Default standing."""
     x: float = 0.0
-    """Initial pelvis position along world x [m]."""
+    """Initial pelvis position along world x [m]. Default 0."""
     sagittal_velocity: float = 0.0
-    """Initial forward velocity of every body [m/s] (0 = start from rest); unused with ``at_target_speed``."""
+    """Initial forward velocity of every body [m/s] (0 = start from rest); unused with ``at_target_speed``. Default 0."""
     at_target_speed: bool = False
     """Start moving at the target's first sagittal speed (``target.sagittal_speed``) instead of
-    ``sagittal_velocity``: a mid-stride start faster than the walk it starts loses its first steps
-    in deep water (docs/PAPER.md#start-at-the-target-speed). Default false."""
+    ``sagittal_velocity`` (docs/PARAMETERS.md). Default false."""
     joint_noise: float = 0.005
-    """Standard deviation of a seeded perturbation of every joint angle [rad]."""
+    """Standard deviation of a seeded perturbation of every joint angle [rad]. Default 0.005."""
     approach_speed: float | None = None
     """Walk off at this sagittal target (coronal 0) and move to the run's own first targets from
-    ``approach_time`` at ``approach_rate`` [m/s]; null = the run's targets from t = 0. The start
-    pose is one mid-stride state: from it only speeds near the one it was made for hold their
-    first steps (docs/ROBUSTNESS.md, start state). Default null."""
+    ``approach_time`` at ``approach_rate`` [m/s]; null = the run's targets from t = 0
+    (docs/PARAMETERS.md). Default null."""
     approach_time: float = 5.0
     """When the commanded speeds leave ``approach_speed`` [s]. Default 5."""
     approach_rate: float = 0.25
@@ -114,7 +112,7 @@ class FallDetection:
     """Both feet above this height above the floor at once means the body left the ground
     (status ``launched``; a swing foot of a walk stays below 0.3 m) [m]. Default 0.5."""
     check_period: float = 0.01
-    """How often fall, divergence and logs are sampled [s]."""
+    """How often fall, divergence and logs are sampled [s]. Default 0.01."""
 
 
 @dataclasses.dataclass
@@ -122,17 +120,17 @@ class Scenario:
     """One runnable diagram: blocks, environment, targets and run settings."""
 
     name: str = ""
-    """Short name, shown in metrics and diagram graphs."""
+    """Short name, shown in metrics and diagram graphs. Default empty."""
     description: str = ""
-    """One line for people."""
+    """One line for people. Default empty."""
     environment: str = "dry"
-    """Environment file: a name in environments/ (``water_0.5``) or a path relative to this file."""
+    """Environment file: a name in environments/ (``water_0.5``) or a path relative to this file. Default dry."""
     controllers: list[str] = dataclasses.field(default_factory=list)
-    """Reference controller files: names in controllers/ or paths relative to this file."""
+    """Reference controller files: names in controllers/ or paths relative to this file. Default none."""
     duration: float = 10.0
-    """Simulated time [s]."""
+    """Simulated time [s]. Default 10."""
     seed: int = 0
-    """Seed of every random choice (start-state perturbation); same seed, same result."""
+    """Seed of every random choice (start-state perturbation); same seed, same result [-]. Default 0."""
     target: Target = dataclasses.field(default_factory=Target)
     """Targets for the controller."""
     plant: PlantSettings = dataclasses.field(default_factory=PlantSettings)
@@ -142,7 +140,7 @@ class Scenario:
     fall: FallDetection = dataclasses.field(default_factory=FallDetection)
     """Fall detection and logging period."""
     blocks: dict[str, object] = dataclasses.field(default_factory=dict)
-    """Slot name -> block config chosen by tag (``!StandingPd {...}``); see ``hydrowalk blocks``."""
+    """Slot name -> block config chosen by tag (``!StandingPd {...}``); see ``hydrowalk blocks``. Default none."""
 
 
 @dataclasses.dataclass
@@ -381,5 +379,10 @@ def validate_scenario(s: Scenario, where: str) -> None:
                 finite(f"target.schedule[{i}].{key}", v, -3.0, 3.0)
         if c.step_width is not None:
             finite(f"target.schedule[{i}].step_width", c.step_width, 0.0, 0.6)
+    for slot, config in s.blocks.items():
+        # every periodic block hands its period to Drake, which rejects a period <= 0 with an assertion
+        period = getattr(config, "period", None)
+        if isinstance(period, (int, float)) and not isinstance(period, bool):
+            finite(f"blocks.{slot}.period", period, 1e-5, 1.0)
     if not s.blocks:
         raise ConfigError(f"{where}: blocks: no blocks; add at least a controller, e.g. 'blocks: {{controller: !StandingPd {{}}}}'")

@@ -6,7 +6,9 @@ dataclass by ``pydrake.common.yaml.yaml_load_typed``. When that fails, the data 
 walked against the schema to name the file, the key and what is allowed.
 """
 
+import copy
 import dataclasses
+import functools
 import math
 import re
 import types
@@ -105,7 +107,7 @@ def dump_yaml(data: Any) -> str:
     return yaml.dump(data, Dumper=_Dumper, sort_keys=False, default_flow_style=False)
 
 
-def read_yaml_file(path: Path) -> Any:
+def _read_text(path: Path) -> str:
     try:
         raw = path.read_bytes()
     except FileNotFoundError:
@@ -120,8 +122,18 @@ def read_yaml_file(path: Path) -> Any:
         raise ConfigError(f"{path}: not UTF-8 text (byte {e.start} is 0x{raw[e.start]:02x}); a YAML file is UTF-8 text") from None
     if "\x00" in text:
         raise ConfigError(f"{path}: holds a NUL byte; a YAML file is text") from None
-    data = parse_yaml(text, str(path))
+    return text
+
+
+def read_yaml_file(path: Path) -> Any:
+    data = parse_yaml(_read_text(path), str(path))
     return {} if data is None else data
+
+
+@functools.lru_cache(maxsize=256)
+def _load_typed_text(schema: type, where: str, text: str) -> Any:
+    data = parse_yaml(text, where)
+    return load_typed(schema, {} if data is None else data, where)
 
 
 def load_typed(schema: type, data: Any, where: str) -> Any:
@@ -172,8 +184,12 @@ def non_finite(value: Any, path: str) -> str | None:
 
 
 def load_typed_file(schema: type, path: Path, overlay: str | list[str] | None = None) -> Any:
-    data = read_yaml_file(path)
     overlays = [overlay] if isinstance(overlay, str) else (overlay or [])
+    if not overlays:
+        # A file read again (each block loads the scenario's reference controller) is parsed once
+        # per process: keyed by its text, so an edited file is read anew.
+        return copy.deepcopy(_load_typed_text(schema, str(path), _read_text(path)))
+    data = read_yaml_file(path)
     for i, text in enumerate(overlays):
         extra = parse_yaml(text, f"overlay {i + 1} ({text!r})")
         if extra is not None and not isinstance(extra, dict):

@@ -1,4 +1,4 @@
-"""Every shipped diagram builds with every shipped environment; wiring errors are one line."""
+"""Wiring errors are one line (every shipped diagram is built and run in tests/test_smoke.py)."""
 
 from pathlib import Path
 
@@ -12,18 +12,6 @@ from hydrowalk.model.poses import set_start_state
 from hydrowalk.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
-DIAGRAMS = sorted((ROOT / "diagrams").glob("*.yaml"))
-ENVIRONMENTS = sorted((ROOT / "environments").glob("*.yaml"))
-
-
-@pytest.mark.parametrize("diagram", DIAGRAMS, ids=lambda p: p.stem)
-def test_diagram_builds_with_every_environment(diagram):
-    scenario = load_scenario(diagram)
-    for env_path in ENVIRONMENTS:
-        built = build_diagram(scenario, load_environment(env_path))
-        names = {s.get_name() for s in built.diagram.GetSystems()}
-        assert {"plant", "scene_graph", "telemetry", "targets"} <= names
-        assert set(scenario.blocks) <= names
 
 
 def test_a_block_input_without_a_producer_is_a_one_line_error(tmp_path, monkeypatch):
@@ -51,10 +39,9 @@ def test_two_producers_of_one_signal_are_refused(tmp_path):
 
 
 def _assert_one_line_error_on_paper(overlay: str, key: str) -> None:
-    """Building paper.yaml with ``overlay`` fails with one line naming the file, ``key`` and the allowed values."""
-    scenario = load_scenario(ROOT / "diagrams" / "paper.yaml", [overlay])
+    """Loading or building paper.yaml with ``overlay`` fails with one line naming the file, ``key`` and the allowed values."""
     with pytest.raises(ConfigError) as info:
-        build_diagram(scenario, Environment(name="dry"))
+        build_diagram(load_scenario(ROOT / "diagrams" / "paper.yaml", [overlay]), Environment(name="dry"))
     message = str(info.value)
     assert "\n" not in message and "paper.yaml" in message and key in message and "allowed:" in message
 

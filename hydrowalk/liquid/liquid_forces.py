@@ -66,7 +66,8 @@ class LiquidForces:
     """Gauss-Legendre nodes per smooth piece when integrating a capsule's hemispherical cap [-]. Default 8."""
     geometry: str = "character"
     """Where each body's volume comes from: ``character`` (the character file's volume shapes) or the
-    SceneGraph geometry of a role: ``proximity``, ``illustration``, ``perception``. Default character."""
+    SceneGraph geometry of a role: ``proximity``, ``illustration``, ``perception``, or ``marked``
+    (geometries whose property (hydrowalk, volume) is True). Default character."""
     model_instances: list[str] = dataclasses.field(default_factory=list)
     """Model instances whose bodies feel the liquid (SceneGraph geometry only); empty: the character's. Default []."""
     bodies: list[str] = dataclasses.field(default_factory=list)
@@ -465,6 +466,7 @@ def make_liquid_forces(config: LiquidForces, ctx: BuildContext) -> LiquidForcesS
     """The block for the bodies chosen by ``config`` (default: the character in ``ctx.model``) and
     the liquid of ``ctx.environment``."""
     where = f"{ctx.source}: blocks.{ctx.slot}" if ctx.slot else ctx.source
+    LiquidForcesSystem._check_config(config, where)
     if config.geometry == "character":
         if config.model_instances:
             raise ConfigError(f"{where}: model_instances: needs geometry: proximity, illustration or perception (the character file has one instance)")

@@ -9,7 +9,9 @@ from pydrake.systems.framework import DiagramBuilder, System
 
 from hydrowalk.build_context import BuildContext
 from hydrowalk.builder import add_scene, make_plant_config
+from hydrowalk.control.reference import FEEDBACK_AXES
 from hydrowalk.control.sensors import sensors_from_plant
+from hydrowalk.control.skeleton import Skeleton
 from hydrowalk.environment import Environment, load_environment
 from hydrowalk.model.character import load_character
 from hydrowalk.model.plant import add_character
@@ -58,7 +60,7 @@ def environment(name: str = "dry") -> Environment:
     return Environment(name="dry") if name == "dry" else load_environment(ROOT / "environments" / f"{name}.yaml")
 
 
-def build_alone(config, env: Environment | None = None, scenario: Scenario | None = None) -> Alone:
+def build_alone(config, env: Environment | None = None, scenario: Scenario | None = None, meshcat=None) -> Alone:
     """Make ``config``'s block with its registered factory against a Bip plant in ``env``."""
     env = env or Environment(name="dry")
     scenario = scenario or Scenario(controllers=[str(REFERENCE)])
@@ -67,7 +69,7 @@ def build_alone(config, env: Environment | None = None, scenario: Scenario | Non
     model = add_character(plant, load_character(), scene_graph)
     add_scene(plant, env)
     plant.Finalize()
-    ctx = BuildContext(builder, plant, scene_graph, model, env, scenario, None, "block", "test.yaml")
+    ctx = BuildContext(builder, plant, scene_graph, model, env, scenario, meshcat, "block", "test.yaml", Skeleton(plant, model))
     system = REGISTRY.for_config(config).factory(config, ctx)
     # The plant and scene graph alone, so that the plant's contact results can be evaluated.
     diagram = builder.Build()
@@ -141,4 +143,21 @@ def chain_force_by_finite_differences(alone: Alone, joint: str, chain: dict[str,
         down, _ = point()
         out.append((up - down) / (2 * eps) @ (R_WF.T @ F))
     plant.SetPositions(pc, q0)
+    return np.array(out)
+
+
+def expected_angles(ref, phi: float, d: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Every component of the reference file in file order: spline x speed scale + cd d + cv v (clamped)."""
+    out = []
+    for t in ref.trajectories:
+        for c in t.components:
+            base = hermite_catmull_rom(c.knots, phi)
+            if c.v_scale:
+                vs = np.asarray(c.v_scale, float)
+                base *= float(np.interp(v[0], vs[:, 0], vs[:, 1]))
+            f = c.feedback
+            if f is not None:
+                a = FEEDBACK_AXES.index(f.axis)
+                base += f.cd * np.clip(d[a], *f.d_limits) + f.cv * np.clip(v[a], *f.v_limits)
+            out.append(base)
     return np.array(out)
