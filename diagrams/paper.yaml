@@ -1,15 +1,15 @@
 # The paper's controller (immersed-biped-walking, sections 5.1-5.4) on the Coros 2010 skeleton:
 # square-law reference combiner over speed and liquid height, IPM foot placement only while
 # falling with an adaptive per-step offset, gravity-and-buoyancy force-field compensation,
-# learned intra-step velocity tuning with recovery steps. Each slot holds the same block as in
-# diagrams/coros2010.yaml but for its tag: every ablation is a one-line change (docs/PAPER.md).
+# learned intra-step velocity tuning with recovery steps. The variants (demo, paper_ramp, coros2010,
+# ...) name `base: paper` and list only what differs: every ablation is a one-line change (docs/PAPER.md).
 name: paper
 description: The immersed-walking controller of the paper (combiner, immersed IPM, force-field compensator, learned velocity tuner) in 0.5 m of water.
 environment: water_0.5
 controllers: [bip_walk_simbicon]
 duration: 20.0
 target: {sagittal_speed: 0.6}
-start: {pose: walking, sagittal_velocity: 0.7, at_target_speed: true}  # moving at the target speed, not 0.7 m/s: docs/PAPER.md#start-at-the-target-speed
+start: {pose: walking, sagittal_velocity: 0.7, at_target_speed: true, approach_speed: 0.6}  # walks in at 0.6 m/s, then moves to the run's targets from 5 s (docs/ROBUSTNESS.md#start-state-one-mid-stride-pose-for-every-speed)
 blocks:
   sensors: !CharacterSensors {}
   gait_phase: !GaitPhase {start_phase: 0.2}

@@ -1,7 +1,6 @@
 """The ``hydrowalk`` command line."""
 
 import argparse
-import dataclasses
 import json
 import math
 import shlex
@@ -79,12 +78,27 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--metrics", metavar="FILE.json", help="write the metrics JSON (also printed to stdout)")
     run.add_argument("--quiet", action="store_true", help="no progress bar, no metrics on stdout")
 
+    live = sub.add_parser("live", help="drive a diagram from the browser: speed, water, density, viscosity, balls (docs/LIVE.md)")
+    live.add_argument("diagram", nargs="?", default="paper", help="diagram file or name (default: paper)")
+    live.add_argument("--environment", default="live_pool", help="environment file or name (default: live_pool, a long pool)")
+    live.add_argument("--port", type=_count(1, 65535), help="Meshcat port (default: the first free one from 7000; the next free one if taken)")
+    live.add_argument("--rate", type=_finite(0.0, 100.0), default=1.0, help="simulated seconds per real second; 0 = as fast as possible")
+    live.add_argument("--duration", type=_finite(0.0, 1e7), help="stop after this much simulated time [s] (default: Stop or Ctrl-C)")
+    live.add_argument("--log", metavar="FILE.jsonl", help="write one JSON line per gait step")
+
     graph = sub.add_parser("graph", help="draw a diagram's block wiring (SVG/PNG with Graphviz, else DOT)")
     graph.add_argument("diagram")
     graph.add_argument("--out", default="out/diagram.svg", help="output file: .svg, .png or .dot")
     graph.add_argument("--environment")
 
-    sub.add_parser("blocks", help="list the block tags a diagram file can use, with their fields")
+    blocks = sub.add_parser("blocks", help="list the block tags a diagram file can use, with their fields; or show one diagram resolved")
+    blocks.add_argument("diagram", nargs="?", help="show this diagram with its base chain resolved and every block setting spelled out")
+
+    example = sub.add_parser("example", help="run a pool example: models hydrowalk did not build, in its liquid")
+    example.add_argument("example", help="example file (hydrowalk/examples/*.yaml) or its name, e.g. floating_hulls")
+    example.add_argument("--duration", type=float, help="simulated time [s] (default: the file's)")
+    example.add_argument("--metrics", type=Path, help="write the report (JSON) here")
+    example.add_argument("--quiet", action="store_true", help="print nothing but errors")
 
     bench = sub.add_parser("bench", help="performance benchmarks written to JSON (not tests)")
     bench.add_argument(
@@ -99,7 +113,15 @@ def build_parser() -> argparse.ArgumentParser:
     env.add_argument("--diagram", default="paper", help="diagram to sweep (default: paper)")
     env.add_argument("--baseline", default="coros2010", help="baseline diagram for the pool-ramp ablation ('' for none)")
     env.add_argument("--seeds", type=_count(0, 2**31 - 1), nargs="+", default=[0, 1, 2], help="seeds per condition")
-    env.add_argument("--duration", type=_finite(0.01, 600.0), default=30.0, help="simulated time per cell [s]")
+    env.add_argument("--duration", type=_finite(0.01, 600.0), help="simulated time per cell [s] (default 30, 60 with --random)")
+    env.add_argument(
+        "--random",
+        type=_count(1, 10**6),
+        metavar="N",
+        help="N runs drawn uniformly from the paper's domain (speeds, depth, liquid, one event) instead of the grid",
+    )
+    env.add_argument("--rng-seed", type=_count(0, 2**31 - 1), default=0, help="seed of the --random draws (default 0)")
+    env.add_argument("--dask", metavar="tcp://HOST:PORT", help="run the cells on this Dask scheduler instead of local processes")
     env.add_argument("--quick", action="store_true", help="a small subset (sagittal 0.3/0.6/0.9 m/s in 0 and 0.5 m)")
     env.add_argument("--workers", type=_count(1, 1024), help="parallel workers (default: all cores)")
     env.add_argument("--max-cells", type=_count(1, 10**6), help="only the first N cells (smoke runs)")
@@ -134,59 +156,26 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def cmd_optimize(args: argparse.Namespace) -> int:
-    from hydrowalk.optimize.cmaes import optimize
     from hydrowalk.optimize.executors import make_executor
-    from hydrowalk.optimize.gait_params import (
-        bounds,
-        parameter_vector,
-        reference_to_yaml,
-        variant_of,
-        with_parameters,
-        write_reference,
-        write_variant,
-    )
-    from hydrowalk.optimize.gait_problem import OptimizationConfig, check_config, make_spec
-    from hydrowalk.scenario import load_scenario, resolve_resource
-    from hydrowalk.yaml_io import dump_yaml, load_typed_file, merge, parse_yaml
+    from hydrowalk.optimize.run import load_config, optimize_gait, prepare, score
 
-    if args.config:
-        config = load_typed_file(OptimizationConfig, Path(args.config), args.set)
-    else:
-        from hydrowalk.yaml_io import load_typed
-
-        data: dict = {}
-        for text in args.set:
-            data = merge(data, parse_yaml(text, f"--set {text!r}") or {})
-        config = load_typed(OptimizationConfig, data, "--set")
-    check_config(config, args.config or "--set")
-    if not args.out and not args.score:
+    config = load_config(args.config, args.set)
+    if args.out is None and not args.score:
         raise ConfigError("hydrowalk optimize: --out: required (the reference file to write), unless --score")
-    overlays = [f"target: {{sagittal_speed: {args.speed!r}}}"]
-    scenario = load_scenario(args.diagram, overlays)
-    start_name = args.start or config.start_reference or (scenario.controllers[0] if scenario.controllers else "")
-    if not start_name:
-        raise ConfigError(f"{scenario.source}: controllers: empty; give --start REFERENCE")
-    start_path = resolve_resource(start_name, "controllers", Path(scenario.source))
-    start, variant_roles = _start_reference(start_path, scenario, config)
-    x0 = parameter_vector(start, config.free, args.config or "--set")
-    lo, hi = bounds(start, config.free)
-    config_yaml = dump_yaml(dataclasses.asdict(config))
-    start_yaml = reference_to_yaml(start) if variant_roles is not None else start_path.read_text()
-    partner_yaml = _blend_partner(config, scenario, args.speed)
-    spec = make_spec(
-        str(scenario.source),
-        overlays,
-        scenario.environment,
-        [f"liquid: {{height: {args.water_height!r}, profile: []}}"],
-        start_yaml,
-        config_yaml,
-        partner_yaml,
-    )
-    if args.score:
-        from hydrowalk.optimize.problems import evaluate
+    if args.out is not None and not args.score:
+        from hydrowalk.optimize.cmaes import CHECKPOINT
+        from hydrowalk.outputs import output_path
 
-        fitness, details = evaluate(spec, x0)
-        print(json.dumps({"reference": str(start_path), "speed": args.speed, "water_height": args.water_height, "fitness": fitness, "details": details}))
+        out = output_path(args.out, "--out", (".yaml",), ".yaml")
+        _announce(out, args.out, "--out")
+        args.out = str(out)
+        work = Path(args.work_dir or out.parent / "logs" / out.stem)
+        if args.resume and not (work / CHECKPOINT).is_file():
+            raise ConfigError(f"--resume: no checkpoint {work / CHECKPOINT}; run without --resume to start afresh, or give the run's --work-dir")
+        output_path(str(work / "result.json"), "--work-dir", (".json",))
+    run = prepare(args.diagram, args.speed, args.water_height, config, args.config or "--set", args.start or "")
+    if args.score:
+        print(json.dumps(score(run)))
         return EXIT_OK
     out = Path(args.out)
     work = Path(args.work_dir or out.parent / "logs" / out.stem)
@@ -195,93 +184,16 @@ def cmd_optimize(args: argparse.Namespace) -> int:
         if sys.argv and sys.argv[0].endswith("hydrowalk")
         else f"hydrowalk optimize {args.diagram} --speed {args.speed} --water-height {args.water_height} --out {args.out}"
     )
-
-    def on_best(x, f, info):
-        ref = with_parameters(start, config.free, x)
-        ref.name = out.stem
-        ref.description = f"optimized for {args.speed} m/s in {args.water_height} m of water (eq. 2, weights {config.weights})"
-        header = (
-            f"Optimized by: {command}\nStart: {start_path.name}; seed {config.cma.seed}; best fitness {f:.6g}; details {json.dumps(info)}"
-        )
-        if variant_roles is None:
-            write_reference(ref, out, header)
-        else:
-            ref.source = f"hydrowalk optimize (CMA-ES, eq. 2) from {start_path.name}"
-            write_variant(
-                variant_of(ref, variant_roles, args.speed, args.water_height),
-                out,
-                header + "\nVariant of the diagram's standard controller: lists only what differs.",
-            )
-
     executor = make_executor("serial" if args.serial else "process", args.workers, args.dask)
     try:
-        result = optimize(spec, x0, config.cma, work, executor, resume=args.resume, bounds=(lo, hi), on_best=on_best)
+        result = optimize_gait(run, out, work, executor, command, resume=args.resume)
     finally:
         executor.shutdown()
-    (work / "result.json").write_text(
-        json.dumps(
-            {
-                "best_f": result.best_f,
-                "best_info": result.best_info,
-                "start_f": result.start_f,
-                "generations": result.generations,
-                "evaluations": result.evaluations,
-                "wall_time": result.wall_time,
-                "command": command,
-            },
-            indent=1,
-        )
-        + "\n"
-    )
     print(
         f"best fitness {result.best_f:.6g} after {result.generations} generations ({result.evaluations} evaluations, {result.wall_time:.0f} s); wrote {out} and {work}",
         file=sys.stderr,
     )
     return EXIT_OK
-
-
-def _blend_partner(config, scenario, speed: float) -> str:
-    """The blend check's partner variant as text (checked here, so a typo fails before any run)."""
-    blend = config.blend
-    if not blend.partner:
-        if blend.speeds:
-            raise ConfigError("optimization config: blend.speeds: needs blend.partner (the neighbouring speed's variant file)")
-        return ""
-    from hydrowalk.control.reference_set import load_variant
-    from hydrowalk.scenario import resolve_resource
-
-    path = resolve_resource(blend.partner, "controllers", Path(scenario.source))
-    partner = load_variant(path)
-    if not blend.speeds:
-        raise ConfigError(f"optimization config: blend.speeds: empty; allowed: target speeds between {speed} and {partner.speed} m/s")
-    low, high = sorted((float(speed), float(partner.speed)))
-    if low == high:
-        raise ConfigError(f"optimization config: blend.partner: {path} has speed {partner.speed}, the speed being optimized; allowed: a neighbouring grid speed")
-    for v in blend.speeds:
-        if not low <= v <= high:
-            raise ConfigError(f"optimization config: blend.speeds: {v} outside [{low}, {high}]; allowed: speeds between the two gaits'")
-    return path.read_text()
-
-
-def _start_reference(path: Path, scenario, config) -> tuple:
-    """The complete starting reference, and the roles to write back when ``path`` is a variant
-    (``controllers/walk_v*_h*.yaml``: merged onto the diagram's standard controller; the result is
-    written as a variant again, holding the variant's roles and the free ones). ``None`` roles:
-    ``path`` is a complete reference."""
-    from hydrowalk.control.reference import load_reference
-    from hydrowalk.control.reference_set import load_variant, merge_variant
-    from hydrowalk.scenario import resolve_resource
-    from hydrowalk.yaml_io import parse_yaml
-
-    data = parse_yaml(path.read_text(), str(path)) or {}
-    if "gains" in data or "step_time" in data:
-        return load_reference(path), None
-    if not scenario.controllers:
-        raise ConfigError(f"{path}: a variant needs the diagram's standard controller; {scenario.source}: controllers: is empty")
-    standard = load_reference(resolve_resource(scenario.controllers[0], "controllers", Path(scenario.source)))
-    variant = load_variant(path)
-    merged = merge_variant(standard, variant, str(path))
-    return merged, {t.joint for t in variant.trajectories} | set(config.free.roles)
 
 
 def cmd_report(args: argparse.Namespace) -> int:
@@ -294,17 +206,26 @@ def cmd_report(args: argparse.Namespace) -> int:
 
 def cmd_envelope(args: argparse.Namespace) -> int:
     from hydrowalk.bench.envelope import code_fingerprint, make_cells, run_envelope, source_commit, summarize
+    from hydrowalk.outputs import output_path, write_atomic
     from hydrowalk.scenario import resolve_resource
 
+    if args.dask and not args.dask.startswith(("tcp://", "tls://", "inproc://", "ucx://")):
+        raise ConfigError(f"--dask: {args.dask!r} is not a scheduler address; expected tcp://HOST:PORT")
+    if args.random:
+        return _random_envelope(args)
+    args.duration = args.duration or 30.0
     for name in filter(None, [args.diagram, args.baseline]):
         resolve_resource(name, "diagrams")
+    default_name = "envelope_partial.json" if args.max_cells or args.sweeps else "envelope_quick.json" if args.quick else "envelope.json"
+    out = output_path(args.out if args.out is not None else str(Path("bench/results") / default_name), "--out", (".json",), ".json")
+    _announce(out, args.out, "--out")
     cells = make_cells(args.diagram, args.baseline or None, tuple(args.seeds), args.duration, args.quick)
     if args.sweeps:
         cells = [c for c in cells if c.sweep in args.sweeps]
     if args.max_cells:
         cells = cells[: args.max_cells]
     t0 = time.perf_counter()
-    results = run_envelope(cells, Path(args.cache), args.workers)
+    results = run_envelope(cells, Path(args.cache), args.workers, dask_address=args.dask)
     summary = summarize(results)
     summary.update(
         {
@@ -321,12 +242,43 @@ def cmd_envelope(args: argparse.Namespace) -> int:
         }
     )
     summary["results"] = results
-    default_name = "envelope_partial.json" if args.max_cells or args.sweeps else "envelope_quick.json" if args.quick else "envelope.json"
-    out = Path(args.out or Path("bench/results") / default_name)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(summary, indent=1) + "\n")
+    write_atomic(out, json.dumps(summary, indent=1) + "\n")
     passed = sum(row["seeds_passed"] for row in summary["rows"])  # judged by today's rule, cached cells too
     print(f"{passed}/{len(results)} cells passed; wrote {out}", file=sys.stderr)
+    return EXIT_OK
+
+
+def _random_envelope(args: argparse.Namespace) -> int:
+    from hydrowalk.bench.envelope import RANDOM_DURATION, code_fingerprint, make_random_cells, run_envelope, source_commit, summarize_random
+    from hydrowalk.scenario import resolve_resource
+
+    resolve_resource(args.diagram, "diagrams")
+    duration = args.duration or RANDOM_DURATION
+    cells = make_random_cells(args.diagram, args.random, args.rng_seed, duration)
+    if args.max_cells:
+        cells = cells[: args.max_cells]
+    t0 = time.perf_counter()
+    results = run_envelope(cells, Path(args.cache), args.workers, dask_address=args.dask)
+    summary = {
+        "random": summarize_random(results),
+        "diagram": args.diagram,
+        "rng_seed": args.rng_seed,
+        "duration": duration,
+        "cells": len(cells),
+        "workers": args.workers,
+        "dask": args.dask,
+        "wall_time": time.perf_counter() - t0,
+        "cell_wall_time": sum(r.get("cell_wall_time", 0.0) for r in results),
+        "code_fingerprint": code_fingerprint(),
+        "commit": source_commit(),
+        "results": results,
+    }
+    out = Path(args.out or Path("bench/results") / f"envelope_random_{args.random}_s{args.rng_seed}.json")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(summary, indent=1) + "\n")
+    r = summary["random"]
+    low, high = r["pass_rate_95"]
+    print(f"{r['passed']}/{r['runs']} random runs passed ({100 * r['pass_rate']:.1f} %, 95 % interval {100 * low:.1f}-{100 * high:.1f} %); wrote {out}", file=sys.stderr)
     return EXIT_OK
 
 
@@ -365,9 +317,30 @@ def _load(args: argparse.Namespace):
     return scenario, environment
 
 
+METRICS_SUFFIXES, RECORD_SUFFIXES, PLOT_SUFFIXES = (".json",), (".html",), (".png", ".svg", ".pdf")
+
+
+def _announce(path: Path, given: str | None, flag: str) -> None:
+    if given is not None and str(path) != given:
+        print(f"{flag}: writing {path} (the suffix decides the format)", file=sys.stderr)
+
+
 def cmd_run(args: argparse.Namespace) -> int:
+    from hydrowalk.outputs import output_path, write_atomic
     from hydrowalk.runner import run_scenario
 
+    # Every output is checked before anything is built: a run that cannot write fails now, not after the simulation.
+    outputs = {}
+    for flag, given, suffixes in (
+        ("--metrics", args.metrics, METRICS_SUFFIXES),
+        ("--record", args.record, RECORD_SUFFIXES),
+        ("--plot", args.plot, PLOT_SUFFIXES),
+    ):
+        if given is not None:
+            outputs[flag] = output_path(given, flag, suffixes, suffixes[0])
+            _announce(outputs[flag], given, flag)
+    if len(set(outputs.values())) < len(outputs):
+        raise ConfigError(f"{', '.join(outputs)}: two outputs name the same file; give each its own")
     scenario, environment = _load(args)
     meshcat = None
     if args.meshcat or args.record:
@@ -379,20 +352,22 @@ def cmd_run(args: argparse.Namespace) -> int:
     result = run_scenario(scenario, environment, meshcat=meshcat, record=bool(args.record), progress=not args.quiet)
     metrics = result.metrics
     written = []
-    if args.metrics:
-        path = Path(args.metrics)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(json.dumps(metrics, indent=2) + "\n")
-        written.append(path)
-    if args.plot:
-        from hydrowalk.viz.plot import plot_run
+    try:
+        if "--metrics" in outputs:
+            written.append(write_atomic(outputs["--metrics"], json.dumps(metrics, indent=2) + "\n"))
+        if "--plot" in outputs:
+            from hydrowalk.viz.plot import plot_run
 
-        written.append(plot_run(result.logs, scenario, metrics, args.plot))
-    if args.record and meshcat is not None:
-        path = Path(args.record)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(meshcat.StaticHtml())
-        written.append(path)
+            written.append(plot_run(result.logs, scenario, metrics, outputs["--plot"]))
+        if "--record" in outputs and meshcat is not None:
+            written.append(write_atomic(outputs["--record"], meshcat.StaticHtml()))
+    except OSError as e:
+        failed = Path(e.filename) if getattr(e, "filename", None) else None
+        where = f" in {failed.parent}" if failed else ""
+        print(f"hydrowalk: error: cannot write the outputs{where} ({e.strerror or e}); files already there are left as they were", file=sys.stderr)
+        for path in written:
+            print(f"wrote {path}", file=sys.stderr)
+        return EXIT_ERROR
     if not args.quiet:
         print(json.dumps(metrics, indent=2))
     for path in written:
@@ -413,26 +388,60 @@ def cmd_run(args: argparse.Namespace) -> int:
     return EXIT_OK if metrics["status"] == "ok" else EXIT_FELL
 
 
+def cmd_live(args: argparse.Namespace) -> int:
+    from hydrowalk.live.session import serve
+
+    scenario, environment = _load(args)
+    return serve(scenario, environment, args.port, args.rate, args.duration, args.log)
+
+
 def cmd_graph(args: argparse.Namespace) -> int:
     from hydrowalk.builder import build_diagram
+    from hydrowalk.outputs import output_path, write_atomic
 
+    out = output_path(args.out, "--out", (".svg", ".png", ".dot"), ".svg")
+    _announce(out, args.out, "--out")
+    fmt = out.suffix.lstrip(".").lower()
+    if fmt != "dot" and not shutil.which("dot"):
+        out = output_path(str(out.with_suffix(".dot")), "--out", (".dot",))
+        print(f"graphviz 'dot' not found (apt-get install graphviz): writing DOT to {out} instead", file=sys.stderr)
+        fmt = "dot"
     scenario, environment = _load(args)
     built = build_diagram(scenario, environment)
     dot = built.diagram.GetGraphvizString(max_depth=1)
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fmt = out.suffix.lstrip(".").lower()
-    if fmt not in ("svg", "png", "dot"):
-        raise ConfigError(f"--out {args.out}: unknown format .{fmt}; allowed: .svg, .png, .dot")
-    if fmt != "dot" and shutil.which("dot"):
-        subprocess.run(["dot", f"-T{fmt}", "-o", str(out)], input=dot.encode(), check=True)
+    if fmt != "dot":
+        rendered = subprocess.run(["dot", f"-T{fmt}"], input=dot.encode(), capture_output=True, check=True).stdout
+        write_atomic(out, rendered)
     else:
-        if fmt != "dot":
-            out = out.with_suffix(".dot")
-            print("graphviz 'dot' not found (apt-get install graphviz): writing DOT instead", file=sys.stderr)
-        out.write_text(dot)
+        write_atomic(out, dot)
     print(f"wrote {out}", file=sys.stderr)
     return EXIT_OK
+
+
+def cmd_example(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from hydrowalk.examples.pool_example import build_pool_example, load_pool_example, run_pool_example
+
+    example, path = load_pool_example(args.example)
+    if args.duration is not None:
+        if not (math.isfinite(args.duration) and args.duration > 0):
+            raise ConfigError(f"--duration: {args.duration!r} must be a number > 0")
+        example.duration = args.duration
+    report = run_pool_example(build_pool_example(example, path))
+    if args.metrics:
+        args.metrics.parent.mkdir(parents=True, exist_ok=True)
+        args.metrics.write_text(json.dumps(report) + "\n")
+    if not args.quiet:
+        for name, model in report["models"].items():
+            x, y, z = model["position"]
+            roll, pitch, _ = model["rpy"]
+            print(f"{name}: at ({x:.3f}, {y:.3f}, {z:.3f}) m, roll {math.degrees(roll):.1f} deg, pitch {math.degrees(pitch):.1f} deg")
+        print(
+            f"{report['example']}: {report['status']} after {report['sim_time']:.2f} s; buoyancy {report['total_buoyancy']:.1f} N, "
+            f"drag {np.linalg.norm(report['total_drag']):.2f} N, floor load {report['ground_normal_force']:.1f} N"
+        )
+    return 0 if report["status"] == "ok" else EXIT_FELL
 
 
 def cmd_blocks(args: argparse.Namespace) -> int:
@@ -440,6 +449,11 @@ def cmd_blocks(args: argparse.Namespace) -> int:
 
     from hydrowalk.registry import REGISTRY
 
+    if args.diagram:
+        from hydrowalk.scenario import load_scenario, scenario_to_yaml
+
+        print(scenario_to_yaml(load_scenario(args.diagram)), end="")
+        return EXIT_OK
     for tag in REGISTRY.tags():
         bt = REGISTRY.get(tag)
         print(f"!{tag}  ({bt.config_type.__module__})  {bt.summary}")
@@ -450,8 +464,10 @@ def cmd_blocks(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    out = Path(args.out or f"bench/results/{args.suite}.json")
-    out.parent.mkdir(parents=True, exist_ok=True)
+    from hydrowalk.outputs import output_path, write_atomic
+
+    out = output_path(args.out if args.out is not None else f"bench/results/{args.suite}.json", "--out", (".json",), ".json")
+    _announce(out, args.out, "--out")
     if args.suite == "liquid":
         from hydrowalk.bench.liquid import run_liquid_bench
 
@@ -459,9 +475,10 @@ def cmd_bench(args: argparse.Namespace) -> int:
     else:
         from hydrowalk.bench.performance import markdown_table, run_performance_bench
 
+        table = output_path(str(out.with_suffix(".md")), "--out (its table)", (".md",))
         result = run_performance_bench(quick=args.quick)
-        out.with_suffix(".md").write_text(markdown_table(result))
-    out.write_text(json.dumps(result, indent=2) + "\n")
+        write_atomic(table, markdown_table(result))
+    write_atomic(out, json.dumps(result, indent=2) + "\n")
     print(json.dumps(result, indent=2))
     print(f"wrote {out}", file=sys.stderr)
     return EXIT_OK
@@ -481,8 +498,10 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     handlers = {
         "run": cmd_run,
+        "live": cmd_live,
         "graph": cmd_graph,
         "blocks": cmd_blocks,
+        "example": cmd_example,
         "bench": cmd_bench,
         "envelope": cmd_envelope,
         "optimize": cmd_optimize,
@@ -493,6 +512,9 @@ def main(argv: list[str] | None = None) -> int:
     except ConfigError as e:
         print(f"hydrowalk: error: {e}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print(f"hydrowalk: interrupted (Ctrl-C) during '{args.command}'", file=sys.stderr)
+        return EXIT_INTERRUPTED
 
 
 if __name__ == "__main__":

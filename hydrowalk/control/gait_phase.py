@@ -19,6 +19,7 @@ from hydrowalk.build_context import BuildContext
 from hydrowalk.control.reference import scenario_reference
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.errors import ConfigError
+from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
 GAIT_PHASE_SIZE = 4
@@ -29,22 +30,22 @@ class GaitPhase:
     """Stance side and phase from foot strikes."""
 
     step_time: float = 0.0
-    """Step time T [s]; 0 = the reference controller's."""
+    """Step time T [s]; 0 = the reference controller's. Default 0."""
     min_phase: float = 0.5
-    """No stance swap before this phase [-]."""
+    """No stance swap before this phase [-]. Default 0.5."""
     timeout_phase: float = 1.5
-    """Swap at this phase even without a strike [-]."""
+    """Swap at this phase even without a strike [-]. Default 1.5."""
     strike_force: float = 20.0
-    """Vertical force on the swing foot + toes that counts as a strike [N]."""
+    """Vertical force on the swing foot + toes that counts as a strike [N]. Default 20."""
     start_stance: int = 0
-    """Stance at t = 0: 0 left, 1 right."""
+    """Stance at t = 0: 0 left, 1 right [-]. Default 0."""
     start_phase: float = 0.0
-    """Phase at t = 0 (a mid-stride start begins at, e.g., 0.2) [-]."""
+    """Phase at t = 0 (a mid-stride start begins at, e.g., 0.2) [-]. Default 0."""
     period: float = 1e-3
-    """Update period [s]."""
+    """Update period [s]. Default 0.001."""
 
 
-class GaitPhaseSystem(LeafSystem):
+class GaitPhaseSystem(ConnectedInputs, LeafSystem):
     """Finite-state stance/phase tracker.
 
     .. pydrake_system::
@@ -82,7 +83,7 @@ class GaitPhaseSystem(LeafSystem):
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
         stance, t_start, step, _ = context.get_discrete_state(0).get_value()
         t = context.get_time()
-        if self._start_weight.HasValue(context) and self._start_weight.Eval(context)[0] >= 1.0:
+        if self.has_input(self._start_weight, context) and self._start_weight.Eval(context)[0] >= 1.0:
             discrete_state.set_value(0, np.array([stance, t - self._cfg.start_phase * self._T, step, 0.0]))
             return
         phi = (t - t_start) / self._T

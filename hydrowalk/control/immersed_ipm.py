@@ -41,6 +41,7 @@ from hydrowalk.control.reference import CompiledReference, ReferenceStack, scena
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import GRAVITY, Skeleton, clamp
 from hydrowalk.errors import ConfigError
+from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
 SWING_FOOT_REFERENCE_SIZE = 4
@@ -79,7 +80,7 @@ class ImmersedIpm(IpmPlacement):
     """The falling phase cannot start before this phase (the previous step's fall may last past the strike) [-]. Default 0."""
 
 
-class ImmersedIpmSystem(LeafSystem):
+class ImmersedIpmSystem(ConnectedInputs, LeafSystem):
     """Swing-foot target: user trajectory while rising, IPM while falling or recovering.
 
     .. pydrake_system::
@@ -98,9 +99,9 @@ class ImmersedIpmSystem(LeafSystem):
 
     optional_inputs = frozenset({"recovery", "swing_foot_reference"})
 
-    def __init__(self, plant, model, config: ImmersedIpm, reference: CompiledReference) -> None:
+    def __init__(self, plant, model, config: ImmersedIpm, reference: CompiledReference, skeleton: Skeleton | None = None) -> None:
         super().__init__()
-        sk = self.skeleton = Skeleton(plant, model)
+        sk = self.skeleton = skeleton or Skeleton(plant, model)
         self._cfg = config
         self._ref = reference
         self._T = reference.step_time
@@ -247,8 +248,8 @@ class ImmersedIpmSystem(LeafSystem):
         discrete_state.set_value(0, self.next_state(x, self._sensors.Eval(context), self._phase.Eval(context), self._target.Eval(context)))
 
     def _inputs(self, context: Context):
-        recovery = bool(self._recovery.HasValue(context) and self._recovery.Eval(context)[0] > 0.5)
-        profile = self._swing_ref.Eval(context) if self._swing_ref.HasValue(context) else None
+        recovery = bool(self.has_input(self._recovery, context) and self._recovery.Eval(context)[0] > 0.5)
+        profile = self._swing_ref.Eval(context) if self.has_input(self._swing_ref, context) else None
         return recovery, profile
 
     def _calc(self, context: Context, output: BasicVector) -> None:
@@ -291,7 +292,7 @@ def make_immersed_ipm(config: ImmersedIpm, ctx: BuildContext) -> ImmersedIpmSyst
         if len(lim) != 2 or lim[0] > lim[1]:
             raise ConfigError(f"{where}.{key}: {lim!r}; allowed: [min, max] with min <= max")
     ref = CompiledReference(scenario_reference(ctx, override=config.reference))
-    return ImmersedIpmSystem(ctx.plant, ctx.model, config, ref)
+    return ImmersedIpmSystem(ctx.plant, ctx.model, config, ref, skeleton=ctx.skeleton)
 
 
 REGISTRY.add(ImmersedIpm, make_immersed_ipm)

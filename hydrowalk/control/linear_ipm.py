@@ -27,6 +27,7 @@ from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
 from hydrowalk.control.reference import CompiledReference, scenario_reference
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import GRAVITY, Skeleton, clamp, heading_of, yaw_matrix
+from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
 SWING_FOOT_TARGET_SIZE = 6
@@ -72,7 +73,7 @@ class LinearIpm(IpmPlacement):
     """Inverted-pendulum foot placement corrected by -alpha V_d (Coros 2010)."""
 
 
-class LinearIpmSystem(LeafSystem):
+class LinearIpmSystem(ConnectedInputs, LeafSystem):
     """Swing-foot target from the IPM and the reference swing-foot trajectory.
 
     .. pydrake_system::
@@ -91,9 +92,9 @@ class LinearIpmSystem(LeafSystem):
     """``swing_foot_reference`` (from ``!ReferenceCombiner``): [h(phi), s(phi), h(phi + dt/T), s(phi + dt/T)]
     replacing the reference's own swing-foot lift and horizontal fraction."""
 
-    def __init__(self, plant, model, config: LinearIpm, reference: CompiledReference) -> None:
+    def __init__(self, plant, model, config: LinearIpm, reference: CompiledReference, skeleton: Skeleton | None = None) -> None:
         super().__init__()
-        sk = self.skeleton = Skeleton(plant, model)
+        sk = self.skeleton = skeleton or Skeleton(plant, model)
         self._cfg = config
         self._ref = reference
         self._T = reference.step_time
@@ -178,13 +179,13 @@ class LinearIpmSystem(LeafSystem):
         lift_off = x[:3]
         if x[3] < 0.5 or gp[3] > 0.5:
             lift_off = self.ankle_position(self._sl.unpack(sensors), 1 - round(gp[0]))
-        profile = self._swing_ref.Eval(context) if self._swing_ref.HasValue(context) else None
+        profile = self._swing_ref.Eval(context) if self.has_input(self._swing_ref, context) else None
         output.SetFromVector(self.evaluate(sensors, gp, self._target.Eval(context), lift_off, profile))
 
 
 def make_linear_ipm(config: LinearIpm, ctx: BuildContext) -> LinearIpmSystem:
     ref = CompiledReference(scenario_reference(ctx, override=config.reference))
-    return LinearIpmSystem(ctx.plant, ctx.model, config, ref)
+    return LinearIpmSystem(ctx.plant, ctx.model, config, ref, skeleton=ctx.skeleton)
 
 
 REGISTRY.add(LinearIpm, make_linear_ipm)

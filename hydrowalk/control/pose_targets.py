@@ -29,6 +29,7 @@ from hydrowalk.control.reference import ROLES, CompiledReference, role_joint, sc
 from hydrowalk.control.rotations import matmul3, matmul3_tn
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import Skeleton, clamp, rotations_to_q_kernel, yaw_matrix
+from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
 
@@ -78,12 +79,12 @@ class PoseTargets:
     """Joint targets from the reference controller's trajectories at the current phase."""
 
     reference: str = ""
-    """Reference controller file; empty = the scenario's first ``controllers`` entry."""
+    """Reference controller file; empty = the scenario's first ``controllers`` entry. Default empty."""
     heading: float = 0.0
-    """Desired heading (yaw of the pelvis) [rad]; 0 walks along world +x."""
+    """Desired heading (yaw of the pelvis) [rad]; 0 walks along world +x. Default 0."""
 
 
-class PoseTargetsSystem(LeafSystem):
+class PoseTargetsSystem(ConnectedInputs, LeafSystem):
     """Reference trajectories -> joint targets.
 
     .. pydrake_system::
@@ -100,10 +101,9 @@ class PoseTargetsSystem(LeafSystem):
     optional_inputs = frozenset({"reference_angles"})
     """``reference_angles`` (from ``!ReferenceCombiner``): blended component angles replacing the reference's own."""
 
-    def __init__(self, plant, model, config: PoseTargets, reference: CompiledReference) -> None:
+    def __init__(self, plant, model, config: PoseTargets, reference: CompiledReference, skeleton: Skeleton | None = None) -> None:
         super().__init__()
-        sk = self.skeleton = Skeleton(plant, model)
-        sk.foot_bodies = (sk.b("l_foot"), sk.b("r_foot"))
+        sk = self.skeleton = skeleton or Skeleton(plant, model)
         self.reference = reference
         self._heading = config.heading
         self.layout = JointTargetLayout(sk.n_dofs, sk.n_joints)
@@ -139,7 +139,7 @@ class PoseTargetsSystem(LeafSystem):
         return out
 
     def _calc(self, context: Context, output: BasicVector) -> None:
-        angles = self._angles.Eval(context) if self._angles.HasValue(context) else None
+        angles = self._angles.Eval(context) if self.has_input(self._angles, context) else None
         output.SetFromVector(self.evaluate(self._sensors.Eval(context), self._phase.Eval(context), angles))
 
 
@@ -203,7 +203,7 @@ def pose_targets_kernel(
 
 def make_pose_targets(config: PoseTargets, ctx: BuildContext) -> PoseTargetsSystem:
     ref = CompiledReference(scenario_reference(ctx, override=config.reference))
-    return PoseTargetsSystem(ctx.plant, ctx.model, config, ref)
+    return PoseTargetsSystem(ctx.plant, ctx.model, config, ref, skeleton=ctx.skeleton)
 
 
 REGISTRY.add(PoseTargets, make_pose_targets)

@@ -34,6 +34,7 @@ from hydrowalk.control.reference import CompiledReference, ReferenceStack, scena
 from hydrowalk.control.reference_set import ReferenceGrid, find_variant_files, grid_weights, load_grid
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import Skeleton, clamp
+from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
 
@@ -51,7 +52,7 @@ class ReferenceCombiner:
     """Update period of the weights' state [s] (match GaitPhase). Default 1e-3."""
 
 
-class BlendedReferenceSystem(LeafSystem):
+class BlendedReferenceSystem(ConnectedInputs, LeafSystem):
     """Blended component angles and swing-foot trajectory of a grid of references.
 
     .. pydrake_system::
@@ -70,10 +71,11 @@ class BlendedReferenceSystem(LeafSystem):
 
     optional_inputs = frozenset({"surface_height_at_root", "target"})
 
-    def __init__(self, plant, model, standard: CompiledReference, grid: ReferenceGrid, period: float = 1e-3) -> None:
+    def __init__(
+        self, plant, model, standard: CompiledReference, grid: ReferenceGrid, period: float = 1e-3, skeleton: Skeleton | None = None
+    ) -> None:
         super().__init__()
-        sk = self.skeleton = Skeleton(plant, model)
-        sk.foot_bodies = (sk.b("l_foot"), sk.b("r_foot"))
+        sk = self.skeleton = skeleton or Skeleton(plant, model)
         self.standard = standard
         self.grid = grid
         self._flat = [c for row in grid.compiled for c in row]
@@ -97,8 +99,8 @@ class BlendedReferenceSystem(LeafSystem):
         return grid_weights(speed, height, self.grid.speeds, self.grid.heights).ravel()
 
     def _conditions(self, context: Context) -> tuple[float, float]:
-        speed = float(self._target.Eval(context)[0]) if self._target.HasValue(context) else 0.0
-        height = float(self._height.Eval(context)[0]) if self._height.HasValue(context) else 0.0
+        speed = float(self._target.Eval(context)[0]) if self.has_input(self._target, context) else 0.0
+        height = float(self._height.Eval(context)[0]) if self.has_input(self._height, context) else 0.0
         return speed, height
 
     def current_weights(self, context: Context) -> np.ndarray:
@@ -148,7 +150,7 @@ def make_reference_combiner(config: ReferenceCombiner, ctx: BuildContext) -> Ble
         if not files:
             files = find_variant_files(config.pattern)
     grid = load_grid(standard_ref, files, f"{where}.pattern {config.pattern!r}")
-    return BlendedReferenceSystem(ctx.plant, ctx.model, CompiledReference(standard_ref), grid, config.period)
+    return BlendedReferenceSystem(ctx.plant, ctx.model, CompiledReference(standard_ref), grid, config.period, skeleton=ctx.skeleton)
 
 
 REGISTRY.add(ReferenceCombiner, make_reference_combiner)

@@ -39,15 +39,15 @@ class SwingIk:
     """Two-link IK of the swing hip and knee towards the swing-foot target."""
 
     max_reach: float = 0.995
-    """Largest hip-target distance as a fraction of the straight leg [-]."""
+    """Largest hip-target distance as a fraction of the straight leg [-]. Default 0.995."""
     min_reach: float = 0.3
-    """Smallest hip-target distance as a fraction of the straight leg [-]."""
+    """Smallest hip-target distance as a fraction of the straight leg [-]. Default 0.3."""
     dt: float = 1e-3
-    """Look-ahead for the desired joint velocities [s]."""
+    """Look-ahead for the desired joint velocities [s]. Default 0.001."""
     max_rate: float = 5.0
-    """Bound of each desired joint velocity [rad/s]."""
+    """Bound of each desired joint velocity [rad/s]. Default 5."""
     start_phase: float = 0.0
-    """IK drives the swing leg from this phase on (before it, the reference's targets) [-]."""
+    """IK drives the swing leg from this phase on (before it, the reference's targets) [-]. Default 0."""
 
 
 def two_link_ik(
@@ -211,9 +211,9 @@ class SwingIkSystem(LeafSystem):
         - swing_leg_targets
     """
 
-    def __init__(self, plant, model, config: SwingIk) -> None:
+    def __init__(self, plant, model, config: SwingIk, skeleton: Skeleton | None = None) -> None:
         super().__init__()
-        sk = self.skeleton = Skeleton(plant, model)
+        sk = self.skeleton = skeleton or Skeleton(plant, model)
         self._cfg = config
         self._hips = (sk.j("l_hip"), sk.j("r_hip"))
         knee, ankle = sk.j("l_knee"), sk.j("l_ankle")
@@ -255,7 +255,7 @@ class SwingIkSystem(LeafSystem):
 
 
 def make_swing_ik(config: SwingIk, ctx: BuildContext) -> SwingIkSystem:
-    return SwingIkSystem(ctx.plant, ctx.model, config)
+    return SwingIkSystem(ctx.plant, ctx.model, config, skeleton=ctx.skeleton)
 
 
 REGISTRY.add(SwingIk, make_swing_ik)
