@@ -389,7 +389,7 @@ def cmd_run(args: argparse.Namespace) -> int:
 
 
 def cmd_live(args: argparse.Namespace) -> int:
-    from hydrowalk.live.session import serve
+    from hydrowalk.live.simulation import serve
 
     scenario, environment = _load(args)
     return serve(scenario, environment, args.port, args.rate, args.duration, args.log)

@@ -25,7 +25,7 @@ from hydrowalk.live.controls import (
     ControlValues,
     LiveControlsSystem,
 )
-from hydrowalk.live.session import LOG_FIELDS, LiveOptions, LiveSession
+from hydrowalk.live.simulation import LOG_FIELDS, LiveOptions, LiveSimulation
 from hydrowalk.scenario import load_scenario, resolve_resource
 
 GRAVITY = 9.81
@@ -115,54 +115,54 @@ def test_controls_without_a_meshcat_hold_their_start_values():
 
 
 @pytest.fixture(scope="module")
-def session(meshcat):
+def simulation(meshcat):
     scenario = load_scenario("paper", [])
     environment = load_environment(resolve_resource("live_pool", "environments"))
     log = io.StringIO()
-    live = LiveSession(scenario, environment, meshcat, LiveOptions(rate=0.0, balls=3), log)
+    live = LiveSimulation(scenario, environment, meshcat, LiveOptions(rate=0.0, balls=3), log)
     live.log_text = log
     return live
 
 
-def _set_start_sliders(session, meshcat):
+def _set_start_sliders(simulation, meshcat):
     for label, value in {SAGITTAL: 0.6, CORONAL: 0.0, WATER_HEIGHT: 0.5, DENSITY: 1000.0, VISCOSITY: 1.0, BALL_SPEED: 5.4}.items():
         meshcat.SetSliderValue(label, value)
-    session.reset()
+    simulation.reset()
 
 
-def test_the_live_liquid_follows_the_sliders(session, meshcat):
+def test_the_live_liquid_follows_the_sliders(simulation, meshcat):
     """LiquidForces in the live diagram takes height, density and viscosity from the controls:
     its buoyancy is the slider's density times g times its immersed volume, and deeper water
     immerses more of the character."""
-    _set_start_sliders(session, meshcat)
-    liquid = session.liquid
-    context = liquid.GetMyContextFromRoot(session.context)
+    _set_start_sliders(simulation, meshcat)
+    liquid = simulation.liquid
+    context = liquid.GetMyContextFromRoot(simulation.context)
     shallow = float(np.sum(liquid.GetOutputPort("immersed_volume").Eval(context)))
     meshcat.SetSliderValue(WATER_HEIGHT, 0.9)
     meshcat.SetSliderValue(DENSITY, 1500.0)
     meshcat.SetSliderValue(VISCOSITY, 4.0)
-    session.advance(0.02)
+    simulation.advance(0.02)
     np.testing.assert_allclose(liquid.GetOutputPort("liquid_state").Eval(context), [0.9, 1500.0, 4.0])
     volume = liquid.GetOutputPort("immersed_volume").Eval(context)
     buoyancy = liquid.GetOutputPort("buoyancy_force").Eval(context).reshape(-1, 3)
     assert np.sum(volume) > shallow + 0.005  # 0.4 m more water on the legs and hips
     np.testing.assert_allclose(buoyancy[:, 2], 1500.0 * GRAVITY * volume, rtol=1e-3)
-    np.testing.assert_allclose(session.liquid_state(), [0.9, 1500.0, 4.0])
+    np.testing.assert_allclose(simulation.liquid_state(), [0.9, 1500.0, 4.0])
 
 
-def test_a_button_click_throws_a_ball_from_that_side(session, meshcat):
-    _set_start_sliders(session, meshcat)
+def test_a_button_click_throws_a_ball_from_that_side(simulation, meshcat):
+    _set_start_sliders(simulation, meshcat)
     meshcat.SetSliderValue(BALL_SPEED, 6.0)
-    session.advance(0.1)
+    simulation.advance(0.1)
     _inject(meshcat, type="button", name=THROW["left"])
-    session.advance(0.02)  # the controls poll, then the session places a parked ball
-    assert session.balls_thrown == 1
-    plant, pc = session.built.plant, session.plant_context
-    ball = next(b for b in session.built.balls if b.push.direction == "left")
-    torso = session.built.model.bodies["torso"]
+    simulation.advance(0.02)  # the controls poll, then the simulation places a parked ball
+    assert simulation.balls_thrown == 1
+    plant, pc = simulation.built.plant, simulation.plant_context
+    ball = next(b for b in simulation.built.balls if b.push.direction == "left")
+    torso = simulation.built.model.bodies["torso"]
     p_ball = plant.EvalBodyPoseInWorld(pc, ball.body).translation()
     v_ball = plant.EvalBodySpatialVelocityInWorld(pc, ball.body).translational()
-    R = plant.EvalBodyPoseInWorld(pc, session.built.model.root).rotation().matrix()
+    R = plant.EvalBodyPoseInWorld(pc, simulation.built.model.root).rotation().matrix()
     heading = math.atan2(R[1, 0], R[0, 0])
     left = np.array([-math.sin(heading), math.cos(heading)])
     p_torso = plant.EvalBodyPoseInWorld(pc, torso).translation()
@@ -171,29 +171,29 @@ def test_a_button_click_throws_a_ball_from_that_side(session, meshcat):
     np.testing.assert_allclose(p_ball[:2] - aim, 1.0 * left, atol=1e-9)
     np.testing.assert_allclose(v_ball[:2], -6.0 * left, atol=1e-9)
     assert v_ball[2] == pytest.approx(0.5 * GRAVITY / 6.0)  # rises to fall back to the torso's height
-    session.advance(0.4)
+    simulation.advance(0.4)
     v_after = plant.EvalBodySpatialVelocityInWorld(pc, ball.body).translational()
     assert float(np.dot(v_after[:2], -left)) < 5.0, "the ball has hit the character and slowed"
 
 
-def test_a_fall_holds_the_run_until_reset(session, meshcat):
-    _set_start_sliders(session, meshcat)
-    plant, pc, model = session.built.plant, session.plant_context, session.built.model
+def test_a_fall_holds_the_run_until_reset(simulation, meshcat):
+    _set_start_sliders(simulation, meshcat)
+    plant, pc, model = simulation.built.plant, simulation.plant_context, simulation.built.model
     start_q = plant.GetPositions(pc, model.instance).copy()
-    session.advance(0.1)
+    simulation.advance(0.1)
     pelvis = plant.GetFreeBodyPose(pc, model.root)
     plant.SetFreeBodyPose(pc, model.root, type(pelvis)(pelvis.rotation(), pelvis.translation() - [0, 0, 0.6]))
-    session.advance(0.05)
-    assert session.status == "fell" and "pelvis" in session.reason
-    frozen = session.time
-    session.advance(0.2)
-    assert session.time == frozen, "a fallen run waits for Reset"
-    line = json.loads(session.log_text.getvalue().splitlines()[-1])
+    simulation.advance(0.05)
+    assert simulation.status == "fell" and "pelvis" in simulation.reason
+    frozen = simulation.time
+    simulation.advance(0.2)
+    assert simulation.time == frozen, "a fallen run waits for Reset"
+    line = json.loads(simulation.log_text.getvalue().splitlines()[-1])
     assert tuple(line)[: len(LOG_FIELDS)] == LOG_FIELDS and line["status"] == "fell"
     meshcat.SetSliderValue(SAGITTAL, 0.4)
-    session.reset()
-    assert session.status == "ok" and session.time == 0.0 and session.balls_thrown == 0
+    simulation.reset()
+    assert simulation.status == "ok" and simulation.time == 0.0 and simulation.balls_thrown == 0
     np.testing.assert_allclose(plant.GetPositions(pc, model.instance), start_q, atol=1e-12)
-    assert session.target()[0] == pytest.approx(0.4), "Reset keeps the sliders' current values"
-    session.advance(0.05)
-    assert session.status == "ok"
+    assert simulation.target()[0] == pytest.approx(0.4), "Reset keeps the sliders' current values"
+    simulation.advance(0.05)
+    assert simulation.status == "ok"

@@ -2,7 +2,7 @@
 
     python tools/live_rate.py [--heights 0.5 1.0] [--duration 10] [--out bench/results/live_rate.json]
 
-For each water height: the live session of ``paper`` in ``live_pool`` at that height, run at
+For each water height: the live simulation of ``paper`` in ``live_pool`` at that height, run at
 ``--rate 0`` (as fast as possible) for ``--duration`` simulated seconds; the rate is simulated
 time over wall time of the run (the build excluded). The machine's load average is recorded
 beside it: the rate is shared with whatever else runs.
@@ -20,7 +20,7 @@ from pathlib import Path
 from pydrake.geometry import Meshcat
 
 from hydrowalk.environment import load_environment
-from hydrowalk.live.session import LiveOptions, LiveSession
+from hydrowalk.live.simulation import LiveOptions, LiveSimulation
 from hydrowalk.scenario import load_scenario, resolve_resource
 
 
@@ -36,19 +36,19 @@ def main() -> int:
         environment = load_environment(resolve_resource("live_pool", "environments"))
         environment.liquid = dataclasses.replace(environment.liquid, height=height)
         log = io.StringIO()
-        session = LiveSession(load_scenario("paper", []), environment, meshcat, LiveOptions(rate=0.0, duration=args.duration), log)
+        simulation = LiveSimulation(load_scenario("paper", []), environment, meshcat, LiveOptions(rate=0.0, duration=args.duration), log)
         load_before = os.getloadavg()[0]
         t0 = time.perf_counter()
-        session.run()
+        simulation.run()
         wall = time.perf_counter() - t0
         steps = [json.loads(line) for line in log.getvalue().splitlines()]
         rows.append(
             {
                 "water_height": height,
-                "sim_time": session.total_time,
+                "sim_time": simulation.total_time,
                 "wall_time": wall,
-                "real_time_rate": session.total_time / wall,
-                "status": session.status,
+                "real_time_rate": simulation.total_time / wall,
+                "status": simulation.status,
                 "steps": len(steps),
                 "load_average_1min": [load_before, os.getloadavg()[0]],
             }

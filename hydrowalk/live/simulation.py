@@ -2,7 +2,7 @@
 frame by frame at a chosen multiple of real time, driven from the Meshcat page.
 
 What is a Drake signal and what is not: the targets, the liquid and the throw requests are
-outputs of the controls block, wired into the diagram like any other block. What the session
+outputs of the controls block, wired into the diagram like any other block. What the simulation
 itself does between frames is what no system may do to another: placing a ball from the
 pool of parked balls (``pushes.launch``) when ``ball_throws`` counts a new click, and the
 page's run-level buttons (``Pause``, ``Reset``, ``Follow camera``, ``Save replay``, ``Stop``).
@@ -68,7 +68,7 @@ class LiveOptions:
     """Where ``Save replay`` writes its HTML."""
 
 
-class LiveSession:
+class LiveSimulation:
     """One live run: the diagram, its simulator, and the page's run-level controls."""
 
     def __init__(
@@ -374,14 +374,14 @@ def serve(
         log = open(log_path, "w", encoding="utf-8")
     options = LiveOptions(rate=rate, duration=math.inf if duration is None else duration)
     try:
-        session = LiveSession(scenario, environment, meshcat, options, log, recorder, out=sys.stdout)
+        simulation = LiveSimulation(scenario, environment, meshcat, options, log, recorder, out=sys.stdout)
         print(
             f"hydrowalk live: {scenario.name or 'diagram'} in {environment.name or 'environment'}, {options.balls} balls in the pool;"
             " Stop, Escape or Ctrl-C to end",
             flush=True,
         )
-        session.run()
-        print(f"hydrowalk live: stopped at {session.total_time:.2f} s simulated ({session.real_time_rate:.2f}x real time)", flush=True)
+        simulation.run()
+        print(f"hydrowalk live: stopped at {simulation.total_time:.2f} s simulated ({simulation.real_time_rate:.2f}x real time)", flush=True)
     finally:
         if log is not None:
             log.close()
