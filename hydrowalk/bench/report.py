@@ -235,7 +235,8 @@ def random_section(results_dir: Path) -> list[str]:
     lines = ["## Randomized envelope (`hydrowalk envelope --random`)", ""]
     lines.append(
         f"{r['passed']} of {r['runs']} runs passed ({100 * r['pass_rate']:.1f} %, Wilson 95 % interval {100 * low:.1f}–{100 * high:.1f} %):"
-        f" diagram `{doc['diagram']}`, rng seed {doc['rng_seed']}, {doc['duration']:g} s each, wall time {doc['wall_time'] / 60:.1f} min,"
+        f" diagram `{doc['diagram']}`, rng seed {doc['rng_seed']}, {doc['duration']:g} s each,"
+        f" {sum(x.get('cell_wall_time', 0.0) for x in doc['results']) / 60:.1f} min of run wall time (this summary's own {doc['wall_time'] / 60:.1f} min: cached runs cost none),"
         f" code at commit {doc.get('commit')} (fingerprint {doc.get('code_fingerprint')}). Domain, events and pass rule: [ROBUSTNESS.md](ROBUSTNESS.md)."
     )
     lines += ["", "| event | runs | passed |", "|---|---:|---:|"]
