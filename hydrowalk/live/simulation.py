@@ -99,7 +99,7 @@ class LiveSimulation:
         diagram = self.built.diagram
         self.cameras = [s for s in diagram.GetSystems() if isinstance(s, FollowCamera)]
         self._views = [s for s in diagram.GetSystems() if s.get_name() in ("meshcat_visualizer", "follow_camera", "water_visual")]
-        self._drawn = -math.inf
+        self._drawn, self._drawn_time = -math.inf, math.nan
         self.liquid = next((s for s in self.built.blocks.values() if s.HasOutputPort("liquid_state")), None)
         self.gait = next((s for s in self.built.blocks.values() if s.HasOutputPort("gait_phase")), None)
         self.simulator = Simulator(diagram)
@@ -278,9 +278,9 @@ class LiveSimulation:
     def draw(self, force: bool = False) -> None:
         """Update the page's scene (at most ``DRAW_RATE`` times a wall-clock second unless ``force``)."""
         now = wallclock.perf_counter()
-        if not force and now - self._drawn < 1.0 / DRAW_RATE:
-            return
-        self._drawn = now
+        if not force and (now - self._drawn < 1.0 / DRAW_RATE or self.time == self._drawn_time):
+            return  # too soon, or nothing moved (paused, fallen): a still page costs the browser nothing
+        self._drawn, self._drawn_time = now, self.time
         for system in self._views:
             system.ForcedPublish(system.GetMyContextFromRoot(self.context))
 
