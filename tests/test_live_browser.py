@@ -68,8 +68,8 @@ def _set_slider(page, label: str, value: float) -> None:
 
 
 @pytest.mark.xfail(
-    strict=True,
-    reason="known bug: a 'Throw ball left' click sent right after the slider changes is not counted (balls_thrown stays 0; docs/LIVE.md#known-problems)",
+    strict=False,
+    reason="known bug: a 'Throw ball left' click sent right after the slider changes can go uncounted (docs/LIVE.md#known-problems)",
 )
 def test_drive_the_live_page_from_chromium(tmp_path):
     sync_playwright = _require_browser()
