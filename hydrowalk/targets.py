@@ -45,7 +45,7 @@ def target_at(target: Target, t: float) -> np.ndarray:
         if change.time > t:
             break
         if rate > 0 and t_last is not None:
-            value[:2] = _ramp(value[:2], goal[:2], rate * (change.time - t_last))
+            value[:2] = ramp_toward(value[:2], goal[:2], rate * (change.time - t_last))
         for i, key in enumerate(("sagittal_speed", "coronal_speed", "step_width")):
             v = getattr(change, key)
             if v is not None:
@@ -55,14 +55,15 @@ def target_at(target: Target, t: float) -> np.ndarray:
             value[:2] = goal[:2]
         t_last = change.time
     if rate > 0 and t_last is not None:
-        value[:2] = _ramp(value[:2], goal[:2], rate * (t - t_last))
+        value[:2] = ramp_toward(value[:2], goal[:2], rate * (t - t_last))
     if isinstance(target, ApproachedTarget):
         walk_in = np.array([target.approach_speed, 0.0])
-        value[:2] = _ramp(walk_in, value[:2], target.approach_rate * max(0.0, t - target.approach_time))
+        value[:2] = ramp_toward(walk_in, value[:2], target.approach_rate * max(0.0, t - target.approach_time))
     return value
 
 
-def _ramp(start: np.ndarray, goal: np.ndarray, reach: float) -> np.ndarray:
+def ramp_toward(start: np.ndarray, goal: np.ndarray, reach: float) -> np.ndarray:
+    """``start`` moved toward ``goal`` by at most ``reach`` per component."""
     return start + np.clip(goal - start, -reach, reach)
 
 

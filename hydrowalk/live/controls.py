@@ -28,6 +28,7 @@ from hydrowalk.errors import ConfigError
 from hydrowalk.liquid.surface import LiquidTimeline
 from hydrowalk.pushes import DIRECTIONS
 from hydrowalk.registry import REGISTRY
+from hydrowalk.targets import ramp_toward
 
 SAGITTAL = "Sagittal speed [m/s]"
 CORONAL = "Coronal speed [m/s]"
@@ -90,10 +91,6 @@ class ControlValues:
         keys = (SAGITTAL, CORONAL, WATER_HEIGHT, DENSITY, VISCOSITY, BALL_SPEED)
         values = [min(max(v, SLIDERS[k][0]), SLIDERS[k][1]) for k, v in zip(keys, dataclasses.astuple(self), strict=True)]
         return ControlValues(*values)
-
-
-def _ramp(start: np.ndarray, goal: np.ndarray, reach: float) -> np.ndarray:
-    return start + np.clip(goal - start, -reach, reach)
 
 
 class LiveControlsSystem(LeafSystem):
@@ -189,7 +186,7 @@ class LiveControlsSystem(LeafSystem):
     def _speeds(self, x: np.ndarray, time: float) -> np.ndarray:
         if self._rate <= 0.0:
             return x[GOAL].copy()
-        return _ramp(x[FROM], x[GOAL], self._rate * max(0.0, time - x[CHANGED]))
+        return ramp_toward(x[FROM], x[GOAL], self._rate * max(0.0, time - x[CHANGED]))
 
     def _poll(self, context: Context, discrete_state: DiscreteValues) -> EventStatus:
         old = context.get_discrete_state_vector().value()
