@@ -8,16 +8,11 @@ controller targets (Drake's SAP solvers accept limits only on 1-DOF joints).
 """
 
 import dataclasses
-import math
 
 import numpy as np
-from pydrake.geometry import Box as DrakeBox
-from pydrake.geometry import Capsule as DrakeCapsule
+from pydrake.common.eigen_geometry import Quaternion
 from pydrake.geometry import CollisionFilterDeclaration, GeometryId, GeometrySet, HalfSpace, SceneGraph
-from pydrake.geometry import Cylinder as DrakeCylinder
-from pydrake.geometry import Ellipsoid as DrakeEllipsoid
-from pydrake.geometry import Sphere as DrakeSphere
-from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
+from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.plant import CoulombFriction, MultibodyPlant
 from pydrake.multibody.tree import (
     BallRpyJoint,
@@ -27,12 +22,13 @@ from pydrake.multibody.tree import (
     RigidBody,
     RotationalInertia,
     SpatialInertia,
-    UnitInertia,
     UniversalJoint,
 )
 
-from hydrowalk.geometry import Box, Capsule, Cylinder, Ellipsoid, Shape, Sphere
-from hydrowalk.model.character import CharacterSpec, JointSpec
+from hydrowalk.model.character import CharacterSpec
+from hydrowalk.model.sdformat_poses import character_poses, frame_rotation, shape_pose, written
+
+__all__ = ["CharacterModel", "add_character", "add_ground", "exclude_self_collisions", "frame_rotation", "shape_pose"]
 
 
 @dataclasses.dataclass
@@ -70,68 +66,39 @@ class CharacterModel:
         return limits
 
 
-def frame_rotation(spec: JointSpec) -> RotationMatrix:
-    """Joint frame orientation in the parent body frame (zero pose: parent = child axes)."""
-    if spec.type == "revolute":
-        return RotationMatrix()
-    if spec.type == "universal":
-        x = np.asarray(spec.axes[0], float)
-        y = np.asarray(spec.axes[1], float)
-    else:
-        x = np.asarray(spec.frame_axes[0], float)
-        y = np.asarray(spec.frame_axes[1], float)
-    z = np.cross(x, y)
-    return RotationMatrix(np.column_stack([x, y, z]))
-
-
-def shape_pose(shape: Shape) -> tuple[RigidTransform, object]:
-    """Drake geometry and its pose in the body frame for one of our primitives."""
-    if isinstance(shape, Sphere):
-        return RigidTransform(np.asarray(shape.center, float)), DrakeSphere(shape.radius)
-    if isinstance(shape, (Capsule, Cylinder)):
-        a, b = np.asarray(shape.a, float), np.asarray(shape.b, float)
-        axis = b - a
-        length = float(np.linalg.norm(axis))
-        z = axis / length
-        helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-        x = np.cross(helper, z)
-        x /= np.linalg.norm(x)
-        R = RotationMatrix(np.column_stack([x, np.cross(z, x), z]))
-        geom = DrakeCapsule(shape.radius, length) if isinstance(shape, Capsule) else DrakeCylinder(shape.radius, length)
-        return RigidTransform(R, 0.5 * (a + b)), geom
-    if isinstance(shape, Box):
-        return RigidTransform(RollPitchYaw(shape.rpy), np.asarray(shape.center, float)), DrakeBox(*shape.size)
-    if isinstance(shape, Ellipsoid):
-        return RigidTransform(RollPitchYaw(shape.rpy), np.asarray(shape.center, float)), DrakeEllipsoid(*shape.radii)
-    raise TypeError(f"unknown shape {type(shape).__name__}")
-
-
 def add_character(plant: MultibodyPlant, spec: CharacterSpec, scene_graph: SceneGraph | None = None, name: str | None = None) -> CharacterModel:
-    """Add ``spec`` to an unfinalized plant; call ``finalize_character`` after Finalize()."""
+    """Add ``spec`` to an unfinalized plant, the same plant Drake parses from ``character_sdf(spec)``.
+
+    Every number goes through the conversion the SDFormat parser applies: the frames,
+    joint axes and shape poses of ``character_poses``, inertias by Drake's
+    ``SpatialInertia.MakeFromCentralInertia``, colours rounded to float as SDFormat
+    stores them, elements registered in the parser's order (per link: visuals, then
+    collisions). So a run with the hand-built plant gives bit for bit the metrics of a
+    run with the parsed file (tests/test_sdformat.py).
+    """
+    poses = character_poses(spec)
     instance = plant.AddModelInstance(name or spec.name)
     bodies: dict[str, RigidBody] = {}
     for b in spec.bodies:
-        inertia = RotationalInertia(*b.inertia)
-        body = plant.AddRigidBody(b.name, instance, SpatialInertia(b.mass, np.zeros(3), UnitInertia(*(np.asarray(b.inertia) / b.mass))))
-        assert math.isclose(inertia.get_moments()[0], b.inertia[0])
-        bodies[b.name] = body
+        ixx, iyy, izz = written(b.inertia)
+        inertia = RotationalInertia(ixx, iyy, izz, 0.0, 0.0, 0.0).ReExpress(_NO_INERTIAL_POSE.rotation())
+        M = SpatialInertia.MakeFromCentralInertia(float(b.mass), _NO_INERTIAL_POSE.translation(), inertia)
+        bodies[b.name] = plant.AddRigidBody(b.name, instance, M)
     joints: dict[str, Joint] = {}
     frames: dict[str, RotationMatrix] = {}
     for j in spec.joints:
         parent, child = bodies[j.parent], bodies[j.child]
-        R = frame_rotation(j)
-        frames[j.name] = R
-        X_PF = RigidTransform(R, np.asarray(j.position_in_parent, float))
-        X_CM = RigidTransform(R, np.asarray(j.position_in_child, float))
-        F = plant.AddFrame(_fixed_frame(f"{j.name}_parent", parent, X_PF))
+        X_PF, X_CM = poses.X_PF[j.name], poses.X_CM[j.name]
+        frames[j.name] = X_PF.rotation()
+        # Like the parser: a joint frame that coincides with the parent's body frame is that frame.
+        F = parent.body_frame() if X_PF.IsExactlyIdentity() else plant.AddFrame(_fixed_frame(f"{j.name}_parent", parent, X_PF))
         M = plant.AddFrame(_fixed_frame(f"{j.name}_child", child, X_CM))
         if j.type == "revolute":
-            joint = RevoluteJoint(j.name, F, M, np.asarray(j.axis, float))
-            joint.set_position_limits([j.lower[0]], [j.upper[0]])
+            joint = RevoluteJoint(j.name, F, M, poses.axis[j.name], j.lower[0], j.upper[0], 0.0)
         elif j.type == "universal":
-            joint = UniversalJoint(j.name, F, M)
+            joint = UniversalJoint(j.name, F, M, 0.0)
         elif j.type == "ball":
-            joint = BallRpyJoint(j.name, F, M)
+            joint = BallRpyJoint(j.name, F, M, 0.0)
         else:
             raise ValueError(f"joint {j.name}: unknown type {j.type!r}; allowed: revolute, universal, ball")
         joints[j.name] = plant.AddJoint(joint)
@@ -140,15 +107,20 @@ def add_character(plant: MultibodyPlant, spec: CharacterSpec, scene_graph: Scene
         friction = CoulombFriction(spec.friction, spec.friction)
         for b in spec.bodies:
             body = bodies[b.name]
-            collision_ids[b.name] = []
-            shapes = b.contact if b.contact else b.volume
-            for k, shape in enumerate(shapes):
-                X, geom = shape_pose(shape)
-                collision_ids[b.name].append(plant.RegisterCollisionGeometry(body, X, geom, f"{b.name}_collision_{k}", friction))
+            color = np.asarray(b.color, np.float32).astype(float)
             for k, shape in enumerate(b.volume):
-                X, geom = shape_pose(shape)
-                plant.RegisterVisualGeometry(body, X, geom, f"{b.name}_visual_{k}", np.asarray(b.color, float))
+                _, geom = shape_pose(shape)
+                plant.RegisterVisualGeometry(body, poses.X_BG[(b.name, "visual", k)], geom, f"{b.name}_visual_{k}", color)
+            collision_ids[b.name] = []
+            for k, shape in enumerate(b.contact or b.volume):
+                _, geom = shape_pose(shape)
+                X = poses.X_BG[(b.name, "collision", k)]
+                collision_ids[b.name].append(plant.RegisterCollisionGeometry(body, X, geom, f"{b.name}_collision_{k}", friction))
     return CharacterModel(spec, instance, bodies, joints, frames, collision_ids)
+
+
+_NO_INERTIAL_POSE = RigidTransform(Quaternion(1.0, 0.0, 0.0, 0.0), np.zeros(3))
+"""The inertial frame of a link without ``<inertial><pose>``, as Drake reads it."""
 
 
 def _fixed_frame(name: str, body: RigidBody, X: RigidTransform):

@@ -21,10 +21,11 @@ Numbers that standard SDFormat cannot carry exactly ride along in attributes of 
   controller, so every ``<effort>`` is 0).
 
 ``add_sdf_character`` parses the file with Drake's Parser and checks what Drake built
-against those attributes. The plant equals ``add_character``'s up to round-off, not
-bit for bit: Drake resolves joint poses through libsdformat's quaternion pose graph
-(joint frame entries 2.2e-16 where the file means 0, positions within 6e-17) and
-forms the unit inertia I/m in its own order of operations (within 1 ulp).
+against those attributes. Drake resolves the poses through libsdformat's quaternion
+pose graph (joint frame entries 2.2e-16 where the file means 0, positions a few 1e-17
+off); ``add_character`` builds the same plant bit for bit by replaying that arithmetic
+(``hydrowalk.model.sdformat_poses``), and the poses written here are the numbers it
+replays.
 """
 
 import dataclasses
@@ -34,7 +35,7 @@ from pathlib import Path
 import numpy as np
 from pydrake.common.yaml import yaml_load_typed
 from pydrake.geometry import SceneGraph
-from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
+from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import Joint
@@ -42,7 +43,16 @@ from pydrake.multibody.tree import Joint
 from hydrowalk.errors import ConfigError
 from hydrowalk.geometry import Box, Capsule, Cylinder, Ellipsoid, Shape, Sphere
 from hydrowalk.model.character import BodySpec, CharacterSpec, JointSpec
-from hydrowalk.model.plant import CharacterModel, frame_rotation, shape_pose
+from hydrowalk.model.plant import CharacterModel
+from hydrowalk.model.sdformat_poses import (
+    UNIVERSAL_AXES,
+    frame_rotation,
+    joint_pose_numbers,
+    link_pose_numbers,
+    shape_pose,
+    shape_pose_numbers,
+    written,
+)
 
 NAMESPACE = "https://hydrowalk.dev/sdformat"
 """XML namespace of hydrowalk's attributes in an SDFormat file."""
@@ -56,16 +66,12 @@ _SHAPE_TAGS = {Sphere: "Sphere", Capsule: "Capsule", Cylinder: "Cylinder", Box: 
 
 def _num(value: float) -> str:
     """Shortest text that reads back as the same double (0.0 and -0.0 as 0)."""
-    value = float(value)
+    (value,) = written([value])
     return "0" if value == 0.0 else repr(value)
 
 
 def _nums(values) -> str:
-    return " ".join(_num(v) for v in np.asarray(values, float).ravel())
-
-
-def _pose(X: RigidTransform) -> str:
-    return _nums([*X.translation(), *RollPitchYaw(X.rotation()).vector()])
+    return " ".join(_num(v) for v in written(values))
 
 
 def _shape_text(shape: Shape) -> str:
@@ -92,7 +98,7 @@ def _geometry_xml(shape: Shape) -> str:
 
 def character_sdf(spec: CharacterSpec, comment: str = "") -> str:
     """The SDFormat text of ``spec`` (deterministic: same spec, same bytes)."""
-    positions = spec.zero_pose_body_positions()
+    link_poses = link_pose_numbers(spec)
     out = ['<?xml version="1.0"?>']
     if comment:
         out.append(f"<!-- {comment} -->")
@@ -106,29 +112,26 @@ def character_sdf(spec: CharacterSpec, comment: str = "") -> str:
         ixx, iyy, izz = body.inertia
         contact = "contact" if body.contact else "volume"
         out.append(f'  <link name="{body.name}" hydrowalk:collision_from="{contact}">')
-        out.append(f"    <pose>{_nums([*positions[body.name], 0, 0, 0])}</pose>")
+        out.append(f"    <pose>{_nums(link_poses[body.name])}</pose>")
         out.append(
             f"    <inertial><mass>{_num(body.mass)}</mass><inertia><ixx>{_num(ixx)}</ixx><ixy>0</ixy><ixz>0</ixz>"
             f"<iyy>{_num(iyy)}</iyy><iyz>0</iyz><izz>{_num(izz)}</izz></inertia></inertial>"
         )
         for k, shape in enumerate(body.contact or body.volume):
-            X, _ = shape_pose(shape)
             out.append(f'    <collision name="{body.name}_collision_{k}" hydrowalk:shape="{_shape_text(shape)}">')
-            out.append(f"      <pose>{_pose(X)}</pose><geometry>{_geometry_xml(shape)}</geometry>")
+            out.append(f"      <pose>{_nums(shape_pose_numbers(shape))}</pose><geometry>{_geometry_xml(shape)}</geometry>")
             out.append(
                 f"      <drake:proximity_properties><drake:mu_static>{mu}</drake:mu_static>"
                 f"<drake:mu_dynamic>{mu}</drake:mu_dynamic></drake:proximity_properties>"
             )
             out.append("    </collision>")
         for k, shape in enumerate(body.volume):
-            X, _ = shape_pose(shape)
             out.append(f'    <visual name="{body.name}_visual_{k}" hydrowalk:shape="{_shape_text(shape)}">')
-            out.append(f"      <pose>{_pose(X)}</pose><geometry>{_geometry_xml(shape)}</geometry>")
+            out.append(f"      <pose>{_nums(shape_pose_numbers(shape))}</pose><geometry>{_geometry_xml(shape)}</geometry>")
             out.append(f"      <material><diffuse>{_nums(body.color)}</diffuse></material>")
             out.append("    </visual>")
         out.append("  </link>")
     for joint in spec.joints:
-        R = frame_rotation(joint)
         attributes = [
             f'name="{joint.name}"',
             f'type="{joint.type}"',
@@ -143,8 +146,7 @@ def character_sdf(spec: CharacterSpec, comment: str = "") -> str:
             attributes.append(f'hydrowalk:axes="{_nums(joint.frame_axes)}"')
         out.append(f"  <joint {' '.join(attributes)}>")
         out.append(f"    <parent>{joint.parent}</parent><child>{joint.child}</child>")
-        X_PJ = RigidTransform(R, np.asarray(joint.position_in_parent, float))
-        out.append(f'    <pose relative_to="{joint.parent}">{_pose(X_PJ)}</pose>')
+        out.append(f'    <pose relative_to="{joint.parent}">{_nums(joint_pose_numbers(joint))}</pose>')
         if joint.type == "revolute":
             out.append(
                 f"    <axis><xyz>{_nums(joint.axis)}</xyz><limit><lower>{_num(joint.lower[0])}</lower>"
@@ -152,9 +154,8 @@ def character_sdf(spec: CharacterSpec, comment: str = "") -> str:
             )
         elif joint.type == "universal":
             for tag, k in (("axis", 0), ("axis2", 1)):
-                xyz = "1 0 0" if k == 0 else "0 1 0"
                 out.append(
-                    f"    <{tag}><xyz>{xyz}</xyz><limit><lower>{_num(joint.lower[k])}</lower>"
+                    f"    <{tag}><xyz>{' '.join(f'{v:g}' for v in UNIVERSAL_AXES[k])}</xyz><limit><lower>{_num(joint.lower[k])}</lower>"
                     f"<upper>{_num(joint.upper[k])}</upper><effort>0</effort></limit></{tag}>"
                 )
         out.append("  </joint>")
