@@ -13,10 +13,12 @@ from pathlib import Path
 
 import numpy as np
 from pydrake.geometry import Box as DrakeBox
-from pydrake.geometry import Meshcat, MeshcatVisualizer, MeshcatVisualizerParams, Role, SceneGraph
+from pydrake.geometry import Meshcat, MeshcatVisualizer, MeshcatVisualizerParams, Rgba, Role, SceneGraph
 from pydrake.math import RigidTransform
-from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, MultibodyPlant, MultibodyPlantConfig
+from pydrake.multibody.meshcat import ContactVisualizer, ContactVisualizerParams
+from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, MultibodyPlant
 from pydrake.systems.framework import Diagram, DiagramBuilder, InputPort, OutputPort, PortDataType, System
+from pydrake.visualization import VisualizationConfig
 
 from hydrowalk.build_context import BuildContext
 from hydrowalk.control.skeleton import Skeleton
@@ -46,19 +48,6 @@ class BuiltDiagram:
     meshcat: Meshcat | None
     scenario: Scenario
     environment: Environment
-
-
-def make_plant_config(scenario: Scenario) -> MultibodyPlantConfig:
-    p = scenario.plant
-    return MultibodyPlantConfig(
-        time_step=p.time_step,
-        contact_model=p.contact_model,
-        discrete_contact_approximation=p.discrete_contact_approximation,
-        penetration_allowance=p.penetration_allowance,
-        stiction_tolerance=p.stiction_tolerance,
-        # The controller reads contacts of the current step, not the previous one.
-        use_sampled_output_ports=False,
-    )
 
 
 def add_scene(plant: MultibodyPlant, environment: Environment) -> None:
@@ -100,7 +89,7 @@ def build_diagram(
     meshcat: Meshcat | None = None,
     character: CharacterSpec | Path | str | None = None,
     recorder: Meshcat | None = None,
-    view_period: float = 1 / 32.0,
+    view_period: float | None = None,
 ) -> BuiltDiagram:
     """The diagram of ``scenario`` in ``environment``.
 
@@ -108,14 +97,15 @@ def build_diagram(
     Drake (``hydrowalk/model/bip.sdf``); an SDFormat path made by
     ``hydrowalk.model.sdformat.character_sdf``; or a ``CharacterSpec`` built by hand
     (``hydrowalk.model.plant.add_character``). ``meshcat`` shows the diagram (with the water and
-    a camera following the character), drawn every ``view_period`` of simulated time [s];
-    ``recorder``, a second Meshcat that no browser needs to watch, gets the same drawing every
-    1/32 s for recordings (``hydrowalk live`` saves replays from it, and draws its page on the
-    wall clock with forced publishes and a long ``view_period``).
+    a camera following the character) as the scenario's ``visualization`` says, drawn every
+    ``view_period`` of simulated time [s] (default: its ``publish_period``); ``recorder``, a
+    second Meshcat that no browser needs to watch, gets the same drawing every
+    ``publish_period`` for recordings (``hydrowalk live`` saves replays from it, and draws its
+    page on the wall clock with forced publishes and a long ``view_period``).
     """
     source = getattr(scenario, "source", "scenario")
     builder = DiagramBuilder()
-    plant, scene_graph = AddMultibodyPlant(make_plant_config(scenario), builder)
+    plant, scene_graph = AddMultibodyPlant(scenario.plant, builder)
     plant.set_name("plant")
     scene_graph.set_name("scene_graph")
     if isinstance(character, CharacterSpec):
@@ -188,9 +178,10 @@ def build_diagram(
             port = plant.get_applied_generalized_force_input_port() if name == "applied_generalized_force" else plant.get_applied_spatial_force_input_port()
             builder.Connect(providers[name][1], port)
 
-    for view, suffix, period in ((meshcat, "", view_period), (recorder, "_recorder", 1 / 32.0)):
+    drawn = scenario.visualization
+    for view, suffix, period in ((meshcat, "", view_period or drawn.publish_period), (recorder, "_recorder", drawn.publish_period)):
         if view is not None:
-            _add_views(builder, view, plant, scene_graph, model, environment, blocks, suffix, period)
+            _add_views(builder, view, plant, scene_graph, model, environment, blocks, suffix, period, drawn)
 
     diagram = builder.Build()
     diagram.set_name(scenario.name or Path(source).stem)
@@ -207,15 +198,32 @@ def _add_views(
     blocks: dict[str, System],
     suffix: str,
     period: float,
+    config: VisualizationConfig,
 ) -> None:
-    """The character, the water and the follow camera in ``meshcat`` (system names end in ``suffix``)."""
+    """The character, the water and the follow camera in ``meshcat`` (system names end in ``suffix``).
+
+    From Drake's ``VisualizationConfig``: the illustration and proximity geometry with their
+    colours, alpha sliders and deletion on initialization, and contact forces (``publish_inertia``
+    is refused when the scenario loads; ``lcm_bus`` and ``enable_meshcat_creation`` do not apply:
+    hydrowalk makes its own Meshcat and uses no LCM).
+    """
     from hydrowalk.viz.follow_camera import FollowCamera
 
     meshcat.Delete()
     meshcat.SetProperty("/Grid", "visible", False)
     meshcat.SetProperty("/Axes", "visible", False)
-    params = MeshcatVisualizerParams(publish_period=period, role=Role.kIllustration, prefix="scene")
-    MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat, params).set_name(f"meshcat_visualizer{suffix}")
+    common = {"publish_period": period, "delete_on_initialization_event": config.delete_on_initialization_event, "enable_alpha_slider": config.enable_alpha_sliders}
+    if config.publish_illustration:
+        params = MeshcatVisualizerParams(role=Role.kIllustration, prefix="scene", default_color=config.default_illustration_color, **common)
+        MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat, params).set_name(f"meshcat_visualizer{suffix}")
+    if config.publish_proximity:
+        color = config.default_proximity_color
+        params = MeshcatVisualizerParams(
+            role=Role.kProximity, prefix="proximity", default_color=Rgba(color.r(), color.g(), color.b(), config.initial_proximity_alpha), **common
+        )
+        MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat, params).set_name(f"meshcat_proximity{suffix}")
+    if config.publish_contacts:
+        ContactVisualizer.AddToBuilder(builder, plant, meshcat, ContactVisualizerParams(publish_period=period)).set_name(f"meshcat_contacts{suffix}")
     water = _add_water_visual(builder, meshcat, environment, blocks)
     if water is not None:
         water.set_name(f"water_visual{suffix}")

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 from pydrake.geometry import Meshcat
-from pydrake.systems.analysis import Simulator
+from pydrake.systems.analysis import ApplySimulatorConfig, Simulator
 
 import hydrowalk
 from hydrowalk.builder import BuiltDiagram, build_diagram
@@ -63,6 +63,13 @@ def start_velocity(scenario: Scenario) -> float:
     return float(start.approach_speed if start.approach_speed is not None else scenario.target.sagittal_speed)
 
 
+def make_simulator(built: BuiltDiagram) -> Simulator:
+    """A Simulator of the built diagram set up by the scenario's ``simulator`` (Drake's SimulatorConfig)."""
+    simulator = Simulator(built.diagram)
+    ApplySimulatorConfig(built.scenario.simulator, simulator)
+    return simulator
+
+
 def run_scenario(
     scenario: Scenario,
     environment: Environment,
@@ -78,7 +85,7 @@ def run_scenario(
     returns true (the optimizer stops once its evaluation window is logged).
     """
     built = built or build_diagram(scenario, environment, meshcat)
-    simulator = Simulator(built.diagram)
+    simulator = make_simulator(built)
     context = simulator.get_mutable_context()
     plant_context = built.plant.GetMyMutableContextFromRoot(context)
     start = scenario.start

@@ -1,7 +1,9 @@
 """Diagram files (``diagrams/*.yaml``): the typed ``Scenario`` a user runs.
 
 A scenario names its environment and reference controllers, the run's duration,
-targets, plant settings, seed and start state, and one block per slot, chosen by tag::
+targets, seed and start state, Drake's own plant, simulator and visualization configs
+(``MultibodyPlantConfig``, ``SimulatorConfig``, ``VisualizationConfig``), and one block
+per slot, chosen by tag::
 
     environment: water_0.5
     duration: 10.0
@@ -17,6 +19,11 @@ import dataclasses
 import functools
 import typing
 from pathlib import Path
+
+from pydrake.geometry import Rgba
+from pydrake.multibody.plant import MultibodyPlantConfig
+from pydrake.systems.analysis import GetIntegrationSchemes, SimulatorConfig
+from pydrake.visualization import VisualizationConfig
 
 from hydrowalk.errors import ConfigError
 from hydrowalk.registry import REGISTRY
@@ -57,21 +64,28 @@ class Target:
     [m/s per s]; 0 = jumps. Default 0."""
 
 
-@dataclasses.dataclass
-class PlantSettings:
-    """The MultibodyPlant's discrete solver and contact."""
+PLANT_CONTACT_MODELS = ("point", "hydroelastic_with_fallback")
+"""``plant.contact_model`` values that work here (the geometry carries no hydroelastic properties)."""
+PLANT_CONTACT_APPROXIMATIONS = ("lagged", "sap", "similar")
+"""``plant.discrete_contact_approximation`` values: the solvers that handle the character's contacts."""
 
-    time_step: float = 5e-4
-    """Plant time step [s] (the paper: 5e-4). Default 0.0005."""
-    contact_model: str = "point"
-    """Drake contact model: point or hydroelastic_with_fallback (which falls back to point contact:
-    the geometry carries no hydroelastic properties, so plain hydroelastic is refused). Default point."""
-    discrete_contact_approximation: str = "lagged"
-    """Drake discrete contact approximation: lagged, sap, similar. Default lagged."""
-    penetration_allowance: float = 1e-3
-    """Point contact stiffness is chosen so the resting character sinks about this much [m]. Default 0.001."""
-    stiction_tolerance: float = 1e-4
-    """Regularised friction: slip speed below which contact sticks [m/s]. Default 0.0001."""
+
+def default_plant_config() -> MultibodyPlantConfig:
+    """The paper's plant: 5e-4 s steps, point contact, and output ports that report the current step."""
+    return MultibodyPlantConfig(
+        time_step=5e-4,
+        contact_model="point",
+        discrete_contact_approximation="lagged",
+        penetration_allowance=1e-3,
+        stiction_tolerance=1e-4,
+        # The controller reads contacts of the current step, not the previous one.
+        use_sampled_output_ports=False,
+    )
+
+
+def default_visualization_config() -> VisualizationConfig:
+    """The Meshcat view: illustration geometry drawn 32 times per simulated second, nothing else."""
+    return VisualizationConfig(publish_period=1 / 32, publish_proximity=False, publish_contacts=False, publish_inertia=False)
 
 
 @dataclasses.dataclass
@@ -133,8 +147,16 @@ class Scenario:
     """Seed of every random choice (start-state perturbation); same seed, same result [-]. Default 0."""
     target: Target = dataclasses.field(default_factory=Target)
     """Targets for the controller."""
-    plant: PlantSettings = dataclasses.field(default_factory=PlantSettings)
-    """Plant settings."""
+    plant: MultibodyPlantConfig = dataclasses.field(default_factory=default_plant_config)
+    """Drake's MultibodyPlantConfig (time_step [s], contact_model, discrete_contact_approximation,
+    penetration_allowance [m], stiction_tolerance [m/s], ...). Default: time_step 0.0005, point,
+    lagged, 0.001, 0.0001, use_sampled_output_ports false."""
+    simulator: SimulatorConfig = dataclasses.field(default_factory=SimulatorConfig)
+    """Drake's SimulatorConfig (integration_scheme, max_step_size [s], accuracy [-],
+    target_realtime_rate [-], ...); the plant is discrete, so it sets pacing and publishing. Default: Drake's."""
+    visualization: VisualizationConfig = dataclasses.field(default_factory=default_visualization_config)
+    """Drake's VisualizationConfig for the Meshcat view (publish_period [s], colours, proximity and
+    contact drawing). Default: publish_period 0.03125, illustration only."""
     start: Start = dataclasses.field(default_factory=Start)
     """Initial state."""
     fall: FallDetection = dataclasses.field(default_factory=FallDetection)
@@ -311,13 +333,30 @@ def load_scenario(path: Path | str, overlays: list[str] | None = None) -> Scenar
     return scenario
 
 
+def config_values(value: object) -> object:
+    """Plain YAML data of a config: dataclasses and Drake's config structs (which have no ``==``)
+    become mappings, so two configs compare, print and fingerprint by their values."""
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return {f.name: config_values(getattr(value, f.name)) for f in dataclasses.fields(value)}
+    if hasattr(type(value), "__fields__"):
+        return {f.name: config_values(getattr(value, f.name)) for f in type(value).__fields__}
+    if isinstance(value, Rgba):
+        return {"rgba": [float(x) for x in value.rgba]}
+    if isinstance(value, dict):
+        return {k: config_values(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [config_values(v) for v in value]
+    if hasattr(value, "tolist"):  # numpy arrays and scalars
+        return value.tolist()
+    return value
+
+
 def scenario_to_yaml(scenario: Scenario) -> str:
     """The resolved scenario as a diagram file without a base: every key and block setting spelled out."""
     from hydrowalk.yaml_io import dump_yaml
 
-    data = {f.name: getattr(scenario, f.name) for f in dataclasses.fields(Scenario) if f.name != "blocks"}
-    data = {k: dataclasses.asdict(v) if dataclasses.is_dataclass(v) else v for k, v in data.items()}
-    data["blocks"] = {slot: Tagged(type(config).__name__, dataclasses.asdict(config)) for slot, config in scenario.blocks.items()}
+    data = {f.name: config_values(getattr(scenario, f.name)) for f in dataclasses.fields(Scenario) if f.name != "blocks"}
+    data["blocks"] = {slot: Tagged(type(config).__name__, config_values(config)) for slot, config in scenario.blocks.items()}
     header = f"# {getattr(scenario, 'source', scenario.name)} resolved (base chain merged, defaults filled in)\n"
     return header + dump_yaml(data)
 
@@ -332,14 +371,12 @@ def validate_scenario(s: Scenario, where: str) -> None:
     finite("duration", s.duration, 0.0, 1e5)
     if not 0 <= s.seed <= 2**31 - 1:
         raise ConfigError(f"{where}: seed: {s.seed} must be an integer in [0, {2**31 - 1}]")
-    finite("plant.stiction_tolerance", s.plant.stiction_tolerance, 1e-8, 1.0)
     finite("fall.pelvis_height", s.fall.pelvis_height, 0.05, 2.0)
     finite("fall.max_pelvis_height", s.fall.max_pelvis_height, 0.5, 100.0)
     finite("fall.max_foot_height", s.fall.max_foot_height, 0.05, 100.0)
     if s.fall.max_pelvis_height <= s.fall.pelvis_height:
         raise ConfigError(f"{where}: fall.max_pelvis_height: {s.fall.max_pelvis_height} must be above fall.pelvis_height {s.fall.pelvis_height}")
-    finite("plant.time_step", s.plant.time_step, 1e-5, 0.01)
-    finite("plant.penetration_allowance", s.plant.penetration_allowance, 1e-6, 0.1)
+    _validate_drake_configs(s, where, finite)
     finite("target.sagittal_speed", s.target.sagittal_speed, -3.0, 3.0)
     finite("target.coronal_speed", s.target.coronal_speed, -3.0, 3.0)
     finite("target.step_width", s.target.step_width, 0.0, 0.6)
@@ -352,17 +389,6 @@ def validate_scenario(s: Scenario, where: str) -> None:
     finite("start.approach_time", s.start.approach_time, 0.0, 1e4)
     finite("start.approach_rate", s.start.approach_rate, 1e-3, 100.0)
     finite("fall.check_period", s.fall.check_period, 1e-4, 1.0)
-    models = ("point", "hydroelastic_with_fallback")
-    if s.plant.contact_model == "hydroelastic":
-        raise ConfigError(
-            f"{where}: plant.contact_model: 'hydroelastic' cannot work here: the character's and the floor's geometry carry"
-            f" no hydroelastic properties, so no contact would form; allowed: {', '.join(models)}"
-        )
-    if s.plant.contact_model not in models:
-        raise ConfigError(f"{where}: plant.contact_model: {s.plant.contact_model!r}; allowed: {', '.join(models)}")
-    approximations = ("lagged", "sap", "similar")
-    if s.plant.discrete_contact_approximation not in approximations:
-        raise ConfigError(f"{where}: plant.discrete_contact_approximation: {s.plant.discrete_contact_approximation!r}; allowed: {', '.join(approximations)}")
     from hydrowalk.model.poses import POSES
 
     if s.start.pose not in POSES:
@@ -386,3 +412,35 @@ def validate_scenario(s: Scenario, where: str) -> None:
             finite(f"blocks.{slot}.period", period, 1e-5, 1.0)
     if not s.blocks:
         raise ConfigError(f"{where}: blocks: no blocks; add at least a controller, e.g. 'blocks: {{controller: !StandingPd {{}}}}'")
+
+
+def _validate_drake_configs(s: Scenario, where: str, finite: typing.Callable[..., None]) -> None:
+    """The values of Drake's plant, simulator and visualization configs that a run accepts."""
+
+    def one_of(key: str, value: str, allowed: tuple[str, ...]) -> None:
+        if value not in allowed:
+            raise ConfigError(f"{where}: {key}: {value!r}; allowed: {', '.join(allowed)}")
+
+    p, sim, vis = s.plant, s.simulator, s.visualization
+    finite("plant.time_step", p.time_step, 1e-5, 0.01)
+    finite("plant.penetration_allowance", p.penetration_allowance, 1e-6, 0.1)
+    finite("plant.stiction_tolerance", p.stiction_tolerance, 1e-8, 1.0)
+    finite("plant.sap_near_rigid_threshold", p.sap_near_rigid_threshold, 0.0, 1e3)
+    if p.contact_model == "hydroelastic":
+        raise ConfigError(
+            f"{where}: plant.contact_model: 'hydroelastic' cannot work here: the character's and the floor's geometry carry"
+            f" no hydroelastic properties, so no contact would form; allowed: {', '.join(PLANT_CONTACT_MODELS)}"
+        )
+    one_of("plant.contact_model", p.contact_model, PLANT_CONTACT_MODELS)
+    one_of("plant.discrete_contact_approximation", p.discrete_contact_approximation, PLANT_CONTACT_APPROXIMATIONS)
+    one_of("plant.contact_surface_representation", p.contact_surface_representation, ("polygon", "triangle"))
+    one_of("simulator.integration_scheme", sim.integration_scheme, tuple(GetIntegrationSchemes()))
+    finite("simulator.max_step_size", sim.max_step_size, 1e-6, 1e3)
+    finite("simulator.accuracy", sim.accuracy, 1e-12, 1.0)
+    finite("simulator.target_realtime_rate", sim.target_realtime_rate, 0.0, 1e3)
+    if sim.start_time != 0.0:
+        raise ConfigError(f"{where}: simulator.start_time: {sim.start_time}; allowed: 0 (a run starts at t = 0)")
+    finite("visualization.publish_period", vis.publish_period, 1e-4, 10.0)
+    finite("visualization.initial_proximity_alpha", vis.initial_proximity_alpha, 0.0, 1.0)
+    if vis.publish_inertia:
+        raise ConfigError(f"{where}: visualization.publish_inertia: true is not drawn by hydrowalk's view; allowed: false")

@@ -137,7 +137,7 @@ def _load_typed_text(schema: type, where: str, text: str) -> Any:
 
 
 def load_typed(schema: type, data: Any, where: str) -> Any:
-    """Load already-parsed ``data`` into ``schema`` (a dataclass) or raise ConfigError."""
+    """Load already-parsed ``data`` into ``schema`` (a dataclass, which may nest Drake's config structs) or raise ConfigError."""
     if not isinstance(data, dict):
         raise ConfigError(f"{where}: expected a mapping of keys ({', '.join(f.name for f in dataclasses.fields(schema))}), got {_short(data)}")
     problem = diagnose(schema, data, "")
@@ -163,6 +163,12 @@ def non_finite(value: Any, path: str) -> str | None:
             if isinstance(v, float) and math.isinf(v) and f.default is not dataclasses.MISSING and f.default == v:
                 continue
             problem = non_finite(v, _join(path, f.name))
+            if problem:
+                return problem
+        return None
+    if _is_drake_config(type(value)):
+        for f in type(value).__fields__:
+            problem = non_finite(getattr(value, f.name), _join(path, f.name))
             if problem:
                 return problem
         return None
@@ -219,9 +225,14 @@ def _type_name(t: Any) -> str:
         return "true or false"
     if t is str:
         return "a string"
-    if dataclasses.is_dataclass(t):
+    if dataclasses.is_dataclass(t) or _is_drake_config(t):
         return f"a mapping for {t.__name__}"
     return getattr(t, "__name__", str(t))
+
+
+def _is_drake_config(t: Any) -> bool:
+    """A Drake config struct (``MultibodyPlantConfig``, ``SimulatorConfig`` ...): fields listed in ``__fields__``."""
+    return isinstance(t, type) and isinstance(getattr(t, "__fields__", None), tuple)
 
 
 def _join(path: str, key: str) -> str:
@@ -252,11 +263,15 @@ def diagnose(schema: Any, data: Any, path: str) -> str | None:
         return f"{label}: unexpected tag !{data.tag} here (expected {_type_name(schema)})"
     if isinstance(data, Tagged):
         data = data.value or {}
-    if dataclasses.is_dataclass(schema):
+    if dataclasses.is_dataclass(schema) or _is_drake_config(schema):
         if not isinstance(data, dict):
             return f"{label}: expected {_type_name(schema)}, got {_short(data)}"
-        fields = {f.name: f for f in dataclasses.fields(schema)}
-        hints = typing.get_type_hints(schema)
+        if _is_drake_config(schema):
+            hints = {f.name: f.type for f in schema.__fields__}
+            fields = dict(hints)
+        else:
+            fields = {f.name: f for f in dataclasses.fields(schema)}
+            hints = typing.get_type_hints(schema)
         for key, value in data.items():
             if key not in fields:
                 return f"{_join(path, str(key))}: unknown key; allowed keys: {', '.join(fields)}"

@@ -5,6 +5,7 @@ variant file's own keys applied by hand (``dataclasses.replace`` field by field,
 YAML merge), so a loader that merged wrongly, dropped a key or leaked one from the base fails.
 """
 
+import copy
 import dataclasses
 import typing
 from pathlib import Path
@@ -12,7 +13,7 @@ from pathlib import Path
 import pytest
 
 from hydrowalk.registry import REGISTRY
-from hydrowalk.scenario import NOT_INHERITED, Scenario, load_scenario, scenario_to_yaml
+from hydrowalk.scenario import NOT_INHERITED, Scenario, config_values, load_scenario, scenario_to_yaml
 from hydrowalk.yaml_io import Tagged, read_yaml_file
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -37,6 +38,12 @@ def _apply(value: typing.Any, override: typing.Any, hint: typing.Any) -> typing.
     if dataclasses.is_dataclass(value) and isinstance(override, dict):
         hints = typing.get_type_hints(type(value))
         return dataclasses.replace(value, **{k: _apply(getattr(value, k), v, hints[k]) for k, v in override.items()})
+    if hasattr(type(value), "__fields__") and isinstance(override, dict):  # a Drake config struct
+        value = copy.deepcopy(value)
+        hints = {f.name: f.type for f in type(value).__fields__}
+        for k, v in override.items():
+            setattr(value, k, _apply(getattr(value, k), v, hints[k]))
+        return value
     if typing.get_origin(hint) is list:
         (item,) = typing.get_args(hint)
         if dataclasses.is_dataclass(item):
@@ -73,7 +80,7 @@ def test_variant_is_its_base_with_only_the_named_overrides(variant):
     loaded = load_scenario(variant)
     expected, raw = _expected(variant, base)
     for f in dataclasses.fields(Scenario):
-        assert getattr(loaded, f.name) == getattr(expected, f.name), f"{variant}.yaml: {f.name}"
+        assert config_values(getattr(loaded, f.name)) == config_values(getattr(expected, f.name)), f"{variant}.yaml: {f.name}"
     assert list(loaded.blocks) == [s for s in base.blocks if s in expected.blocks] + [s for s in expected.blocks if s not in base.blocks]
     assert raw["name"] == variant  # each variant names itself: names are not inherited
     # The variant restates nothing its base already says: every override changes something.
@@ -155,14 +162,15 @@ def test_the_shipped_optimizer_diagram_is_paper_yaml_with_one_reference():
             assert paper.blocks[slot] == single.blocks[slot], f"slot {slot}: paper_optimize_shipped.yaml differs from paper.yaml"
     # The walk-in (start.approach_speed) is left out: a candidate is measured from a start at its own speed.
     assert single.start.approach_speed is None
-    assert (dataclasses.replace(paper.start, approach_speed=None), paper.controllers, paper.target, paper.environment, paper.plant, paper.duration) == (
+    assert (dataclasses.replace(paper.start, approach_speed=None), paper.controllers, paper.target, paper.environment, paper.duration) == (
         single.start,
         single.controllers,
         single.target,
         single.environment,
-        single.plant,
         single.duration,
     )
+    for key in ("plant", "simulator", "visualization"):  # Drake's config structs have no ==
+        assert config_values(getattr(paper, key)) == config_values(getattr(single, key)), key
 
 
 @pytest.mark.parametrize("name", sorted(p.stem for p in DIAGRAMS.glob("*.yaml")))
@@ -175,13 +183,15 @@ def test_the_resolved_listing_loads_back_to_the_same_scenario(tmp_path, name):
     path.write_text(text.replace("- bip_walk_simbicon", f"- {ROOT / 'controllers' / 'bip_walk_simbicon.yaml'}"))
     again = load_scenario(path)
     assert again.blocks == scenario.blocks
-    assert (again.target, again.start, again.plant, again.fall, again.duration, again.name) == (
+    assert (again.target, again.start, again.fall, again.duration, again.name) == (
         scenario.target,
         scenario.start,
-        scenario.plant,
         scenario.fall,
         scenario.duration,
         scenario.name,
     )
+    # Drake's config structs have no ==: compare their values.
+    for key in ("plant", "simulator", "visualization"):
+        assert config_values(getattr(again, key)) == config_values(getattr(scenario, key)), key
     assert list(read_yaml_file(path)["blocks"]) == list(scenario.blocks)
     assert all(isinstance(node, Tagged) for node in read_yaml_file(path)["blocks"].values())

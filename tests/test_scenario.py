@@ -122,6 +122,35 @@ def test_exponent_numbers_load_as_numbers():
     assert s.plant.time_step == 1e-3
 
 
+def test_drakes_plant_simulator_and_visualization_configs_reach_the_diagram():
+    """The scenario embeds Drake's own config structs: a key set in the file reaches the plant and the
+    Simulator, the others keep the scenario's defaults (not Drake's)."""
+    from pydrake.multibody.plant import DiscreteContactApproximation, MultibodyPlantConfig
+    from pydrake.systems.analysis import RungeKutta2Integrator
+
+    from hydrowalk.builder import build_diagram
+    from hydrowalk.runner import make_simulator
+
+    default = load_scenario("standing")
+    assert isinstance(default.plant, MultibodyPlantConfig)
+    assert (default.plant.time_step, default.plant.contact_model, default.plant.use_sampled_output_ports) == (5e-4, "point", False)
+    assert default.visualization.publish_period == 1 / 32 and not default.visualization.publish_contacts
+    s = load_scenario(
+        "standing",
+        [
+            "plant: {discrete_contact_approximation: sap, contact_surface_representation: triangle}",
+            "simulator: {integration_scheme: runge_kutta2, target_realtime_rate: 2.5}",
+        ],
+    )
+    assert (s.plant.time_step, s.plant.contact_model) == (5e-4, "point")
+    built = build_diagram(s, Environment())
+    assert built.plant.get_discrete_contact_approximation() == DiscreteContactApproximation.kSap
+    assert built.plant.time_step() == 5e-4
+    simulator = make_simulator(built)
+    assert simulator.get_target_realtime_rate() == 2.5
+    assert isinstance(simulator.get_integrator(), RungeKutta2Integrator)
+
+
 BLOCK = "blocks: {c: !StandingPd {}}"
 
 

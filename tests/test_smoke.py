@@ -14,7 +14,7 @@ import pytest
 
 from hydrowalk.environment import Environment, load_environment
 from hydrowalk.runner import run_scenario
-from hydrowalk.scenario import load_scenario, resolve_resource
+from hydrowalk.scenario import config_values, load_scenario, resolve_resource
 
 ROOT = Path(__file__).resolve().parents[1]
 DIAGRAMS = sorted((ROOT / "diagrams").glob("*.yaml"))
@@ -28,7 +28,7 @@ def has_liquid(env: Environment) -> bool:
 
 
 def controller_key(scenario) -> str:
-    return repr((scenario.blocks, scenario.controllers, scenario.plant, scenario.start, scenario.target))
+    return repr((scenario.blocks, scenario.controllers, config_values(scenario.plant), scenario.start, scenario.target))
 
 
 def smoke_matrix() -> list[tuple[Path, Path]]:

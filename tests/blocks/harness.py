@@ -8,7 +8,7 @@ from pydrake.multibody.plant import AddMultibodyPlant
 from pydrake.systems.framework import DiagramBuilder, System
 
 from hydrowalk.build_context import BuildContext
-from hydrowalk.builder import add_scene, make_plant_config
+from hydrowalk.builder import add_scene
 from hydrowalk.control.reference import FEEDBACK_AXES
 from hydrowalk.control.sensors import sensors_from_plant
 from hydrowalk.control.skeleton import Skeleton
@@ -65,7 +65,7 @@ def build_alone(config, env: Environment | None = None, scenario: Scenario | Non
     env = env or Environment(name="dry")
     scenario = scenario or Scenario(controllers=[str(REFERENCE)])
     builder = DiagramBuilder()
-    plant, scene_graph = AddMultibodyPlant(make_plant_config(scenario), builder)
+    plant, scene_graph = AddMultibodyPlant(scenario.plant, builder)
     model = add_character(plant, load_character(), scene_graph)
     add_scene(plant, env)
     plant.Finalize()
