@@ -26,16 +26,23 @@ class Sphere:
 
 
 @dataclasses.dataclass
-class Capsule:
+class _AxialSolid:
+    """A solid of revolution about the segment from ``a`` to ``b``."""
+
     a: list[float] = dataclasses.field(default_factory=lambda: [0.0, 0.0, 0.0])
-    """First end point of the axis segment in the body frame [m]."""
+    """First end of the axis segment in the body frame: a capsule's first cap centre, a cylinder's first face centre [m]."""
     b: list[float] = dataclasses.field(default_factory=lambda: [0.0, 0.0, -0.1])
-    """Second end point of the axis segment in the body frame [m]."""
+    """Second end of the axis segment in the body frame [m]."""
     radius: float = 0.05
-    """Radius of the cylinder and of the two hemispherical caps [m]."""
+    """Radius about the axis (a capsule's caps have the same radius) [m]."""
 
     def length(self) -> float:
         return float(np.linalg.norm(np.subtract(self.b, self.a)))
+
+
+@dataclasses.dataclass
+class Capsule(_AxialSolid):
+    """A cylinder of length |b - a| with a hemispherical cap of the same radius on each end."""
 
     def volume(self) -> float:
         r = self.radius
@@ -43,16 +50,8 @@ class Capsule:
 
 
 @dataclasses.dataclass
-class Cylinder:
-    a: list[float] = dataclasses.field(default_factory=lambda: [0.0, 0.0, 0.0])
-    """Centre of the first flat face in the body frame [m]."""
-    b: list[float] = dataclasses.field(default_factory=lambda: [0.0, 0.0, -0.1])
-    """Centre of the second flat face in the body frame [m]."""
-    radius: float = 0.05
-    """Radius [m]."""
-
-    def length(self) -> float:
-        return float(np.linalg.norm(np.subtract(self.b, self.a)))
+class Cylinder(_AxialSolid):
+    """A cylinder whose flat faces are centred on ``a`` and ``b``."""
 
     def volume(self) -> float:
         return math.pi * self.radius**2 * self.length()

@@ -32,16 +32,13 @@ import dataclasses
 import math
 
 import numpy as np
-from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
+from pydrake.systems.framework import BasicVector, Context, DiscreteValues
 
 from hydrowalk.build_context import BuildContext
-from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
-from hydrowalk.control.linear_ipm import SWING_FOOT_TARGET_SIZE, IpmPlacement, rest_ankle_height
+from hydrowalk.control.linear_ipm import SWING_FOOT_TARGET_SIZE, IpmPlacement, IpmPlacementSystem
 from hydrowalk.control.reference import CompiledReference, ReferenceStack, scenario_reference
-from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import GRAVITY, Skeleton, clamp
 from hydrowalk.errors import ConfigError
-from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
 SWING_FOOT_REFERENCE_SIZE = 4
@@ -80,7 +77,7 @@ class ImmersedIpm(IpmPlacement):
     """The falling phase cannot start before this phase (the previous step's fall may last past the strike) [-]. Default 0."""
 
 
-class ImmersedIpmSystem(ConnectedInputs, LeafSystem):
+class ImmersedIpmSystem(IpmPlacementSystem):
     """Swing-foot target: user trajectory while rising, IPM while falling or recovering.
 
     .. pydrake_system::
@@ -100,20 +97,9 @@ class ImmersedIpmSystem(ConnectedInputs, LeafSystem):
     optional_inputs = frozenset({"recovery", "swing_foot_reference"})
 
     def __init__(self, plant, model, config: ImmersedIpm, reference: CompiledReference, skeleton: Skeleton | None = None) -> None:
-        super().__init__()
-        sk = self.skeleton = skeleton or Skeleton(plant, model)
-        self._cfg = config
-        self._ref = reference
-        self._T = reference.step_time
+        super().__init__(plant, model, config, reference, skeleton)
         self._profile = ReferenceStack([reference])
         self._one = np.ones(1)
-        self._feet = (sk.b("l_foot"), sk.b("r_foot"))
-        self._ankles = (sk.j("l_ankle"), sk.j("r_ankle"))
-        self._rest_height = rest_ankle_height(model)
-        self._sl = SensorLayout(sk.n_bodies)
-        self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
-        self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
-        self._target = self.DeclareVectorInputPort("target", 3)
         self._recovery = self.DeclareVectorInputPort("recovery", 1)
         self._swing_ref = self.DeclareVectorInputPort("swing_foot_reference", SWING_FOOT_REFERENCE_SIZE)
         self.DeclareDiscreteState(np.zeros(_STATE_SIZE))
@@ -130,11 +116,6 @@ class ImmersedIpmSystem(ConnectedInputs, LeafSystem):
         self.DeclareVectorOutputPort("foot_placement_state", FOOT_PLACEMENT_STATE_SIZE, self._calc_state, prerequisites_of_calc=tickets)
 
     # --- pieces (public for tests) -------------------------------------------------------
-    def ankle_position(self, sv, side: int) -> np.ndarray:
-        j = self._ankles[side]
-        sk = self.skeleton
-        return sv.p[sk.child[j]] + sv.R[sk.child[j]] @ sk.pos_in_child[j]
-
     def falling_now(self, sv, phi: float) -> bool:
         return bool(sv.com_velocity[2] < -self._cfg.falling_speed and phi >= self._cfg.min_falling_phase)
 

@@ -73,7 +73,31 @@ class LinearIpm(IpmPlacement):
     """Inverted-pendulum foot placement corrected by -alpha V_d (Coros 2010)."""
 
 
-class LinearIpmSystem(ConnectedInputs, LeafSystem):
+class IpmPlacementSystem(ConnectedInputs, LeafSystem):
+    """What the inverted-pendulum foot placements share: the skeleton, the feet and ankles, the
+    rest ankle height, and the ``sensors``, ``gait_phase`` and ``target`` inputs (declared first)."""
+
+    def __init__(self, plant, model, config: IpmPlacement, reference: CompiledReference, skeleton: Skeleton | None) -> None:
+        super().__init__()
+        sk = self.skeleton = skeleton or Skeleton(plant, model)
+        self._cfg = config
+        self._ref = reference
+        self._T = reference.step_time
+        self._feet = (sk.b("l_foot"), sk.b("r_foot"))
+        self._ankles = (sk.j("l_ankle"), sk.j("r_ankle"))
+        self._rest_height = rest_ankle_height(model)
+        self._sl = SensorLayout(sk.n_bodies)
+        self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
+        self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
+        self._target = self.DeclareVectorInputPort("target", 3)
+
+    def ankle_position(self, sv, side: int) -> np.ndarray:
+        j = self._ankles[side]
+        sk = self.skeleton
+        return sv.p[sk.child[j]] + sv.R[sk.child[j]] @ sk.pos_in_child[j]
+
+
+class LinearIpmSystem(IpmPlacementSystem):
     """Swing-foot target from the IPM and the reference swing-foot trajectory.
 
     .. pydrake_system::
@@ -93,18 +117,7 @@ class LinearIpmSystem(ConnectedInputs, LeafSystem):
     replacing the reference's own swing-foot lift and horizontal fraction."""
 
     def __init__(self, plant, model, config: LinearIpm, reference: CompiledReference, skeleton: Skeleton | None = None) -> None:
-        super().__init__()
-        sk = self.skeleton = skeleton or Skeleton(plant, model)
-        self._cfg = config
-        self._ref = reference
-        self._T = reference.step_time
-        self._feet = (sk.b("l_foot"), sk.b("r_foot"))
-        self._ankles = (sk.j("l_ankle"), sk.j("r_ankle"))
-        self._rest_height = rest_ankle_height(model)
-        self._sl = SensorLayout(sk.n_bodies)
-        self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
-        self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
-        self._target = self.DeclareVectorInputPort("target", 3)
+        super().__init__(plant, model, config, reference, skeleton)
         self._swing_ref = self.DeclareVectorInputPort("swing_foot_reference", 4)
         # State: swing ankle lift-off position (3), valid flag.
         self.DeclareDiscreteState(np.zeros(4))
@@ -121,11 +134,6 @@ class LinearIpmSystem(ConnectedInputs, LeafSystem):
                 self.xd_ticket(),
             },
         )
-
-    def ankle_position(self, sv, side: int) -> np.ndarray:
-        j = self._ankles[side]
-        sk = self.skeleton
-        return sv.p[sk.child[j]] + sv.R[sk.child[j]] @ sk.pos_in_child[j]
 
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
         gp = self._phase.Eval(context)

@@ -108,24 +108,10 @@ def two_link_ik_kernel(
 
 
 @njit
-def _solve(
-    R_p: np.ndarray,
-    hip: np.ndarray,
-    target: np.ndarray,
-    thigh: np.ndarray,
-    shank: np.ndarray,
-    F: np.ndarray,
-    hip_lower: np.ndarray,
-    hip_upper: np.ndarray,
-    knee_lower: float,
-    knee_upper: float,
-    min_reach: float,
-    max_reach: float,
-    rpy: np.ndarray,
-    R_rel: np.ndarray,
-) -> float:
+def _solve(R_p: np.ndarray, hip: np.ndarray, target: np.ndarray, leg: tuple, rpy: np.ndarray, R_rel: np.ndarray) -> float:
     """Clamped hip rpy (joint frame F) into ``rpy``, the thigh's rotation relative to the pelvis into ``R_rel``;
-    returns the clamped knee angle."""
+    returns the clamped knee angle. ``leg`` as in ``swing_ik_kernel``."""
+    thigh, shank, F, hip_lower, hip_upper, knee_lower, knee_upper, min_reach, max_reach = leg
     R_thigh = np.empty((3, 3))
     normal = np.empty(3)
     normal[:] = R_p[:, 1]
@@ -149,20 +135,16 @@ def swing_ik_kernel(
     w_p: np.ndarray,
     hip_offset: np.ndarray,
     foot_target: np.ndarray,
-    thigh: np.ndarray,
-    shank: np.ndarray,
-    F: np.ndarray,
-    hip_lower: np.ndarray,
-    hip_upper: np.ndarray,
-    knee_lower: float,
-    knee_upper: float,
-    min_reach: float,
-    max_reach: float,
+    leg: tuple,
     dt: float,
     max_rate: float,
     out: np.ndarray,
 ) -> None:
-    """``out`` = swing_leg_targets for the pelvis pose (R_p, p_p, v_p, w_p) and the hip at ``hip_offset`` in the pelvis."""
+    """``out`` = swing_leg_targets for the pelvis pose (R_p, p_p, v_p, w_p) and the hip at ``hip_offset`` in the pelvis.
+
+    ``leg`` = (thigh, shank, F, hip_lower, hip_upper, knee_lower, knee_upper, min_reach, max_reach): the
+    thigh and shank vectors, the hip joint frame, the hip and knee limits and the reach bounds."""
+    F = leg[2]
     arm = np.empty(3)
     hip = np.empty(3)
     for a in range(3):
@@ -170,9 +152,7 @@ def swing_ik_kernel(
         hip[a] = p_p[a] + arm[a]
     rpy = np.empty(3)
     R_rel = np.empty((3, 3))
-    knee = _solve(
-        R_p, hip, foot_target[:3].copy(), thigh, shank, F, hip_lower, hip_upper, knee_lower, knee_upper, min_reach, max_reach, rpy, R_rel
-    )
+    knee = _solve(R_p, hip, foot_target[:3].copy(), leg, rpy, R_rel)
     # Desired velocities: the target moved by its velocity relative to the hip.
     hip_velocity = np.empty(3)
     hip_velocity[0] = v_p[0] + (w_p[1] * arm[2] - w_p[2] * arm[1])
@@ -183,7 +163,7 @@ def swing_ik_kernel(
         ahead[a] = foot_target[a] + (foot_target[3 + a] - hip_velocity[a]) * dt
     rpy2 = np.empty(3)
     R_rel2 = np.empty((3, 3))
-    knee2 = _solve(R_p, hip, ahead, thigh, shank, F, hip_lower, hip_upper, knee_lower, knee_upper, min_reach, max_reach, rpy2, R_rel2)
+    knee2 = _solve(R_p, hip, ahead, leg, rpy2, R_rel2)
     E = np.empty((3, 3))
     matmul3_nt(R_rel2, R_rel, E)
     w_rel = np.empty(3)
@@ -244,10 +224,8 @@ class SwingIkSystem(LeafSystem):
         swing = 1 - round(float(gait_phase[0]))
         pelvis = sk.root_body
         qs, kq = self._hip_q[swing], self._knee_q[swing]
-        swing_ik_kernel(
-            sv.R[pelvis], sv.p[pelvis], sv.v[pelvis], sv.w[pelvis], self._hip_offset[swing], foot_target, self._thigh, self._shank,
-            self._F, sk.lower[qs], sk.upper[qs], sk.lower[kq], sk.upper[kq], cfg.min_reach, cfg.max_reach, cfg.dt, cfg.max_rate, out,
-        )  # fmt: skip
+        leg = (self._thigh, self._shank, self._F, sk.lower[qs], sk.upper[qs], sk.lower[kq], sk.upper[kq], cfg.min_reach, cfg.max_reach)
+        swing_ik_kernel(sv.R[pelvis], sv.p[pelvis], sv.v[pelvis], sv.w[pelvis], self._hip_offset[swing], foot_target, leg, cfg.dt, cfg.max_rate, out)
         return out
 
     def _calc(self, context: Context, output: BasicVector) -> None:
