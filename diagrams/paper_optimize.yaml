@@ -1,9 +1,8 @@
-# What `hydrowalk optimize` runs to optimize one reference gait of the paper's grid (section 6):
-# paper.yaml with the combiner replaced by !SingleReference, so the candidate reference
-# (put in place of the first controller by the optimizer) drives the walk alone instead of being
-# overwritten by the grid blend, and with the PD, velocity tuner and start the committed grid was
-# optimized with (its checkpoints resume with it). Start it from a variant, e.g.
-#   hydrowalk optimize paper_optimize --start walk_v0.7_h0.50 --speed 0.7 --water-height 0.75 --out controllers/walk_v0.7_h0.75.yaml
+# The diagram eight of the grid's gaits were optimized in (controllers/provenance/*.json say which,
+# and how it differs from paper.yaml): paper.yaml with the PD, velocity tuner and start of those
+# runs, and !SingleReference in the combiner slot, kept so that those runs resume and reproduce.
+# A new gait for the shipped controller is optimized in paper.yaml itself:
+#   hydrowalk optimize paper --start walk_v0.7_h0.50 --speed 0.7 --water-height 0.75 --out controllers/walk_v0.7_h0.75.yaml
 base: paper
 name: paper_optimize
 description: The paper's controller driven by one reference (the optimizer's candidate) instead of the blend of the grid.

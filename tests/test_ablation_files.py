@@ -25,7 +25,6 @@ VARIANTS = {
     "paper_liquid": "paper",
     "paper_start": "paper",
     "paper_optimize": "paper",
-    "paper_optimize_shipped": "paper",
     "coros2010": "paper",
     "coros2010_schedule": "coros2010",
     "coros2010_simbicon": "coros2010",
@@ -147,30 +146,6 @@ def test_coros2010_is_paper_yaml_with_four_blocks_swapped():
     assert paper.start.at_target_speed and not coros.start.at_target_speed
     assert paper.start.approach_speed is not None and coros.start.approach_speed is None
     assert dataclasses.replace(paper.start, at_target_speed=False, approach_speed=None) == coros.start
-
-
-def test_the_shipped_optimizer_diagram_is_paper_yaml_with_one_reference():
-    # A gait optimized in a diagram that differs from the one that walks it is optimized for the wrong
-    # controller: paper_optimize_shipped.yaml differs from paper.yaml in the combiner alone.
-    paper, single = load_scenario("paper"), load_scenario("paper_optimize_shipped")
-    assert list(paper.blocks) == list(single.blocks)
-    for slot in paper.blocks:
-        if slot == "combiner":
-            assert type(paper.blocks[slot]).__name__ == "ReferenceCombiner"
-            assert type(single.blocks[slot]).__name__ == "SingleReference"
-        else:
-            assert paper.blocks[slot] == single.blocks[slot], f"slot {slot}: paper_optimize_shipped.yaml differs from paper.yaml"
-    # The walk-in (start.approach_speed) is left out: a candidate is measured from a start at its own speed.
-    assert single.start.approach_speed is None
-    assert (dataclasses.replace(paper.start, approach_speed=None), paper.controllers, paper.target, paper.environment, paper.duration) == (
-        single.start,
-        single.controllers,
-        single.target,
-        single.environment,
-        single.duration,
-    )
-    for key in ("plant", "simulator", "visualization"):  # Drake's config structs have no ==
-        assert config_values(getattr(paper, key)) == config_values(getattr(single, key)), key
 
 
 @pytest.mark.parametrize("name", sorted(p.stem for p in DIAGRAMS.glob("*.yaml")))

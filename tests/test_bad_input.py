@@ -205,7 +205,7 @@ def test_a_plot_without_suffix_gets_png_and_says_so(tmp_path, capsys):
 
 def test_resume_without_a_checkpoint_is_refused(tmp_path, capsys, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    argv = ["optimize", "paper_optimize_shipped", "--speed", "0.6", "--water-height", "0.5", "--out", "controllers/x.yaml", "--resume"]
+    argv = ["optimize", "paper", "--speed", "0.6", "--water-height", "0.5", "--out", "controllers/x.yaml", "--resume"]
     one_line_exit_2(argv, capsys, ["--resume", "no checkpoint", "checkpoint.pkl"])
 
 

@@ -330,3 +330,29 @@ def test_workers_register_a_problem_kind_from_the_module_the_spec_names():
     assert spec.kind == "gait" and spec.module == "hydrowalk.optimize.gait_problem"
     with pytest.raises(KeyError, match="'no_such_kind' is not registered"):
         evaluate(ProblemSpec("no_such_kind"), np.zeros(1))
+
+
+def test_optimize_paper_runs_the_shipped_diagram_with_only_the_optimizers_settings():
+    """``hydrowalk optimize paper`` optimizes paper.yaml itself: the optimization settings replace the
+    combiner by the candidate alone and drop the walk-in; every other key and block is paper.yaml's."""
+    from hydrowalk.optimize.gait_problem import OptimizationConfig
+    from hydrowalk.optimize.run import prepare
+    from hydrowalk.scenario import config_values, load_scenario
+
+    paper = config_values(load_scenario("paper", ["target: {sagittal_speed: 0.7}"]))
+    run = prepare("paper", 0.7, 0.75, OptimizationConfig(), start="walk_v0.7_h0.50")
+    optimized = config_values(run.scenario)
+    from hydrowalk.registry import REGISTRY
+
+    assert type(run.scenario.blocks["combiner"]).__name__ == "SingleReference"
+    assert optimized["blocks"].pop("combiner") == config_values(REGISTRY.get("SingleReference").config_type())
+    assert type(load_scenario("paper").blocks["combiner"]).__name__ == "ReferenceCombiner"
+    paper["blocks"].pop("combiner")
+    assert paper["start"]["approach_speed"] == 0.6 and optimized["start"]["approach_speed"] is None
+    paper["start"]["approach_speed"] = None
+    assert optimized == paper
+    # The workers rebuild the same scenario from the spec.
+    assert config_values(load_scenario(run.spec.get("diagram"), run.spec.get("overlays").split("\n---\n"))) == config_values(run.scenario)
+    # With both settings off the optimizer runs paper.yaml unchanged.
+    plain = prepare("paper", 0.7, 0.75, OptimizationConfig(single_reference=False, walk_in=True), start="walk_v0.7_h0.50")
+    assert config_values(plain.scenario) == config_values(load_scenario("paper", ["target: {sagittal_speed: 0.7}"]))

@@ -12,7 +12,7 @@
 #   the timing file (bench/results/five_heights_<TAG>_v<SPEED>.json; "five" keeps five_heights_v<SPEED>.json);
 #   SET is one more optimization-config overlay, e.g. "post_window_time: 0.5".
 #   DIAGRAM (environment variable, default paper_optimize: the diagram bench/results/five_heights_v0.7.json
-#   was measured in) picks the optimizer diagram, e.g. DIAGRAM=paper_optimize_shipped for paper.yaml's blocks.
+#   was measured in) picks the optimizer diagram, e.g. DIAGRAM=paper for the shipped controller.
 set -eu
 cd "$(dirname "$0")/.."
 SPEED=${1:-0.7}

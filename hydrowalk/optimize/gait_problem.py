@@ -89,6 +89,12 @@ class OptimizationConfig:
     extra_speeds: list[float] = dataclasses.field(default_factory=list)
     """Also score the candidate alone at these target speeds and add those eq. (2) scores [m/s]:
     e.g. 0.8 for a 0.7 m/s gait, which the combiner uses unblended at any faster target. Default none."""
+    single_reference: bool = True
+    """The candidate drives the walk alone: in the optimizer's runs a ``!ReferenceCombiner`` slot of the
+    diagram runs as ``!SingleReference {}`` (the combiner would blend the grid instead). Default true."""
+    walk_in: bool = False
+    """Keep the diagram's walk-in (``start.approach_speed``) in the optimizer's runs; false starts
+    each run at the candidate's own speed. Default false."""
 
 
 def evaluation_window(time: np.ndarray, gait_phase: np.ndarray | None, settle_steps: int, max_settle_time: float) -> float:

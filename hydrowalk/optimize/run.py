@@ -95,10 +95,23 @@ def blend_partner(config: OptimizationConfig, scenario: Scenario, speed: float) 
     return path.read_text()
 
 
+def optimizer_overlays(scenario: Scenario, config: OptimizationConfig) -> list[str]:
+    """What the optimizer's runs change in a diagram, from the optimization settings alone
+    (``single_reference``, ``walk_in``): the diagram that ships is optimized as it is otherwise."""
+    overlays = []
+    if config.single_reference:
+        overlays += [f"blocks: {{{slot}: !SingleReference {{}}}}" for slot, block in scenario.blocks.items() if type(block).__name__ == "ReferenceCombiner"]
+    if not config.walk_in and scenario.start.approach_speed is not None:
+        overlays.append("start: {approach_speed: null}")
+    return overlays
+
+
 def prepare(diagram: str, speed: float, water_height: float, config: OptimizationConfig, where: str = "--set", start: str = "") -> GaitRun:
-    """Resolve the diagram, the starting reference (``start``, else the config's, else the diagram's
-    first controller) and the problem spec; ``where`` names the settings in error messages."""
-    overlays = [f"target: {{sagittal_speed: {speed!r}}}"]
+    """Resolve the diagram with the optimizer's overlays, the starting reference (``start``, else the
+    config's, else the diagram's first controller) and the problem spec; ``where`` names the
+    settings in error messages."""
+    target = f"target: {{sagittal_speed: {speed!r}}}"
+    overlays = [target, *optimizer_overlays(load_scenario(diagram, [target]), config)]
     scenario = load_scenario(diagram, overlays)
     start_name = start or config.start_reference or (scenario.controllers[0] if scenario.controllers else "")
     if not start_name:
