@@ -121,7 +121,7 @@ def test_parsed_plant_equals_the_hand_built_one_bit_for_bit(pair):
 
 
 def _random_frames(spec, rng):
-    """``spec`` with random joint frames, revolute axes, joint positions and capsule directions."""
+    """``spec`` with random joint frames, revolute axes, joint positions, shape orientations and inertias."""
 
     def rotation():
         Q, R = np.linalg.qr(rng.normal(size=(3, 3)))
@@ -140,9 +140,13 @@ def _random_frames(spec, rng):
         j.position_in_parent = (np.asarray(j.position_in_parent) + rng.uniform(-0.03, 0.03, 3)).tolist()
         j.position_in_child = (np.asarray(j.position_in_child) + rng.uniform(-0.03, 0.03, 3)).tolist()
     for b in spec.bodies:
+        b.mass *= rng.uniform(0.5, 2.0)
+        b.inertia = (np.mean(b.inertia) * rng.uniform(0.7, 1.3, 3)).tolist()  # within the triangle inequality
         for shape in b.volume + b.contact:
             if hasattr(shape, "a"):
                 shape.b = (np.asarray(shape.b) + rng.uniform(-0.05, 0.05, 3)).tolist()
+            if hasattr(shape, "rpy"):
+                shape.rpy = rng.uniform(-1.0, 1.0, 3).tolist()
     return spec
 
 
