@@ -32,3 +32,11 @@ def njit_reassociating(function: Callable[..., Any]) -> Callable[..., Any]:
     if _numba_njit is None:
         return function
     return _numba_njit(cache=True, nogil=True, error_model="numpy", fastmath={"reassoc", "contract", "nsz"})(function)
+
+
+def njit_inline(function: Callable[..., Any]) -> Callable[..., Any]:
+    """A helper that numba inlines into each caller before compiling it, so the caller's options
+    (``njit_reassociating``'s reordering, or none) govern the helper's arithmetic as well."""
+    if _numba_njit is None:
+        return function
+    return _numba_njit(inline="always", nogil=True, error_model="numpy")(function)

@@ -23,7 +23,7 @@ import math
 
 import numpy as np
 
-from hydrowalk.liquid._jit import njit, njit_reassociating
+from hydrowalk.liquid._jit import njit, njit_inline, njit_reassociating
 from hydrowalk.liquid.immersion import shape_cut
 
 STEP_SIZE = 13
@@ -83,96 +83,73 @@ def inputs_finite(poses: np.ndarray, velocities: np.ndarray) -> bool:
     return True
 
 
+@njit_inline
+def _flux(elements: np.ndarray, e: int, motion: tuple) -> float:
+    """Element ``e``'s velocity relative to the liquid, u = V + W x c, against its area-scaled normal.
+
+    ``motion`` = (Vx, Vy, Vz, Wx, Wy, Wz): the body origin's velocity relative to the liquid and
+    the body's angular velocity, body frame."""
+    vx, vy, vz, wx, wy, wz = motion
+    c0, c1, c2 = elements[0, e], elements[1, e], elements[2, e]
+    u0 = vx + wy * c2 - wz * c1
+    u1 = vy + wz * c0 - wx * c2
+    u2 = vz + wx * c1 - wy * c0
+    return elements[3, e] * u0 + elements[4, e] * u1 + elements[5, e] * u2
+
+
+@njit_inline
+def _add_moments(s: tuple, w: float, c0: float, c1: float, c2: float) -> tuple:
+    """The sums (S0, S1 x y z, S2 xx yy zz xy xz yz) with weight ``w`` at ``c`` added."""
+    return (
+        s[0] + w,
+        s[1] + w * c0,
+        s[2] + w * c1,
+        s[3] + w * c2,
+        s[4] + w * c0 * c0,
+        s[5] + w * c1 * c1,
+        s[6] + w * c2 * c2,
+        s[7] + w * c0 * c1,
+        s[8] + w * c0 * c2,
+        s[9] + w * c1 * c2,
+    )
+
+
 @njit_reassociating
 def _drag_sums_flat(
-    elements: np.ndarray,
-    first: int,
-    last: int,
-    vx: float,
-    vy: float,
-    vz: float,
-    wx: float,
-    wy: float,
-    wz: float,
-    pz: float,
-    r20: float,
-    r21: float,
-    r22: float,
-    height: float,
-    all_wet: bool,
+    elements: np.ndarray, first: int, last: int, motion: tuple, pz: float, r2: tuple, height: float, all_wet: bool
 ) -> tuple[float, float, float, float, float, float, float, float, float, float]:
     """Weighted sums S0, S1, S2 of the elements first..last-1 under a flat surface at ``height``
-    (written without branches so the loop vectorizes)."""
-    s0 = s1x = s1y = s1z = sxx = syy = szz = sxy = sxz = syz = 0.0
+    (written without branches so the loop vectorizes); ``r2`` is the third row of R_WB."""
+    r20, r21, r22 = r2
+    s = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     for e in range(first, last):
         c0, c1, c2 = elements[0, e], elements[1, e], elements[2, e]
-        # Element velocity relative to the liquid, u = V + W x c, against the area-scaled normal.
-        u0 = vx + wy * c2 - wz * c1
-        u1 = vy + wz * c0 - wx * c2
-        u2 = vz + wx * c1 - wy * c0
-        w = max(elements[3, e] * u0 + elements[4, e] * u1 + elements[5, e] * u2, 0.0)
+        w = max(_flux(elements, e, motion), 0.0)
         if not all_wet:
             z = pz + r20 * c0 + r21 * c1 + r22 * c2
             w = w if (z >= 0.0 and z < height) else 0.0
-        s0 += w
-        s1x += w * c0
-        s1y += w * c1
-        s1z += w * c2
-        sxx += w * c0 * c0
-        syy += w * c1 * c1
-        szz += w * c2 * c2
-        sxy += w * c0 * c1
-        sxz += w * c0 * c2
-        syz += w * c1 * c2
-    return s0, s1x, s1y, s1z, sxx, syy, szz, sxy, sxz, syz
+        s = _add_moments(s, w, c0, c1, c2)
+    return s
 
 
 @njit
 def _drag_sums_profile(
-    elements: np.ndarray,
-    first: int,
-    last: int,
-    vx: float,
-    vy: float,
-    vz: float,
-    wx: float,
-    wy: float,
-    wz: float,
-    px: float,
-    pz: float,
-    r00: float,
-    r01: float,
-    r02: float,
-    r20: float,
-    r21: float,
-    r22: float,
-    profile: np.ndarray,
-    offset: float,
+    elements: np.ndarray, first: int, last: int, motion: tuple, px: float, pz: float, r0: tuple, r2: tuple, profile: np.ndarray, offset: float
 ) -> tuple[float, float, float, float, float, float, float, float, float, float]:
     """The same sums when the surface height varies along x: each element is tested at its own x."""
-    s0 = s1x = s1y = s1z = sxx = syy = szz = sxy = sxz = syz = 0.0
+    r00, r01, r02 = r0
+    r20, r21, r22 = r2
+    s = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     for e in range(first, last):
         c0, c1, c2 = elements[0, e], elements[1, e], elements[2, e]
         z = pz + r20 * c0 + r21 * c1 + r22 * c2
         if z < 0.0 or z >= surface_at(px + r00 * c0 + r01 * c1 + r02 * c2, profile, offset):
             continue
-        u0 = vx + wy * c2 - wz * c1
-        u1 = vy + wz * c0 - wx * c2
-        u2 = vz + wx * c1 - wy * c0
-        w = elements[3, e] * u0 + elements[4, e] * u1 + elements[5, e] * u2
+        w = _flux(elements, e, motion)
         if w <= 0.0:
             continue
-        s0 += w
-        s1x += w * c0
-        s1y += w * c1
-        s1z += w * c2
-        sxx += w * c0 * c0
-        syy += w * c1 * c1
-        szz += w * c2 * c2
-        sxy += w * c0 * c1
-        sxz += w * c0 * c2
-        syz += w * c1 * c2
-    return s0, s1x, s1y, s1z, sxx, syy, szz, sxy, sxz, syz
+        s = _add_moments(s, w, c0, c1, c2)
+    return s
 
 
 @njit
@@ -254,46 +231,12 @@ def evaluate(
             wy = r01 * ox + r11 * oy + r21 * oz
             wz = r02 * ox + r12 * oy + r22 * oz
             all_wet = cz - radius >= 0.0 and cz + radius < h_lo
+            motion, r2 = (vx, vy, vz, wx, wy, wz), (r20, r21, r22)
+            first, last = element_start[b], element_start[b + 1]
             if all_wet or constant_surface:
-                sums = _drag_sums_flat(
-                    elements,
-                    element_start[b],
-                    element_start[b + 1],
-                    vx,
-                    vy,
-                    vz,
-                    wx,
-                    wy,
-                    wz,
-                    pz,
-                    r20,
-                    r21,
-                    r22,
-                    h_body,
-                    all_wet,
-                )
+                sums = _drag_sums_flat(elements, first, last, motion, pz, r2, h_body, all_wet)
             else:
-                sums = _drag_sums_profile(
-                    elements,
-                    element_start[b],
-                    element_start[b + 1],
-                    vx,
-                    vy,
-                    vz,
-                    wx,
-                    wy,
-                    wz,
-                    px,
-                    pz,
-                    r00,
-                    r01,
-                    r02,
-                    r20,
-                    r21,
-                    r22,
-                    profile,
-                    offset,
-                )
+                sums = _drag_sums_profile(elements, first, last, motion, px, pz, (r00, r01, r02), r2, profile, offset)
             s0, s1x, s1y, s1z, sxx, syy, szz, sxy, sxz, syz = sums
             if s0 > 0.0:
                 # Body-frame drag force and torque about the body origin.
