@@ -67,10 +67,6 @@ def _set_slider(page, label: str, value: float) -> None:
     box.press("Enter")
 
 
-@pytest.mark.xfail(
-    strict=False,
-    reason="known bug: a 'Throw ball left' click sent right after the slider changes can go uncounted (docs/LIVE.md#known-problems)",
-)
 def test_drive_the_live_page_from_chromium(tmp_path):
     sync_playwright = _require_browser()
     deadline = time.monotonic() + TIMEOUT
@@ -97,7 +93,7 @@ def test_drive_the_live_page_from_chromium(tmp_path):
                 executable_path=CHROMIUM,
                 args=["--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader", "--disable-gpu"],
             )
-            page = browser.new_page(viewport={"width": 1000, "height": 1400})
+            page = browser.new_page(viewport={"width": 640, "height": 720})
             page.set_default_timeout(120_000)
             page.goto(url)
             page.get_by_text("Open Controls").click()
@@ -108,11 +104,15 @@ def test_drive_the_live_page_from_chromium(tmp_path):
             assert start_speed == pytest.approx(0.6)
             _set_slider(page, "Sagittal speed [m/s]", 0.3)
             # Steps are counted from when the browser has sent the new value (the Enter key's handler
-            # sends it), not from before the browser was asked: a CPU-rendering page takes seconds.
+            # sends it), not from before the browser was asked: a page rendered on the CPU answers each
+            # of Playwright's round trips only between two frames, so an action can take seconds.
             before = len(_log(log_path))
             _set_slider(page, "Water height [m]", 0.8)
             _click_button(page, "Throw ball left")
-            _wait(lambda: len(_log(log_path)) >= before + 12, "12 steps after the change", deadline, process)
+            # The ball is judged on the steps logged after the click was sent, as the target is on
+            # those after its slider: the simulation may log many steps while the page takes the click.
+            clicked = len(_log(log_path))
+            _wait(lambda: len(_log(log_path)) >= max(before + 12, clicked + 2), "12 steps after the change, 2 after the click", deadline, process)
             log = _log(log_path)
             after = log[before:]
             # The new target shows within one step (the step that was under way may end first).
@@ -122,8 +122,10 @@ def test_drive_the_live_page_from_chromium(tmp_path):
             assert changed <= 1, f"target 0.3 first logged {changed} steps after the change"
             within = [i for i, line in enumerate(after[changed:]) if abs(line["step_sagittal_speed"] - 0.3) <= 0.05]
             assert within and within[0] < 10, f"step speeds {[round(x['step_sagittal_speed'], 3) for x in after]}"
-            assert after[-1]["water_height"] == pytest.approx(0.8)
-            assert after[-1]["balls_thrown"] == 1, f"balls thrown by step: {[line['balls_thrown'] for line in log]}"
+            assert log[-1]["water_height"] == pytest.approx(0.8)
+            thrown = [line["balls_thrown"] for line in log]
+            # No ball before the click, one within a step of the click (the step under way may end first).
+            assert thrown[:before] == [0] * before and thrown[clicked + 1 :] == [1] * (len(log) - clicked - 1), f"balls thrown by step: {thrown}, click sent after step {clicked}"
             assert all(line["status"] == "ok" for line in log), [line.get("reason") for line in log if line["status"] != "ok"]
             assert set(log[0]) >= {
                 "time", "step", "target_sagittal_speed", "target_coronal_speed", "step_sagittal_speed", "step_coronal_speed",

@@ -27,6 +27,7 @@ from hydrowalk.live.controls import LiveControls, LiveControlsSystem
 from hydrowalk.metrics import character_frame_velocity
 from hydrowalk.model.poses import set_start_state
 from hydrowalk.pushes import DIRECTIONS, Push, launch, park_balls
+from hydrowalk.runner import warm_up
 from hydrowalk.scenario import Scenario
 from hydrowalk.viz.follow_camera import FollowCamera
 
@@ -112,6 +113,7 @@ class LiveSimulation:
             meshcat.AddButton(label, key)
         self._clicks = {label: meshcat.GetButtonClicks(label) for label in BUTTON_KEYS}
         self._readout: list[str] = []
+        self._rate_row = ""
         self.total_time = 0.0
         self.real_time_rate = math.nan
         self.paused = False
@@ -120,6 +122,7 @@ class LiveSimulation:
         self._warned_slow = False
         self._rates: deque[tuple[float, float]] = deque(maxlen=256)
         self.reset()
+        warm_up(self.built, self.context)  # compiles the numba kernels here, not in the first frames
 
     # ----- run state ------------------------------------------------------------------
 
@@ -285,27 +288,36 @@ class LiveSimulation:
             system.ForcedPublish(system.GetMyContextFromRoot(self.context))
 
     def update_readout(self) -> None:
-        """The readout rows under the controls (each a button that does nothing)."""
+        """The readout rows under the controls (each a button that does nothing).
+
+        Meshcat has no text control and a control's label is its name, so a row that changes is
+        deleted and added again, which puts it last: the rows from the first changed one down are
+        replaced, the others stay. The rows are ordered from the least often changed (status,
+        water) to the most (the real-time rate), and a run that does not advance (paused, fallen)
+        holds its rate row, so a still page gets no updates at all."""
         target, liquid = self.target(), self.liquid_state()
         status = "paused" if self.paused else self.status
         if self.status != "ok":
             status = f"{self.status}: {self.reason[:60]} (Reset: R)"
         requested = f"{self.options.rate:g}x" if self.options.rate > 0 else "max"
+        if (not self.paused and self.status == "ok") or not self._readout:
+            self._rate_row = f"Real time {_fmt(self.real_time_rate)}x (asked {requested}), t {self.time:.1f} s"
         rows = [
             f"Status: {status}",
-            f"Speed {_fmt(self.step_speed[0])} of {target[0]:.2f} m/s, side {_fmt(self.step_speed[1])} of {target[1]:.2f}",
             f"Water {liquid[0]:.2f} m, {liquid[1]:.0f} kg/m^3, viscosity {liquid[2]:.2f}",
+            f"Speed {_fmt(self.step_speed[0])} of {target[0]:.2f} m/s, side {_fmt(self.step_speed[1])} of {target[1]:.2f}",
             f"Steps {self.step_index or 0}, recovery {self.recovery_steps}, balls {self.balls_thrown}",
-            f"Real time {_fmt(self.real_time_rate)}x (asked {requested}), t {self.time:.1f} s",
+            self._rate_row,
         ]
-        if rows == self._readout:
+        first = next((i for i, (old, new) in enumerate(zip(self._readout, rows, strict=False)) if old != new), len(self._readout))
+        if first == len(rows):
             return
-        for label in self._readout:
+        for label in self._readout[first:]:
             self.meshcat.DeleteButton(label)
-        for label in rows:
+        for label in rows[first:]:
             self.meshcat.AddButton(label)
         self._readout = rows
-        if math.isfinite(self.real_time_rate):
+        if math.isfinite(self.real_time_rate) and not self.paused and self.status == "ok":
             self.meshcat.SetRealtimeRate(self.real_time_rate)
 
     # ----- pacing -----------------------------------------------------------------------
