@@ -93,7 +93,11 @@ def test_drive_the_live_page_from_chromium(tmp_path):
                 executable_path=CHROMIUM,
                 args=["--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader", "--disable-gpu"],
             )
-            page = browser.new_page(viewport={"width": 640, "height": 720})
+            # Half the device pixels per CSS pixel: SwiftShader renders on the CPU at a cost per pixel,
+            # and each of Playwright's round trips waits for the frame under way (at scale 1 a slider
+            # change took 30-40 s on a loaded 2-core machine, at 0.5 about 4 s). The page and its
+            # controls are laid out as at scale 1.
+            page = browser.new_page(viewport={"width": 640, "height": 720}, device_scale_factor=0.5)
             page.set_default_timeout(120_000)
             page.goto(url)
             page.get_by_text("Open Controls").click()
