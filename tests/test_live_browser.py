@@ -46,8 +46,11 @@ def _log(path: Path) -> list[dict]:
     return [json.loads(line) for line in path.read_text().splitlines() if line.endswith("}")]
 
 
-def _wait(condition, what: str, deadline: float, process: subprocess.Popen) -> None:
+def _wait(condition, what: str, deadline: float, process: subprocess.Popen, log_path: Path | None = None) -> None:
     while not condition():
+        fallen = [line for line in _log(log_path)[-1:] if line["status"] != "ok"] if log_path else []
+        if fallen:  # the live run holds after a fall: no more steps will come
+            pytest.fail(f"the walk {fallen[0]['status']} at {fallen[0]['time']:.2f} s while waiting for {what}: {fallen[0].get('reason')}")
         if process.poll() is not None:
             pytest.fail(f"hydrowalk live exited ({process.returncode}) while waiting for {what}")
         if time.monotonic() > deadline:
@@ -103,9 +106,12 @@ def test_drive_the_live_page_from_chromium(tmp_path):
             page.get_by_text("Open Controls").click()
             page.locator("li.cr", has_text="Sagittal speed [m/s]").wait_for()
             # Let it walk two steps at the diagram's speed before changing anything.
-            _wait(lambda: len(_log(log_path)) >= 2, "two logged steps", deadline, process)
+            _wait(lambda: len(_log(log_path)) >= 2, "two logged steps", deadline, process, log_path)
             start_speed = _log(log_path)[-1]["target_sagittal_speed"]
             assert start_speed == pytest.approx(0.6)
+            # The slowest ball: the test is of the page's click reaching the simulation, and the paper
+            # diagram slowing from 0.6 to 0.3 m/s can be tipped over by a faster one (docs/LIVE.md#balls).
+            _set_slider(page, "Ball speed [m/s]", 2.0)
             _set_slider(page, "Sagittal speed [m/s]", 0.3)
             # Steps are counted from when the browser has sent the new value (the Enter key's handler
             # sends it), not from before the browser was asked: a page rendered on the CPU answers each
@@ -116,7 +122,7 @@ def test_drive_the_live_page_from_chromium(tmp_path):
             # The ball is judged on the steps logged after the click was sent, as the target is on
             # those after its slider: the simulation may log many steps while the page takes the click.
             clicked = len(_log(log_path))
-            _wait(lambda: len(_log(log_path)) >= max(before + 12, clicked + 2), "12 steps after the change, 2 after the click", deadline, process)
+            _wait(lambda: len(_log(log_path)) >= max(before + 12, clicked + 2), "12 steps after the change, 2 after the click", deadline, process, log_path)
             log = _log(log_path)
             after = log[before:]
             # The new target shows within one step (the step that was under way may end first).
