@@ -13,6 +13,7 @@ from pathlib import Path
 
 import pytest
 
+from hydrowalk.scenario import load_scenario
 from tests.test_replay import CHROMIUM, _screenshot
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -105,12 +106,14 @@ def test_drive_the_live_page_from_chromium(tmp_path):
             page.goto(url)
             page.get_by_text("Open Controls").click()
             page.locator("li.cr", has_text="Sagittal speed [m/s]").wait_for()
-            # Let it walk two steps at the diagram's speed before changing anything.
-            _wait(lambda: len(_log(log_path)) >= 2, "two logged steps", deadline, process, log_path)
+            # Let it walk at the diagram's speed for as long as its start is made to (start.approach_time:
+            # the walk-in of a scheduled run) before changing anything.
+            settled = load_scenario("paper", []).start.approach_time
+            _wait(lambda: _log(log_path)[-1:] and _log(log_path)[-1]["time"] >= settled, f"{settled:g} s of walking", deadline, process, log_path)
             start_speed = _log(log_path)[-1]["target_sagittal_speed"]
             assert start_speed == pytest.approx(0.6)
             # The slowest ball: the test is of the page's click reaching the simulation, and the paper
-            # diagram slowing from 0.6 to 0.3 m/s can be tipped over by a faster one (docs/LIVE.md#balls).
+            # diagram slowing from 0.6 to 0.3 m/s can be tipped over by a faster one (docs/LIVE.md#controls).
             _set_slider(page, "Ball speed [m/s]", 2.0)
             _set_slider(page, "Sagittal speed [m/s]", 0.3)
             # Steps are counted from when the browser has sent the new value (the Enter key's handler
