@@ -197,3 +197,33 @@ def test_a_fall_holds_the_run_until_reset(simulation, meshcat):
     assert simulation.target()[0] == pytest.approx(0.4), "Reset keeps the sliders' current values"
     simulation.advance(0.05)
     assert simulation.status == "ok"
+
+
+def test_the_readout_replaces_only_changed_rows_and_holds_while_paused(simulation, meshcat):
+    _set_start_sliders(simulation, meshcat)
+    simulation.advance(0.05)
+    simulation.update_readout()
+    rows = list(simulation._readout)
+    assert rows[0] == "Status: ok" and set(rows) <= set(meshcat.GetButtonNames())
+    # A new liquid replaces its row and every row below it (added again, they follow it), and
+    # keeps the status row.
+    meshcat.SetSliderValue(DENSITY, 1200.0)
+    simulation.advance(0.05)
+    simulation.update_readout()
+    assert simulation._readout[0] == rows[0] and simulation._readout[1] != rows[1] and "1200 kg/m^3" in simulation._readout[1]
+    names = set(meshcat.GetButtonNames())
+    assert rows[1] not in names and set(simulation._readout) <= names, "the old liquid row is gone, the rows are all on the page"
+    # Paused, the rate row no longer follows the falling rate: nothing changes on the page.
+    simulation.poll_buttons()
+    _inject(meshcat, type="button", name="Pause")
+    simulation.poll_buttons()
+    simulation.update_readout()
+    paused = list(simulation._readout)
+    assert paused[0] == "Status: paused"
+    simulation.real_time_rate = 0.01234
+    simulation.update_readout()
+    assert simulation._readout == paused
+    _inject(meshcat, type="button", name="Pause")
+    simulation.poll_buttons()
+    simulation.update_readout()
+    assert "0.01x" in simulation._readout[-1], "running again, the rate row shows the rate"
