@@ -107,7 +107,7 @@ def test_drive_the_live_page_from_chromium(tmp_path):
             page.get_by_text("Open Controls").click()
             page.locator("li.cr", has_text="Sagittal speed [m/s]").wait_for()
             # Let it walk at the diagram's speed for as long as its start is made to (start.approach_time:
-            # the walk-in of a scheduled run) before changing anything.
+            # `hydrowalk run paper --speed S` walks in that long) before changing anything.
             settled = load_scenario("paper", []).start.approach_time
             _wait(lambda: _log(log_path)[-1:] and _log(log_path)[-1]["time"] >= settled, f"{settled:g} s of walking", deadline, process, log_path)
             start_speed = _log(log_path)[-1]["target_sagittal_speed"]
