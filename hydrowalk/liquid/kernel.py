@@ -23,7 +23,7 @@ import math
 
 import numpy as np
 
-from hydrowalk.liquid._jit import njit, njit_inline, njit_reassociating
+from hydrowalk.liquid._jit import HAVE_NUMBA, njit, njit_inline, njit_reassociating
 from hydrowalk.liquid.immersion import shape_cut
 
 STEP_SIZE = 13
@@ -130,6 +130,14 @@ def _drag_sums_flat(
             w = w if (z >= 0.0 and z < height) else 0.0
         s = _add_moments(s, w, c0, c1, c2)
     return s
+
+
+if HAVE_NUMBA:
+    # Load (or compile) the flat-surface sums for the argument types ``evaluate`` passes before
+    # ``evaluate`` itself: compiled ``evaluate`` calls this standalone code, and so must cached
+    # ``evaluate``, whose own copy of these sums was re-optimized and rounds differently
+    # (docs/LIQUID.md, "Compiled and cached code").
+    _drag_sums_flat(np.zeros((ELEMENT_ROWS, 0)), 0, 0, (0.0,) * 6, 0.0, (0.0,) * 3, 0.0, True)
 
 
 @njit
