@@ -28,6 +28,9 @@ def njit_reassociating(function: Callable[..., Any]) -> Callable[..., Any]:
     """Like ``njit``, and lets the compiler reorder floating-point sums so loops vectorize.
 
     Only reassociation and fused multiply-add are allowed: NaN and infinity keep their meaning.
+    The copy of such a function that numba links into a compiled caller is optimized again and
+    rounds differently from the function's own compiled code; a caller runs the own code only if
+    that is loaded first, so load it (call it once) before its callers run (docs/LIQUID.md).
     """
     if _numba_njit is None:
         return function
