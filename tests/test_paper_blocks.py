@@ -374,10 +374,11 @@ def _tuner_step(system, x, sensors, stance, target, k=11):
 
 def test_tuner_offsets_evolve_per_axis_and_recovery_triggers_then_resets(bip):
     plant, model, sk = bip
-    # The paper's literal form: the sagittal curve holds absolute speeds.
+    # The paper's literal form: the sagittal curve holds absolute speeds and eq. (1) moves it towards them.
     cfg = LearnedVelocityTuner(
-        recovery_threshold=0.1, coronal_recovery_threshold=0.1, max_sagittal=1e4, max_coronal=1e4, sagittal_relative_to_target=False
-    )
+        recovery_threshold=0.1, coronal_recovery_threshold=0.1, max_sagittal=1e4, max_coronal=1e4, sagittal_relative_to_target=False,
+        sagittal_curve_shape_only=False,
+    )  # fmt: skip
     system = LearnedVelocityTunerSystem(plant, model, cfg)
     S = system.state_layout
     layout = SensorLayout(sk.n_bodies)
@@ -417,13 +418,15 @@ def test_tuner_offsets_evolve_per_axis_and_recovery_triggers_then_resets(bip):
 def test_tuner_compares_each_tick_with_its_own_target_on_a_ramp(bip):
     """A walk that follows a ramping target exactly learns nothing: K_off stays 0 and the relative
     curve stays 0 (against the step-end target the ramp would read as a 0.25 m/s lag); a walk
-    0.02 m/s behind the ramp moves K_off by exactly 0.02 K_evo."""
+    0.02 m/s behind the ramp moves K_off by exactly 0.02 K_evo, and the curve only without
+    ``sagittal_curve_shape_only`` (a constant lag is a mean error, not a shape)."""
     plant, model, sk = bip
-    system = LearnedVelocityTunerSystem(plant, model, LearnedVelocityTuner(max_sagittal=1e4, max_coronal=1e4))
-    S = system.state_layout
     layout = SensorLayout(sk.n_bodies)
     sv = layout.unpack(sensors_from_plant(plant, posed(plant, model), sk, foot_force=(700.0, 0.0)))
-    for lag, expected in ((0.0, 0.0), (0.02, 0.02 * 1.0)):
+    for lag, expected, shape_only in ((0.0, 0.0, True), (0.02, 0.02 * 1.0, True), (0.02, 0.02 * 1.0, False)):
+        config = LearnedVelocityTuner(max_sagittal=1e4, max_coronal=1e4, sagittal_curve_shape_only=shape_only)
+        system = LearnedVelocityTunerSystem(plant, model, config)
+        S = system.state_layout
         ramp = 0.3 + 0.025 * np.arange(11)
         x = np.zeros(S.size)  # the first tick initialises: curves 0 (relative), K_off 0
         for i, phi in enumerate(np.linspace(0.0, 1.0, 11)):
@@ -431,8 +434,43 @@ def test_tuner_compares_each_tick_with_its_own_target_on_a_ramp(bip):
             x = system.next_state(x, layout.pack(sv), np.array([0.0, phi, 0.0, 0.0]), np.array([ramp[i], 0.0, 0.1]))
         x = system.next_state(x, layout.pack(sv), np.array([1.0, 0.0, 1.0, 1.0]), np.array([ramp[-1], 0.0, 0.1]))
         assert x[S.offset][0] == pytest.approx(expected, abs=1e-12)
-        np.testing.assert_allclose(x[S.curves][:11], -lag, atol=1e-12)  # eq. (1) moves all the way (|diff| = Delta_avg)
+        # Without the shape rule eq. (1) moves all the way to the lag (|diff| = Delta_avg).
+        np.testing.assert_allclose(x[S.curves][:11], 0.0 if shape_only else -lag, atol=1e-12)
         assert x[S.recovery] == 0.0
+
+
+def test_slow_steps_after_a_target_drop_wind_the_curve_down_only_without_the_shape_rule(bip):
+    """Steps 0.15 m/s below the target with K_off at its force bound (as after a drop from 0.6 to
+    0.3 m/s): the shape-only curve keeps mean 0 and its shape, so the target velocity stays at
+    V_d + bound; the curve that learns the mean error falls by up to Delta_avg a step towards -0.15."""
+    plant, model, sk = bip
+    layout = SensorLayout(sk.n_bodies)
+    sv = layout.unpack(sensors_from_plant(plant, posed(plant, model), sk, foot_force=(700.0, 0.0)))
+    target = np.array([0.3, 0.0, 0.1])
+    phis = np.linspace(0.0, 1.0, 11)
+    shape = 0.03 * np.cos(2 * np.pi * phis)
+    means = {}
+    for shape_only in (True, False):
+        system = LearnedVelocityTunerSystem(plant, model, LearnedVelocityTuner(sagittal_curve_shape_only=shape_only))
+        S = system.state_layout
+        bound = system._offset_bound[0]
+        sv.com_velocity[:] = [0.15 + shape[0], 0.0, 0.0]
+        x = system.next_state(np.zeros(S.size), layout.pack(sv), np.array([0.0, 0.0, 0.0, 0.0]), target)
+        for step in range(4):
+            for phi, dv in zip(phis, shape, strict=True):
+                sv.com_velocity[:] = [0.15 + dv, 0.0, 0.0]
+                x = system.next_state(x, layout.pack(sv), np.array([step % 2, phi, 0.0, 0.0]), target)
+            sv.com_velocity[:] = [0.15 + shape[0], 0.0, 0.0]
+            x = system.next_state(x, layout.pack(sv), np.array([1 - step % 2, 0.0, 1.0, 1.0]), target)
+            assert x[S.recovery] == 0.0
+        assert x[S.offset][0] == pytest.approx(bound, abs=1e-12)  # 0.15 a step, bounded
+        curve = x[S.curves][:11]
+        means[shape_only] = curve.mean()
+        if shape_only:
+            assert abs(curve.mean()) < 1e-12
+            np.testing.assert_allclose(curve, shape - shape.mean(), atol=5e-3)  # the shape, within 1/6 of its amplitude after 4 steps
+            np.testing.assert_allclose(system._target_velocity(x, 0.25, target, 0)[0], 0.3 + bound + np.interp(0.25, phis, curve), atol=5e-3)
+    assert means[False] < -0.1  # 4 steps of at most Delta_avg each towards the mean error -0.15
 
 
 def test_mass_weighted_jacobian_against_finite_differences(bip):

@@ -83,6 +83,12 @@ class LearnedVelocityTuner:
     """Hold the sagittal curve relative to the target speed, as the coronal one (target velocity
     V_d + curve(phi) + K_off), so a new target speed moves the whole curve at once; false is the
     paper's curve of absolute speeds (docs/PARAMETERS.md). Default true."""
+    sagittal_curve_shape_only: bool = True
+    """The sagittal curve learns only the shape of the step's velocity: each observed key point minus
+    the mean of the step's observed key points (plus the step's mean target for the absolute curve),
+    the curve's mean then set back to that anchor, so the mean error goes to K_off alone and a target
+    change or a slow step cannot wind the curve down (docs/CONTROL.md#the-learned-curve-holds-the-shape-not-the-mean);
+    false lets the curve also learn the mean error (docs/PARAMETERS.md). Default true."""
     coronal_offset_per_stride: bool = False
     """Hold the coronal K_off in world terms: update it at each step end from the mean error of the
     last two steps (a stride) and apply it with the stance's mirror sign; false updates it per step
@@ -260,8 +266,15 @@ class LearnedVelocityTunerSystem(LeafSystem):
         curves = x[S.curves].reshape(2, k)
         new = np.empty_like(curves)
         deltas = np.zeros(2)
+        anchor = 0.0
+        if cfg.sagittal_curve_shape_only and np.any(seen):
+            n = x[S.step_count]
+            anchor = 0.0 if cfg.sagittal_relative_to_target or n <= 0 else x[S.step_target_sum.start] / n
+            observed[0] = observed[0] - observed[0][seen].mean() + anchor
         for a in range(2):
             new[a], deltas[a] = learn_step(curves[a], observed[a], seen)
+        if cfg.sagittal_curve_shape_only and np.any(seen):
+            new[0] += anchor - new[0].mean()
         new[1] = np.clip(new[1], -cfg.max_coronal_curve, cfg.max_coronal_curve)
         n = x[S.step_count]
         if n > 0:

@@ -68,26 +68,39 @@ def test_torques_are_the_jacobian_transpose_of_the_chain_points(stance):
         np.testing.assert_array_equal(tau[model.velocity_slice(joint)], 0.0)
 
 
-def test_one_step_slower_than_the_target_moves_k_off_and_the_curve_by_the_lag():
-    """A full step 0.05 m/s slower than the 0.6 m/s target, then a strike: K_off grows by
-    K_evo x 0.05, the relative sagittal curve moves all the way to -0.05 (eq. (1) with
-    |diff| = Delta_avg), and no recovery step starts (0.05 < threshold)."""
-    cfg = LearnedVelocityTuner(max_sagittal=1e4, max_coronal=1e4)
+@pytest.mark.parametrize("shape_only", [True, False])
+def test_one_step_slower_than_the_target_moves_k_off_by_the_lag_and_the_curve_by_its_rule(shape_only):
+    """A step 0.05 m/s slower on average than the 0.6 m/s target, faster mid-step than at its
+    ends, then a strike: K_off grows by K_evo x the mean lag; the relative sagittal curve takes eq. (1)
+    towards the observed key points minus the target, or, with ``sagittal_curve_shape_only``, towards
+    them minus their own mean, its mean then put back at 0; no recovery step (Delta_avg < threshold)."""
+    cfg = LearnedVelocityTuner(max_sagittal=1e4, max_coronal=1e4, sagittal_curve_shape_only=shape_only)
     alone = build_alone(cfg)
     k = cfg.key_points
-    sensors = loaded(alone, 0, com_velocity=(0.55, 0.0, 0.0), noise=0.0)
     ctx = alone.context()
     target = [0.6, 0.0, 0.1]
-    alone.fix(ctx, sensors=sensors, target=target)
-    for phi in np.linspace(0.0, 1.0, k):
-        alone.fix(ctx, gait_phase=[0, phi, 0, 0])
+    alone.fix(ctx, target=target)
+    phis = np.linspace(0.0, 1.0, k)
+    speeds = 0.55 + 0.06 * (np.sin(np.pi * phis) - 2.0 / np.pi)
+    seen = []
+    for phi, speed in zip(phis, speeds, strict=True):
+        alone.fix(ctx, sensors=loaded(alone, 0, com_velocity=(speed, 0.0, 0.0), noise=0.0), gait_phase=[0, phi, 0, 0])
+        seen.append(alone.plant.CalcCenterOfMassTranslationalVelocityInWorld(alone.plant_context, [alone.model.instance])[0])
         alone.latch(ctx)
     curves = alone.eval(ctx, "learned_velocity_curves")
     np.testing.assert_allclose(curves[: 2 * k], 0.0, atol=1e-12)
     alone.fix(ctx, gait_phase=[1, 0.0, 1, 1])
     alone.latch(ctx)
     curves = alone.eval(ctx, "learned_velocity_curves")
-    v_com = alone.plant.CalcCenterOfMassTranslationalVelocityInWorld(alone.plant_context, [alone.model.instance])
-    np.testing.assert_allclose(curves[:k], v_com[0] - 0.6, atol=1e-9)
-    np.testing.assert_allclose(curves[2 * k], cfg.k_evo_sagittal * (0.6 - v_com[0]), atol=1e-9)
+    observed = np.array(seen) - 0.6  # one tick per key point, relative to the target
+    if shape_only:
+        observed = observed - observed.mean()
+    delta = np.mean(np.abs(observed))  # the curve was 0
+    expected = np.clip(observed, -delta, delta)
+    if shape_only:
+        expected = expected - expected.mean()
+        assert abs(curves[:k].mean()) < 1e-12
+    np.testing.assert_allclose(curves[:k], expected, atol=1e-9)
+    np.testing.assert_allclose(curves[2 * k], cfg.k_evo_sagittal * (0.6 - np.mean(seen)), atol=1e-9)
+    np.testing.assert_allclose(curves[2 * k + 2], delta, atol=1e-9)
     assert alone.eval(ctx, "recovery")[0] == 0.0
