@@ -469,7 +469,8 @@ def test_slow_steps_after_a_target_drop_wind_the_curve_down_only_without_the_sha
         if shape_only:
             assert abs(curve.mean()) < 1e-12
             np.testing.assert_allclose(curve, shape - shape.mean(), atol=5e-3)  # the shape, within 1/6 of its amplitude after 4 steps
-            np.testing.assert_allclose(system._target_velocity(x, 0.25, target, 0)[0], 0.3 + bound + np.interp(0.25, phis, curve), atol=5e-3)
+            aimed = system._target_velocity(x, 0.25, target, 0)[0]
+            np.testing.assert_allclose(aimed, 0.3 + bound + np.interp(0.25, phis, curve), atol=5e-3)
     assert means[False] < -0.1  # 4 steps of at most Delta_avg each towards the mean error -0.15
 
 

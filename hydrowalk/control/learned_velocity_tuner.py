@@ -25,7 +25,12 @@ the paper's three changes:
    Delta_avg = mean_i |f_obs(i) - f(i)| over the observed key points:
    - Delta_avg <= threshold: f(i) <- f(i) + clip(f_obs(i) - f(i), -Delta_avg, Delta_avg)
      (eq. 1: each move limited to Delta_avg so it converges without oscillation), and each
-     coronal key point is then bounded to +-``max_coronal_curve`` (default unbounded);
+     coronal key point is then bounded to +-``max_coronal_curve`` (default unbounded). With
+     ``sagittal_curve_shape_only`` the sagittal f_obs is the step's shape, f_obs(i) minus the
+     mean of the observed key points (plus the step's mean target for an absolute curve), and
+     the learned curve's mean is set back to that anchor: the mean error is K_off's alone. The
+     force saturates at K_off's bound, so a curve that also learned the mean error after a slow
+     step aimed the force below the target and held the walk there;
    - always: K_off <- K_off + (V_d - V_obs) K_evo (K_evo 1.0 sagittal, 0.2 coronal;
      V_d and V_obs the step's mean target and velocity, over the same ticks; coronal: the
      last stride's, in world terms, see ``coronal_offset_per_stride``), bounded where
@@ -84,11 +89,9 @@ class LearnedVelocityTuner:
     V_d + curve(phi) + K_off), so a new target speed moves the whole curve at once; false is the
     paper's curve of absolute speeds (docs/PARAMETERS.md). Default true."""
     sagittal_curve_shape_only: bool = True
-    """The sagittal curve learns only the shape of the step's velocity: each observed key point minus
-    the mean of the step's observed key points (plus the step's mean target for the absolute curve),
-    the curve's mean then set back to that anchor, so the mean error goes to K_off alone and a target
-    change or a slow step cannot wind the curve down (docs/CONTROL.md#the-learned-curve-holds-the-shape-not-the-mean);
-    false lets the curve also learn the mean error (docs/PARAMETERS.md). Default true."""
+    """The sagittal curve learns only the step's shape (observed key points minus their mean), so the
+    mean error goes to K_off alone and a slow step cannot wind the curve down; false: it learns the
+    mean error too (docs/PARAMETERS.md). Default true."""
     coronal_offset_per_stride: bool = False
     """Hold the coronal K_off in world terms: update it at each step end from the mean error of the
     last two steps (a stride) and apply it with the stance's mirror sign; false updates it per step
