@@ -1,13 +1,14 @@
 """A speed change live and scheduled: the same 0.6 -> 0.3 m/s change, step by step.
 
-    python tools/live_speed_change.py [--switch 10] [--duration 22] [--to 0.3] [--max-speed-rate 0] [--out bench/results/live_speed_change.json]
+    python tools/live_speed_change.py [--switch 10] [--duration 22] [--to 0.3] [--max-speed-rate 0] [--set YAML ...] [--out bench/results/live_speed_change.json]
 
 Runs ``paper`` in ``live_pool`` twice: as ``hydrowalk run`` does with a target schedule
 (``target.schedule: [{time: SWITCH, sagittal_speed: TO}]``), and as ``hydrowalk live`` does with
 the ``Sagittal speed [m/s]`` slider set to TO at SWITCH. Per gait step it records the mean
 character-frame COM speed and the velocity tuner's learned state at the step's end (K_off and
 the mean of the sagittal key points, which ``paper`` holds relative to the target). With
-``--max-speed-rate R`` both runs set ``target.max_speed_rate: R`` (``paper`` has 0: a jump).
+``--max-speed-rate R`` both runs set ``target.max_speed_rate: R`` (``paper`` has 0: a jump);
+each ``--set`` overlay (as ``hydrowalk run --set``) applies to both runs.
 """
 
 import argparse
@@ -50,17 +51,17 @@ def per_step(logs: dict) -> list[dict]:
     return rows
 
 
-def scheduled(switch: float, duration: float, to: float, rate: float) -> list[dict]:
+def scheduled(switch: float, duration: float, to: float, rate: float, sets: list[str]) -> list[dict]:
     overlay = f"target: {{max_speed_rate: {rate}, schedule: [{{time: {switch}, sagittal_speed: {to}}}]}}"
-    scenario = load_scenario("paper", [f"duration: {duration}", overlay])
+    scenario = load_scenario("paper", [f"duration: {duration}", overlay, *sets])
     result = run_scenario(scenario, load_environment(resolve_resource("live_pool", "environments")), progress=False)
     return per_step(result.logs)
 
 
-def live(switch: float, duration: float, to: float, rate: float) -> list[dict]:
+def live(switch: float, duration: float, to: float, rate: float, sets: list[str]) -> list[dict]:
     meshcat = Meshcat()
     environment = load_environment(resolve_resource("live_pool", "environments"))
-    simulation = LiveSimulation(load_scenario("paper", [f"target: {{max_speed_rate: {rate}}}"]), environment, meshcat, LiveOptions(rate=0.0), io.StringIO())
+    simulation = LiveSimulation(load_scenario("paper", [f"target: {{max_speed_rate: {rate}}}", *sets]), environment, meshcat, LiveOptions(rate=0.0), io.StringIO())
     kept: dict[str, list] = {key: [] for key in CHANNELS}
     last = [-1.0]
     collect = simulation._collect_steps
@@ -88,15 +89,17 @@ def main() -> int:
     parser.add_argument("--duration", type=float, default=22.0)
     parser.add_argument("--to", type=float, default=0.3)
     parser.add_argument("--max-speed-rate", type=float, default=0.0)
+    parser.add_argument("--set", action="append", default=[], help="a YAML overlay of the diagram, as hydrowalk run --set")
     parser.add_argument("--out", default="bench/results/live_speed_change.json")
     args = parser.parse_args()
     result = {
-        "command": f"python tools/live_speed_change.py --switch {args.switch:g} --duration {args.duration:g} --to {args.to:g} --max-speed-rate {args.max_speed_rate:g}",
+        "command": f"python tools/live_speed_change.py --switch {args.switch:g} --duration {args.duration:g} --to {args.to:g} --max-speed-rate {args.max_speed_rate:g}"
+        + "".join(f" --set '{overlay}'" for overlay in args.set),
         "diagram": "paper",
         "environment": "live_pool",
         "max_speed_rate": args.max_speed_rate,
-        "scheduled": scheduled(args.switch, args.duration, args.to, args.max_speed_rate),
-        "live": live(args.switch, args.duration, args.to, args.max_speed_rate),
+        "scheduled": scheduled(args.switch, args.duration, args.to, args.max_speed_rate, args.set),
+        "live": live(args.switch, args.duration, args.to, args.max_speed_rate, args.set),
     }
     for name in ("scheduled", "live"):
         after = [row for row in result[name] if row["step_end"] > args.switch]
