@@ -9,7 +9,7 @@ environment: water_0.5
 controllers: [bip_walk_simbicon]
 duration: 20.0
 target: {sagittal_speed: 0.6}
-start: {pose: walking, sagittal_velocity: 0.7, at_target_speed: true, approach_speed: 0.6}  # walks in at 0.6 m/s, then moves to the run's targets from 5 s (docs/ROBUSTNESS.md#start-state-one-mid-stride-pose-for-every-speed)
+start: {pose: walking, sagittal_velocity: 0.7, at_target_speed: true, approach_speed: 0.6, stance_foot_at_rest: true}  # walks in at 0.6 m/s from a planted stance foot, then moves to the run's targets from 5 s (docs/ROBUSTNESS.md#start-state-the-stance-foot-at-rest)
 blocks:
   sensors: !CharacterSensors {}
   gait_phase: !GaitPhase {start_phase: 0.2}
@@ -17,7 +17,7 @@ blocks:
   pose_targets: !PoseTargets {}
   foot_placement: !ImmersedIpm {alpha: 0.15, beta: 0.03}
   swing_ik: !SwingIk {}
-  pd: !PdTracking {stance_knee_weight_exponent: 2.0, stance_knee_full_weight_share: 0.85}  # stance knee weaker where buoyancy carries over 15 % of the weight: docs/PAPER.md#stance-knee-gain-scaled-by-the-weight-on-the-legs
+  pd: !PdTracking {stance_knee_weight_exponent: 2.0, stance_knee_full_weight_share: 0.85, stance_foot_yaw_damping: 20.0}  # stance knee weaker where buoyancy carries over 15 % of the weight: docs/PAPER.md#stance-knee-gain-scaled-by-the-weight-on-the-legs; a spinning stance foot damped: docs/CONTROL.md#stance-foot-spin-with-no-load
   compensator: !ForceFieldCompensator {drag_gain: 0.75, drag_baseline: 1000.0}  # the swing leg's drag beyond water's, 3/4 fed forward: an extension (docs/PAPER.md#swing-leg-drag-fed-forward)
   velocity_controller: !LearnedVelocityTuner {coronal_offset_per_stride: true, coronal_lean: 0.06}  # coronal K_off per stride, its lean explicit: docs/PAPER.md#coronal-offset-per-stride-and-coronal-lean
   torque_limiter: !TorqueLimiter {}

@@ -82,7 +82,9 @@ def run_scenario(
     context = simulator.get_mutable_context()
     plant_context = built.plant.GetMyMutableContextFromRoot(context)
     start = scenario.start
-    set_start_state(built.plant, plant_context, built.model, start.pose, start.x, start_velocity(scenario), start.joint_noise, scenario.seed)
+    set_start_state(
+        built.plant, plant_context, built.model, start.pose, start.x, start_velocity(scenario), start.joint_noise, scenario.seed, start.stance_foot_at_rest
+    )
     park_balls(built.plant, plant_context, built.balls)
     pending = sorted(built.balls, key=lambda b: b.push.time)
     pushes: list[dict] = []

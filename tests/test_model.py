@@ -82,10 +82,32 @@ def test_ball_joint_pitch_limits_keep_clear_of_the_singularity(bip):
 
 
 def test_ball_joint_frames_put_pitch_on_the_quiet_axis(bip):
-    # Hips and spine: pitch is the twist about the vertical; walking flexes about y.
+    # Spine: pitch is the twist about the vertical; walking flexes about y.
     _, _, model, *_ = bip
-    for name in ("l_hip", "r_hip", "pelvis_torso", "torso_head"):
+    for name in ("pelvis_torso", "torso_head"):
         assert model.spec.joint(name).frame_axes[1] == [0.0, 0.0, 1.0], name
+    # Hips: pitch is the sideways spread, roll the flexion, yaw the twist about the vertical
+    # (a stance foot can spin on the floor by more than pi/2, a leg cannot spread that far).
+    for name in ("l_hip", "r_hip"):
+        axes = model.spec.joint(name).frame_axes
+        assert axes[0] == [0.0, 1.0, 0.0] and abs(axes[1][0]) == 1.0 and axes[1][1:] == [0.0, 0.0], name
+        assert list(np.cross(axes[0], axes[1])) == [0.0, 0.0, 1.0], name
+
+
+def test_hip_twist_is_its_yaw_coordinate_and_never_singular(bip):
+    # A stance foot spun 1.5 rad about the vertical under the pelvis: the hip's coordinates
+    # are (0, 0, 1.5), pitch stays 0, far from the singularity; a plain flexion is the roll.
+    plant, _, model, _, diagram, context = bip
+    pc = plant.GetMyMutableContextFromRoot(context)
+    for twist, flexion in ((1.5, 0.0), (-1.5, 0.0), (0.0, -0.6)):
+        q = plant.GetPositions(pc).copy()
+        q[model.position_slice("l_hip")] = [flexion, 0.0, twist]
+        plant.SetPositions(pc, q)
+        R_PT = plant.CalcRelativeTransform(pc, model.bodies["pelvis"].body_frame(), model.bodies["l_upper_leg"].body_frame()).rotation().matrix()
+        expected = np.array([[math.cos(twist), -math.sin(twist), 0.0], [math.sin(twist), math.cos(twist), 0.0], [0.0, 0.0, 1.0]]) @ np.array(
+            [[math.cos(flexion), 0.0, math.sin(flexion)], [0.0, 1.0, 0.0], [-math.sin(flexion), 0.0, math.cos(flexion)]]
+        )
+        np.testing.assert_allclose(R_PT, expected, atol=1e-12)
 
 
 def test_no_self_collisions_but_ground_contact(bip):

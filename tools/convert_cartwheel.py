@@ -83,14 +83,17 @@ def contact_shapes(body: str) -> list[dict]:
 
 
 # Ball joint frames: the joint frame's y axis (the pitch of BallRpyJoint, singular at
-# +-pi/2) is put on the axis that moves least in walking.
-#  - hips, back, neck: J = (y, z, x): roll = flexion, pitch = twist, yaw = abduction.
+# +-pi/2) is put on an axis that neither walking nor a fall turns by pi/2.
+#  - hips: J = (y, -x, z): roll = flexion, pitch = adduction, yaw = twist about the vertical
+#    (a stance foot spinning on the floor twists the hip by more than 1.4 rad; the leg
+#    cannot be spread sideways that far).
+#  - back, neck: J = (y, z, x): roll = flexion, pitch = twist, yaw = abduction.
 #  - shoulders: J = (x, -z, y): the arm hangs by a rotation of ~pi/2 about x (roll);
 #    arm swing about y is yaw; pitch is the twist about the vertical, never near pi/2.
 PITCH_LIMIT = 1.2  # [rad], 0.37 rad short of the singularity
 
 BALL_FRAMES = {
-    "hip": [[0, 1, 0], [0, 0, 1], [1, 0, 0]],
+    "hip": [[0, 1, 0], [-1, 0, 0], [0, 0, 1]],
     "spine": [[0, 1, 0], [0, 0, 1], [1, 0, 0]],
     "shoulder": [[1, 0, 0], [0, 0, -1], [0, 1, 0]],
 }

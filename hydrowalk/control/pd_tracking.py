@@ -70,6 +70,10 @@ class PdTracking:
     ``yaw_grip_flat`` applies [rad/s]; 0 = whenever the foot is flat. Default 0.5."""
     grip_share: float = 0.15
     """Share of the stance foot's load that heel and front must each carry to count as flat [-]. Default 0.15."""
+    stance_foot_yaw_damping: float = 0.0
+    """Added to the stance hip's yaw torque: minus this times the stance foot's vertical angular
+    velocity [N m s/rad]; zero while the sole holds, it stops a foot that spins on one sphere or
+    with no load (docs/CONTROL.md#stance-foot-spin-with-no-load); 0 = off. Default 0."""
     stance_knee_weight_exponent: float = 0.0
     """p in the stance knee's gain w^p, w the share of the weight left after buoyancy [-]; 0 = the
     reference's gain at every depth (docs/PARAMETERS.md). Default 0."""
@@ -151,7 +155,7 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
             self._kp, self._kd, self._scale, self._root_kp, self._root_kd, self._root_scale, sk.root_body, sk.root_children,
             self._hips, self._hip_dofs, self._knees, self._knee_dofs,
             cfg.min_contact_force, cfg.yaw_grip, cfg.yaw_grip_flat, cfg.grip_share, self._feet, cfg.grip_spin_rate,
-            knee_gain, tau,
+            cfg.stance_foot_yaw_damping, knee_gain, tau,
         )  # fmt: skip
         return tau
 
@@ -203,6 +207,7 @@ def pd_joint_torques(
     grip_share: float,
     feet: np.ndarray,
     grip_spin_rate: float,
+    foot_yaw_damping: float,
     stance_knee_gain: float,
     tau: np.ndarray,
 ) -> None:
@@ -288,6 +293,8 @@ def pd_joint_torques(
         bound = grip * load
         if grip > 0 and abs(twist) > bound:
             tau[stance_hip, 2] = tau[stance_hip, 2] - (twist - np.sign(twist) * bound)
+    if foot_yaw_damping > 0:
+        tau[stance_hip, 2] = tau[stance_hip, 2] - foot_yaw_damping * w[feet[stance], 2]
 
 
 PD_TRACKING_RANGES = {
@@ -297,6 +304,7 @@ PD_TRACKING_RANGES = {
     "yaw_grip_flat": (0.0, 1.0),
     "grip_share": (0.0, 1.0),
     "grip_spin_rate": (0.0, 100.0),
+    "stance_foot_yaw_damping": (0.0, 1000.0),
     "stance_knee_weight_exponent": (0.0, 10.0),
     "stance_knee_full_weight_share": (0.05, 1.0),
 }

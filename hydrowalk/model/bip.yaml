@@ -164,8 +164,8 @@ joints:
   child: l_upper_leg
   position_in_parent: [0.0, 0.1, -0.05]
   position_in_child: [0.0, 0.0, 0.21]
-  frame_axes: [[0, 1, 0], [0, 0, 1], [1, 0, 0]]
-  lower: [-1.3, -0.25, -1.0]
+  frame_axes: [[0, 1, 0], [-1, 0, 0], [0, 0, 1]]
+  lower: [-1.3, -1.0, -0.25]
   upper: [1.9, 1.0, 1.0]
   effort_limit: 200.0
 - name: r_hip
@@ -174,9 +174,9 @@ joints:
   child: r_upper_leg
   position_in_parent: [0.0, -0.1, -0.05]
   position_in_child: [0.0, 0.0, 0.21]
-  frame_axes: [[0, 1, 0], [0, 0, 1], [1, 0, 0]]
+  frame_axes: [[0, 1, 0], [-1, 0, 0], [0, 0, 1]]
   lower: [-1.3, -1.0, -1.0]
-  upper: [1.9, 0.25, 1.0]
+  upper: [1.9, 1.0, 0.25]
   effort_limit: 200.0
 - name: l_knee
   type: revolute

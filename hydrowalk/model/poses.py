@@ -5,6 +5,7 @@ from collections.abc import Callable
 import numpy as np
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import MultibodyPlant
+from pydrake.multibody.tree import JacobianWrtVariable
 from pydrake.systems.framework import Context
 
 from hydrowalk.model.plant import CharacterModel
@@ -18,7 +19,7 @@ def _standing(model: CharacterModel) -> dict[str, list[float]]:
         "r_shoulder": [1.45, 0.0, 0.0],
         "l_elbow": [-0.25],
         "r_elbow": [-0.25],
-        # Hips J = (y, z, x): roll = flexion (negative = forward).
+        # Hips J = (y, -x, z): roll = flexion (negative = forward), pitch = adduction, yaw = twist.
         "l_hip": [-0.05, 0.0, 0.0],
         "r_hip": [-0.05, 0.0, 0.0],
         "l_knee": [0.1],
@@ -86,8 +87,11 @@ def set_start_state(
     sagittal_velocity: float = 0.0,
     joint_noise: float = 0.0,
     seed: int = 0,
+    stance_foot_at_rest: bool = False,
 ) -> None:
-    """Put the character in ``pose`` with its left foot flat on the floor (z = 0)."""
+    """Put the character in ``pose`` with its left foot flat on the floor (z = 0), moving forward at
+    ``sagittal_velocity``: every body at that speed, or with ``stance_foot_at_rest`` the left foot
+    still and the centre of mass at that speed (``stance_leg_velocities``)."""
     rng = np.random.default_rng(seed)
     q = pose_positions(plant, model, pose)
     for spec in model.spec.joints:
@@ -101,6 +105,31 @@ def set_start_state(
     com = plant.CalcCenterOfMassPositionInWorld(context, [model.instance])
     # Place the pelvis so the COM projection is at (x, 0): then ``x`` means the same for every pose.
     plant.SetFreeBodyPose(context, model.root, RigidTransform(R_WF.inverse() @ X_WR.rotation(), [x - com[0], -com[1], -low]))
-    v = np.zeros(plant.num_velocities(model.instance))
-    v[3] = sagittal_velocity
+    if stance_foot_at_rest and sagittal_velocity != 0.0:
+        v = stance_leg_velocities(plant, context, model, sagittal_velocity)
+    else:
+        v = np.zeros(plant.num_velocities(model.instance))
+        v[3] = sagittal_velocity
     plant.SetVelocities(context, model.instance, v)
+
+
+def stance_leg_velocities(plant: MultibodyPlant, context: Context, model: CharacterModel, com_speed: float, stance: str = "l") -> np.ndarray:
+    """Generalized velocities of a step under way: the stance foot (``stance`` side) at rest on the
+    floor, the pelvis translating forward without turning, the other leg and the upper body moving
+    with the pelvis, and the stance hip, knee and ankle turning so that the foot stays still; the
+    pelvis's speed is the one that puts the centre of mass at ``com_speed`` forward [m/s].
+
+    A start where every body moves at the walking speed slides the loaded stance foot forward
+    and drags it through the liquid; here the leg vaults over a foot that is already planted."""
+    nv = plant.num_velocities(model.instance)
+    world = plant.world_frame()
+    J_foot = plant.CalcJacobianSpatialVelocity(
+        context, JacobianWrtVariable.kV, model.bodies[f"{stance}_foot"].body_frame(), np.zeros(3), world, world
+    )[:, :nv]
+    leg = np.concatenate([np.arange(nv)[model.velocity_slice(f"{stance}_{j}")] for j in ("hip", "knee", "ankle")])
+    base = np.zeros(nv)
+    base[3] = 1.0
+    v = base.copy()
+    v[leg] = np.linalg.solve(J_foot[:, leg], -J_foot @ base)
+    J_com = plant.CalcJacobianCenterOfMassTranslationalVelocity(context, [model.instance], JacobianWrtVariable.kV, world, world)[:, :nv]
+    return v * (com_speed / float(J_com[0] @ v))
