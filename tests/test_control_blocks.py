@@ -329,6 +329,58 @@ def test_pd_bounds_the_stance_hip_yaw_by_the_sole_friction_it_has(bip, reference
             assert twist(pd, heel_toe, spin) == pytest.approx(np.sign(unbounded) * expected, rel=1e-12)
 
 
+def test_pd_moves_the_yaw_the_sole_cannot_hold_to_the_swing_hip(bip, reference):
+    """yaw_excess_to_swing_hip: the stance hip keeps the bounded yaw torque, the swing hip adds what
+    the bound took away, so the hips' total vertical torque on the pelvis is the unbounded PD's;
+    every other torque is the bounded PD's."""
+    plant, model, sk = bip
+    layout = SensorLayout(sk.n_bodies)
+    targets_sys = PoseTargetsSystem(plant, model, PoseTargets(heading=0.5), reference)
+    free = PdTrackingSystem(plant, model, PdTracking(yaw_grip=0.0, yaw_grip_flat=0.0), reference.ref.gains)
+    bounded = PdTrackingSystem(plant, model, PdTracking(), reference.ref.gains)
+    moved = PdTrackingSystem(plant, model, PdTracking(yaw_excess_to_swing_hip=True), reference.ref.gains)
+    load = 400.0
+    for stance in (0, 1):
+        phase = np.array([float(stance), 0.3, 0, 0])
+        hip, swing_hip = sk.j(("l_hip", "r_hip")[stance]), sk.j(("r_hip", "l_hip")[stance])
+        forces = (load, 0.0) if stance == 0 else (0.0, load)
+        on_heel = (load, 0.0, 0.0, 0.0) if stance == 0 else (0.0, 0.0, load, 0.0)
+        sensors = sensors_from_plant(plant, posed(plant, model), sk, foot_force=forces, heel_toe_force=on_heel)
+        targets = targets_sys.evaluate(sensors, phase)
+        t_free, t_bounded, t_moved = (s.joint_torques(sensors, phase, targets, None) for s in (free, bounded, moved))
+        assert abs(t_free[hip, 2]) > 0.02 * load + 1.0  # the demand exceeds the heel's bound
+        assert t_moved[hip, 2] == pytest.approx(np.sign(t_free[hip, 2]) * 0.02 * load, rel=1e-12)
+        assert t_moved[hip, 2] + t_moved[swing_hip, 2] == pytest.approx(t_free[hip, 2] + t_free[swing_hip, 2], rel=1e-12)
+        t_moved[swing_hip, 2] = t_bounded[swing_hip, 2]
+        np.testing.assert_allclose(t_moved, t_bounded, atol=1e-9)
+
+
+def test_pd_damps_the_stance_foot_spin_at_the_stance_hip_only(bip, reference):
+    """stance_foot_yaw_damping k adds -k x (stance foot's vertical angular velocity) to the stance
+    hip's vertical torque, after the grip bound, for either stance; no other torque changes, and a
+    still foot (or the swing foot spinning) gets nothing."""
+    plant, model, sk = bip
+    layout = SensorLayout(sk.n_bodies)
+    targets_sys = PoseTargetsSystem(plant, model, PoseTargets(heading=0.5), reference)
+    k = 20.0
+    plain = PdTrackingSystem(plant, model, PdTracking(), reference.ref.gains)
+    damped = PdTrackingSystem(plant, model, PdTracking(stance_foot_yaw_damping=k), reference.ref.gains)
+    for stance in (0, 1):
+        phase = np.array([float(stance), 0.3, 0, 0])
+        hip = sk.j(("l_hip", "r_hip")[stance])
+        foot, other = (sk.body_index[f] for f in (("l_foot", "r_foot")[stance], ("r_foot", "l_foot")[stance]))
+        for spin_foot, spin, expected in ((foot, 3.0, -3.0 * k), (foot, -1.5, 1.5 * k), (foot, 0.0, 0.0), (other, 3.0, 0.0)):
+            forces = (500.0, 0.0) if stance == 0 else (0.0, 500.0)
+            sv = layout.unpack(sensors_from_plant(plant, posed(plant, model), sk, foot_force=forces))
+            sv.w[spin_foot, 2] = spin
+            sensors = layout.pack(sv)
+            targets = targets_sys.evaluate(sensors, phase)
+            diff = damped.joint_torques(sensors, phase, targets, None) - plain.joint_torques(sensors, phase, targets, None)
+            assert diff[hip, 2] == pytest.approx(expected, abs=1e-9)
+            diff[hip, 2] = 0.0
+            np.testing.assert_allclose(diff, 0.0, atol=1e-9)
+
+
 def test_pd_scales_only_the_stance_knee_by_the_weight_share_buoyancy_leaves(bip, reference):
     """Stance knee torque x (1 - B / (M g))^p, every other joint as on dry ground; 1 without the input."""
     plant, model, sk = bip

@@ -97,7 +97,7 @@ def test_ball_joint_frames_put_pitch_on_the_quiet_axis(bip):
 def test_hip_twist_is_its_yaw_coordinate_and_never_singular(bip):
     # A stance foot spun 1.5 rad about the vertical under the pelvis: the hip's coordinates
     # are (0, 0, 1.5), pitch stays 0, far from the singularity; a plain flexion is the roll.
-    plant, _, model, _, diagram, context = bip
+    plant, _, model, _, _, context = bip
     pc = plant.GetMyMutableContextFromRoot(context)
     for twist, flexion in ((1.5, 0.0), (-1.5, 0.0), (0.0, -0.6)):
         q = plant.GetPositions(pc).copy()
@@ -142,6 +142,28 @@ def test_standing_start_pose_rests_flat_with_toe_clearance(bip):
         X = plant.EvalBodyPoseInWorld(ctx, model.bodies[foot])
         bottoms = [(X @ np.asarray(s.center))[2] - s.radius for s in model.spec.body(foot).contact]
         assert max(bottoms) < 1e-3
+
+
+def test_mid_stride_start_with_the_stance_foot_at_rest(bip):
+    # The left foot (and its toes) still, the pelvis translating forward without turning, the
+    # centre of mass at the asked speed; the default start moves every body at that speed.
+    plant, _, model, *_ = bip
+    ctx = plant.CreateDefaultContext()
+    set_start_state(plant, ctx, model, "walking", 0.0, 0.6, 0.005, 3, stance_foot_at_rest=True)
+    for name in ("l_foot", "l_toes"):
+        V = plant.EvalBodySpatialVelocityInWorld(ctx, model.bodies[name])
+        np.testing.assert_allclose(V.get_coeffs(), 0.0, atol=1e-9)
+    V_pelvis = plant.EvalBodySpatialVelocityInWorld(ctx, model.root)
+    np.testing.assert_allclose(V_pelvis.rotational(), 0.0, atol=1e-12)
+    assert V_pelvis.translational()[0] > 0.6 and abs(V_pelvis.translational()[1]) < 1e-12
+    com_v = plant.CalcCenterOfMassTranslationalVelocityInWorld(ctx, [model.instance])
+    assert com_v[0] == pytest.approx(0.6, abs=1e-9)
+    # The swing leg moves with the pelvis.
+    V_swing = plant.EvalBodySpatialVelocityInWorld(ctx, model.bodies["r_foot"])
+    np.testing.assert_allclose(V_swing.get_coeffs(), V_pelvis.get_coeffs(), atol=1e-9)
+    set_start_state(plant, ctx, model, "walking", 0.0, 0.6, 0.005, 3)
+    for name in ("l_foot", "pelvis", "r_foot"):
+        np.testing.assert_allclose(plant.EvalBodySpatialVelocityInWorld(ctx, model.bodies[name]).translational(), [0.6, 0, 0], atol=1e-12)
 
 
 def test_committed_model_matches_the_converter(tmp_path):

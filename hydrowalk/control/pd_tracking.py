@@ -70,6 +70,11 @@ class PdTracking:
     ``yaw_grip_flat`` applies [rad/s]; 0 = whenever the foot is flat. Default 0.5."""
     grip_share: float = 0.15
     """Share of the stance foot's load that heel and front must each carry to count as flat [-]. Default 0.15."""
+    yaw_excess_to_swing_hip: bool = False
+    """The part of the stance hip's yaw torque that the grip bounds (``yaw_grip``, ``yaw_grip_flat``)
+    take away is applied by the swing hip instead, so that the pelvis still feels its whole
+    make-up torque and the swing leg, turning against the liquid and its own inertia, takes the
+    reaction (docs/CONTROL.md#swing-leg-drag-and-the-pelvis-yaw). Default false."""
     stance_foot_yaw_damping: float = 0.0
     """Added to the stance hip's yaw torque: minus this times the stance foot's vertical angular
     velocity [N m s/rad]; zero while the sole holds, it stops a foot that spins on one sphere or
@@ -155,7 +160,7 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
             self._kp, self._kd, self._scale, self._root_kp, self._root_kd, self._root_scale, sk.root_body, sk.root_children,
             self._hips, self._hip_dofs, self._knees, self._knee_dofs,
             cfg.min_contact_force, cfg.yaw_grip, cfg.yaw_grip_flat, cfg.grip_share, self._feet, cfg.grip_spin_rate,
-            cfg.stance_foot_yaw_damping, knee_gain, tau,
+            cfg.yaw_excess_to_swing_hip, cfg.stance_foot_yaw_damping, knee_gain, tau,
         )  # fmt: skip
         return tau
 
@@ -207,6 +212,7 @@ def pd_joint_torques(
     grip_share: float,
     feet: np.ndarray,
     grip_spin_rate: float,
+    excess_to_swing: bool,
     foot_yaw_damping: float,
     stance_knee_gain: float,
     tau: np.ndarray,
@@ -292,7 +298,10 @@ def pd_joint_torques(
             grip = yaw_grip
         bound = grip * load
         if grip > 0 and abs(twist) > bound:
-            tau[stance_hip, 2] = tau[stance_hip, 2] - (twist - np.sign(twist) * bound)
+            excess = twist - np.sign(twist) * bound
+            tau[stance_hip, 2] = tau[stance_hip, 2] - excess
+            if excess_to_swing and total > min_contact_force:
+                tau[swing_hip, 2] = tau[swing_hip, 2] + excess
     if foot_yaw_damping > 0:
         tau[stance_hip, 2] = tau[stance_hip, 2] - foot_yaw_damping * w[feet[stance], 2]
 
