@@ -334,7 +334,6 @@ def test_pd_moves_the_yaw_the_sole_cannot_hold_to_the_swing_hip(bip, reference):
     the bound took away, so the hips' total vertical torque on the pelvis is the unbounded PD's;
     every other torque is the bounded PD's."""
     plant, model, sk = bip
-    layout = SensorLayout(sk.n_bodies)
     targets_sys = PoseTargetsSystem(plant, model, PoseTargets(heading=0.5), reference)
     free = PdTrackingSystem(plant, model, PdTracking(yaw_grip=0.0, yaw_grip_flat=0.0), reference.ref.gains)
     bounded = PdTrackingSystem(plant, model, PdTracking(), reference.ref.gains)
