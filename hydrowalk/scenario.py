@@ -91,8 +91,7 @@ class Start:
     """Standard deviation of a seeded perturbation of every joint angle [rad]. Default 0.005."""
     stance_foot_at_rest: bool = False
     """Start a moving pose with the left (stance) foot at rest and the centre of mass at the start
-    speed, the stance leg vaulting over the foot, instead of every body at the start speed
-    (docs/ROBUSTNESS.md#start-state-the-stance-foot-at-rest). Default false."""
+    speed instead of every body at that speed (docs/PARAMETERS.md). Default false."""
     approach_speed: float | None = None
     """Walk off at this sagittal target (coronal 0) and move to the run's own first targets from
     ``approach_time`` at ``approach_rate`` [m/s]; null = the run's targets from t = 0

@@ -71,14 +71,11 @@ class PdTracking:
     grip_share: float = 0.15
     """Share of the stance foot's load that heel and front must each carry to count as flat [-]. Default 0.15."""
     yaw_excess_to_swing_hip: bool = False
-    """The part of the stance hip's yaw torque that the grip bounds (``yaw_grip``, ``yaw_grip_flat``)
-    take away is applied by the swing hip instead, so that the pelvis still feels its whole
-    make-up torque and the swing leg, turning against the liquid and its own inertia, takes the
-    reaction (docs/CONTROL.md#swing-leg-drag-and-the-pelvis-yaw). Default false."""
+    """The swing hip applies the part of the stance hip's yaw torque that ``yaw_grip`` and
+    ``yaw_grip_flat`` take away, so the pelvis gets its whole make-up torque (docs/PARAMETERS.md). Default false."""
     stance_foot_yaw_damping: float = 0.0
     """Added to the stance hip's yaw torque: minus this times the stance foot's vertical angular
-    velocity [N m s/rad]; zero while the sole holds, it stops a foot that spins on one sphere or
-    with no load (docs/CONTROL.md#stance-foot-spin-with-no-load); 0 = off. Default 0."""
+    velocity [N m s/rad]; 0 = off (docs/PARAMETERS.md). Default 0."""
     stance_knee_weight_exponent: float = 0.0
     """p in the stance knee's gain w^p, w the share of the weight left after buoyancy [-]; 0 = the
     reference's gain at every depth (docs/PARAMETERS.md). Default 0."""
