@@ -7,8 +7,8 @@
 base: paper
 name: paper_optimize
 description: The paper's controller driven by one reference (the optimizer's candidate) instead of the blend of the grid.
-start: {at_target_speed: false, approach_speed: null}
+start: {at_target_speed: false, approach_speed: null, stance_foot_at_rest: false}  # every body at 0.7 m/s, as the grid was optimized
 blocks:
   combiner: !SingleReference {}
-  pd: !PdTracking {stance_knee_weight_exponent: 0.0, stance_knee_full_weight_share: 1.0}  # constant-gain stance knee
+  pd: !PdTracking {stance_knee_weight_exponent: 0.0, stance_knee_full_weight_share: 1.0, yaw_excess_to_swing_hip: false, stance_foot_yaw_damping: 0.0}  # constant-gain stance knee, no yaw settings
   velocity_controller: !LearnedVelocityTuner {coronal_offset_per_stride: false, coronal_lean: 0.0}  # the per-step coronal K_off the grid was optimized with, not paper.yaml's stride law (docs/PAPER.md#coronal-offset-per-stride-and-coronal-lean)
