@@ -132,7 +132,10 @@ class LiveSimulation:
         self.context.SetTimeStateAndParametersFrom(self._default_context)
         start = scenario.start
         speed = self.controls.slider_values()[0] if start.at_target_speed else start.sagittal_velocity
-        set_start_state(built.plant, self.plant_context, built.model, start.pose, start.x, speed, start.joint_noise, scenario.seed)
+        set_start_state(
+            built.plant, self.plant_context, built.model, start.pose, start.x, speed, start.joint_noise, scenario.seed,
+            start.stance_foot_at_rest,
+        )
         park_balls(built.plant, self.plant_context, built.balls)
         built.telemetry.reset()
         for camera in self.cameras:
