@@ -88,10 +88,10 @@ class LearnedVelocityTuner:
     """Hold the sagittal curve relative to the target speed, as the coronal one (target velocity
     V_d + curve(phi) + K_off), so a new target speed moves the whole curve at once; false is the
     paper's curve of absolute speeds (docs/PARAMETERS.md). Default true."""
-    sagittal_curve_shape_only: bool = True
+    sagittal_curve_shape_only: bool = False
     """The sagittal curve learns only the step's shape (observed key points minus their mean), so the
     mean error goes to K_off alone and a slow step cannot wind the curve down; false: it learns the
-    mean error too (docs/PARAMETERS.md). Default true."""
+    mean error too (docs/PARAMETERS.md). Default false."""
     coronal_offset_per_stride: bool = False
     """Hold the coronal K_off in world terms: update it at each step end from the mean error of the
     last two steps (a stride) and apply it with the stance's mirror sign; false updates it per step
