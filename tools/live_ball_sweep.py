@@ -22,6 +22,7 @@ from pydrake.geometry import Meshcat
 from hydrowalk.environment import load_environment
 from hydrowalk.live.controls import BALL_SPEED, SAGITTAL, THROW, WATER_HEIGHT
 from hydrowalk.live.simulation import LiveOptions, LiveSimulation
+from hydrowalk.outputs import write_atomic
 from hydrowalk.scenario import load_scenario, resolve_resource
 
 
@@ -62,10 +63,8 @@ def main() -> int:
     times = " ".join(f"{t:g}" for t in args.times)
     flags = f"--change {args.change:g} --end {args.end:g} --max-speed-rate {args.max_speed_rate:g}"
     result = {"command": f"python tools/live_ball_sweep.py --ball-speed {args.ball_speed:g} --times {times} {flags}", "diagram": "paper", "environment": "live_pool", "rows": rows}
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(result, indent=1) + "\n")
-    print(f"wrote {out}")
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    print(f"wrote {write_atomic(args.out, json.dumps(result, indent=1) + chr(10))}")
     return 0
 
 

@@ -23,6 +23,7 @@ from hydrowalk.environment import load_environment
 from hydrowalk.live.controls import SAGITTAL
 from hydrowalk.live.simulation import LiveOptions, LiveSimulation
 from hydrowalk.metrics import character_frame_velocity
+from hydrowalk.outputs import write_atomic
 from hydrowalk.runner import run_scenario
 from hydrowalk.scenario import load_scenario, resolve_resource
 
@@ -106,10 +107,8 @@ def main() -> int:
         lowest = min(after, key=lambda row: row["step_sagittal_speed"])
         result[f"{name}_lowest_step_speed"] = lowest["step_sagittal_speed"]
         print(name, [row["step_sagittal_speed"] for row in after])
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(result, indent=1) + "\n")
-    print(f"wrote {out}")
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    print(f"wrote {write_atomic(args.out, json.dumps(result, indent=1) + chr(10))}")
     return 0
 
 
