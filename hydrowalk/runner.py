@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 from pydrake.geometry import Meshcat
 from pydrake.systems.analysis import ApplySimulatorConfig, Simulator
+from pydrake.systems.framework import Context
 
 import hydrowalk
 from hydrowalk.builder import BuiltDiagram, build_diagram
@@ -63,6 +64,16 @@ def start_velocity(scenario: Scenario) -> float:
     return float(start.approach_speed if start.approach_speed is not None else scenario.target.sagittal_speed)
 
 
+def place_at_start(built: BuiltDiagram, plant_context: Context, scenario: Scenario, sagittal_velocity: float) -> None:
+    """Put the character in ``scenario``'s start state moving at ``sagittal_velocity`` [m/s], and park the balls."""
+    start = scenario.start
+    set_start_state(
+        built.plant, plant_context, built.model, start.pose, start.x, sagittal_velocity, start.joint_noise, scenario.seed,
+        start.stance_foot_at_rest,
+    )
+    park_balls(built.plant, plant_context, built.balls)
+
+
 def make_simulator(built: BuiltDiagram) -> Simulator:
     """A Simulator of the built diagram set up by the scenario's ``simulator`` (Drake's SimulatorConfig)."""
     simulator = Simulator(built.diagram)
@@ -88,11 +99,7 @@ def run_scenario(
     simulator = make_simulator(built)
     context = simulator.get_mutable_context()
     plant_context = built.plant.GetMyMutableContextFromRoot(context)
-    start = scenario.start
-    set_start_state(
-        built.plant, plant_context, built.model, start.pose, start.x, start_velocity(scenario), start.joint_noise, scenario.seed, start.stance_foot_at_rest
-    )
-    park_balls(built.plant, plant_context, built.balls)
+    place_at_start(built, plant_context, scenario, start_velocity(scenario))
     pending = sorted(built.balls, key=lambda b: b.push.time)
     pushes: list[dict] = []
     built.telemetry.reset()

@@ -269,17 +269,16 @@ class LearnedVelocityTunerSystem(LeafSystem):
         curves = x[S.curves].reshape(2, k)
         new = np.empty_like(curves)
         deltas = np.zeros(2)
-        anchor = 0.0
-        if cfg.sagittal_curve_shape_only and np.any(seen):
-            n = x[S.step_count]
-            anchor = 0.0 if cfg.sagittal_relative_to_target or n <= 0 else x[S.step_target_sum.start] / n
+        n = x[S.step_count]
+        shape_only = cfg.sagittal_curve_shape_only and bool(np.any(seen))
+        anchor = 0.0 if cfg.sagittal_relative_to_target or n <= 0 else x[S.step_target_sum.start] / n
+        if shape_only:
             observed[0] = observed[0] - observed[0][seen].mean() + anchor
         for a in range(2):
             new[a], deltas[a] = learn_step(curves[a], observed[a], seen)
-        if cfg.sagittal_curve_shape_only and np.any(seen):
+        if shape_only:
             new[0] += anchor - new[0].mean()
         new[1] = np.clip(new[1], -cfg.max_coronal_curve, cfg.max_coronal_curve)
-        n = x[S.step_count]
         if n > 0:
             error = (x[S.step_target_sum] - x[S.step_sum]) / n
             if cfg.coronal_offset_per_stride:

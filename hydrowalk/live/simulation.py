@@ -25,9 +25,8 @@ from hydrowalk.builder import BuiltDiagram, build_diagram
 from hydrowalk.environment import Environment
 from hydrowalk.live.controls import LiveControls, LiveControlsSystem
 from hydrowalk.metrics import character_frame_velocity
-from hydrowalk.model.poses import set_start_state
-from hydrowalk.pushes import DIRECTIONS, Push, launch, park_balls
-from hydrowalk.runner import warm_up
+from hydrowalk.pushes import DIRECTIONS, Push, launch
+from hydrowalk.runner import place_at_start, warm_up
 from hydrowalk.scenario import Scenario
 from hydrowalk.viz.follow_camera import FollowCamera
 
@@ -132,11 +131,7 @@ class LiveSimulation:
         self.context.SetTimeStateAndParametersFrom(self._default_context)
         start = scenario.start
         speed = self.controls.slider_values()[0] if start.at_target_speed else start.sagittal_velocity
-        set_start_state(
-            built.plant, self.plant_context, built.model, start.pose, start.x, speed, start.joint_noise, scenario.seed,
-            start.stance_foot_at_rest,
-        )
-        park_balls(built.plant, self.plant_context, built.balls)
+        place_at_start(built, self.plant_context, scenario, speed)
         built.telemetry.reset()
         for camera in self.cameras:
             camera.reset()
