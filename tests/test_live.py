@@ -27,6 +27,7 @@ from hydrowalk.live.controls import (
 )
 from hydrowalk.live.simulation import LOG_FIELDS, LiveOptions, LiveSimulation
 from hydrowalk.scenario import load_scenario, resolve_resource
+from hydrowalk.targets import commanded_target, target_at
 
 GRAVITY = 9.81
 
@@ -102,6 +103,33 @@ def test_controls_ramp_the_target_speed_like_a_schedule(meshcat):
     assert cor == pytest.approx(-0.3)  # the ramp reaches -0.3 after 0.6 s
     simulator.AdvanceTo(3.0)
     assert controls.GetOutputPort("target").Eval(context)[0] == pytest.approx(1.0)
+
+
+def test_controls_walk_in_like_a_run_then_follow_the_sliders(meshcat):
+    """With the diagram's walk-in (0.6 m/s until 5 s, then 0.25 m/s per s) the target is what
+    ``hydrowalk run`` commands for the sliders' speeds; once it has caught up, a slider jumps."""
+    builder = DiagramBuilder()
+    start = ControlValues(0.6, 0.0, 0.5, 1000.0, 1.0, 5.4)
+    controls = builder.AddSystem(LiveControlsSystem(meshcat, start, 0.12, 0.0, 0.01, walk_in=(0.6, 5.0, 0.25)))
+    simulator = Simulator(builder.Build())
+    context = controls.GetMyContextFromRoot(simulator.get_mutable_context())
+    meshcat.SetSliderValue(SAGITTAL, 0.4)
+    meshcat.SetSliderValue(CORONAL, 0.1)
+    simulator.Initialize()
+    simulator.AdvanceTo(2.0)
+    meshcat.SetSliderValue(SAGITTAL, 0.2)  # moved during the walk-in: held until it ends
+    expected = {4.0: (0.6, 0.0), 5.2: (0.55, 0.05), 6.0: (0.35, 0.1), 6.65: (0.2, 0.1)}
+    scenario = load_scenario("paper", ["target: {sagittal_speed: 0.2, coronal_speed: 0.1, step_width: 0.12}"])
+    commanded = commanded_target(scenario)
+    assert scenario.start.approach_speed == 0.6 and scenario.start.approach_time == 5.0 and scenario.start.approach_rate == 0.25
+    for t, speeds in expected.items():
+        simulator.AdvanceTo(t)
+        target = controls.GetOutputPort("target").Eval(context)
+        np.testing.assert_allclose(target, [*speeds, 0.12], atol=1e-12)
+        np.testing.assert_allclose(target, target_at(commanded, t), atol=1e-12)
+    meshcat.SetSliderValue(SAGITTAL, 0.9)
+    simulator.AdvanceTo(6.7)
+    assert controls.GetOutputPort("target").Eval(context)[0] == pytest.approx(0.9)
 
 
 def test_controls_without_a_meshcat_hold_their_start_values():
@@ -194,7 +222,11 @@ def test_a_fall_holds_the_run_until_reset(simulation, meshcat):
     simulation.reset()
     assert simulation.status == "ok" and simulation.time == 0.0 and simulation.balls_thrown == 0
     np.testing.assert_allclose(plant.GetPositions(pc, model.instance), start_q, atol=1e-12)
-    assert simulation.target()[0] == pytest.approx(0.4), "Reset keeps the sliders' current values"
+    assert simulation.controls.slider_values()[0] == pytest.approx(0.4), "Reset keeps the sliders' current values"
+    # and starts as `hydrowalk run paper --speed 0.4` does: behind the diagram's walk-in.
+    run = load_scenario("paper", ["target: {sagittal_speed: 0.4}"])
+    np.testing.assert_allclose(simulation.target()[:2], target_at(commanded_target(run), 0.0)[:2])
+    assert simulation.target()[0] == pytest.approx(run.start.approach_speed)
     simulation.advance(0.05)
     assert simulation.status == "ok"
 

@@ -52,7 +52,8 @@ SLIDERS: dict[str, tuple[float, float, float, str, str]] = {
 
 # Discrete state layout.
 GOAL, FROM, CHANGED, LIQUID, THROWS, SPEED, BASE = slice(0, 2), slice(2, 4), 4, slice(5, 8), slice(8, 12), 12, slice(13, 17)
-STATE_SIZE = 17
+WALKED_IN = 17  # 1 once the walk-in has caught up with the sliders
+STATE_SIZE = 18
 
 
 @dataclasses.dataclass
@@ -106,7 +107,11 @@ class LiveControlsSystem(LeafSystem):
 
     ``target`` (3) = [sagittal speed (m/s), coronal speed (m/s), step width (m)]: the speeds move
     from their value when a slider changed towards the slider's value at ``max_speed_rate``
-    (jump when 0), as a scheduled target does; the step width is constant. ``liquid_parameters``
+    (jump when 0), as a scheduled target does; the step width is constant. With a ``walk_in``
+    (the diagram's ``start.approach_speed``, ``approach_time``, ``approach_rate``) the speeds are
+    held at (approach speed, 0) until the approach time after each start, then move to the
+    sliders' at the approach rate, as ``hydrowalk run`` commands them; once they have caught up,
+    the walk-in is over and the sliders are followed at ``max_speed_rate``. ``liquid_parameters``
     (3) = [water height (m), density (kg/m^3), viscosity (-)]. ``ball_throws`` (5) = clicks of
     ``Throw ball front``, ``back``, ``left``, ``right`` since the context was initialized, then
     the ``Ball speed [m/s]`` value.
@@ -119,6 +124,7 @@ class LiveControlsSystem(LeafSystem):
         step_width: float = 0.1,
         max_speed_rate: float = 0.0,
         poll_period: float = 0.01,
+        walk_in: tuple[float, float, float] | None = None,
     ) -> None:
         LeafSystem.__init__(self)
         if not (isinstance(poll_period, (int, float)) and 1e-4 <= poll_period <= 1.0):
@@ -129,6 +135,7 @@ class LiveControlsSystem(LeafSystem):
         self._start = start.clamped()
         self._step_width = float(step_width)
         self._rate = float(max_speed_rate)
+        self._walk_in = walk_in
         if meshcat is not None:
             self._add_controls(meshcat, self._start)
         default = np.zeros(STATE_SIZE)
@@ -177,16 +184,29 @@ class LiveControlsSystem(LeafSystem):
         x[SPEED] = sliders[5]
         x[BASE] = clicks
         x[THROWS] = 0.0
+        x[WALKED_IN] = float(self._walk_in is None)
 
     def _initialize(self, context: Context, discrete_state: DiscreteValues) -> EventStatus:
         x = discrete_state.get_mutable_vector().get_mutable_value()
         self._set_values(x, self._values_now(), context.get_time())
         return EventStatus.Succeeded()
 
-    def _speeds(self, x: np.ndarray, time: float) -> np.ndarray:
+    def _slider_speeds(self, x: np.ndarray, time: float) -> np.ndarray:
+        """The speeds the sliders command at ``time``, without the walk-in."""
         if self._rate <= 0.0:
             return x[GOAL].copy()
         return ramp_toward(x[FROM], x[GOAL], self._rate * max(0.0, time - x[CHANGED]))
+
+    def _walk_in_reach(self, time: float) -> float:
+        """How far from (approach speed, 0) the walk-in lets the speeds be at ``time`` [m/s]."""
+        _, until, rate = self._walk_in
+        return rate * max(0.0, time - until)
+
+    def _speeds(self, x: np.ndarray, time: float) -> np.ndarray:
+        speeds = self._slider_speeds(x, time)
+        if x[WALKED_IN] == 0.0:
+            speeds = ramp_toward(np.array([self._walk_in[0], 0.0]), speeds, self._walk_in_reach(time))
+        return speeds
 
     def _poll(self, context: Context, discrete_state: DiscreteValues) -> EventStatus:
         old = context.get_discrete_state_vector().value()
@@ -195,9 +215,12 @@ class LiveControlsSystem(LeafSystem):
         t = context.get_time()
         goal = sliders[0:2]
         if not np.array_equal(goal, old[GOAL]):
-            x[FROM] = self._speeds(old, t)
+            x[FROM] = self._slider_speeds(old, t)
             x[GOAL] = goal
             x[CHANGED] = t
+        if old[WALKED_IN] == 0.0:
+            gap = np.abs(self._slider_speeds(x, t) - [self._walk_in[0], 0.0])
+            x[WALKED_IN] = float(t >= self._walk_in[1] and bool(np.all(gap <= self._walk_in_reach(t))))
         x[LIQUID] = sliders[2:5]
         x[SPEED] = sliders[5]
         x[THROWS] = clicks - old[BASE]
@@ -228,8 +251,12 @@ def make_live_controls(config: LiveControls, ctx: BuildContext) -> LiveControlsS
     if isinstance(config.ball_speed, bool) or not (isinstance(config.ball_speed, (int, float)) and 2.0 <= config.ball_speed <= 8.0):
         raise ConfigError(f"{where}: ball_speed: {config.ball_speed!r} must be a number in [2, 8]")
     rate = ctx.scenario.target.max_speed_rate if config.max_speed_rate is None else config.max_speed_rate
+    start = ctx.scenario.start
+    walk_in = None if start.approach_speed is None else (start.approach_speed, start.approach_time, start.approach_rate)
     try:
-        return LiveControlsSystem(ctx.meshcat, start_values(ctx, config.ball_speed), ctx.scenario.target.step_width, rate, config.poll_period)
+        return LiveControlsSystem(
+            ctx.meshcat, start_values(ctx, config.ball_speed), ctx.scenario.target.step_width, rate, config.poll_period, walk_in
+        )
     except ConfigError as e:
         raise ConfigError(f"{where}: {str(e).removeprefix('LiveControls: ')}") from None
 

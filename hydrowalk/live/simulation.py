@@ -26,7 +26,7 @@ from hydrowalk.environment import Environment
 from hydrowalk.live.controls import LiveControls, LiveControlsSystem
 from hydrowalk.metrics import character_frame_velocity
 from hydrowalk.pushes import DIRECTIONS, Push, launch
-from hydrowalk.runner import place_at_start, warm_up
+from hydrowalk.runner import place_at_start, start_velocity, warm_up
 from hydrowalk.scenario import Scenario
 from hydrowalk.viz.follow_camera import FollowCamera
 
@@ -129,9 +129,9 @@ class LiveSimulation:
         """Start again from the diagram's start state, with the sliders' current values."""
         built, scenario = self.built, self.scenario
         self.context.SetTimeStateAndParametersFrom(self._default_context)
-        start = scenario.start
-        speed = self.controls.slider_values()[0] if start.at_target_speed else start.sagittal_velocity
-        place_at_start(built, self.plant_context, scenario, speed)
+        # The start a run at the sliders' speed would have: the walk-in's speed, if the diagram has one.
+        sliders = dataclasses.replace(scenario.target, sagittal_speed=float(self.controls.slider_values()[0]))
+        place_at_start(built, self.plant_context, scenario, start_velocity(dataclasses.replace(scenario, target=sliders)))
         built.telemetry.reset()
         for camera in self.cameras:
             camera.reset()
