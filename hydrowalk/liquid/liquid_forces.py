@@ -74,6 +74,9 @@ class LiquidForces:
     """Bodies that feel the liquid, by name (``instance::name`` where ambiguous); empty: all. Default []."""
     body_options: dict[str, LiquidBodyOptions] = dataclasses.field(default_factory=dict)
     """Per-body element size and drag coefficient, by body name. Default {}."""
+    update_period: float = 0.0
+    """Hold the forces for this period [s]: evaluated at its multiples and held between them (zero-order
+    hold; 0.001 is the controller's 1 kHz); 0 evaluates them at every plant step. Default 0; allowed 0 to 0.1."""
 
 
 @dataclasses.dataclass
@@ -90,6 +93,8 @@ class LiquidForcesResult:
     """[height parameter, density, viscosity] used."""
     body_indices: list = dataclasses.field(default_factory=list)
     """BodyIndex of each row of ``table``."""
+    sample_time: float = -math.inf
+    """Time [s] at which ``table`` was evaluated (differs from the context's time while held)."""
 
     def __post_init__(self) -> None:
         # Views of each body's spatial force [torque, force] in ``table``, and one force object
@@ -104,12 +109,27 @@ class LiquidForcesResult:
 
     def __deepcopy__(self, memo: dict) -> "LiquidForcesResult":
         # Contexts are cloned by deep copy: rebuild the views and force objects for the copy.
-        copy = LiquidForcesResult(self.table.copy(), [], self.finite, self.liquid_state.copy(), list(self.body_indices))
-        for b, acts in enumerate(copy.table[:, 21].tolist()):
-            if acts and copy.finite:
-                copy.force_objects[b].F_Bq_W = SpatialForce(copy.rows[b])
-                copy.forces.append(copy.force_objects[b])
+        copy = LiquidForcesResult(
+            self.table.copy(), [], self.finite, self.liquid_state.copy(), list(self.body_indices), self.sample_time
+        )
+        copy.build_forces()
         return copy
+
+    def build_forces(self) -> None:
+        """``forces`` from ``table``: one force object per body on which a force acts."""
+        forces = []
+        if self.finite:
+            rows, force_objects = self.rows, self.force_objects
+            for b, acts in enumerate(self.table[:, 21].tolist()):
+                if acts:
+                    force = force_objects[b]
+                    force.F_Bq_W = SpatialForce(rows[b])
+                    forces.append(force)
+        self.forces = forces
+
+
+_HELD_HEADER = 5
+"""Entries of the held sample before its table: sample time, finite flag, [H, density, viscosity]."""
 
 
 def _pick(indices: list[int]) -> Any:
@@ -166,7 +186,10 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
     the floor (a dry environment) the plant is not read at all: every output is zero.
 
     Everything is computed once per context change in one cache entry; every output
-    reads it.
+    reads it. With ``update_period`` > 0 the forces are evaluated at the multiples of the
+    period and held in discrete state between them (every output but ``liquid_state`` is
+    then the held sample): the plant steps in between do not read the plant's poses or
+    build force objects.
     """
 
     def __init__(
@@ -217,10 +240,19 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
         parameter_tickets = {self._parameters_port.ticket()}
         if self._timeline.varies_in_time:
             parameter_tickets.add(self.time_ticket())
+        result_prerequisites = {self._poses_port.ticket(), self._velocities_port.ticket(), *parameter_tickets}
+        self._period = float(config.update_period)
+        if self._period > 0.0:
+            # Held sample: [sample time, finite (1/0), H, density, viscosity, table row by row].
+            held = np.zeros(_HELD_HEADER + nb * OUT_SIZE)
+            held[0] = -math.inf
+            self._held = self.DeclareDiscreteState(held)
+            self.DeclarePeriodicDiscreteUpdateEvent(self._period, 0.0, self._store_sample)
+            result_prerequisites |= {self.discrete_state_ticket(self._held), self.time_ticket()}
         self._cache = self.DeclareCacheEntry(
             "liquid forces and per-body results",
             ValueProducer(allocate=lambda: AbstractValue.Make(self._empty_result()), calc=self._calc_result),
-            prerequisites_of_calc={self._poses_port.ticket(), self._velocities_port.ticket(), *parameter_tickets},
+            prerequisites_of_calc=result_prerequisites,
         )
         result_ticket = {self._cache.ticket()}
         force_template = ExternallyAppliedSpatialForce()
@@ -269,6 +301,7 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
         number("drag_coefficient", config.drag_coefficient, 0.0)
         if config.geometry not in ("character", *ROLES):
             raise ConfigError(f"{where}: geometry: {config.geometry!r}; allowed: character, {', '.join(ROLES)}")
+        number("update_period", config.update_period, 0.0, 0.1)
         if (
             isinstance(config.cap_quadrature_order, bool)
             or not isinstance(config.cap_quadrature_order, int)
@@ -388,6 +421,35 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
 
     def _calc_result(self, context: Context, value: AbstractValue) -> None:
         result: LiquidForcesResult = value.get_mutable_value()
+        if self._period > 0.0:
+            held = context.get_discrete_state(self._held).get_value()
+            # A sample is held until the next multiple of the period (1 ns of slack for the event times' rounding).
+            if context.get_time() < held[0] + self._period - 1e-9:
+                self._restore_sample(held, result)
+                return
+        result.sample_time = context.get_time()
+        self._calc_fresh(context, result)
+
+    def _store_sample(self, context: Context, discrete_state: Any) -> None:
+        result = self._cache.Eval(context)
+        held = discrete_state.get_mutable_vector(self._held).get_mutable_value()
+        held[0] = result.sample_time
+        held[1] = 1.0 if result.finite else 0.0
+        held[2:_HELD_HEADER] = result.liquid_state
+        held[_HELD_HEADER:] = result.table.ravel()
+
+    def _restore_sample(self, held: np.ndarray, result: LiquidForcesResult) -> None:
+        table = held[_HELD_HEADER:].reshape(result.table.shape)
+        finite = bool(held[1])
+        if result.sample_time == held[0] and result.finite == finite and np.array_equal(result.table, table):
+            return  # this cache value already holds the sample and its force objects
+        result.sample_time = float(held[0])
+        result.finite = finite
+        result.liquid_state[:] = held[2:_HELD_HEADER]
+        result.table[:] = table
+        result.build_forces()
+
+    def _calc_fresh(self, context: Context, result: LiquidForcesResult) -> None:
         height, density, viscosity, finite = self._liquid_state(context)
         state = result.liquid_state
         state[0], state[1], state[2] = height, density, viscosity
@@ -426,14 +488,7 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
             table[:, 20] = float(self._timeline.surface(0.0, height))
             result.forces = []
             return
-        forces = []
-        rows, force_objects = result.rows, result.force_objects
-        for b, acts in enumerate(table[:, 21].tolist()):
-            if acts:
-                force = force_objects[b]
-                force.F_Bq_W = SpatialForce(rows[b])
-                forces.append(force)
-        result.forces = forces
+        result.build_forces()
 
     def result(self, context: Context) -> LiquidForcesResult:
         """The cached evaluation for ``context`` (computed if out of date)."""

@@ -96,3 +96,63 @@ def test_the_applied_wrench_is_buoyancy_at_its_centre_plus_drag():
         expected += np.cross(origin, drag[i]) + drag_torque[i]
     np.testing.assert_allclose(moment, expected, atol=1e-8)
     assert alone.eval(ctx, "input_not_finite")[0] == 0.0
+
+
+def _fix_plant_state(alone, ctx, velocity) -> None:
+    plant, pc = alone.plant, alone.plant_context
+    set_start_state(plant, pc, alone.model, "walking")
+    v = np.zeros(plant.num_velocities())
+    v[3:6] = velocity
+    plant.SetVelocities(pc, v)
+    alone.system.GetInputPort("body_poses").FixValue(ctx, AbstractValue.Make(plant.get_body_poses_output_port().Eval(pc)))
+    alone.system.GetInputPort("body_spatial_velocities").FixValue(
+        ctx, AbstractValue.Make(plant.get_body_spatial_velocities_output_port().Eval(pc))
+    )
+
+
+def _wrench_table(alone, ctx) -> np.ndarray:
+    return np.array([[int(f.body_index), *f.F_Bq_W.get_coeffs()] for f in alone.system.GetOutputPort("applied_spatial_force").Eval(ctx)])
+
+
+def test_a_held_liquid_keeps_its_sample_until_the_next_multiple_of_the_period():
+    """update_period: the forces sampled at t = 0 are held at 0.5 ms although the body moved, and at 1 ms
+    they are those of the block that evaluates at every step, for the body's motion then."""
+    env = Environment(name="test", liquid=Liquid(height=0.8))
+    held = build_alone(LiquidForces(element_size=0.04, update_period=1e-3), env=env)
+    every_step = build_alone(LiquidForces(element_size=0.04), env=env)
+    slow, fast = np.array([0.2, 0.0, 0.0]), np.array([0.9, 0.0, -0.3])
+    ctx, reference = held.context(), every_step.context()
+    _fix_plant_state(held, ctx, slow)
+    _fix_plant_state(every_step, reference, slow)
+    at_slow = _wrench_table(every_step, reference)
+    np.testing.assert_array_equal(_wrench_table(held, ctx), at_slow)
+    ctx.SetDiscreteState(held.system.EvalUniquePeriodicDiscreteUpdate(ctx).get_vector(0).get_value())
+    ctx.SetTime(5e-4)
+    _fix_plant_state(held, ctx, fast)
+    np.testing.assert_array_equal(_wrench_table(held, ctx), at_slow)
+    np.testing.assert_array_equal(held.eval(ctx, "drag_force"), every_step.eval(reference, "drag_force"))
+    _fix_plant_state(every_step, reference, fast)
+    at_fast = _wrench_table(every_step, reference)
+    assert not np.allclose(at_fast[:, 1:], at_slow[:, 1:])
+    ctx.SetTime(1e-3)
+    np.testing.assert_array_equal(_wrench_table(held, ctx), at_fast)
+    np.testing.assert_array_equal(held.eval(ctx, "drag_force"), every_step.eval(reference, "drag_force"))
+
+
+def test_a_liquid_held_for_one_plant_step_walks_bit_for_bit_like_the_unheld_one():
+    """With update_period equal to the plant's time step every step is a new sample: the same simulation."""
+    from hydrowalk.runner import run_scenario
+    from hydrowalk.scenario import load_scenario
+
+    env = Environment(name="water_0.8", liquid=Liquid(height=0.8))
+    runs = []
+    for period in (0.0, 1e-3):
+        scenario = load_scenario(
+            "stand_in_water",
+            ["duration: 0.1", "plant: {time_step: 0.001}", f"blocks: {{liquid: !LiquidForces {{update_period: {period}}}}}"],
+        )
+        runs.append(run_scenario(scenario, env, progress=False))
+    unheld, held = runs
+    assert held.metrics["status"] == "ok" and set(held.logs) == set(unheld.logs)
+    for key, log in unheld.logs.items():
+        np.testing.assert_array_equal(held.logs[key], log, err_msg=key)
