@@ -3,8 +3,12 @@
 Configurations (each at dt 5e-4 and 1e-3, real-time factor = median of ``repeats`` runs):
 - ``bare``: the plant with the same model and contact, standing PD only — the ceiling;
 - ``liquid``: the same plus ``LiquidForces``, at water heights 0, 0.5, 1.0 m;
-- ``full``: the walking stack (``paper``, else ``coros2010``, when shipped) at those heights.
-The headline is the ratio of the full stack's wall time to the bare plant's.
+- ``full``: the walking stack (``paper``, else ``coros2010``, when shipped) at those heights;
+- ``full_held``: the same stack with its liquid held for the controller's tick
+  (``LiquidForces.update_period`` 1e-3) at dt 5e-4 in water (at dt 1e-3 it is ``full``).
+The headline is the ratio of the full stack's wall time to the bare plant's. Beside it, the same
+ratio of the process's CPU time over the simulated loop: on a machine shared with other work a
+run waits for a free core now and then, which lengthens its wall time but not its CPU time.
 """
 
 import os
@@ -22,6 +26,8 @@ from hydrowalk.scenario import list_resources, load_scenario
 
 HEIGHTS = (0.0, 0.5, 1.0)
 TIME_STEPS = (5e-4, 1e-3)
+HELD_LIQUID = "blocks: {liquid: !LiquidForces {update_period: 0.001}}"
+"""Overlay of ``full_held``: the walking stack's liquid held for one controller tick."""
 
 
 def cpu_model() -> str:
@@ -64,10 +70,11 @@ def block_costs(built, context, repeats: int = 200) -> dict[str, float]:
 
 def _rtf(diagram: str, height: float, dt: float, duration: float, repeats: int, extra: list[str]) -> dict:
     scenario = load_scenario(diagram, [f"duration: {duration}", f"plant: {{time_step: {dt}}}", *extra])
-    factors, result = [], None
+    factors, cpu_factors, result = [], [], None
     for _ in range(repeats):
         result = run_scenario(scenario, _environment(height), progress=False)
         factors.append(result.metrics["real_time_factor"] or 0.0)
+        cpu_factors.append(result.metrics["sim_time"] / result.cpu_time if result.cpu_time > 0 else 0.0)
     assert result is not None
     entry = {
         "diagram": diagram,
@@ -77,6 +84,8 @@ def _rtf(diagram: str, height: float, dt: float, duration: float, repeats: int, 
         "status": result.metrics["status"],
         "real_time_factor": statistics.median(factors),
         "real_time_factors": factors,
+        "cpu_real_time_factor": statistics.median(cpu_factors),
+        "cpu_real_time_factors": cpu_factors,
     }
     if result.built.blocks:
         from pydrake.systems.analysis import Simulator
@@ -107,13 +116,18 @@ def run_performance_bench(quick: bool = False) -> dict:
         if walking:
             for h in HEIGHTS:
                 rows.append({"config": "full", **_rtf(walking[0], h, dt, duration, repeats, [])})
-    headline = {}
+            if dt < 1e-3:
+                for h in HEIGHTS[1:]:
+                    rows.append({"config": "full_held", **_rtf(walking[0], h, dt, duration, repeats, [HELD_LIQUID])})
+    headline, cpu_headline = {}, {}
     for dt in TIME_STEPS:
         bare = next(r for r in rows if r["config"] == "bare" and r["time_step"] == dt)
         for r in rows:
+            key = f"{r['config']}_h{r['water_height']}_dt{dt}"
             if r["time_step"] == dt and r["config"] != "bare" and r["real_time_factor"]:
-                key = f"{r['config']}_h{r['water_height']}_dt{dt}"
                 headline[key] = bare["real_time_factor"] / r["real_time_factor"]
+            if r["time_step"] == dt and r["config"] != "bare" and r["cpu_real_time_factor"]:
+                cpu_headline[key] = bare["cpu_real_time_factor"] / r["cpu_real_time_factor"]
     return {
         "suite": "performance",
         "cpu": cpu_model(),
@@ -124,6 +138,7 @@ def run_performance_bench(quick: bool = False) -> dict:
         "walking_diagram": walking[0] if walking else None,
         "rows": rows,
         "wall_time_ratio_to_bare": headline,
+        "cpu_time_ratio_to_bare": cpu_headline,
     }
 
 
@@ -131,16 +146,18 @@ def markdown_table(result: dict) -> str:
     lines = [
         f"CPU: {result['cpu']}; Python {result['python']}; drake {result['drake']}; quick={result['quick']}",
         "",
-        "| config | diagram | water [m] | dt [s] | real-time factor | wall time / bare | status | slowest blocks [µs/eval] |",
-        "|---|---|---:|---:|---:|---:|---|---|",
+        "| config | diagram | water [m] | dt [s] | real-time factor | wall time / bare | CPU time / bare | status | slowest blocks [µs/eval] |",
+        "|---|---|---:|---:|---:|---:|---:|---|---|",
     ]
     for r in result["rows"]:
         key = f"{r['config']}_h{r['water_height']}_dt{r['time_step']}"
         ratio = result["wall_time_ratio_to_bare"].get(key)
+        cpu_ratio = result.get("cpu_time_ratio_to_bare", {}).get(key)
         blocks = sorted(r.get("block_us", {}).items(), key=lambda kv: -kv[1])[:3]
         lines.append(
             f"| {r['config']} | {r['diagram']} | {r['water_height']} | {r['time_step']:g} | {r['real_time_factor']:.2f}× | "
-            f"{'' if ratio is None else f'{ratio:.2f}'} | {r['status']} | {', '.join(f'{k} {v:.0f}' for k, v in blocks)} |"
+            f"{'' if ratio is None else f'{ratio:.2f}'} | {'' if cpu_ratio is None else f'{cpu_ratio:.2f}'} | {r['status']} | "
+            f"{', '.join(f'{k} {v:.0f}' for k, v in blocks)} |"
         )
     load = result.get("load_average") or {}
     if load:
