@@ -1,7 +1,8 @@
 """Build a Drake Diagram from a Scenario: plant, ground, pool, blocks, wiring, views.
 
 Wiring is by port name. The namespace of outputs holds the plant's ``state``,
-``body_poses``, ``body_spatial_velocities`` and ``contact_results``, the targets'
+``body_poses``, ``body_spatial_velocities`` and ``contact_results``, the same poses and
+velocities as one vector ``body_kinematics`` (``hydrowalk.body_kinematics``), the targets'
 ``target``, and every block output. Each block input is connected to the one
 output of the same name; a block lists inputs it can do without in its
 ``optional_inputs`` attribute. Block outputs named ``applied_generalized_force``
@@ -20,6 +21,7 @@ from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, Multibod
 from pydrake.systems.framework import Diagram, DiagramBuilder, InputPort, OutputPort, PortDataType, System
 from pydrake.visualization import VisualizationConfig
 
+from hydrowalk.body_kinematics import BodyKinematicsSystem
 from hydrowalk.build_context import BuildContext
 from hydrowalk.control.skeleton import Skeleton
 from hydrowalk.environment import Environment, floor_extent
@@ -129,6 +131,11 @@ def build_diagram(
         "body_spatial_velocities": ("plant", plant.get_body_spatial_velocities_output_port()),
         "contact_results": ("plant", plant.get_contact_results_output_port()),
     }
+    kinematics = builder.AddSystem(BodyKinematicsSystem(plant))
+    kinematics.set_name("body_kinematics")
+    builder.Connect(plant.get_body_poses_output_port(), kinematics.GetInputPort("body_poses"))
+    builder.Connect(plant.get_body_spatial_velocities_output_port(), kinematics.GetInputPort("body_spatial_velocities"))
+    providers["body_kinematics"] = ("body_kinematics", kinematics.get_output_port())
     targets = builder.AddSystem(TargetSource(commanded_target(scenario)))
     providers["target"] = ("targets", targets.get_output_port())
 

@@ -29,8 +29,6 @@ class RunResult:
     metrics: dict
     logs: dict[str, np.ndarray]
     built: BuiltDiagram
-    cpu_time: float = math.nan
-    """CPU time of this process over the simulated loop [s] (wall_time less the waits for a busy CPU)."""
 
 
 def drake_version() -> str:
@@ -109,13 +107,13 @@ def run_scenario(
     if record and visualizer is not None:
         visualizer.StartRecording(False)
     status, reason, fall_time = "ok", "", None
-    wall, cpu = 0.0, math.nan
+    wall = 0.0
     bar = _progress_bar(scenario.duration, progress)
     try:
         simulator.Initialize()
         warm_up(built, context)
         chunk = 0.25
-        t0, c0 = wallclock.perf_counter(), wallclock.process_time()
+        t0 = wallclock.perf_counter()
         while context.get_time() < scenario.duration - 1e-9:
             target = min(context.get_time() + chunk, scenario.duration)
             if pending and pending[0].push.time <= target:
@@ -134,7 +132,6 @@ def run_scenario(
             if stop_when is not None and stop_when(built):
                 break
         wall = wallclock.perf_counter() - t0
-        cpu = wallclock.process_time() - c0
     except (RuntimeError, FloatingPointError) as e:
         # Drake's solvers raise RuntimeError when the state blows up (e.g. "factorization not ready").
         wall = wallclock.perf_counter() - t0 if "t0" in locals() else 0.0
@@ -190,7 +187,7 @@ def run_scenario(
     )
     order = ["status", "fell", "fall_time"]
     metrics = {k: _jsonable(metrics[k]) for k in order + [k for k in metrics if k not in order]}
-    return RunResult(metrics, logs, built, cpu)
+    return RunResult(metrics, logs, built)
 
 
 def warm_up(built: BuiltDiagram, context) -> None:

@@ -351,7 +351,7 @@ def test_factory_builds_the_block_for_the_character() -> None:
     assert system.get_name() == "liquid"
     assert system.body_names == model.body_names()
     assert system.GetOutputPort("immersed_volume").size() == len(model.body_names())
-    assert system.optional_inputs == {"liquid_parameters"}  # the builder may leave it unconnected
+    assert system.optional_inputs == {"liquid_parameters", "body_kinematics"}  # the builder may leave them unconnected
     ctx.model.spec.bodies[0].volume = []
     with pytest.raises(ConfigError, match=r"diagrams/test.yaml: blocks.liquid: body 'pelvis' has no volume"):
         make_liquid_forces(LiquidForces(), ctx)

@@ -9,8 +9,15 @@ Configurations (each at dt 5e-4 and 1e-3, real-time factor = median of ``repeats
 The headline is the ratio of the full stack's wall time to the bare plant's. Beside it, the same
 ratio of the process's CPU time over the simulated loop: on a machine shared with other work a
 run waits for a free core now and then, which lengthens its wall time but not its CPU time.
+
+The configurations of one time step run interleaved: all are built, then each is advanced by
+``CHUNK`` of simulated time in turn (the order rotating every chunk) until all reach the
+duration, each chunk timed on its own. A change of the machine's load during the bench then
+falls on every configuration alike instead of on whichever ran at that moment, so the ratios
+hold under load where the real-time factors do not.
 """
 
+import dataclasses
 import os
 import platform
 import statistics
@@ -18,16 +25,20 @@ import time
 from pathlib import Path
 
 import numpy as np
+from pydrake.systems.analysis import Simulator
 
+from hydrowalk.builder import BuiltDiagram, build_diagram
 from hydrowalk.environment import Environment
 from hydrowalk.liquid.medium import Liquid
-from hydrowalk.runner import drake_version, run_scenario
+from hydrowalk.runner import drake_version, make_simulator, place_at_start, start_velocity, warm_up
 from hydrowalk.scenario import list_resources, load_scenario
 
 HEIGHTS = (0.0, 0.5, 1.0)
 TIME_STEPS = (5e-4, 1e-3)
 HELD_LIQUID = "blocks: {liquid: !LiquidForces {update_period: 0.001}}"
 """Overlay of ``full_held``: the walking stack's liquid held for one controller tick."""
+CHUNK = 0.25
+"""Simulated time [s] each configuration advances in its turn."""
 
 
 def cpu_model() -> str:
@@ -45,12 +56,16 @@ def _environment(height: float) -> Environment:
 
 
 def block_costs(built, context, repeats: int = 200) -> dict[str, float]:
-    """Median microseconds to evaluate each block's outputs once its inputs are computed."""
+    """Median microseconds to evaluate each block's outputs once its inputs are computed, at the
+    state of ``context`` (and of the ``body_kinematics`` converter, which the blocks share)."""
     plant = built.plant
     pc = plant.GetMyMutableContextFromRoot(context)
     x = plant.GetPositionsAndVelocities(pc).copy()
     costs = {}
-    for slot, system in built.blocks.items():
+    systems = dict(built.blocks)
+    if built.diagram.HasSubsystemNamed("body_kinematics"):  # the plant's poses and velocities as one vector
+        systems["body_kinematics"] = built.diagram.GetSubsystemByName("body_kinematics")
+    for slot, system in systems.items():
         sc = system.GetMyContextFromRoot(context)
         inputs = [system.get_input_port(i) for i in range(system.num_input_ports())]
         outputs = [system.get_output_port(i) for i in range(system.num_output_ports())]
@@ -68,30 +83,94 @@ def block_costs(built, context, repeats: int = 200) -> dict[str, float]:
     return costs
 
 
-def _rtf(diagram: str, height: float, dt: float, duration: float, repeats: int, extra: list[str]) -> dict:
-    scenario = load_scenario(diagram, [f"duration: {duration}", f"plant: {{time_step: {dt}}}", *extra])
-    factors, cpu_factors, result = [], [], None
-    for _ in range(repeats):
-        result = run_scenario(scenario, _environment(height), progress=False)
-        factors.append(result.metrics["real_time_factor"] or 0.0)
-        cpu_factors.append(result.metrics["sim_time"] / result.cpu_time if result.cpu_time > 0 else 0.0)
-    assert result is not None
-    entry = {
-        "diagram": diagram,
-        "water_height": height,
-        "time_step": dt,
-        "sim_time": result.metrics["sim_time"],
-        "status": result.metrics["status"],
-        "real_time_factor": statistics.median(factors),
-        "real_time_factors": factors,
-        "cpu_real_time_factor": statistics.median(cpu_factors),
-        "cpu_real_time_factors": cpu_factors,
-    }
-    if result.built.blocks:
-        from pydrake.systems.analysis import Simulator
+@dataclasses.dataclass
+class _Cell:
+    """One configuration: what to build and, once run, its timing."""
 
-        sim = Simulator(result.built.diagram)
-        entry["block_us"] = block_costs(result.built, sim.get_mutable_context(), repeats=50 if repeats == 1 else 200)
+    config: str
+    diagram: str
+    height: float
+    dt: float
+    extra: list[str]
+    factors: list[float] = dataclasses.field(default_factory=list)
+    cpu_factors: list[float] = dataclasses.field(default_factory=list)
+    sim_time: float = 0.0
+    status: str = "ok"
+    built: BuiltDiagram | None = None
+    simulator: Simulator | None = None
+
+
+@dataclasses.dataclass
+class _Run:
+    cell: _Cell
+    built: BuiltDiagram
+    simulator: Simulator
+    wall: float = 0.0
+    cpu: float = 0.0
+    status: str = "ok"
+    done: bool = False
+
+
+def _start(cell: _Cell, duration: float) -> _Run:
+    scenario = load_scenario(cell.diagram, [f"duration: {duration}", f"plant: {{time_step: {cell.dt}}}", *cell.extra])
+    built = build_diagram(scenario, _environment(cell.height))
+    simulator = make_simulator(built)
+    context = simulator.get_mutable_context()
+    place_at_start(built, built.plant.GetMyMutableContextFromRoot(context), scenario, start_velocity(scenario))
+    built.telemetry.reset()
+    simulator.Initialize()
+    warm_up(built, context)
+    return _Run(cell, built, simulator)
+
+
+def _advance(run: _Run, until: float) -> None:
+    wall, cpu = time.perf_counter(), time.process_time()
+    try:
+        status = run.simulator.AdvanceTo(until)
+        ended = status.reason() == status.ReturnReason.kReachedTerminationCondition
+    except RuntimeError:
+        run.status, ended = "diverged", True
+    run.wall += time.perf_counter() - wall
+    run.cpu += time.process_time() - cpu
+    if ended:
+        run.done = True
+        if run.status == "ok":
+            run.status = run.built.telemetry.status.status
+
+
+def run_interleaved(cells: list[_Cell], duration: float) -> None:
+    """One timed run of every cell, advanced ``CHUNK`` by ``CHUNK`` in rotating order."""
+    runs = [_start(cell, duration) for cell in cells]
+    until, turn = 0.0, 0
+    while until < duration - 1e-9:
+        until = min(until + CHUNK, duration)
+        for run in runs[turn:] + runs[:turn]:
+            if not run.done:
+                _advance(run, until)
+        turn = (turn + 1) % len(runs)
+    for run in runs:
+        sim_time = run.simulator.get_context().get_time()
+        run.cell.factors.append(sim_time / run.wall if run.wall > 0 else 0.0)
+        run.cell.cpu_factors.append(sim_time / run.cpu if run.cpu > 0 else 0.0)
+        run.cell.sim_time, run.cell.status, run.cell.built, run.cell.simulator = sim_time, run.status, run.built, run.simulator
+
+
+def _entry(cell: _Cell, repeats: int) -> dict:
+    entry = {
+        "config": cell.config,
+        "diagram": cell.diagram,
+        "water_height": cell.height,
+        "time_step": cell.dt,
+        "sim_time": cell.sim_time,
+        "status": cell.status,
+        "real_time_factor": statistics.median(cell.factors),
+        "real_time_factors": cell.factors,
+        "cpu_real_time_factor": statistics.median(cell.cpu_factors),
+        "cpu_real_time_factors": cell.cpu_factors,
+    }
+    if cell.built is not None and cell.simulator is not None and cell.built.blocks:
+        # At the state the timed run ended in: mid-walk, with the contacts and the wet bodies of a walk.
+        entry["block_us"] = block_costs(cell.built, cell.simulator.get_mutable_context(), repeats=50 if repeats == 1 else 200)
     return entry
 
 
@@ -110,15 +189,15 @@ def run_performance_bench(quick: bool = False) -> dict:
     walking = [d for d in ("paper", "coros2010") if d in {p.stem for p in list_resources("diagrams")}]
     rows = []
     for dt in TIME_STEPS:
-        rows.append({"config": "bare", **_rtf("standing", 0.0, dt, duration, repeats, [])})
-        for h in HEIGHTS:
-            rows.append({"config": "liquid", **_rtf("stand_in_water", h, dt, duration, repeats, [])})
+        cells = [_Cell("bare", "standing", 0.0, dt, [])]
+        cells += [_Cell("liquid", "stand_in_water", h, dt, []) for h in HEIGHTS]
         if walking:
-            for h in HEIGHTS:
-                rows.append({"config": "full", **_rtf(walking[0], h, dt, duration, repeats, [])})
+            cells += [_Cell("full", walking[0], h, dt, []) for h in HEIGHTS]
             if dt < 1e-3:
-                for h in HEIGHTS[1:]:
-                    rows.append({"config": "full_held", **_rtf(walking[0], h, dt, duration, repeats, [HELD_LIQUID])})
+                cells += [_Cell("full_held", walking[0], h, dt, [HELD_LIQUID]) for h in HEIGHTS[1:]]
+        for _ in range(repeats):
+            run_interleaved(cells, duration)
+        rows += [_entry(cell, repeats) for cell in cells]
     headline, cpu_headline = {}, {}
     for dt in TIME_STEPS:
         bare = next(r for r in rows if r["config"] == "bare" and r["time_step"] == dt)
@@ -165,7 +244,7 @@ def markdown_table(result: dict) -> str:
     blocks = sorted({b for r in result["rows"] for b in r.get("block_us", {})})
     costed = [r for r in result["rows"] if r.get("block_us")]
     if costed:
-        lines += ["", "Per-block cost [µs per evaluation of all its outputs, inputs already computed]:", ""]
+        lines += ["", "Per-block cost [µs per evaluation of all its outputs, inputs already computed, at the state the run ended in]:", ""]
         lines.append("| block | " + " | ".join(f"{r['config']} {r['water_height']} m dt {r['time_step']:g}" for r in costed) + " |")
         lines.append("|---|" + "---:|" * len(costed))
         for b in blocks:

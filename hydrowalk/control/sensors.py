@@ -31,8 +31,10 @@ from pydrake.multibody.tree import BodyIndex
 from pydrake.systems.framework import BasicVector, Context, LeafSystem
 
 from hydrowalk._jit import njit
+from hydrowalk.body_kinematics import KINEMATICS_SIZE, split_kinematics
 from hydrowalk.build_context import BuildContext
 from hydrowalk.control.skeleton import Skeleton
+from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
 
@@ -111,7 +113,7 @@ class CharacterSensors:
     """Contact points behind this x in the foot frame count as heel [m] (the foot COM is at 0). Default -0.015."""
 
 
-class CharacterSensorsSystem(LeafSystem):
+class CharacterSensorsSystem(ConnectedInputs, LeafSystem):
     """Flattens the plant's body poses, velocities and foot contact forces.
 
     .. pydrake_system::
@@ -121,12 +123,16 @@ class CharacterSensorsSystem(LeafSystem):
         - body_poses
         - body_spatial_velocities
         - contact_results
+        - body_kinematics (optional)
         output_ports:
         - sensors
+
+    Where ``body_kinematics`` (``hydrowalk.body_kinematics``: the plant's poses and velocities
+    as one vector) is connected, it is read instead of ``body_poses`` and ``body_spatial_velocities``.
     """
 
     def __init__(self, plant, model, config: CharacterSensors, skeleton: Skeleton | None = None) -> None:
-        super().__init__()
+        LeafSystem.__init__(self)
         self.skeleton = skeleton or Skeleton(plant, model)
         self.layout = SensorLayout(self.skeleton.n_bodies)
         self._plant = plant
@@ -144,19 +150,26 @@ class CharacterSensorsSystem(LeafSystem):
         self._poses = self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
         self._vels = self.DeclareAbstractInputPort("body_spatial_velocities", AbstractValue.Make([SpatialVelocity()]))
         self._contacts = self.DeclareAbstractInputPort("contact_results", AbstractValue.Make(ContactResults()))
+        self._kinematics = self.DeclareVectorInputPort("body_kinematics", KINEMATICS_SIZE * plant.num_bodies())
+        self._rows = np.array(self._idx, dtype=np.int64)
+        self.optional_inputs = frozenset({"body_kinematics"})
+        """Inputs the diagram builder may leave unconnected."""
         self.DeclareVectorOutputPort(
             "sensors",
             self.layout.size,
             self._calc,
-            prerequisites_of_calc={self._poses.ticket(), self._vels.ticket(), self._contacts.ticket()},
+            prerequisites_of_calc={self._poses.ticket(), self._vels.ticket(), self._contacts.ticket(), self._kinematics.ticket()},
         )
 
     def _calc(self, context: Context, output: BasicVector) -> None:
-        poses = self._poses.Eval(context)
-        vels = self._vels.Eval(context)
-        # One pybind call per body and port (the ports hold lists of Drake objects).
-        M = np.array([poses[i].GetAsMatrix34() for i in self._idx])
-        C = np.array([vels[i].get_coeffs() for i in self._idx])
+        if self.has_input(self._kinematics, context):
+            M, C = split_kinematics(self._kinematics.Eval(context), self._rows)
+        else:
+            poses = self._poses.Eval(context)
+            vels = self._vels.Eval(context)
+            # One pybind call per body and port (the ports hold lists of Drake objects).
+            M = np.array([poses[i].GetAsMatrix34() for i in self._idx])
+            C = np.array([vels[i].get_coeffs() for i in self._idx])
         # foot_force (left, right), heel_toe_force (4), then sum of fz x and fz y in the foot frame per side.
         forces = [0.0] * 10
         foot_poses: dict[int, list] = {}  # side -> [R | p] of its foot, as nested lists (read lazily)

@@ -27,6 +27,7 @@ from pydrake.multibody.plant import ExternallyAppliedSpatialForce, MultibodyPlan
 from pydrake.multibody.tree import BodyIndex, ModelInstanceIndex, RigidBody
 from pydrake.systems.framework import BasicVector, Context, DiagramBuilder, LeafSystem, ValueProducer
 
+from hydrowalk.body_kinematics import KINEMATICS_SIZE, split_kinematics
 from hydrowalk.build_context import BuildContext
 from hydrowalk.errors import ConfigError
 from hydrowalk.geometry import Shape, bounding_radius
@@ -149,6 +150,7 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
         input_ports:
         - body_poses
         - body_spatial_velocities
+        - body_kinematics (optional)
         - liquid_parameters (optional)
         output_ports:
         - applied_spatial_force
@@ -163,7 +165,8 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
         - input_not_finite
 
     Inputs: ``body_poses`` and ``body_spatial_velocities`` are the plant's outputs of the
-    same names. ``liquid_parameters`` (optional, 3) = [height parameter H (m), density
+    same names; where ``body_kinematics`` (``hydrowalk.body_kinematics``: the same poses and
+    velocities as one vector) is connected, it is read instead of them. ``liquid_parameters`` (optional, 3) = [height parameter H (m), density
     (kg/m^3), viscosity factor mu (-)]; when connected it replaces the environment's values
     and its schedule. H is the surface height above the floor for a constant-depth liquid;
     with a depth profile, the profile is shifted by H - liquid.height (so H = liquid.height
@@ -224,6 +227,7 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
         self.body_indices = [body.index() for body in bodies]
         self.body_names = [body.name() for body in bodies]
         self._pick = _pick([int(i) for i in self.body_indices])
+        self._rows = np.array([int(i) for i in self.body_indices], dtype=np.int64)
         self._num_bodies = nb = len(bodies)
         options = dict(config.body_options if body_options is None else body_options)
         self._check_body_options(options, self.body_names, where)
@@ -234,13 +238,19 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
         self._velocities_port = self.DeclareAbstractInputPort(
             "body_spatial_velocities", AbstractValue.Make([SpatialVelocity()])
         )
+        self._kinematics_port = self.DeclareVectorInputPort("body_kinematics", KINEMATICS_SIZE * plant.num_bodies())
         self._parameters_port = self.DeclareVectorInputPort("liquid_parameters", BasicVector(3))
-        self.optional_inputs = frozenset({"liquid_parameters"})
+        self.optional_inputs = frozenset({"liquid_parameters", "body_kinematics"})
         """Inputs the diagram builder may leave unconnected."""
         parameter_tickets = {self._parameters_port.ticket()}
         if self._timeline.varies_in_time:
             parameter_tickets.add(self.time_ticket())
-        result_prerequisites = {self._poses_port.ticket(), self._velocities_port.ticket(), *parameter_tickets}
+        result_prerequisites = {
+            self._poses_port.ticket(),
+            self._velocities_port.ticket(),
+            self._kinematics_port.ticket(),
+            *parameter_tickets,
+        }
         self._period = float(config.update_period)
         if self._period > 0.0:
             # Held sample: [sample time, finite (1/0), H, density, viscosity, table row by row].
@@ -466,8 +476,11 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
             result.forces = []
             result.finite = True
             return
-        poses = np.array(list(map(RigidTransform.GetAsMatrix34, self._pick(self._poses_port.Eval(context)))))
-        velocities = np.array(list(map(SpatialVelocity.get_coeffs, self._pick(self._velocities_port.Eval(context)))))
+        if self.has_input(self._kinematics_port, context):
+            poses, velocities = split_kinematics(self._kinematics_port.Eval(context), self._rows)
+        else:
+            poses = np.array(list(map(RigidTransform.GetAsMatrix34, self._pick(self._poses_port.Eval(context)))))
+            velocities = np.array(list(map(SpatialVelocity.get_coeffs, self._pick(self._velocities_port.Eval(context)))))
         step = self._step
         step[0], step[1], step[2] = offset, density, viscosity
         result.finite = evaluate(

@@ -1,0 +1,90 @@
+"""``body_kinematics``: the plant's body poses and spatial velocities as one vector, equal bit for bit
+to Drake's own, and read by the sensors and the liquid with the same results as the lists."""
+
+import numpy as np
+import pytest
+from pydrake.common.value import AbstractValue
+from pydrake.multibody.tree import BodyIndex
+
+from hydrowalk.body_kinematics import KINEMATICS_SIZE, BodyKinematicsSystem, split_kinematics
+from hydrowalk.control.sensors import CharacterSensors
+from hydrowalk.environment import Environment
+from hydrowalk.liquid.liquid_forces import LiquidForces
+from hydrowalk.liquid.medium import Liquid
+from hydrowalk.model.poses import set_start_state
+from tests.blocks.harness import build_alone
+
+LIST_PORTS = ("body_poses", "body_spatial_velocities")
+
+
+def moving_plant(alone, seed: int = 0) -> None:
+    """Standing 2 mm into the floor (feet in contact), the joints moving."""
+    plant, pc = alone.plant, alone.plant_context
+    rng = np.random.default_rng(seed)
+    set_start_state(plant, pc, alone.model, "standing")
+    q = plant.GetPositions(pc)
+    q[6] -= 0.002
+    plant.SetPositions(pc, q)
+    v = np.zeros(plant.num_velocities())
+    v[6:] = rng.normal(0, 0.3, v.size - 6)
+    plant.SetVelocities(pc, v)
+
+
+def kinematics_of(alone) -> np.ndarray:
+    system = BodyKinematicsSystem(alone.plant)
+    context = system.CreateDefaultContext()
+    for name in LIST_PORTS:
+        port = getattr(alone.plant, f"get_{name}_output_port")()
+        system.GetInputPort(name).FixValue(context, AbstractValue.Make(port.Eval(alone.plant_context)))
+    return np.array(system.get_output_port().Eval(context), copy=True)
+
+
+@pytest.fixture(scope="module")
+def sensors():
+    return build_alone(CharacterSensors())
+
+
+def test_the_vector_is_drakes_body_poses_and_velocities(sensors):
+    plant, pc = sensors.plant, sensors.plant_context
+    moving_plant(sensors)
+    table = kinematics_of(sensors).reshape(-1, KINEMATICS_SIZE)
+    assert table.shape[0] == plant.num_bodies()
+    for i in range(plant.num_bodies()):
+        body = plant.get_body(BodyIndex(i))
+        X = plant.EvalBodyPoseInWorld(pc, body)
+        V = plant.EvalBodySpatialVelocityInWorld(pc, body)
+        np.testing.assert_array_equal(table[i, 0:12].reshape(3, 4), X.GetAsMatrix34(), err_msg=body.name())
+        np.testing.assert_array_equal(table[i, 12:15], V.rotational(), err_msg=body.name())
+        np.testing.assert_array_equal(table[i, 15:18], V.translational(), err_msg=body.name())
+    poses, velocities = split_kinematics(table.ravel(), [3, 1])
+    np.testing.assert_array_equal(poses[0], plant.EvalBodyPoseInWorld(pc, plant.get_body(BodyIndex(3))).GetAsMatrix34())
+    np.testing.assert_array_equal(velocities[1], plant.EvalBodySpatialVelocityInWorld(pc, plant.get_body(BodyIndex(1))).get_coeffs())
+    assert poses.flags.c_contiguous and velocities.flags.c_contiguous
+
+
+def _with_lists_and_with_vector(alone, output: str, extra=()) -> tuple[np.ndarray, np.ndarray]:
+    plant, pc = alone.plant, alone.plant_context
+    lists, vector = alone.context(), alone.context()
+    for name in (*LIST_PORTS, *extra):
+        value = AbstractValue.Make(getattr(plant, f"get_{name}_output_port")().Eval(pc))
+        alone.system.GetInputPort(name).FixValue(lists, value)
+        if name not in LIST_PORTS:
+            alone.system.GetInputPort(name).FixValue(vector, value)
+    alone.system.GetInputPort("body_kinematics").FixValue(vector, kinematics_of(alone))
+    return alone.eval(lists, output), alone.eval(vector, output)
+
+
+def test_the_sensors_read_from_the_vector_are_the_sensors_read_from_the_lists(sensors):
+    moving_plant(sensors, seed=1)
+    from_lists, from_vector = _with_lists_and_with_vector(sensors, "sensors", extra=("contact_results",))
+    assert np.any(from_lists[-10:] != 0.0)  # feet on the floor: contact forces in the vector
+    np.testing.assert_array_equal(from_vector, from_lists)
+
+
+def test_the_liquid_read_from_the_vector_is_the_liquid_read_from_the_lists():
+    alone = build_alone(LiquidForces(element_size=0.04), env=Environment(name="test", liquid=Liquid(height=0.7)))
+    moving_plant(alone, seed=2)
+    for output in ("buoyancy_force", "drag_force", "drag_torque_about_parent", "buoyancy_center"):
+        from_lists, from_vector = _with_lists_and_with_vector(alone, output)
+        assert np.any(from_lists != 0.0), output
+        np.testing.assert_array_equal(from_vector, from_lists, err_msg=output)
