@@ -183,6 +183,9 @@ def load_average() -> list[float] | None:
 
 
 def run_performance_bench(quick: bool = False) -> dict:
+    from hydrowalk.bench.envelope import source_commit
+
+    commit = source_commit()  # of the code as it was when the bench started
     load_before = load_average()
     repeats = 1 if quick else 3
     duration = 2.0 if quick else 6.0
@@ -213,6 +216,7 @@ def run_performance_bench(quick: bool = False) -> dict:
         "python": platform.python_version(),
         "drake": drake_version(),
         "quick": quick,
+        "commit": commit,
         "load_average": {"before": load_before, "after": load_average()},
         "walking_diagram": walking[0] if walking else None,
         "rows": rows,
