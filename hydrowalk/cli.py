@@ -126,6 +126,13 @@ def build_parser() -> argparse.ArgumentParser:
     env.add_argument("--workers", type=_count(1, 1024), help="parallel workers (default: all cores)")
     env.add_argument("--max-cells", type=_count(1, 10**6), help="only the first N cells (smoke runs)")
     env.add_argument(
+        "--indices",
+        type=_count(0, 10**6 - 1),
+        nargs="+",
+        metavar="I",
+        help="with --random: only these runs of the stream (each run's draw depends only on the rng seed and its index)",
+    )
+    env.add_argument(
         "--sweeps", nargs="+", choices=SWEEP_NAMES, help=f"only these sweeps ({', '.join(SWEEP_NAMES)}; default: all)"
     )
     env.add_argument("--cache", default="bench/envelope_cache", help="folder of finished cells (delete to recompute)")
@@ -213,6 +220,9 @@ def cmd_envelope(args: argparse.Namespace) -> int:
         raise ConfigError(f"--dask: {args.dask!r} is not a scheduler address; expected tcp://HOST:PORT")
     if args.random:
         return _random_envelope(args)
+    if args.indices:
+        print("hydrowalk envelope: --indices needs --random N (it picks runs of the random stream)", file=sys.stderr)
+        return EXIT_BAD_INPUT
     args.duration = args.duration or 30.0
     for name in filter(None, [args.diagram, args.baseline]):
         resolve_resource(name, "diagrams")
@@ -255,6 +265,11 @@ def _random_envelope(args: argparse.Namespace) -> int:
     resolve_resource(args.diagram, "diagrams")
     duration = args.duration or RANDOM_DURATION
     cells = make_random_cells(args.diagram, args.random, args.rng_seed, duration)
+    if args.indices:
+        if max(args.indices) >= args.random:
+            print(f"hydrowalk envelope: --indices {max(args.indices)}; allowed: 0 to {args.random - 1} (below --random)", file=sys.stderr)
+            return EXIT_BAD_INPUT
+        cells = [cells[i] for i in sorted(set(args.indices))]
     if args.max_cells:
         cells = cells[: args.max_cells]
     t0 = time.perf_counter()
@@ -273,7 +288,8 @@ def _random_envelope(args: argparse.Namespace) -> int:
         "commit": source_commit(),
         "results": results,
     }
-    out = Path(args.out or Path("bench/results") / f"envelope_random_{args.random}_s{args.rng_seed}.json")
+    picked = "_runs_" + "_".join(str(i) for i in sorted(set(args.indices))) if args.indices else ""
+    out = Path(args.out or Path("bench/results") / f"envelope_random_{args.random}_s{args.rng_seed}{picked}.json")
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(summary, indent=1) + "\n")
     r = summary["random"]
