@@ -1,12 +1,13 @@
 """Envelope machinery: cells pass by the envelope's thresholds, the cache resumes without recomputing."""
 
+import dataclasses
 import json
 
 import numpy as np
 import pytest
 
 from hydrowalk.bench import envelope
-from hydrowalk.bench.envelope import Cell, cell_passes, make_cells, run_envelope, summarize
+from hydrowalk.bench.envelope import Cell, cell_passes, make_cells, make_random_cells, run_envelope, summarize
 
 
 def test_pass_threshold_is_absolute_below_1_ms_and_relative_above():
@@ -314,6 +315,29 @@ def test_random_envelope_runs_end_to_end_and_resumes(tmp_path):
     assert main(argv) == 0
     assert [p.stat().st_mtime_ns for p in cached] == stamps
     assert json.loads(out.read_text())["results"] == data["results"]
+
+
+def test_random_envelope_indices_run_those_runs_of_the_stream(tmp_path, capsys):
+    """--indices picks runs of the stream: the same cells (draws, seeds, events) as those indices of
+    the full stream, in the stream's order; an index beyond N, or --indices without --random, is bad
+    input before any run."""
+    from hydrowalk.cli import main
+
+    cache = tmp_path / "cache"
+    argv = ["envelope", "--random", "5", "--rng-seed", "3", "--diagram", "standing", "--duration", "0.1", "--workers", "1", "--cache", str(cache)]
+    out = tmp_path / "picked.json"
+    assert main([*argv, "--indices", "4", "1", "4", "--out", str(out)]) == 0
+    data = json.loads(out.read_text())
+    stream = make_random_cells("standing", 5, 3, 0.1)
+    assert [r["cell"] for r in data["results"]] == [dataclasses.asdict(stream[i]) for i in (1, 4)]
+    assert data["cells"] == 2 and data["random"]["runs"] == 2
+    assert len(list(cache.rglob("*.json"))) == 2
+    capsys.readouterr()
+    assert main([*argv, "--indices", "5"]) == 2
+    assert "--indices 5; allowed: 0 to 4" in capsys.readouterr().err
+    assert main(["envelope", "--indices", "1"]) == 2
+    assert "--indices needs --random" in capsys.readouterr().err
+    assert len(list(cache.rglob("*.json"))) == 2
 
 
 def test_dask_cluster_runs_the_same_cells_into_the_same_cache(tmp_path, monkeypatch):
