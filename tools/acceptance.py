@@ -257,6 +257,7 @@ def main() -> int:
     results = [json.loads((cache / f"{key(r)}.json").read_text()) for r in runs]
     # A trial (--tag) goes to bench/results/trials/; a tag may hold a dot, so no with_suffix.
     out = ROOT / "bench" / "results" / ("trials" if args.tag else "") / f"acceptance_{args.suite}{suffix}"
+    out.parent.mkdir(parents=True, exist_ok=True)
     out.parent.joinpath(out.name + ".json").write_text(json.dumps(results, indent=1, default=str) + "\n")
     md = table(results)
     if args.suite == "speeds":
