@@ -329,7 +329,7 @@ def test_random_envelope_indices_run_those_runs_of_the_stream(tmp_path, capsys):
     assert main([*argv, "--indices", "4", "1", "4", "--out", str(out)]) == 0
     data = json.loads(out.read_text())
     stream = make_random_cells("standing", 5, 3, 0.1)
-    assert [r["cell"] for r in data["results"]] == [dataclasses.asdict(stream[i]) for i in (1, 4)]
+    assert [r["cell"] for r in data["results"]] == [json.loads(json.dumps(dataclasses.asdict(stream[i]))) for i in (1, 4)]
     assert data["cells"] == 2 and data["random"]["runs"] == 2
     assert len(list(cache.rglob("*.json"))) == 2
     capsys.readouterr()
