@@ -75,3 +75,36 @@ def test_step_offset_learns_beta_times_the_speed_error_and_is_bounded(speed, exp
     alone.fix(ctx, gait_phase=[1, 0.0, 2, 1])
     alone.latch(ctx)
     np.testing.assert_allclose(alone.eval(ctx, "foot_placement_state")[1:], [expected, 0.0], atol=1e-12)
+
+
+@pytest.mark.parametrize(
+    "mean_target, max_error, expected",
+    [
+        # The paper: V - the target at the step end, 0.5 - 0.3.
+        (False, np.inf, 0.1 * (0.5 - 0.3)),
+        # V - the mean over the step's ticks: 10 ticks at 0.6, 10 at 0.3 -> 0.45.
+        (True, np.inf, 0.1 * (0.5 - 0.45)),
+        # The error clipped to 0.03 m/s before beta.
+        (False, 0.03, 0.1 * 0.03),
+        (True, 0.03, 0.1 * 0.03),
+    ],
+)
+def test_step_offset_reads_a_speed_change_by_the_step_mean_target_and_bounds_the_error(mean_target, max_error, expected):
+    alone = build_alone(ImmersedIpm(beta=0.1, max_offset=0.09, offset_mean_target=mean_target, offset_max_error=max_error))
+    sensors = moving(alone, [0.5, 0.0, 0.0])
+    ctx = alone.context()
+    alone.fix(ctx, sensors=sensors, gait_phase=[0, 0.0, 1, 1], target=[0.6, 0.0, 0.1])
+    alone.latch(ctx)
+    for i, phi in enumerate(np.linspace(0.01, 0.99, 20)):
+        alone.fix(ctx, gait_phase=[0, phi, 1, 0], target=[0.6 if i < 10 else 0.3, 0.0, 0.1])
+        alone.latch(ctx)
+    alone.fix(ctx, gait_phase=[1, 0.0, 2, 1])
+    alone.latch(ctx)
+    np.testing.assert_allclose(alone.eval(ctx, "foot_placement_state")[1:], [expected, 0.0], atol=1e-12)
+
+
+def test_a_non_positive_offset_error_bound_is_refused():
+    from hydrowalk.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="offset_max_error"):
+        build_alone(ImmersedIpm(offset_max_error=0.0))
