@@ -87,7 +87,6 @@ def test_drive_the_live_page_from_chromium(tmp_path):
             output.append(lines.get())
         return next((line for line in output if line.startswith(prefix)), None)
 
-    speed_missed: str | None = None
     try:
         first = lines.get(timeout=60)
         output.append(first)
@@ -129,12 +128,9 @@ def test_drive_the_live_page_from_chromium(tmp_path):
             assert changed is not None, f"logged targets after the change: {targets}"
             assert changed <= 1, f"target 0.3 first logged {changed} steps after the change"
             within = [i for i, line in enumerate(after[changed:]) if abs(line["step_sagittal_speed"] - 0.3) <= 0.05]
-            # The paper controller's undershoot after a speed drop can keep every one of the 10 steps out
-            # of the band (docs/LIVE.md#known-problems): that is the velocity tuner's, not the page's, so
-            # it is reported as an expected failure once every check of the page has passed.
-            if not (within and within[0] < 10):
-                speed_missed = f"step speeds {[round(x['step_sagittal_speed'], 3) for x in after]}"
-            # Then the water and the ball, once the speed change is judged: the slowdown's undershoot
+            speeds = [round(x["step_sagittal_speed"], 3) for x in after]
+            assert within and within[0] < 10, f"no step within 0.05 m/s of 0.3 in the 10 steps after the change: {speeds}"
+            # Then the water and the ball, once the speed change is judged: the slowdown
             # with deeper water and a ball on top can tip the walk over (docs/LIVE.md#known-problems).
             _set_slider(page, "Water height [m]", 0.8)
             _click_button(page, "Throw ball left")
@@ -177,5 +173,3 @@ def test_drive_the_live_page_from_chromium(tmp_path):
     # The Bip's dark blue shirt; the water is blue too, but light (red above 90 where it is lit).
     shirt = (b > r + 40) & (b > g + 15) & (r < 90)
     assert np.count_nonzero(shirt) > 300, f"only {np.count_nonzero(shirt)} shirt-blue pixels near the centre"
-    if speed_missed is not None:
-        pytest.xfail(f"no step within 0.05 m/s of 0.3 in the 10 steps after the change (docs/LIVE.md#known-problems): {speed_missed}")
