@@ -6,7 +6,8 @@ Runs ``paper`` in ``live_pool`` twice: as ``hydrowalk run`` does with a target s
 (``target.schedule: [{time: SWITCH, sagittal_speed: TO}]``), and as ``hydrowalk live`` does with
 the ``Sagittal speed [m/s]`` slider set to TO at SWITCH. Per gait step it records the mean
 character-frame COM speed and the velocity tuner's learned state at the step's end (K_off and
-the mean of the sagittal key points, which ``paper`` holds relative to the target). With
+the mean of the sagittal key points, which ``paper`` holds relative to the target) and the foot
+placement's sagittal offset Delta_s (``!ImmersedIpm``), and each run's status at its end. With
 ``--max-speed-rate R`` both runs set ``target.max_speed_rate: R`` (``paper`` has 0: a jump);
 each ``--set`` overlay (as ``hydrowalk run --set``) applies to both runs.
 """
@@ -27,15 +28,17 @@ from hydrowalk.outputs import write_atomic
 from hydrowalk.runner import run_scenario
 from hydrowalk.scenario import load_scenario, resolve_resource
 
-CHANNELS = ("time", "gait_phase", "com_velocity", "heading", "learned_velocity_curves", "target")
+CHANNELS = ("time", "gait_phase", "com_velocity", "heading", "learned_velocity_curves", "target", "foot_placement_state")
 
 
 def per_step(logs: dict) -> list[dict]:
-    """One row per finished gait step: its end time, the target, the mean speed, K_off and the curve's mean."""
+    """One row per finished gait step: its end time, the target, the mean speed, K_off, the curve's mean
+    and the foot placement's sagittal offset Delta_s."""
     t = np.asarray(logs["time"])
     index = np.asarray(logs["gait_phase"])[:, 2]
     sagittal, _ = character_frame_velocity(np.asarray(logs["com_velocity"]), np.asarray(logs["heading"]))
     curves, target = np.asarray(logs["learned_velocity_curves"]), np.asarray(logs["target"])
+    placement = np.asarray(logs["foot_placement_state"])
     k = (curves.shape[1] - 4) // 2
     rows, start = [], 0
     for end in np.flatnonzero(np.diff(index) != 0) + 1:
@@ -46,20 +49,22 @@ def per_step(logs: dict) -> list[dict]:
                 "step_sagittal_speed": round(float(sagittal[start:end].mean()), 4),
                 "k_off_sagittal": round(float(curves[end, 2 * k]), 4),
                 "curve_mean_sagittal": round(float(curves[end, :k].mean()), 4),
+                "delta_s_sagittal": round(float(placement[end, 1]), 4),
             }
         )
         start = end
     return rows
 
 
-def scheduled(switch: float, duration: float, to: float, rate: float, sets: list[str]) -> list[dict]:
+def scheduled(switch: float, duration: float, to: float, rate: float, sets: list[str]) -> tuple[list[dict], str]:
     overlay = f"target: {{max_speed_rate: {rate}, schedule: [{{time: {switch}, sagittal_speed: {to}}}]}}"
     scenario = load_scenario("paper", [f"duration: {duration}", overlay, *sets])
     result = run_scenario(scenario, load_environment(resolve_resource("live_pool", "environments")), progress=False)
-    return per_step(result.logs)
+    m = result.metrics
+    return per_step(result.logs), m["status"] if m["status"] == "ok" else f"{m['status']} at {m['fall_time']} s: {m['reason']}"
 
 
-def live(switch: float, duration: float, to: float, rate: float, sets: list[str]) -> list[dict]:
+def live(switch: float, duration: float, to: float, rate: float, sets: list[str]) -> tuple[list[dict], str]:
     meshcat = Meshcat()
     environment = load_environment(resolve_resource("live_pool", "environments"))
     simulation = LiveSimulation(load_scenario("paper", [f"target: {{max_speed_rate: {rate}}}", *sets]), environment, meshcat, LiveOptions(rate=0.0), io.StringIO())
@@ -81,7 +86,7 @@ def live(switch: float, duration: float, to: float, rate: float, sets: list[str]
         if simulation.time >= switch - 1e-9:
             meshcat.SetSliderValue(SAGITTAL, to)
         simulation.advance()
-    return per_step(kept)
+    return per_step(kept), simulation.status if simulation.status == "ok" else f"{simulation.status} at {simulation.time:.2f} s"
 
 
 def main() -> int:
@@ -99,9 +104,9 @@ def main() -> int:
         "diagram": "paper",
         "environment": "live_pool",
         "max_speed_rate": args.max_speed_rate,
-        "scheduled": scheduled(args.switch, args.duration, args.to, args.max_speed_rate, args.set),
-        "live": live(args.switch, args.duration, args.to, args.max_speed_rate, args.set),
     }
+    for name, run in (("scheduled", scheduled), ("live", live)):
+        result[name], result[f"{name}_status"] = run(args.switch, args.duration, args.to, args.max_speed_rate, args.set)
     for name in ("scheduled", "live"):
         after = [row for row in result[name] if row["step_end"] > args.switch]
         lowest = min(after, key=lambda row: row["step_sagittal_speed"])
