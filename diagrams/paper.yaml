@@ -15,7 +15,7 @@ blocks:
   gait_phase: !GaitPhase {start_phase: 0.2}
   combiner: !ReferenceCombiner {}
   pose_targets: !PoseTargets {}
-  foot_placement: !ImmersedIpm {alpha: 0.15, beta: 0.03, offset_mean_target: true, offset_max_error: 0.05}  # a speed change is not integrated as a steady error: docs/CONTROL.md#foot-placement-offset-after-a-speed-change
+  foot_placement: !ImmersedIpm {alpha: 0.15, beta: 0.03, offset_hold_steps: 2}  # a speed change is not learned as a steady error: docs/CONTROL.md#foot-placement-offset-after-a-speed-change
   swing_ik: !SwingIk {}
   # stance knee weaker where buoyancy carries over 15 % of the weight: docs/PAPER.md#stance-knee-gain-scaled-by-the-weight-on-the-legs;
   # the pelvis yaw the sole cannot hold applied by the swing hip, a spinning stance foot damped: docs/ROBUSTNESS.md#causes

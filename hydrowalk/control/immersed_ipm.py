@@ -10,9 +10,9 @@ optional ``recovery`` input, from ``!LearnedVelocityTuner``).
 5.2.2 - the placement is P = P_IPM - alpha V_d + Delta_s along each character-frame
 axis, and at every step end Delta_s <- clip(Delta_s + beta (V - V_d), +-max_offset),
 V the step's mean COM velocity (heading frame), V_d the target (paper: max 0.09 m). With
-``offset_mean_target`` V_d is the target averaged over the same ticks as V, and with
-``offset_max_error`` each step's V - V_d is clipped before it is added: a target change is
-then not integrated as a steady error (docs/CONTROL.md#foot-placement-offset-after-a-speed-change).
+``offset_hold_steps`` N, a step during which the target changed and the N - 1 steps after it
+leave Delta_s as it is, so the walk's transient towards a new target is not integrated as a
+steady error (docs/CONTROL.md#foot-placement-offset-after-a-speed-change).
 
 Swing-foot trajectory (as ``!LinearIpm``): horizontally a fraction s(phi) of the way
 from the lift-off position to the placement target, vertically the ``height`` knots
@@ -28,7 +28,8 @@ only once the body falls. s and the height come from the optional
 Outputs ``swing_foot_target`` = [ankle target position (world, 3), its velocity (3)] and
 ``foot_placement_state`` = [falling (0/1), Delta_s sagittal, Delta_s coronal].
 State (discrete, updated every ``period``): lift-off position, valid flag, Delta_s,
-falling latch, running sums of the step's COM velocity and target and their count, the planned velocity.
+falling latch, running sum and count of the step's COM velocity, the planned velocity, the last
+tick's target, whether it changed during the step, and the step ends still held.
 """
 
 import dataclasses
@@ -56,8 +57,10 @@ _VSUM = slice(7, 9)
 _COUNT = 9
 _PLANNED = slice(10, 12)
 _ONSET = 12
-_TSUM = slice(13, 15)
-_STATE_SIZE = 15
+_PREV_TARGET = slice(13, 15)
+_CHANGED = 15
+_HOLD = 16
+_STATE_SIZE = 17
 RISING_VELOCITIES = ("lift_off", "target")
 
 
@@ -79,14 +82,10 @@ class ImmersedIpm(IpmPlacement):
     (a linear blend; 0 = a jump) [-]. Default 0.1."""
     min_falling_phase: float = 0.0
     """The falling phase cannot start before this phase (the previous step's fall may last past the strike) [-]. Default 0."""
-    offset_mean_target: bool = False
-    """Delta_s learns V - V_d with V_d the step's mean target (over the ticks V is averaged over) instead
-    of the target at the step end, so a speed change during a step is not read as that step's error
-    (docs/PARAMETERS.md). Default false (the paper's target at the step end)."""
-    offset_max_error: float = math.inf
-    """Bound of each step's V - V_d before beta multiplies it [m/s]: a speed change's transient, which
-    the walk cannot follow within a step, moves Delta_s by at most beta x this; inf = no bound, the paper
-    (docs/PARAMETERS.md). Default inf."""
+    offset_hold_steps: int = 0
+    """Step ends at which Delta_s is not updated after a target change, counting the step the target
+    changed in: the walk's transient while it follows a new speed is not learned as a steady error;
+    0 = none, the paper (docs/PARAMETERS.md) [-]. Default 0."""
 
 
 class ImmersedIpmSystem(IpmPlacementSystem):
@@ -143,26 +142,30 @@ class ImmersedIpmSystem(IpmPlacementSystem):
         sv = self._sl.unpack(sensors)
         x = x.copy()
         v = self.heading_velocity(sv, self.skeleton.root_body)
+        if x[_VALID] > 0.5 and np.any(target[:2] != x[_PREV_TARGET]):
+            x[_CHANGED] = 1.0
+        x[_PREV_TARGET] = target[:2]
         if gait_phase[3] > 0.5 or x[_VALID] < 0.5:
-            if x[_VALID] > 0.5 and x[_COUNT] > 0:
+            if x[_CHANGED] > 0.5:
+                x[_HOLD] = float(cfg.offset_hold_steps)
+                x[_CHANGED] = 0.0
+            held = x[_HOLD] > 0.5
+            x[_HOLD] = max(x[_HOLD] - 1.0, 0.0)
+            if x[_VALID] > 0.5 and x[_COUNT] > 0 and not held:
                 mean_v = x[_VSUM] / x[_COUNT]
-                mean_target = x[_TSUM] / x[_COUNT] if cfg.offset_mean_target else target[:2]
-                error = np.minimum(np.maximum(mean_v - mean_target, -cfg.offset_max_error), cfg.offset_max_error)
-                delta = x[_DELTA] + cfg.beta * error
+                delta = x[_DELTA] + cfg.beta * (mean_v - target[:2])
                 x[_DELTA] = np.minimum(np.maximum(delta, -cfg.max_offset), cfg.max_offset)
             x[_LIFT] = self.ankle_position(sv, 1 - round(float(gait_phase[0])))
             x[_PLANNED] = v if cfg.rising_velocity == "lift_off" else target[:2]
             x[_VALID] = 1.0
             x[_FALLING] = 0.0
             x[_VSUM] = 0.0
-            x[_TSUM] = 0.0
             x[_COUNT] = 0.0
         else:
             if self.falling_now(sv, gait_phase[1]) and x[_FALLING] < 0.5:
                 x[_FALLING] = 1.0
                 x[_ONSET] = gait_phase[1]
             x[_VSUM] += v
-            x[_TSUM] += target[:2]
             x[_COUNT] += 1.0
         return x
 
@@ -284,8 +287,8 @@ def make_immersed_ipm(config: ImmersedIpm, ctx: BuildContext) -> ImmersedIpmSyst
         raise ConfigError(f"{where}.beta: {config.beta}; allowed: >= 0")
     if config.max_offset < 0:
         raise ConfigError(f"{where}.max_offset: {config.max_offset}; allowed: >= 0")
-    if not config.offset_max_error > 0:
-        raise ConfigError(f"{where}.offset_max_error: {config.offset_max_error!r}; allowed: > 0 m/s (.inf: no bound, the paper)")
+    if not isinstance(config.offset_hold_steps, int) or config.offset_hold_steps < 0:
+        raise ConfigError(f"{where}.offset_hold_steps: {config.offset_hold_steps!r}; allowed: an integer >= 0 (0: none, the paper)")
     for key in ("sagittal_limits", "coronal_limits"):
         lim = getattr(config, key)
         if len(lim) != 2 or lim[0] > lim[1]:

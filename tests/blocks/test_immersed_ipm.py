@@ -77,34 +77,38 @@ def test_step_offset_learns_beta_times_the_speed_error_and_is_bounded(speed, exp
     np.testing.assert_allclose(alone.eval(ctx, "foot_placement_state")[1:], [expected, 0.0], atol=1e-12)
 
 
-@pytest.mark.parametrize(
-    "mean_target, max_error, expected",
-    [
-        # The paper: V - the target at the step end, 0.5 - 0.3.
-        (False, np.inf, 0.1 * (0.5 - 0.3)),
-        # V - the mean over the step's ticks: 10 ticks at 0.6, 10 at 0.3 -> 0.45.
-        (True, np.inf, 0.1 * (0.5 - 0.45)),
-        # The error clipped to 0.03 m/s before beta.
-        (False, 0.03, 0.1 * 0.03),
-        (True, 0.03, 0.1 * 0.03),
-    ],
-)
-def test_step_offset_reads_a_speed_change_by_the_step_mean_target_and_bounds_the_error(mean_target, max_error, expected):
-    alone = build_alone(ImmersedIpm(beta=0.1, max_offset=0.09, offset_mean_target=mean_target, offset_max_error=max_error))
+def _step(alone, ctx, stance: int, index: int, targets: list[float]) -> None:
+    """One step of len(targets) ticks at those sagittal targets, then the next step's strike."""
+    for phi, target in zip(np.linspace(0.01, 0.99, len(targets)), targets, strict=True):
+        alone.fix(ctx, gait_phase=[stance, phi, index, 0], target=[target, 0.0, 0.1])
+        alone.latch(ctx)
+    alone.fix(ctx, gait_phase=[1 - stance, 0.0, index + 1, 1])
+    alone.latch(ctx)
+
+
+@pytest.mark.parametrize("hold", [0, 1, 2, 3])
+def test_step_offset_is_held_for_the_steps_after_a_target_change(hold):
+    """V = 0.5 m/s throughout; the target is 0.6, changes to 0.3 halfway through step 1 and stays.
+    Step ends 1 .. hold leave Delta_s alone; every other adds beta (V - the target at the step end)."""
+    alone = build_alone(ImmersedIpm(beta=0.1, max_offset=0.09, offset_hold_steps=hold))
     sensors = moving(alone, [0.5, 0.0, 0.0])
     ctx = alone.context()
-    alone.fix(ctx, sensors=sensors, gait_phase=[0, 0.0, 1, 1], target=[0.6, 0.0, 0.1])
+    alone.fix(ctx, sensors=sensors, gait_phase=[0, 0.0, 0, 1], target=[0.6, 0.0, 0.1])
     alone.latch(ctx)
-    for i, phi in enumerate(np.linspace(0.01, 0.99, 20)):
-        alone.fix(ctx, gait_phase=[0, phi, 1, 0], target=[0.6 if i < 10 else 0.3, 0.0, 0.1])
-        alone.latch(ctx)
-    alone.fix(ctx, gait_phase=[1, 0.0, 2, 1])
-    alone.latch(ctx)
-    np.testing.assert_allclose(alone.eval(ctx, "foot_placement_state")[1:], [expected, 0.0], atol=1e-12)
+    _step(alone, ctx, 0, 0, [0.6] * 20)
+    expected = 0.1 * (0.5 - 0.6)
+    np.testing.assert_allclose(alone.eval(ctx, "foot_placement_state")[1], expected, atol=1e-12)
+    _step(alone, ctx, 1, 1, [0.6] * 10 + [0.3] * 10)
+    for k in range(1, 5):
+        if k > 1:
+            _step(alone, ctx, k % 2, k, [0.3] * 20)
+        if k > hold:
+            expected += 0.1 * (0.5 - 0.3)
+        np.testing.assert_allclose(alone.eval(ctx, "foot_placement_state")[1], expected, atol=1e-12)
 
 
-def test_a_non_positive_offset_error_bound_is_refused():
+def test_a_negative_hold_is_refused():
     from hydrowalk.errors import ConfigError
 
-    with pytest.raises(ConfigError, match="offset_max_error"):
-        build_alone(ImmersedIpm(offset_max_error=0.0))
+    with pytest.raises(ConfigError, match="offset_hold_steps"):
+        build_alone(ImmersedIpm(offset_hold_steps=-1))
