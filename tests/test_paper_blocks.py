@@ -252,7 +252,10 @@ def test_immersed_ipm_offset_update_follows_the_paper_and_is_bounded(bip, standa
     system = ImmersedIpmSystem(plant, model, ImmersedIpm(beta=beta, max_offset=bound), CompiledReference(standard))
     target = np.array([0.6, 0.0, 0.1])
     x = system.next_state(
-        np.zeros(13), _ipm_inputs(plant, model, sk, 0.0, vx=0.8), np.array([0.0, 0.2, 0.0, 0.0]), target
+        np.zeros(system.CreateDefaultContext().get_discrete_state_vector().size()),
+        _ipm_inputs(plant, model, sk, 0.0, vx=0.8),
+        np.array([0.0, 0.2, 0.0, 0.0]),
+        target,
     )  # first tick: init
     delta = np.zeros(2)
     for step in range(1, 12):
