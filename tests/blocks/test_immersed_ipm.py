@@ -75,3 +75,40 @@ def test_step_offset_learns_beta_times_the_speed_error_and_is_bounded(speed, exp
     alone.fix(ctx, gait_phase=[1, 0.0, 2, 1])
     alone.latch(ctx)
     np.testing.assert_allclose(alone.eval(ctx, "foot_placement_state")[1:], [expected, 0.0], atol=1e-12)
+
+
+def _step(alone, ctx, stance: int, index: int, targets: list[float]) -> None:
+    """One step of len(targets) ticks at those sagittal targets, then the next step's strike."""
+    for phi, target in zip(np.linspace(0.01, 0.99, len(targets)), targets, strict=True):
+        alone.fix(ctx, gait_phase=[stance, phi, index, 0], target=[target, 0.0, 0.1])
+        alone.latch(ctx)
+    alone.fix(ctx, gait_phase=[1 - stance, 0.0, index + 1, 1])
+    alone.latch(ctx)
+
+
+@pytest.mark.parametrize("hold", [0, 1, 2, 3])
+def test_step_offset_is_held_for_the_steps_after_a_target_change(hold):
+    """V = 0.5 m/s throughout; the target is 0.6, changes to 0.3 halfway through step 1 and stays.
+    Step ends 1 .. hold leave Delta_s alone; every other adds beta (V - the target at the step end)."""
+    alone = build_alone(ImmersedIpm(beta=0.1, max_offset=0.09, offset_hold_steps=hold))
+    sensors = moving(alone, [0.5, 0.0, 0.0])
+    ctx = alone.context()
+    alone.fix(ctx, sensors=sensors, gait_phase=[0, 0.0, 0, 1], target=[0.6, 0.0, 0.1])
+    alone.latch(ctx)
+    _step(alone, ctx, 0, 0, [0.6] * 20)
+    expected = 0.1 * (0.5 - 0.6)
+    np.testing.assert_allclose(alone.eval(ctx, "foot_placement_state")[1], expected, atol=1e-12)
+    _step(alone, ctx, 1, 1, [0.6] * 10 + [0.3] * 10)
+    for k in range(1, 5):
+        if k > 1:
+            _step(alone, ctx, k % 2, k, [0.3] * 20)
+        if k > hold:
+            expected += 0.1 * (0.5 - 0.3)
+        np.testing.assert_allclose(alone.eval(ctx, "foot_placement_state")[1], expected, atol=1e-12)
+
+
+def test_a_negative_hold_is_refused():
+    from hydrowalk.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="offset_hold_steps"):
+        build_alone(ImmersedIpm(offset_hold_steps=-1))
