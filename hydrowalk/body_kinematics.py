@@ -15,6 +15,8 @@ that every block reads with a single ``Eval``. Layout: for every body of the pla
 The numbers are copies of the plant's own, bit for bit.
 """
 
+from collections.abc import Sequence
+
 import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform
@@ -53,8 +55,18 @@ class BodyKinematicsSystem(LeafSystem):
 
     def _calc(self, context: Context, output: BasicVector) -> None:
         out = output.get_mutable_value().reshape(self.num_bodies, KINEMATICS_SIZE)
-        out[:, 0:12] = np.array(list(map(RigidTransform.GetAsMatrix34, self._poses.Eval(context)))).reshape(-1, 12)
-        out[:, 12:18] = np.array(list(map(SpatialVelocity.get_coeffs, self._velocities.Eval(context))))
+        poses, velocities = kinematics_from_lists(self._poses.Eval(context), self._velocities.Eval(context))
+        out[:, 0:12] = poses.reshape(-1, 12)
+        out[:, 12:18] = velocities
+
+
+def kinematics_from_lists(poses: list, velocities: list, rows: Sequence[int] | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Poses (n x 3 x 4, [R | p]) and spatial velocities (n x 6, [w | v]) of the bodies ``rows``
+    (BodyIndex values; None: all) from the plant's ``body_poses`` and ``body_spatial_velocities``
+    lists: one pybind call per body and port."""
+    if rows is not None:
+        poses, velocities = [poses[i] for i in rows], [velocities[i] for i in rows]
+    return np.array(list(map(RigidTransform.GetAsMatrix34, poses))), np.array(list(map(SpatialVelocity.get_coeffs, velocities)))
 
 
 def split_kinematics(kinematics: np.ndarray, rows: np.ndarray | list[int]) -> tuple[np.ndarray, np.ndarray]:

@@ -31,7 +31,7 @@ from pydrake.multibody.tree import BodyIndex
 from pydrake.systems.framework import BasicVector, Context, LeafSystem
 
 from hydrowalk._jit import njit
-from hydrowalk.body_kinematics import KINEMATICS_SIZE, split_kinematics
+from hydrowalk.body_kinematics import KINEMATICS_SIZE, kinematics_from_lists, split_kinematics
 from hydrowalk.build_context import BuildContext
 from hydrowalk.control.skeleton import Skeleton
 from hydrowalk.ports import ConnectedInputs
@@ -165,11 +165,7 @@ class CharacterSensorsSystem(ConnectedInputs, LeafSystem):
         if self.has_input(self._kinematics, context):
             M, C = split_kinematics(self._kinematics.Eval(context), self._rows)
         else:
-            poses = self._poses.Eval(context)
-            vels = self._vels.Eval(context)
-            # One pybind call per body and port (the ports hold lists of Drake objects).
-            M = np.array([poses[i].GetAsMatrix34() for i in self._idx])
-            C = np.array([vels[i].get_coeffs() for i in self._idx])
+            M, C = kinematics_from_lists(self._poses.Eval(context), self._vels.Eval(context), self._idx)
         # foot_force (left, right), heel_toe_force (4), then sum of fz x and fz y in the foot frame per side.
         forces = [0.0] * 10
         foot_poses: dict[int, list] = {}  # side -> [R | p] of its foot, as nested lists (read lazily)

@@ -15,7 +15,6 @@ volume shapes are the default.
 import dataclasses
 import math
 from collections.abc import Iterable, Mapping, Sequence
-from operator import itemgetter
 from typing import Any, Optional
 
 import numpy as np
@@ -27,7 +26,7 @@ from pydrake.multibody.plant import ExternallyAppliedSpatialForce, MultibodyPlan
 from pydrake.multibody.tree import BodyIndex, ModelInstanceIndex, RigidBody
 from pydrake.systems.framework import BasicVector, Context, DiagramBuilder, LeafSystem, ValueProducer
 
-from hydrowalk.body_kinematics import KINEMATICS_SIZE, split_kinematics
+from hydrowalk.body_kinematics import KINEMATICS_SIZE, kinematics_from_lists, split_kinematics
 from hydrowalk.build_context import BuildContext
 from hydrowalk.errors import ConfigError
 from hydrowalk.geometry import Shape, bounding_radius
@@ -133,14 +132,6 @@ _HELD_HEADER = 5
 """Entries of the held sample before its table: sample time, finite flag, [H, density, viscosity]."""
 
 
-def _pick(indices: list[int]) -> Any:
-    """A callable returning the items at ``indices`` of a list, always as a tuple."""
-    if len(indices) == 1:
-        only = indices[0]
-        return lambda items: (items[only],)
-    return itemgetter(*indices)
-
-
 class LiquidForcesSystem(ConnectedInputs, LeafSystem):
     """Buoyancy and drag of a liquid with a free surface on bodies of a MultibodyPlant.
 
@@ -226,7 +217,6 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
                 )
         self.body_indices = [body.index() for body in bodies]
         self.body_names = [body.name() for body in bodies]
-        self._pick = _pick([int(i) for i in self.body_indices])
         self._rows = np.array([int(i) for i in self.body_indices], dtype=np.int64)
         self._num_bodies = nb = len(bodies)
         options = dict(config.body_options if body_options is None else body_options)
@@ -479,8 +469,7 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
         if self.has_input(self._kinematics_port, context):
             poses, velocities = split_kinematics(self._kinematics_port.Eval(context), self._rows)
         else:
-            poses = np.array(list(map(RigidTransform.GetAsMatrix34, self._pick(self._poses_port.Eval(context)))))
-            velocities = np.array(list(map(SpatialVelocity.get_coeffs, self._pick(self._velocities_port.Eval(context)))))
+            poses, velocities = kinematics_from_lists(self._poses_port.Eval(context), self._velocities_port.Eval(context), self._rows)
         step = self._step
         step[0], step[1], step[2] = offset, density, viscosity
         result.finite = evaluate(
