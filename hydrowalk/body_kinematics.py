@@ -24,6 +24,8 @@ from pydrake.multibody.math import SpatialVelocity
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import BasicVector, Context, LeafSystem
 
+from hydrowalk._jit import njit
+
 KINEMATICS_SIZE = 18
 """Entries per body of the ``body_kinematics`` vector."""
 
@@ -74,3 +76,17 @@ def split_kinematics(kinematics: np.ndarray, rows: np.ndarray | list[int]) -> tu
     (BodyIndex values) from a ``body_kinematics`` vector, both C-contiguous copies."""
     table = kinematics.reshape(-1, KINEMATICS_SIZE)[rows]
     return np.ascontiguousarray(table[:, 0:12]).reshape(-1, 3, 4), np.ascontiguousarray(table[:, 12:18])
+
+
+@njit
+def gather_kinematics(kinematics: np.ndarray, rows: np.ndarray, poses: np.ndarray, velocities: np.ndarray) -> None:
+    """``poses`` (n x 3 x 4, [R | p]) and ``velocities`` (n x 6, [w | v]) of the bodies ``rows``
+    (BodyIndex values, int64) copied from a ``body_kinematics`` vector into the given arrays:
+    ``split_kinematics`` without allocating."""
+    for i in range(rows.shape[0]):
+        o = KINEMATICS_SIZE * rows[i]
+        for a in range(3):
+            for b in range(4):
+                poses[i, a, b] = kinematics[o + 4 * a + b]
+        for a in range(6):
+            velocities[i, a] = kinematics[o + 12 + a]

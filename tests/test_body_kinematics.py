@@ -6,7 +6,7 @@ import pytest
 from pydrake.common.value import AbstractValue
 from pydrake.multibody.tree import BodyIndex
 
-from hydrowalk.body_kinematics import KINEMATICS_SIZE, BodyKinematicsSystem, split_kinematics
+from hydrowalk.body_kinematics import KINEMATICS_SIZE, BodyKinematicsSystem, gather_kinematics, split_kinematics
 from hydrowalk.control.sensors import CharacterSensors
 from hydrowalk.environment import Environment
 from hydrowalk.liquid.liquid_forces import LiquidForces
@@ -60,6 +60,10 @@ def test_the_vector_is_drakes_body_poses_and_velocities(sensors):
     np.testing.assert_array_equal(poses[0], plant.EvalBodyPoseInWorld(pc, plant.get_body(BodyIndex(3))).GetAsMatrix34())
     np.testing.assert_array_equal(velocities[1], plant.EvalBodySpatialVelocityInWorld(pc, plant.get_body(BodyIndex(1))).get_coeffs())
     assert poses.flags.c_contiguous and velocities.flags.c_contiguous
+    gathered_poses, gathered_velocities = np.full((2, 3, 4), np.nan), np.full((2, 6), np.nan)
+    gather_kinematics(table.ravel(), np.array([3, 1], dtype=np.int64), gathered_poses, gathered_velocities)
+    np.testing.assert_array_equal(gathered_poses, poses)
+    np.testing.assert_array_equal(gathered_velocities, velocities)
 
 
 def _with_lists_and_with_vector(alone, output: str, extra=()) -> tuple[np.ndarray, np.ndarray]:

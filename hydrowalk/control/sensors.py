@@ -31,7 +31,7 @@ from pydrake.multibody.tree import BodyIndex
 from pydrake.systems.framework import BasicVector, Context, LeafSystem
 
 from hydrowalk._jit import njit
-from hydrowalk.body_kinematics import KINEMATICS_SIZE, kinematics_from_lists, split_kinematics
+from hydrowalk.body_kinematics import KINEMATICS_SIZE, gather_kinematics, kinematics_from_lists
 from hydrowalk.build_context import BuildContext
 from hydrowalk.control.skeleton import Skeleton
 from hydrowalk.ports import ConnectedInputs
@@ -152,6 +152,9 @@ class CharacterSensorsSystem(ConnectedInputs, LeafSystem):
         self._contacts = self.DeclareAbstractInputPort("contact_results", AbstractValue.Make(ContactResults()))
         self._kinematics = self.DeclareVectorInputPort("body_kinematics", KINEMATICS_SIZE * plant.num_bodies())
         self._rows = np.array(self._idx, dtype=np.int64)
+        # Each evaluation's poses and velocities, read from ``body_kinematics`` (pack_sensors keeps no reference).
+        self._pose_buffer = np.zeros((len(self._idx), 3, 4))
+        self._velocity_buffer = np.zeros((len(self._idx), 6))
         self.optional_inputs = frozenset({"body_kinematics"})
         """Inputs the diagram builder may leave unconnected."""
         self.DeclareVectorOutputPort(
@@ -163,7 +166,8 @@ class CharacterSensorsSystem(ConnectedInputs, LeafSystem):
 
     def _calc(self, context: Context, output: BasicVector) -> None:
         if self.has_input(self._kinematics, context):
-            M, C = split_kinematics(self._kinematics.Eval(context), self._rows)
+            M, C = self._pose_buffer, self._velocity_buffer
+            gather_kinematics(self._kinematics.Eval(context), self._rows, M, C)
         else:
             M, C = kinematics_from_lists(self._poses.Eval(context), self._vels.Eval(context), self._idx)
         # foot_force (left, right), heel_toe_force (4), then sum of fz x and fz y in the foot frame per side.

@@ -26,7 +26,7 @@ from pydrake.multibody.plant import ExternallyAppliedSpatialForce, MultibodyPlan
 from pydrake.multibody.tree import BodyIndex, ModelInstanceIndex, RigidBody
 from pydrake.systems.framework import BasicVector, Context, DiagramBuilder, LeafSystem, ValueProducer
 
-from hydrowalk.body_kinematics import KINEMATICS_SIZE, kinematics_from_lists, split_kinematics
+from hydrowalk.body_kinematics import KINEMATICS_SIZE, gather_kinematics, kinematics_from_lists
 from hydrowalk.build_context import BuildContext
 from hydrowalk.errors import ConfigError
 from hydrowalk.geometry import Shape, bounding_radius
@@ -219,6 +219,9 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
         self.body_names = [body.name() for body in bodies]
         self._rows = np.array([int(i) for i in self.body_indices], dtype=np.int64)
         self._num_bodies = nb = len(bodies)
+        # Each evaluation's poses and velocities, read from ``body_kinematics`` (the kernel keeps no reference).
+        self._pose_buffer = np.zeros((nb, 3, 4))
+        self._velocity_buffer = np.zeros((nb, 6))
         options = dict(config.body_options if body_options is None else body_options)
         self._check_body_options(options, self.body_names, where)
         self._pack(plant, bodies, shapes_per_body, config, options)
@@ -467,7 +470,8 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
             result.finite = True
             return
         if self.has_input(self._kinematics_port, context):
-            poses, velocities = split_kinematics(self._kinematics_port.Eval(context), self._rows)
+            poses, velocities = self._pose_buffer, self._velocity_buffer
+            gather_kinematics(self._kinematics_port.Eval(context), self._rows, poses, velocities)
         else:
             poses, velocities = kinematics_from_lists(self._poses_port.Eval(context), self._velocities_port.Eval(context), self._rows)
         step = self._step
