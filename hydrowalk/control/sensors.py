@@ -147,6 +147,9 @@ class CharacterSensorsSystem(ConnectedInputs, LeafSystem):
                 self._side[int(model.bodies[name].index())] = side
                 self._is_toe[int(model.bodies[name].index())] = name.endswith("toes")
         self._foot_index = {0: self.skeleton.b("l_foot"), 1: self.skeleton.b("r_foot")}
+        self._feet = np.array([self._foot_index[0], self._foot_index[1]], dtype=np.int64)
+        # Per foot/toe plant body: 2 side + 1 if toes (the code foot_contact_sums reads).
+        self._code = {body: 2 * side + (1 if self._is_toe[body] else 0) for body, side in self._side.items()}
         self._poses = self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
         self._vels = self.DeclareAbstractInputPort("body_spatial_velocities", AbstractValue.Make([SpatialVelocity()]))
         self._contacts = self.DeclareAbstractInputPort("contact_results", AbstractValue.Make(ContactResults()))
@@ -170,38 +173,59 @@ class CharacterSensorsSystem(ConnectedInputs, LeafSystem):
             gather_kinematics(self._kinematics.Eval(context), self._rows, M, C)
         else:
             M, C = kinematics_from_lists(self._poses.Eval(context), self._vels.Eval(context), self._idx)
-        # foot_force (left, right), heel_toe_force (4), then sum of fz x and fz y in the foot frame per side.
-        forces = [0.0] * 10
-        foot_poses: dict[int, list] = {}  # side -> [R | p] of its foot, as nested lists (read lazily)
+        # Per contact on a foot or toe body: its code, the sign of the force on it, fz and the point (world).
+        codes, signs, fz, points = [], [], [], []
         contacts: ContactResults = self._contacts.Eval(context)
         for c in range(contacts.num_point_pair_contacts()):
             info = contacts.point_pair_contact_info(c)
             body, sign = int(info.bodyB_index()), 1.0  # the force is on B, world
-            if body not in self._side:
+            if body not in self._code:
                 body, sign = int(info.bodyA_index()), -1.0
-                if body not in self._side:
+                if body not in self._code:
                     continue
-            side = self._side[body]
-            fz = sign * float(info.contact_force()[2])
-            forces[side] += fz
-            if side not in foot_poses:
-                foot_poses[side] = M[self._foot_index[side]].tolist()
-            F = foot_poses[side]
-            pt = info.contact_point().tolist()
-            d = (pt[0] - F[0][3], pt[1] - F[1][3], pt[2] - F[2][3])
-            local_x = F[0][0] * d[0] + F[1][0] * d[1] + F[2][0] * d[2]
-            local_y = F[0][1] * d[0] + F[1][1] * d[1] + F[2][1] * d[2]
-            if self._is_toe[body]:
-                forces[2 + 2 * side + 1] += fz
-            else:
-                forces[2 + 2 * side + (0 if local_x < self._split else 1)] += fz
-            forces[6 + 2 * side] += fz * local_x
-            forces[7 + 2 * side] += fz * local_y
-        for side in (0, 1):
-            load = forces[side]
-            for a in (0, 1):
-                forces[6 + 2 * side + a] = forces[6 + 2 * side + a] / load if load > 1e-9 else 0.0
-        pack_sensors(M, C, self._masses, np.array(forces), output.get_mutable_value())
+            codes.append(self._code[body])
+            signs.append(sign)
+            fz.append(info.contact_force()[2])
+            points.append(info.contact_point())
+        forces = np.zeros(10)
+        if codes:
+            foot_contact_sums(
+                M, self._feet, np.array(codes, dtype=np.int64), np.array(signs), np.array(fz), np.array(points), self._split, forces
+            )
+        foot_contact_means(forces)
+        pack_sensors(M, C, self._masses, forces, output.get_mutable_value())
+
+
+@njit
+def foot_contact_sums(
+    M: np.ndarray, feet: np.ndarray, codes: np.ndarray, signs: np.ndarray, fz: np.ndarray, points: np.ndarray, split: float, forces: np.ndarray
+) -> None:
+    """Add to ``forces`` (10: foot_force, heel_toe_force, then per side the sums of fz x and fz y in the
+    foot frame) the contacts k with code 2 side + toe (``codes``), force sign signs[k] * fz[k] on the foot
+    and point ``points[k]`` (world), for foot bodies ``feet`` (rows of M, n x 3 x 4 = [R | p])."""
+    for k in range(codes.shape[0]):
+        side, toe = codes[k] // 2, codes[k] % 2
+        f = signs[k] * fz[k]
+        forces[side] += f
+        F = M[feet[side]]
+        d0, d1, d2 = points[k, 0] - F[0, 3], points[k, 1] - F[1, 3], points[k, 2] - F[2, 3]
+        local_x = F[0, 0] * d0 + F[1, 0] * d1 + F[2, 0] * d2
+        local_y = F[0, 1] * d0 + F[1, 1] * d1 + F[2, 1] * d2
+        if toe == 1:
+            forces[2 + 2 * side + 1] += f
+        else:
+            forces[2 + 2 * side + (0 if local_x < split else 1)] += f
+        forces[6 + 2 * side] += f * local_x
+        forces[7 + 2 * side] += f * local_y
+
+
+@njit
+def foot_contact_means(forces: np.ndarray) -> None:
+    """Turn the moment sums of ``forces`` (``foot_contact_sums``) into centres of pressure (0 where unloaded)."""
+    for side in range(2):
+        load = forces[side]
+        for a in range(2):
+            forces[6 + 2 * side + a] = forces[6 + 2 * side + a] / load if load > 1e-9 else 0.0
 
 
 @njit
