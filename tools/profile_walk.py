@@ -6,7 +6,8 @@
 The diagram is built and its kernels are compiled (a 0.05 s run) before the profiled run, so
 the profile holds the run alone (its setup, the loop and the metrics). Printed: plant steps and controller ticks, framework calls
 (``Eval``, ``HasValue``, ``SetFromVector``) per plant step, and the functions with the most
-time of their own, as microseconds per plant step and share of the profiled wall time. The
+time of their own, as microseconds per plant step and share of the profiled wall time, and the
+own time summed by kind (``KINDS``). The
 profiler adds its own cost to every Python call (roughly doubling it), so read the shares, not
 the absolute numbers; `hydrowalk bench` measures speed.
 """
@@ -28,6 +29,21 @@ from hydrowalk.runner import run_scenario  # noqa: E402
 from hydrowalk.scenario import load_scenario  # noqa: E402
 
 FRAMEWORK_CALLS = ("Eval", "HasValue", "SetFromVector", "get_discrete_state")
+KINDS = {
+    "simulator": "AdvanceTo's own time: Drake's C++ (the plant's step, event dispatch, cache bookkeeping, the calls into Python)",
+    "pydrake": "pydrake methods called from Python (Eval and the C++ it runs, SetFromVector, contact accessors, conversions)",
+    "hydrowalk": "hydrowalk's functions, Python and numba kernels",
+    "builtins": "numpy and other built-ins called from Python",
+    "other": "other Python (numpy's Python layer, the standard library)",
+}
+"""Kinds of own time in ``own_by_kind``."""
+
+
+def kind_of(file: str, name: str) -> str:
+    """Which of ``KINDS`` a profiled function belongs to."""
+    if file == "~":
+        return "simulator" if name.endswith(".AdvanceTo>") else "pydrake" if "pydrake" in name else "builtins"
+    return "hydrowalk" if "/hydrowalk/" in file else "other"
 
 
 def profile_walk(diagram: str, water_height: float, duration: float, time_step: float, top: int = 25) -> dict:
@@ -50,6 +66,9 @@ def profile_walk(diagram: str, water_height: float, duration: float, time_step: 
         rows.append({"function": where, "calls_per_step": calls / steps, "own_us_per_step": 1e6 * own / steps,
                      "cumulative_us_per_step": 1e6 * cumulative / steps, "own_share": own / total})  # fmt: skip
     rows.sort(key=lambda r: -r["own_us_per_step"])
+    by_kind = dict.fromkeys(KINDS, 0.0)
+    for (file, _, name), (_, _, own, _, _) in stats.stats.items():
+        by_kind[kind_of(file, name)] += 1e6 * own / steps
     framework = {}
     for (_, _, name), (_, calls, _own, _, _) in stats.stats.items():
         for call in FRAMEWORK_CALLS:
@@ -64,6 +83,7 @@ def profile_walk(diagram: str, water_height: float, duration: float, time_step: 
         "plant_steps": steps,
         "profiled_wall_time": total,
         "framework_calls_per_step": framework,
+        "own_us_per_step_by_kind": by_kind,
         "top": rows[:top],
     }
 
@@ -81,6 +101,9 @@ def main() -> None:
     print(f"{result['diagram']} in {result['water_height']} m, dt {result['time_step']:g}: {result['plant_steps']} plant steps, "
           f"status {result['status']}, profiled wall time {result['profiled_wall_time']:.2f} s")  # fmt: skip
     print("framework calls per plant step: " + ", ".join(f"{k} {v:.1f}" for k, v in result["framework_calls_per_step"].items()))
+    total = sum(result["own_us_per_step_by_kind"].values())
+    for kind, us in result["own_us_per_step_by_kind"].items():
+        print(f"{us:12.1f} {100 * us / total:5.1f}%  {kind}: {KINDS[kind]}")
     print(f"{'own µs/step':>12} {'share':>6} {'calls/step':>10}  function")
     for r in result["top"]:
         print(f"{r['own_us_per_step']:12.1f} {100 * r['own_share']:5.1f}% {r['calls_per_step']:10.2f}  {r['function']}")
