@@ -198,7 +198,14 @@ class CharacterSensorsSystem(ConnectedInputs, LeafSystem):
 
 @njit
 def foot_contact_sums(
-    M: np.ndarray, feet: np.ndarray, codes: np.ndarray, signs: np.ndarray, fz: np.ndarray, points: np.ndarray, split: float, forces: np.ndarray
+    M: np.ndarray,
+    feet: np.ndarray,
+    codes: np.ndarray,
+    signs: np.ndarray,
+    fz: np.ndarray,
+    points: np.ndarray,
+    split: float,
+    forces: np.ndarray,
 ) -> None:
     """Add to ``forces`` (10: foot_force, heel_toe_force, then per side the sums of fz x and fz y in the
     foot frame) the contacts k with code 2 side + toe (``codes``), force sign signs[k] * fz[k] on the foot
