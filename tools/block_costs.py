@@ -1,0 +1,63 @@
+"""Per-block cost mid-walk, for comparing two versions of the code on the same machine state.
+
+    .venv/bin/python tools/block_costs.py --json out/now.json
+    .venv/bin/python tools/block_costs.py --code /tmp/old_checkout --label COMMIT --json out/old.json
+
+Builds ``paper.yaml`` in ``--water-height`` m of water (default 1.0), walks it to ``--time``
+(default 1 s) and writes ``hydrowalk.bench.performance.block_costs`` (µs to evaluate all of a
+block's outputs once its inputs are computed, median of ``--repeats``) with the commit of the
+code measured. ``--code`` imports hydrowalk from another checkout (e.g. ``git archive COMMIT |
+tar -x -C DIR``), so that runs of two versions can alternate a few seconds apart: a change of a
+few µs is then not lost in the drift of a shared machine between two full benches.
+"""
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--code", type=Path, default=Path(__file__).resolve().parents[1], help="checkout to import hydrowalk from")
+    parser.add_argument("--water-height", type=float, default=1.0)
+    parser.add_argument("--time", type=float, default=1.0, help="walk this long before measuring [s]")
+    parser.add_argument("--repeats", type=int, default=1000)
+    parser.add_argument("--label", help="the commit of --code when it is not a git checkout (e.g. an archive)")
+    parser.add_argument("--json", type=Path, help="also write the result here")
+    args = parser.parse_args()
+    sys.path.insert(0, str(args.code.resolve()))
+
+    from hydrowalk.bench.envelope import source_commit
+    from hydrowalk.bench.performance import block_costs
+    from hydrowalk.builder import build_diagram
+    from hydrowalk.environment import Environment
+    from hydrowalk.liquid.medium import Liquid
+    from hydrowalk.runner import make_simulator, place_at_start, start_velocity, warm_up
+    from hydrowalk.scenario import load_scenario
+
+    h = args.water_height
+    scenario = load_scenario("paper", [f"duration: {args.time + 0.5}"])
+    built = build_diagram(scenario, Environment(name=f"water_{h}" if h > 0 else "dry", liquid=Liquid(height=h)))
+    simulator = make_simulator(built)
+    context = simulator.get_mutable_context()
+    place_at_start(built, built.plant.GetMyMutableContextFromRoot(context), scenario, start_velocity(scenario))
+    simulator.Initialize()
+    warm_up(built, context)
+    simulator.AdvanceTo(args.time)
+    result = {
+        "commit": source_commit() or args.label,
+        "code": str(args.code.resolve()),
+        "walk": f"paper.yaml in {h} m, dt {built.plant.time_step():g}, at t = {args.time} s",
+        "repeats": args.repeats,
+        "block_us": block_costs(built, context, repeats=args.repeats),
+    }
+    for block, us in sorted(result["block_us"].items(), key=lambda kv: -kv[1]):
+        print(f"{us:8.1f} µs  {block}")
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(result, indent=1) + "\n")
+
+
+if __name__ == "__main__":
+    main()
