@@ -1,6 +1,6 @@
 """Per-block cost mid-walk, for comparing two versions of the code on the same machine state.
 
-    .venv/bin/python tools/block_costs.py --json out/now.json
+    .venv/bin/python tools/block_costs.py --json out/costs.json
     .venv/bin/python tools/block_costs.py --code /tmp/old_checkout --label COMMIT --json out/old.json
 
 Builds ``paper.yaml`` in ``--water-height`` m of water (default 1.0), walks it to ``--time``
