@@ -75,6 +75,23 @@ def test_walks_20_seconds_in_deep_water_with_the_optimized_gaits(environment):
     assert abs(m["mean_sagittal_speed"] - 0.6) <= 0.03
 
 
+def test_holds_its_height_where_buoyancy_carries_half_the_weight():
+    """In 0.99 m of a 1413 kg/m^3 liquid buoyancy carries about half the 690 N weight, and more as
+    the body sinks (a crouched body floats: its mean density is about 1025 kg/m^3). The stance knee,
+    weakened with the weight left on the legs, must still hold the walk up: over 5 s the pelvis
+    stays within 0.1 m of its 1.03 m start height (docs/ROBUSTNESS.md#deep-dense-liquid-the-stance-knee-gives-way)."""
+    from hydrowalk.environment import load_environment
+    from hydrowalk.runner import run_scenario
+
+    scenario = load_scenario("diagrams/paper.yaml", ["duration: 5.0", "target: {sagittal_speed: 0.3}"])
+    env = load_environment(
+        resolve_resource("dry", "environments"), ["liquid: {height: 0.989, profile: [], density: 1412.6, viscosity: 1.444}"]
+    )
+    result = run_scenario(scenario, env, progress=False)
+    assert result.metrics["status"] == "ok", result.metrics["reason"]
+    assert min(result.logs["pelvis"][:, 2]) > 0.93
+
+
 def test_a_reused_paper_diagram_gives_identical_runs():
     """All learning state (combiner weights, IPM offset, learned curves) lives in the context:
     running the same built diagram twice gives the same metrics."""

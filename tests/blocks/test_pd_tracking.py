@@ -86,8 +86,9 @@ def test_swing_leg_targets_replace_the_swing_knee_target(alone):
     assert abs(alone.eval(ctx, "pd_torque")[model.velocity_slice("r_knee")][0]) < 1e-9
 
 
-def test_the_stance_knee_carries_the_weight_share_buoyancy_leaves():
-    cfg = PdTracking(stance_knee_weight_exponent=2.0, stance_knee_full_weight_share=0.85)
+@pytest.mark.parametrize("exponent", [1.0, 2.0])
+def test_the_stance_knee_carries_the_weight_share_buoyancy_leaves(exponent):
+    cfg = PdTracking(stance_knee_weight_exponent=exponent, stance_knee_full_weight_share=0.85)
     alone = build_alone(cfg)
     plant, model = alone.plant, alone.model
     pose_plant(alone)
@@ -105,4 +106,4 @@ def test_the_stance_knee_carries_the_weight_share_buoyancy_leaves():
         buoyancy[2] = lift_share * weight  # all on one body: only the total counts
         alone.fix(ctx, buoyancy_force=buoyancy)
         share = 1.0 - lift_share
-        assert alone.eval(ctx, "pd_torque")[iv] == pytest.approx(dry * min(share / 0.85, 1.0) ** 2, rel=1e-9)
+        assert alone.eval(ctx, "pd_torque")[iv] == pytest.approx(dry * min(share / 0.85, 1.0) ** exponent, rel=1e-9)
