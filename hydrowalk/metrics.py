@@ -177,9 +177,12 @@ def push_metrics(logs: dict[str, np.ndarray], target: Target, pushes: list[dict]
     """Per-push speed deviation and recovery, from the push's predicted arrival to the next push.
 
     Deviation is the norm of (character-frame COM velocity - target velocity). Recovery
-    is judged on step-averaged speeds when a gait phase is logged (``steps_to_recover``:
-    steps after the impact until one whose mean is within RECOVERY_TOLERANCE), and on a
-    0.5 s moving average otherwise (``time_to_recover``). None means not recovered.
+    is judged on the averaged velocity, whose error against the target must be within
+    RECOVERY_TOLERANCE: per step when a gait phase is logged (``steps_to_recover``: steps after
+    the impact until one whose mean velocity is within it), and on a 0.5 s moving average
+    (``time_to_recover``). None means not recovered. The velocity is averaged before the norm
+    is taken, so the gait's own sway within a step (sideways and fore-aft, zero on average) does
+    not count as a deviation.
     """
     time = logs.get("time", np.zeros(0))
     out: dict = {"pushes": [], "max_speed_deviation_after_push": None, "steps_to_recover": None, "time_to_recover": None}
@@ -188,7 +191,8 @@ def push_metrics(logs: dict[str, np.ndarray], target: Target, pushes: list[dict]
         return out
     sag, cor = character_frame_velocity(logs["com_velocity"], logs["heading"])
     targets = np.array([target_at(target, t) for t in time])
-    deviation = np.hypot(sag - targets[:, 0], cor - targets[:, 1])
+    error = np.stack([sag - targets[:, 0], cor - targets[:, 1]], axis=1)
+    deviation = np.hypot(error[:, 0], error[:, 1])
     gait = logs.get("gait_phase")
     period = float(time[1] - time[0])
     records = []
@@ -203,7 +207,8 @@ def push_metrics(logs: dict[str, np.ndarray], target: Target, pushes: list[dict]
         if window.any():
             idx = np.flatnonzero(window)
             n = max(1, round(0.5 / period))
-            smooth = np.convolve(deviation, np.ones(n) / n, mode="full")[: len(deviation)]
+            kernel = np.ones(n) / n
+            smooth = np.hypot(*(np.convolve(error[:, a], kernel, mode="full")[: len(error)] for a in range(2)))
             ok = idx[(smooth[idx] <= RECOVERY_TOLERANCE) & (time[idx] >= start + 0.5)]
             record["time_to_recover"] = float(time[ok[0]] - start) if ok.size else None
             if gait is not None and len(gait) == len(time):
@@ -211,7 +216,7 @@ def push_metrics(logs: dict[str, np.ndarray], target: Target, pushes: list[dict]
                 first = steps[idx[0]]
                 for step in np.unique(steps[idx]):
                     in_step = window & (steps == step)
-                    if step > first and np.mean(deviation[in_step]) <= RECOVERY_TOLERANCE:
+                    if step > first and np.hypot(*error[in_step].mean(axis=0)) <= RECOVERY_TOLERANCE:
                         record["steps_to_recover"] = int(step - first)
                         break
         records.append(record)

@@ -58,6 +58,28 @@ def test_push_metrics_on_a_synthetic_log():
     assert 0.5 < out["time_to_recover"] < 1.6
 
 
+def test_the_gaits_own_sway_is_not_a_deviation_from_the_target():
+    """A walk on its target sways within each step (sideways 0.1 m/s, fore-aft 0.05 m/s, zero on
+    every step's average): the mean of |v - v_d| is then about 0.07 m/s, yet the walk is on target.
+    Recovery is judged on the averaged velocity, so the knock-back's decay alone decides it."""
+    t = np.arange(0.0, 10.0, 0.01)
+    phase = 2.0 * np.pi * (t % 0.5) / 0.5
+    v = np.zeros((t.size, 3))
+    v[:, 0] = 0.6 + 0.05 * np.cos(2.0 * phase)
+    v[:, 1] = 0.1 * np.sin(phase)
+    hit = (t >= 5.0) & (t < 7.0)
+    v[hit, 0] -= 0.4 * np.exp(-(t[hit] - 5.0) * 2.0)
+    logs = {"time": t, "com_velocity": v, "heading": np.zeros(t.size)}
+    steps = np.floor(t / 0.5)
+    logs["gait_phase"] = np.stack([steps % 2, (t % 0.5) / 0.5, steps, np.zeros(t.size)], axis=1)
+    before = t < 5.0
+    assert np.mean(np.hypot(v[before, 0] - 0.6, v[before, 1])) > 0.05  # the sway alone
+    out = push_metrics(logs, Target(sagittal_speed=0.6), [{"time": 4.9, "speed": 5.4, "direction": "front", "predicted_arrival": 5.0}])
+    # Step means as in the test above (the sway averages out over each 0.5 s step): k = 2.
+    assert out["steps_to_recover"] == 2
+    assert 0.5 < out["time_to_recover"] < 1.6
+
+
 def test_bad_push_direction_is_one_line(tmp_path):
     from hydrowalk.environment import load_environment
 
