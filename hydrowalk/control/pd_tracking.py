@@ -22,6 +22,12 @@ is the share of the character's weight that buoyancy B leaves on its legs (optio
 ``buoyancy_force`` input, per body, world; w = 1 when it is not connected), p is
 ``stance_knee_weight_exponent`` and w_full ``stance_knee_full_weight_share``.
 
+``stance_knee_rise_damping`` = c > 0 adds c max(0, v_z) to the stance knee's generalized force
+(positive bends it) while the stance foot carries more than ``min_contact_force``, v_z the COM's
+vertical velocity: a knee that lands bent is straightened by its PD within the first 40 % of the
+stance and lifts the COM at 0.3-0.5 m/s, more than the straight leg can follow, so that the body
+leaves the stance foot in mid-stance (docs/ROBUSTNESS.md#why-the-stance-load-swings-to-zero-the-knee-lands-bent-and-throws-the-body-up).
+
 An optional ``swing_leg_targets`` input (from ``!SwingIk``) = [valid, 4 positions,
 4 velocities] of the swing hip (ball, 3) and knee (1) replaces their targets with
 local (parent-relative) ones.
@@ -82,6 +88,10 @@ class PdTracking:
     stance_knee_full_weight_share: float = 1.0
     """Weight share w at and above which the stance knee keeps its full gain; below it the gain is
     (w / this)^p [-], so shallow water leaves the knee alone; 1 gives w^p (docs/PARAMETERS.md). Default 1."""
+    stance_knee_rise_damping: float = 0.0
+    """c in the torque c max(0, v_z) that bends the loaded stance knee while the COM rises at v_z, so
+    a knee landing bent does not throw the body off the stance foot [N m s/m]; 0 = off
+    (docs/PARAMETERS.md). Default 0."""
 
 
 class PdTrackingSystem(ConnectedInputs, LeafSystem):
@@ -126,6 +136,7 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
         self._swing = self.DeclareVectorInputPort("swing_leg_targets", SWING_LEG_TARGET_SIZE)
         self._buoyancy = self.DeclareVectorInputPort("buoyancy_force", 3 * sk.n_bodies)
         self._weight = sk.total_mass * GRAVITY
+        self._knee_v = np.array([model.velocity_slice(name).start for name in ("l_knee", "r_knee")], dtype=int)
         self.DeclareVectorOutputPort(
             "pd_torque",
             sk.nv,
@@ -170,6 +181,11 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
         sk = self.skeleton
         out = np.zeros(sk.nv)
         torque_to_generalized_kernel(sv.R, tau, sk.dof_body, sk.dof_axis, sk.dof_joint, out[6:])
+        c = self._cfg.stance_knee_rise_damping
+        if c > 0:
+            stance = round(float(self._phase.Eval(context)[0]))
+            if sv.foot_force[stance] > self._cfg.min_contact_force:
+                out[self._knee_v[stance]] += c * max(float(sv.com_velocity[2]), 0.0)
         output.SetFromVector(out)
 
 
@@ -313,6 +329,7 @@ PD_TRACKING_RANGES = {
     "stance_foot_yaw_damping": (0.0, 1000.0),
     "stance_knee_weight_exponent": (0.0, 10.0),
     "stance_knee_full_weight_share": (0.05, 1.0),
+    "stance_knee_rise_damping": (0.0, 1e4),
 }
 """Allowed range of each numeric field (units as documented on the field)."""
 

@@ -1,5 +1,5 @@
 """!PdTracking alone: the PD law by hand on a hinge, no torque at the targets, swing-leg targets
-taking over the swing hip and knee, and the stance knee weakened by the buoyancy it is fed."""
+taking over the swing hip and knee, and the stance knee weakened by the buoyancy it is fed and bent by the COM's rise."""
 
 import numpy as np
 import pytest
@@ -106,3 +106,27 @@ def test_the_stance_knee_carries_the_weight_share_buoyancy_leaves():
         alone.fix(ctx, buoyancy_force=buoyancy)
         share = 1.0 - lift_share
         assert alone.eval(ctx, "pd_torque")[iv] == pytest.approx(dry * min(share / 0.85, 1.0) ** 2, rel=1e-9)
+
+
+@pytest.mark.parametrize("stance", [0, 1])
+def test_the_stance_knee_bends_by_c_times_the_com_rise_while_its_foot_is_loaded(stance):
+    c = 300.0
+    plain, damped = build_alone(PdTracking()), build_alone(PdTracking(stance_knee_rise_damping=c))
+    model = damped.model
+    knee = model.velocity_slice(("l_knee", "r_knee")[stance]).start
+    loaded = (700.0, 0.0) if stance == 0 else (0.0, 700.0)
+    for v_z, foot_force, added in ((0.4, loaded, c * 0.4), (-0.3, loaded, 0.0), (0.4, (3.0, 3.0), 0.0)):
+        tau = {}
+        for name, alone in (("plain", plain), ("damped", damped)):
+            v = np.zeros(alone.plant.num_velocities())
+            v[5] = v_z  # the floating base's vertical velocity: every body, and the COM, rises at v_z
+            pose_plant(alone, v=v)
+            ctx = alone.context()
+            sensors = sensors_of(alone, alone.system.skeleton, foot_force=foot_force)
+            assert sensors[alone.system._sl.com_velocity][2] == pytest.approx(v_z)
+            alone.fix(ctx, sensors=sensors, gait_phase=[stance, 0.3, 0, 0], joint_targets=targets_at_current_pose(alone))
+            tau[name] = alone.eval(ctx, "pd_torque")
+        difference = tau["damped"] - tau["plain"]
+        assert difference[knee] == pytest.approx(added, rel=1e-12)
+        difference[knee] = 0.0
+        np.testing.assert_allclose(difference, 0.0, atol=1e-9)
