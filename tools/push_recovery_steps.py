@@ -19,13 +19,12 @@ import logging
 from pathlib import Path
 
 import numpy as np
+from random_run import random_run
 
-from hydrowalk.bench.envelope import RANDOM_DURATION, random_cell, sample_condition
-from hydrowalk.environment import load_environment
+from hydrowalk.bench.envelope import RANDOM_DURATION
 from hydrowalk.metrics import character_frame_velocity
 from hydrowalk.outputs import write_atomic
 from hydrowalk.runner import run_scenario
-from hydrowalk.scenario import load_scenario, resolve_resource
 from hydrowalk.targets import commanded_target, target_at
 
 
@@ -37,9 +36,7 @@ def main() -> int:
     parser.add_argument("--out", type=Path)
     args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.ERROR)
-    cell = random_cell(sample_condition(args.rng_seed, args.index), "paper")
-    scenario = load_scenario(cell.diagram, [*cell.overlays, f"seed: {cell.seed}", f"duration: {RANDOM_DURATION}"])
-    environment = load_environment(resolve_resource(cell.environment, "environments"), list(cell.environment_overlays))
+    _condition, cell, scenario, environment = random_run(args.rng_seed, args.index, RANDOM_DURATION, [])
     result = run_scenario(scenario, environment, progress=False)
     logs = result.logs
     t = logs["time"]

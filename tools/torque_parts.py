@@ -25,14 +25,11 @@ import logging
 from pathlib import Path
 
 import numpy as np
+from random_run import add_run_arguments, random_run, started_simulation
 
-from hydrowalk.bench.envelope import random_cell, sample_condition
-from hydrowalk.builder import build_diagram
-from hydrowalk.environment import load_environment
 from hydrowalk.outputs import write_atomic
 from hydrowalk.pushes import launch
-from hydrowalk.runner import _heading, make_simulator, place_at_start, start_velocity, warm_up
-from hydrowalk.scenario import load_scenario, resolve_resource
+from hydrowalk.runner import _heading
 
 SOURCES = ("pd", "gravity", "buoyancy", "drag_ff", "velocity", "applied")
 
@@ -94,20 +91,11 @@ def sample(built, context) -> dict:
 
 
 def run(rng_seed: int, index: int, duration: float, period: float, sets: list[str]) -> tuple[list[dict], dict, object]:
-    condition = sample_condition(rng_seed, index)
-    cell = random_cell(condition, "paper")
-    overlays = [*cell.overlays, f"duration: {duration}", f"seed: {cell.seed}", *sets]
-    scenario = load_scenario(cell.diagram, overlays)
-    environment = load_environment(resolve_resource(cell.environment, "environments"), list(cell.environment_overlays))
-    built = build_diagram(scenario, environment)
-    simulator = make_simulator(built)
+    _condition, cell, scenario, environment = random_run(rng_seed, index, duration, sets)
+    built, simulator = started_simulation(scenario, environment)
     context = simulator.get_mutable_context()
     plant_context = built.plant.GetMyMutableContextFromRoot(context)
-    place_at_start(built, plant_context, scenario, start_velocity(scenario))
     pending = sorted(built.balls, key=lambda ball: ball.push.time)
-    built.telemetry.reset()
-    simulator.Initialize()
-    warm_up(built, context)
     samples = [sample(built, context)]
     n = round(duration / period)
     for k in range(1, n + 1):
@@ -154,12 +142,8 @@ def per_step(samples: list[dict], dofs: dict[str, tuple[int, int]]) -> list[dict
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--rng-seed", type=int, required=True)
-    parser.add_argument("--index", type=int, required=True)
-    parser.add_argument("--duration", type=float, default=10.0)
+    add_run_arguments(parser, duration=10.0)
     parser.add_argument("--log-period", type=float, default=0.01, help="sample period [s] (default 0.01)")
-    parser.add_argument("--set", action="append", default=[], metavar="YAML")
-    parser.add_argument("--out", type=Path)
     parser.add_argument("--npz", type=Path)
     args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.ERROR)

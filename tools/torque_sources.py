@@ -28,16 +28,11 @@ It prints one row per gait step:
 import argparse
 import json
 import logging
-from pathlib import Path
 
 import numpy as np
+from random_run import add_run_arguments, random_run, started_simulation
 
-from hydrowalk.bench.envelope import random_cell, sample_condition
-from hydrowalk.builder import build_diagram
-from hydrowalk.environment import load_environment
 from hydrowalk.outputs import write_atomic
-from hydrowalk.runner import make_simulator, place_at_start, start_velocity, warm_up
-from hydrowalk.scenario import load_scenario, resolve_resource
 
 UNLOADED = 20.0
 """Stance load below which a mid-stance sample counts as unloaded [N]."""
@@ -51,19 +46,11 @@ def _round(x, n: int = 1):
 
 def sample_run(rng_seed: int, index: int, duration: float, period: float, overlays: list[str]) -> tuple[dict, list[dict], str]:
     """The run's condition, its samples (see the module docstring) and how it ended."""
-    condition = sample_condition(rng_seed, index)
-    cell = random_cell(condition, "paper")
-    scenario = load_scenario(cell.diagram, [*cell.overlays, f"duration: {duration}", f"seed: {cell.seed}", *overlays])
-    environment = load_environment(resolve_resource(cell.environment, "environments"), list(cell.environment_overlays))
-    built = build_diagram(scenario, environment)
-    simulator = make_simulator(built)
+    condition, _cell, scenario, environment = random_run(rng_seed, index, duration, overlays)
+    built, simulator = started_simulation(scenario, environment)
     root = simulator.get_mutable_context()
     plant, model, blocks = built.plant, built.model, built.blocks
     pc = plant.GetMyMutableContextFromRoot(root)
-    place_at_start(built, pc, scenario, start_velocity(scenario))
-    built.telemetry.reset()
-    simulator.Initialize()
-    warm_up(built, root)
     v_index = [{j: model.velocity_slice(f"{s}_{j}").start for j in JOINTS} for s in "lr"]
     q_index = [{j: model.position_slice(f"{s}_{j}").start for j in JOINTS} for s in "lr"]
     nq = plant.num_positions()
@@ -157,13 +144,9 @@ def per_step(rows: list[dict], period: float) -> list[dict]:
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--rng-seed", type=int, required=True)
-    parser.add_argument("--index", type=int, required=True)
-    parser.add_argument("--duration", type=float, default=10.0)
+    add_run_arguments(parser, duration=10.0)
     parser.add_argument("--period", type=float, default=0.005, help="sample period [s] (default 0.005)")
     parser.add_argument("--samples", type=float, nargs=2, metavar=("T0", "T1"), help="also write the samples between T0 and T1 [s]")
-    parser.add_argument("--set", action="append", default=[], metavar="YAML")
-    parser.add_argument("--out", type=Path)
     args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.ERROR)
     condition, rows, ended = sample_run(args.rng_seed, args.index, args.duration, args.period, args.set)

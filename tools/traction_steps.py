@@ -28,16 +28,13 @@ the diagram, as ``hydrowalk run --set``.
 import argparse
 import json
 import logging
-from pathlib import Path
 
 import numpy as np
+from random_run import add_run_arguments, random_run
 
-from hydrowalk.bench.envelope import random_cell, sample_condition
-from hydrowalk.environment import load_environment
 from hydrowalk.metrics import character_frame_velocity
 from hydrowalk.outputs import write_atomic
 from hydrowalk.runner import run_scenario
-from hydrowalk.scenario import load_scenario, resolve_resource
 
 LOADED = 50.0
 """Stance load above which a sample counts for the friction ratio and the slip [N]."""
@@ -117,20 +114,12 @@ def samples(logs: dict, t0: float, t1: float, hip_dofs: tuple[slice, slice]) -> 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--rng-seed", type=int, required=True)
-    parser.add_argument("--index", type=int, required=True)
-    parser.add_argument("--duration", type=float, default=60.0)
+    add_run_arguments(parser, duration=60.0)
     parser.add_argument("--log-period", type=float, default=0.01, help="telemetry period [s] (default 0.01)")
     parser.add_argument("--samples", type=float, nargs=2, metavar=("T0", "T1"), help="also list the samples between T0 and T1 [s]")
-    parser.add_argument("--set", action="append", default=[], metavar="YAML")
-    parser.add_argument("--out", type=Path)
     args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.ERROR)
-    condition = sample_condition(args.rng_seed, args.index)
-    cell = random_cell(condition, "paper")
-    overlays = [*cell.overlays, f"duration: {args.duration}", f"seed: {cell.seed}", f"fall: {{check_period: {args.log_period}}}", *args.set]
-    scenario = load_scenario(cell.diagram, overlays)
-    environment = load_environment(resolve_resource(cell.environment, "environments"), list(cell.environment_overlays))
+    _condition, cell, scenario, environment = random_run(args.rng_seed, args.index, args.duration, [f"fall: {{check_period: {args.log_period}}}", *args.set])
     result = run_scenario(scenario, environment, progress=False)
     model = result.built.model
     knee_dofs = tuple(model.velocity_slice(name).start for name in ("l_knee", "r_knee"))
