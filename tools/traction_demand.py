@@ -1,0 +1,93 @@
+"""What friction a random-envelope run's liquid asks of the soles, before any simulation.
+
+    python tools/traction_demand.py bench/results/envelope_random_40_s13.json [--out FILE.json]
+
+In a steady walk through a liquid the mean friction under the feet balances the mean drag, and
+friction can use only the weight less buoyancy, so ``demand`` = drag / (weight − buoyancy) is a
+share of the sole's Coulomb limit μ = 0.8 that no controller can exceed on average. For each run
+of a summary this tool puts the Bip in the diagram's start pose at the run's depth and liquid,
+moves every body forwards at the run's target speed (and, for a speed event, at its new speed),
+and reads the liquid block's drag and buoyancy. The whole body moving at the COM speed is an
+estimate: in a walk the stance leg moves slower and the swing leg faster. It prints one row per
+run with its pass or failure.
+"""
+
+import argparse
+import json
+import logging
+from pathlib import Path
+
+import numpy as np
+from random_run import random_run
+
+from hydrowalk.builder import build_diagram
+from hydrowalk.outputs import write_atomic
+from hydrowalk.runner import make_simulator, place_at_start, start_velocity
+
+GRAVITY = 9.81
+MU = 0.8
+"""The Bip's sole friction coefficient (its Coulomb limit)."""
+
+
+def drag_and_buoyancy(built, context, speed: float) -> tuple[float, float]:
+    """Forward drag (positive opposes the motion) and upward buoyancy [N], every body at ``speed``."""
+    plant = built.plant
+    pc = plant.GetMyMutableContextFromRoot(context)
+    v = np.zeros(plant.num_velocities(built.model.instance))
+    v[3] = speed  # the floating base's forward velocity; zero joint rates: every body translates at it
+    plant.SetVelocities(pc, built.model.instance, v)
+    liquid = built.blocks["liquid"]
+    lc = liquid.GetMyContextFromRoot(context)
+    drag = liquid.GetOutputPort("drag_force").Eval(lc).reshape(-1, 3)
+    buoyancy = liquid.GetOutputPort("buoyancy_force").Eval(lc).reshape(-1, 3)
+    return float(-drag[:, 0].sum()), float(buoyancy[:, 2].sum())
+
+
+def demand_of(rng_seed: int, index: int) -> dict:
+    condition, _cell, scenario, environment = random_run(rng_seed, index, 1.0, [])
+    built = build_diagram(scenario, environment)
+    context = make_simulator(built).get_mutable_context()
+    place_at_start(built, built.plant.GetMyMutableContextFromRoot(context), scenario, start_velocity(scenario))
+    weight = built.plant.CalcTotalMass(built.plant.GetMyContextFromRoot(context), [built.model.instance]) * GRAVITY
+    speeds = [condition["sagittal"]]
+    if condition.get("event_kind") == "speed":
+        speeds.append(condition["event_sagittal_speed"])
+    row = {"index": index}
+    worst = 0.0
+    for speed in speeds:
+        drag, buoyancy = drag_and_buoyancy(built, context, speed)
+        worst = max(worst, drag / (weight - buoyancy))
+        row.setdefault("drag", []).append(round(drag, 1))
+    row["buoyancy"] = round(buoyancy, 1)
+    row["demand"] = round(worst, 3)
+    return row
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("summary", type=Path, help="an envelope_random_*.json")
+    parser.add_argument("--out", type=Path, help="JSON file to write")
+    args = parser.parse_args()
+    logging.getLogger("drake").setLevel(logging.ERROR)
+    doc = json.loads(args.summary.read_text())
+    rows = []
+    print(f"{'run':>4} {'depth':>6} {'speed':>6} {'rho mu':>7} {'drag':>14} {'buoy':>6} {'demand':>7}  end")
+    for result in doc["results"]:
+        labels = dict(result["cell"]["labels"])
+        row = demand_of(doc["rng_seed"], labels["index"])
+        m = result["metrics"]
+        row.update(
+            depth=labels["height"], speed=labels["sagittal"], drag_factor=round(labels["density"] / 1000 * labels["viscosity"], 2),
+            passed=result["passed"], status=m["status"], fall_time=m.get("fall_time"),
+        )
+        rows.append(row)
+        end = "pass" if row["passed"] else f"FAIL {row['status']} {row['fall_time'] or ''}"
+        drag = "/".join(f"{d:g}" for d in row["drag"])
+        print(f"{row['index']:>4} {row['depth']:>6.3f} {row['speed']:>6.3f} {row['drag_factor']:>7.2f} {drag:>14} {row['buoyancy']:>6.0f} {row['demand']:>7.3f}  {end}")
+    if args.out:
+        write_atomic(args.out, json.dumps({"command": f"python tools/traction_demand.py {args.summary}", "mu": MU, "runs": rows}, indent=1) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
