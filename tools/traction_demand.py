@@ -50,8 +50,9 @@ def demand_of(rng_seed: int, index: int) -> dict:
     place_at_start(built, built.plant.GetMyMutableContextFromRoot(context), scenario, start_velocity(scenario))
     weight = built.plant.CalcTotalMass(built.plant.GetMyContextFromRoot(context), [built.model.instance]) * GRAVITY
     speeds = [condition["sagittal"]]
-    if condition.get("event_kind") == "speed":
-        speeds.append(condition["event_sagittal_speed"])
+    event = condition.get("event") or {}
+    if event.get("kind") == "speed":
+        speeds.append(event["sagittal_speed"])
     row = {"index": index}
     worst = 0.0
     for speed in speeds:
