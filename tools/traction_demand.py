@@ -1,6 +1,7 @@
 """What friction a random-envelope run's liquid asks of the soles, before any simulation.
 
     python tools/traction_demand.py bench/results/envelope_random_40_s13.json [--out FILE.json]
+    python tools/traction_demand.py --draw 300 --rng-seed 0 [--out FILE.json]
 
 In a steady walk through a liquid the mean friction under the feet balances the mean drag, and
 friction can use only the weight less buoyancy, so ``demand`` = drag / (weight − buoyancy) is a
@@ -9,7 +10,8 @@ of a summary this tool puts the Bip in the diagram's start pose at the run's dep
 moves every body forwards at the run's target speed (and, for a speed event, at its new speed),
 and reads the liquid block's drag and buoyancy. The whole body moving at the COM speed is an
 estimate: in a walk the stance leg moves slower and the swing leg faster. It prints one row per
-run with its pass or failure.
+run with its pass or failure; ``--draw N`` instead draws the first N conditions of a stream
+without running them and reports how the estimate is distributed over the domain.
 """
 
 import argparse
@@ -27,6 +29,8 @@ from hydrowalk.runner import make_simulator, place_at_start, start_velocity
 GRAVITY = 9.81
 MU = 0.8
 """The Bip's sole friction coefficient (its Coulomb limit)."""
+THRESHOLDS = (0.12, 0.2, 0.3, 0.4)
+"""Estimated demands whose share of the domain ``--draw`` reports."""
 
 
 def drag_and_buoyancy(built, context, speed: float) -> tuple[float, float]:
@@ -64,12 +68,30 @@ def demand_of(rng_seed: int, index: int) -> dict:
     return row
 
 
+def draw(rng_seed: int, n: int, out: Path | None) -> int:
+    """The estimate over the first ``n`` conditions of the stream: its quantiles and shares above thresholds."""
+    demand = np.array([demand_of(rng_seed, i)["demand"] for i in range(n)])
+    shares = {f">= {t:g}": round(float(np.mean(demand >= t)), 3) for t in THRESHOLDS}
+    quantiles = {f"{q:g}": round(float(np.quantile(demand, q)), 3) for q in (0.5, 0.75, 0.9, 0.95, 0.99)}
+    print(f"{n} conditions of rng seed {rng_seed}: demand quantiles {quantiles}; share of conditions {shares}")
+    if out:
+        command = f"python tools/traction_demand.py --draw {n} --rng-seed {rng_seed}"
+        write_atomic(out, json.dumps({"command": command, "mu": MU, "quantiles": quantiles, "shares": shares, "demand": demand.tolist()}, indent=1) + "\n")
+    return 0
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("summary", type=Path, help="an envelope_random_*.json")
+    parser.add_argument("summary", type=Path, nargs="?", help="an envelope_random_*.json")
+    parser.add_argument("--draw", type=int, help="instead of a summary: the first N conditions of --rng-seed's stream")
+    parser.add_argument("--rng-seed", type=int, default=0)
     parser.add_argument("--out", type=Path, help="JSON file to write")
     args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.ERROR)
+    if args.draw:
+        return draw(args.rng_seed, args.draw, args.out)
+    if args.summary is None:
+        parser.error("give a summary file or --draw N")
     doc = json.loads(args.summary.read_text())
     rows = []
     print(f"{'run':>4} {'depth':>6} {'speed':>6} {'rho mu':>7} {'drag':>14} {'buoy':>6} {'demand':>7}  end")
