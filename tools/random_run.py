@@ -1,7 +1,7 @@
 """One run of the random envelope, set up for the logging tools in this folder.
 
 ``hydrowalk envelope --random N --rng-seed S`` draws run I's condition from ``(S, I)`` alone;
-these helpers rebuild that run (its diagram overlays, environment, seed and ball) so that a tool
+these functions rebuild that run (its diagram overlays, environment, seed and ball) so that a tool
 can log it at any period, with extra ``--set`` overlays for a trial.
 """
 
