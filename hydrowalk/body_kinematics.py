@@ -1,10 +1,11 @@
 """``body_kinematics``: the plant's body poses and spatial velocities as one vector.
 
-The plant's ``body_poses`` and ``body_spatial_velocities`` outputs are lists of Drake objects,
-and in Python every read converts each element again (a pybind object and a numpy array per
-body and port). ``BodyKinematicsSystem`` converts them once per plant state into one vector
-that every block reads with a single ``Eval``. Layout: for every body of the plant, in
-``BodyIndex`` order (the world body first), ``KINEMATICS_SIZE`` numbers, world frame:
+``BodyKinematicsSystem`` computes them from the plant's ``state`` output [q; v] with one numba
+forward pass over the plant's tree (``hydrowalk.model.tree``), once per plant state, into one
+vector that every block reads with a single ``Eval`` (the plant's own ``body_poses`` and
+``body_spatial_velocities`` are lists of Drake objects that Python converts element by
+element). Layout: for every body of the plant, in ``BodyIndex`` order (the world body first),
+``KINEMATICS_SIZE`` numbers, world frame:
 
 ==========  ==  =====================================================
 0:12        12  X_WB as its 3 x 4 matrix [R_WB | p_WBo], row-major [m]
@@ -12,54 +13,46 @@ that every block reads with a single ``Eval``. Layout: for every body of the pla
 15:18       3   v_WBo, velocity of the body origin [m/s]
 ==========  ==  =====================================================
 
-The numbers are copies of the plant's own, bit for bit.
+The numbers equal the plant's to rounding (tests/test_plant_tree.py).
 """
 
 from collections.abc import Sequence
 
 import numpy as np
-from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform
 from pydrake.multibody.math import SpatialVelocity
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import BasicVector, Context, LeafSystem
 
 from hydrowalk._jit import njit
+from hydrowalk.model.tree import KINEMATICS_SIZE, PlantTree
 
-KINEMATICS_SIZE = 18
-"""Entries per body of the ``body_kinematics`` vector."""
+__all__ = ["KINEMATICS_SIZE", "BodyKinematicsSystem", "gather_kinematics", "kinematics_from_lists"]
 
 
 class BodyKinematicsSystem(LeafSystem):
-    """Flattens a plant's body poses and spatial velocities into one vector.
+    """Every body's pose and spatial velocity, as one vector, from the plant's state.
 
     .. pydrake_system::
 
         name: BodyKinematics
         input_ports:
-        - body_poses
-        - body_spatial_velocities
+        - state
         output_ports:
         - body_kinematics
     """
 
-    def __init__(self, plant: MultibodyPlant) -> None:
+    def __init__(self, plant: MultibodyPlant, tree: PlantTree | None = None) -> None:
         super().__init__()
+        self.tree = tree or PlantTree(plant)
         self.num_bodies = plant.num_bodies()
-        self._poses = self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
-        self._velocities = self.DeclareAbstractInputPort("body_spatial_velocities", AbstractValue.Make([SpatialVelocity()]))
+        self._state = self.DeclareVectorInputPort("state", plant.num_positions() + plant.num_velocities())
         self.DeclareVectorOutputPort(
-            "body_kinematics",
-            KINEMATICS_SIZE * self.num_bodies,
-            self._calc,
-            prerequisites_of_calc={self._poses.ticket(), self._velocities.ticket()},
+            "body_kinematics", KINEMATICS_SIZE * self.num_bodies, self._calc, prerequisites_of_calc={self._state.ticket()}
         )
 
     def _calc(self, context: Context, output: BasicVector) -> None:
-        out = output.get_mutable_value().reshape(self.num_bodies, KINEMATICS_SIZE)
-        poses, velocities = kinematics_from_lists(self._poses.Eval(context), self._velocities.Eval(context))
-        out[:, 0:12] = poses.reshape(-1, 12)
-        out[:, 12:18] = velocities
+        self.tree.kinematics(self._state.Eval(context), output.get_mutable_value())
 
 
 def kinematics_from_lists(poses: list, velocities: list, rows: Sequence[int] | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -71,18 +64,10 @@ def kinematics_from_lists(poses: list, velocities: list, rows: Sequence[int] | N
     return np.array(list(map(RigidTransform.GetAsMatrix34, poses))), np.array(list(map(SpatialVelocity.get_coeffs, velocities)))
 
 
-def split_kinematics(kinematics: np.ndarray, rows: np.ndarray | list[int]) -> tuple[np.ndarray, np.ndarray]:
-    """Poses (n x 3 x 4, [R | p]) and spatial velocities (n x 6, [w | v]) of the bodies ``rows``
-    (BodyIndex values) from a ``body_kinematics`` vector, both C-contiguous copies."""
-    table = kinematics.reshape(-1, KINEMATICS_SIZE)[rows]
-    return np.ascontiguousarray(table[:, 0:12]).reshape(-1, 3, 4), np.ascontiguousarray(table[:, 12:18])
-
-
 @njit
 def gather_kinematics(kinematics: np.ndarray, rows: np.ndarray, poses: np.ndarray, velocities: np.ndarray) -> None:
     """``poses`` (n x 3 x 4, [R | p]) and ``velocities`` (n x 6, [w | v]) of the bodies ``rows``
-    (BodyIndex values, int64) copied from a ``body_kinematics`` vector into the given arrays:
-    ``split_kinematics`` without allocating."""
+    (BodyIndex values, int64) copied from a ``body_kinematics`` vector into the given arrays."""
     for i in range(rows.shape[0]):
         o = KINEMATICS_SIZE * rows[i]
         for a in range(3):

@@ -6,7 +6,11 @@ velocities as one vector ``body_kinematics`` (``hydrowalk.body_kinematics``), th
 ``target``, and every block output. Each block input is connected to the one
 output of the same name; a block lists inputs it can do without in its
 ``optional_inputs`` attribute. Block outputs named ``applied_generalized_force``
-and ``applied_spatial_force`` drive the plant inputs of those names.
+and ``applied_spatial_force`` drive the plant inputs of those names. A block output named
+``liquid_generalized_force`` (the liquid's forces as one generalized force) is summed with
+``applied_generalized_force`` by a Drake ``Adder`` into the plant's generalized-force input;
+that block's own ``applied_spatial_force`` then stays off the plant (the same forces). The
+``applied_generalized_force`` signal (logs, energy) remains the controller's torque alone.
 """
 
 import dataclasses
@@ -19,6 +23,7 @@ from pydrake.math import RigidTransform
 from pydrake.multibody.meshcat import ContactVisualizer, ContactVisualizerParams
 from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, MultibodyPlant
 from pydrake.systems.framework import Diagram, DiagramBuilder, InputPort, OutputPort, PortDataType, System
+from pydrake.systems.primitives import Adder
 from pydrake.visualization import VisualizationConfig
 
 from hydrowalk.body_kinematics import BodyKinematicsSystem
@@ -37,6 +42,8 @@ from hydrowalk.telemetry import Telemetry
 
 PLANT_OUTPUTS = ("state", "body_poses", "body_spatial_velocities", "contact_results")
 PLANT_INPUTS = ("applied_generalized_force", "applied_spatial_force")
+LIQUID_GENERALIZED_FORCE = "liquid_generalized_force"
+"""A block output added to ``applied_generalized_force`` at the plant's input (see the module docstring)."""
 
 
 @dataclasses.dataclass
@@ -133,8 +140,7 @@ def build_diagram(
     }
     kinematics = builder.AddSystem(BodyKinematicsSystem(plant))
     kinematics.set_name("body_kinematics")
-    builder.Connect(plant.get_body_poses_output_port(), kinematics.GetInputPort("body_poses"))
-    builder.Connect(plant.get_body_spatial_velocities_output_port(), kinematics.GetInputPort("body_spatial_velocities"))
+    builder.Connect(plant.get_state_output_port(), kinematics.GetInputPort("state"))
     providers["body_kinematics"] = ("body_kinematics", kinematics.get_output_port())
     targets = builder.AddSystem(TargetSource(commanded_target(scenario)))
     providers["target"] = ("targets", targets.get_output_port())
@@ -180,10 +186,7 @@ def build_diagram(
                 )
         if hasattr(system, "set_connected_inputs"):
             system.set_connected_inputs({name for name in _inputs(system) if name in providers})
-    for name in PLANT_INPUTS:
-        if name in providers:
-            port = plant.get_applied_generalized_force_input_port() if name == "applied_generalized_force" else plant.get_applied_spatial_force_input_port()
-            builder.Connect(providers[name][1], port)
+    _connect_plant_inputs(builder, plant, providers)
 
     drawn = scenario.visualization
     for view, suffix, period in ((meshcat, "", view_period or drawn.publish_period), (recorder, "_recorder", drawn.publish_period)):
@@ -193,6 +196,21 @@ def build_diagram(
     diagram = builder.Build()
     diagram.set_name(scenario.name or Path(source).stem)
     return BuiltDiagram(diagram, plant, model, telemetry, blocks, balls, meshcat, scenario, environment)
+
+
+def _connect_plant_inputs(builder: DiagramBuilder, plant: MultibodyPlant, providers: dict[str, tuple[str, OutputPort]]) -> None:
+    generalized = [providers[name][1] for name in (*PLANT_INPUTS[:1], LIQUID_GENERALIZED_FORCE) if name in providers]
+    if len(generalized) == 2:
+        adder = builder.AddSystem(Adder(2, plant.num_velocities()))
+        adder.set_name("generalized_force_sum")
+        for i, port in enumerate(generalized):
+            builder.Connect(port, adder.get_input_port(i))
+        builder.Connect(adder.get_output_port(), plant.get_applied_generalized_force_input_port())
+    elif generalized:
+        builder.Connect(generalized[0], plant.get_applied_generalized_force_input_port())
+    spatial = providers.get("applied_spatial_force")
+    if spatial is not None and (LIQUID_GENERALIZED_FORCE not in providers or providers[LIQUID_GENERALIZED_FORCE][0] != spatial[0]):
+        builder.Connect(spatial[1], plant.get_applied_spatial_force_input_port())
 
 
 def _add_views(

@@ -1,12 +1,13 @@
-"""``body_kinematics``: the plant's body poses and spatial velocities as one vector, equal bit for bit
-to Drake's own, and read by the sensors and the liquid with the same results as the lists."""
+"""``body_kinematics``: the plant's body poses and spatial velocities as one vector computed from its
+state, equal to Drake's own to rounding, and read by the sensors and the liquid with the same results
+as the plant's lists."""
 
 import numpy as np
 import pytest
 from pydrake.common.value import AbstractValue
 from pydrake.multibody.tree import BodyIndex
 
-from hydrowalk.body_kinematics import KINEMATICS_SIZE, BodyKinematicsSystem, gather_kinematics, split_kinematics
+from hydrowalk.body_kinematics import KINEMATICS_SIZE, BodyKinematicsSystem, gather_kinematics
 from hydrowalk.control.sensors import CharacterSensors
 from hydrowalk.environment import Environment
 from hydrowalk.liquid.liquid_forces import LiquidForces
@@ -33,9 +34,7 @@ def moving_plant(alone, seed: int = 0) -> None:
 def kinematics_of(alone) -> np.ndarray:
     system = BodyKinematicsSystem(alone.plant)
     context = system.CreateDefaultContext()
-    for name in LIST_PORTS:
-        port = getattr(alone.plant, f"get_{name}_output_port")()
-        system.GetInputPort(name).FixValue(context, AbstractValue.Make(port.Eval(alone.plant_context)))
+    system.GetInputPort("state").FixValue(context, alone.plant.GetPositionsAndVelocities(alone.plant_context))
     return np.array(system.get_output_port().Eval(context), copy=True)
 
 
@@ -53,17 +52,16 @@ def test_the_vector_is_drakes_body_poses_and_velocities(sensors):
         body = plant.get_body(BodyIndex(i))
         X = plant.EvalBodyPoseInWorld(pc, body)
         V = plant.EvalBodySpatialVelocityInWorld(pc, body)
-        np.testing.assert_array_equal(table[i, 0:12].reshape(3, 4), X.GetAsMatrix34(), err_msg=body.name())
-        np.testing.assert_array_equal(table[i, 12:15], V.rotational(), err_msg=body.name())
-        np.testing.assert_array_equal(table[i, 15:18], V.translational(), err_msg=body.name())
-    poses, velocities = split_kinematics(table.ravel(), [3, 1])
-    np.testing.assert_array_equal(poses[0], plant.EvalBodyPoseInWorld(pc, plant.get_body(BodyIndex(3))).GetAsMatrix34())
-    np.testing.assert_array_equal(velocities[1], plant.EvalBodySpatialVelocityInWorld(pc, plant.get_body(BodyIndex(1))).get_coeffs())
-    assert poses.flags.c_contiguous and velocities.flags.c_contiguous
+        np.testing.assert_allclose(table[i, 0:12].reshape(3, 4), X.GetAsMatrix34(), rtol=0, atol=1e-13, err_msg=body.name())
+        np.testing.assert_allclose(table[i, 12:15], V.rotational(), rtol=0, atol=1e-13, err_msg=body.name())
+        np.testing.assert_allclose(table[i, 15:18], V.translational(), rtol=0, atol=1e-13, err_msg=body.name())
+    rows = [3, 1]
     gathered_poses, gathered_velocities = np.full((2, 3, 4), np.nan), np.full((2, 6), np.nan)
-    gather_kinematics(table.ravel(), np.array([3, 1], dtype=np.int64), gathered_poses, gathered_velocities)
-    np.testing.assert_array_equal(gathered_poses, poses)
-    np.testing.assert_array_equal(gathered_velocities, velocities)
+    gather_kinematics(table.ravel(), np.array(rows, dtype=np.int64), gathered_poses, gathered_velocities)
+    for k, i in enumerate(rows):
+        body = plant.get_body(BodyIndex(i))
+        np.testing.assert_allclose(gathered_poses[k], plant.EvalBodyPoseInWorld(pc, body).GetAsMatrix34(), rtol=0, atol=1e-13)
+        np.testing.assert_allclose(gathered_velocities[k], plant.EvalBodySpatialVelocityInWorld(pc, body).get_coeffs(), rtol=0, atol=1e-13)
 
 
 def _with_lists_and_with_vector(alone, output: str, extra=()) -> tuple[np.ndarray, np.ndarray]:
@@ -82,7 +80,8 @@ def test_the_sensors_read_from_the_vector_are_the_sensors_read_from_the_lists(se
     moving_plant(sensors, seed=1)
     from_lists, from_vector = _with_lists_and_with_vector(sensors, "sensors", extra=("contact_results",))
     assert np.any(from_lists[-10:] != 0.0)  # feet on the floor: contact forces in the vector
-    np.testing.assert_array_equal(from_vector, from_lists)
+    # The vector is computed from the state, the lists by Drake: equal to rounding.
+    np.testing.assert_allclose(from_vector, from_lists, rtol=1e-12, atol=1e-12)
 
 
 def test_the_liquid_read_from_the_vector_is_the_liquid_read_from_the_lists():
@@ -91,4 +90,4 @@ def test_the_liquid_read_from_the_vector_is_the_liquid_read_from_the_lists():
     for output in ("buoyancy_force", "drag_force", "drag_torque_about_parent", "buoyancy_center"):
         from_lists, from_vector = _with_lists_and_with_vector(alone, output)
         assert np.any(from_lists != 0.0), output
-        np.testing.assert_array_equal(from_vector, from_lists, err_msg=output)
+        np.testing.assert_allclose(from_vector, from_lists, rtol=1e-10, atol=1e-12, err_msg=output)

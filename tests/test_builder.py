@@ -104,3 +104,32 @@ def test_blocks_share_one_skeleton_and_know_their_connected_inputs_as_drake_does
     ipm = built.blocks["foot_placement"]
     assert id(ipm._recovery) in ipm._connected_input_ids
     assert id(built.blocks["torque_limiter"]._start_weight) not in built.blocks["torque_limiter"]._connected_input_ids
+
+
+def test_the_plant_gets_the_torque_plus_the_liquid_and_the_logs_see_the_torque_alone():
+    """With the liquid the plant's generalized-force input is the torque limiter's output plus the
+    liquid's generalized force (its spatial-force input unconnected) and the telemetry's torque input
+    is the limiter's; a diagram without the liquid wires its torque to the plant directly."""
+    for name, torque_block, env in (
+        ("paper", "torque_limiter", load_environment(ROOT / "environments" / "water_1.0.yaml")),
+        ("standing", "controller", Environment(name="dry")),
+    ):
+        built = build_diagram(load_scenario(name, ["duration: 0.01"]), env)
+        plant = built.plant
+        context = built.diagram.CreateDefaultContext()
+        plant_context = plant.GetMyMutableContextFromRoot(context)
+        set_start_state(plant, plant_context, built.model, "walking")
+        block = built.blocks[torque_block]
+        torque = block.GetOutputPort("applied_generalized_force").Eval(block.GetMyContextFromRoot(context))
+        applied = plant.get_applied_generalized_force_input_port().Eval(plant_context)
+        logged = built.telemetry.GetInputPort("applied_generalized_force").Eval(built.telemetry.GetMyContextFromRoot(context))
+        np.testing.assert_array_equal(logged, torque)
+        assert not plant.get_applied_spatial_force_input_port().HasValue(plant_context)
+        if "liquid" in built.blocks:
+            liquid = built.blocks["liquid"]
+            from_liquid = liquid.GetOutputPort("liquid_generalized_force").Eval(liquid.GetMyContextFromRoot(context))
+            assert np.abs(from_liquid).max() > 10.0  # buoyancy on the floating base
+            np.testing.assert_array_equal(applied, torque + from_liquid)
+        else:
+            assert name == "standing" and not built.diagram.HasSubsystemNamed("generalized_force_sum")
+            np.testing.assert_array_equal(applied, torque)

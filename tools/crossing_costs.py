@@ -126,7 +126,7 @@ def crossing_costs(walk_time: float, repeats: int) -> dict:
         ),
         "spatial_force_from_6_vector": median_us(lambda: SpatialForce(result.rows[0]), repeats),
         "set_F_Bq_W": median_us(set_force, repeats),
-        "liquid_build_forces": median_us(result.build_forces, repeats),
+        "liquid_build_forces": median_us(lambda: (result.changed(), result.forces), repeats),
         "vector_input_eval_cached": median_us(lambda: sensors_port.Eval(pd_context), repeats),
         "python_output_eval_after_input_change": median_us(lambda: output.Eval(pass_context), repeats, before=fixed.GetMutableData),
         "input_change_only": median_us(lambda: None, repeats, before=fixed.GetMutableData),

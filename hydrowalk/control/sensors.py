@@ -139,17 +139,12 @@ class CharacterSensorsSystem(ConnectedInputs, LeafSystem):
         self._idx = [int(i) for i in self.skeleton.plant_body_index]
         self._masses = self.skeleton.masses / self.skeleton.total_mass
         self._split = config.heel_toe_split
-        # Which side (0 left, 1 right) each foot/toe plant body belongs to, -1 otherwise.
-        self._side: dict[int, int] = {}
-        self._is_toe: dict[int, bool] = {}
-        for name, side in (("l_foot", 0), ("l_toes", 0), ("r_foot", 1), ("r_toes", 1)):
+        # Per foot/toe plant body: 2 side (0 left, 1 right) + 1 if toes (the code foot_contact_sums reads).
+        self._code: dict[int, int] = {}
+        for name, code in (("l_foot", 0), ("l_toes", 1), ("r_foot", 2), ("r_toes", 3)):
             if name in model.bodies:
-                self._side[int(model.bodies[name].index())] = side
-                self._is_toe[int(model.bodies[name].index())] = name.endswith("toes")
-        self._foot_index = {0: self.skeleton.b("l_foot"), 1: self.skeleton.b("r_foot")}
-        self._feet = np.array([self._foot_index[0], self._foot_index[1]], dtype=np.int64)
-        # Per foot/toe plant body: 2 side + 1 if toes (the code foot_contact_sums reads).
-        self._code = {body: 2 * side + (1 if self._is_toe[body] else 0) for body, side in self._side.items()}
+                self._code[int(model.bodies[name].index())] = code
+        self._feet = np.array([self.skeleton.b("l_foot"), self.skeleton.b("r_foot")], dtype=np.int64)
         self._poses = self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
         self._vels = self.DeclareAbstractInputPort("body_spatial_velocities", AbstractValue.Make([SpatialVelocity()]))
         self._contacts = self.DeclareAbstractInputPort("contact_results", AbstractValue.Make(ContactResults()))

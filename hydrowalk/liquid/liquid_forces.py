@@ -26,6 +26,7 @@ from pydrake.multibody.plant import ExternallyAppliedSpatialForce, MultibodyPlan
 from pydrake.multibody.tree import BodyIndex, ModelInstanceIndex, RigidBody
 from pydrake.systems.framework import BasicVector, Context, DiagramBuilder, LeafSystem, ValueProducer
 
+from hydrowalk._jit import njit
 from hydrowalk.body_kinematics import KINEMATICS_SIZE, gather_kinematics, kinematics_from_lists
 from hydrowalk.build_context import BuildContext
 from hydrowalk.errors import ConfigError
@@ -36,6 +37,7 @@ from hydrowalk.liquid.medium import Liquid
 from hydrowalk.liquid.scene_geometry import ROLES, plant_volumes
 from hydrowalk.liquid.surface import LiquidTimeline, check_liquid
 from hydrowalk.liquid.surface_elements import SurfaceElements, sample_body
+from hydrowalk.model.tree import PlantTree, tree_generalized_force
 from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
@@ -85,8 +87,6 @@ class LiquidForcesResult:
 
     table: np.ndarray
     """Per-body results, kernel layout (``kernel.OUT_SIZE`` columns)."""
-    forces: list
-    """ExternallyAppliedSpatialForce for every body that feels the liquid."""
     finite: bool = True
     """False when the poses, velocities or liquid parameters were not finite (then all forces are zero)."""
     liquid_state: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(3))
@@ -106,26 +106,31 @@ class LiquidForcesResult:
             force.body_index = index
             force.p_BoBq_B = np.zeros(3)
             self.force_objects.append(force)
+        self._forces: list | None = None
 
     def __deepcopy__(self, memo: dict) -> "LiquidForcesResult":
         # Contexts are cloned by deep copy: rebuild the views and force objects for the copy.
-        copy = LiquidForcesResult(
-            self.table.copy(), [], self.finite, self.liquid_state.copy(), list(self.body_indices), self.sample_time
-        )
-        copy.build_forces()
-        return copy
+        return LiquidForcesResult(self.table.copy(), self.finite, self.liquid_state.copy(), list(self.body_indices), self.sample_time)
 
-    def build_forces(self) -> None:
-        """``forces`` from ``table``: one force object per body on which a force acts."""
-        forces = []
-        if self.finite:
-            rows, force_objects = self.rows, self.force_objects
-            for b, acts in enumerate(self.table[:, 21].tolist()):
-                if acts:
-                    force = force_objects[b]
-                    force.F_Bq_W = SpatialForce(rows[b])
-                    forces.append(force)
-        self.forces = forces
+    @property
+    def forces(self) -> list:
+        """ExternallyAppliedSpatialForce for every body on which a force acts, built from ``table``
+        when first asked for after a change (the generalized-force path never builds them)."""
+        if self._forces is None:
+            forces = []
+            if self.finite:
+                rows, force_objects = self.rows, self.force_objects
+                for b, acts in enumerate(self.table[:, 21].tolist()):
+                    if acts:
+                        force = force_objects[b]
+                        force.F_Bq_W = SpatialForce(rows[b])
+                        forces.append(force)
+            self._forces = forces
+        return self._forces
+
+    def changed(self) -> None:
+        """Mark ``table`` and ``finite`` as changed (the force objects are rebuilt when next asked for)."""
+        self._forces = None
 
 
 _HELD_HEADER = 5
@@ -144,6 +149,7 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
         - body_kinematics (optional)
         - liquid_parameters (optional)
         output_ports:
+        - liquid_generalized_force
         - applied_spatial_force
         - immersed_volume
         - buoyancy_force
@@ -164,8 +170,11 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
     reproduces the profile), and the surface never goes below the floor. Negative density or
     viscosity count as 0.
 
-    Outputs, per body in the order of ``volumes`` (vectors flattened body by body, world
-    frame): ``applied_spatial_force`` (list of ExternallyAppliedSpatialForce for the
+    Outputs: ``liquid_generalized_force`` (nv of the plant: J^T F of buoyancy plus drag on
+    every body, for the plant's ``applied_generalized_force`` input, computed by one backward
+    pass over the plant's tree, ``hydrowalk.model.tree``; declared where the plant's joints are
+    all of the types that module supports). Per body in the order of ``volumes`` (vectors
+    flattened body by body, world frame): ``applied_spatial_force`` (list of ExternallyAppliedSpatialForce for the
     plant's input of that name: buoyancy plus drag, about the body origin, only for
     bodies that feel the liquid); ``immersed_volume`` (nb, m^3); ``buoyancy_force`` (3 nb, N);
     ``buoyancy_center`` (3 nb, m, the body origin when dry); ``drag_force`` (3 nb, N);
@@ -222,6 +231,14 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
         # Each evaluation's poses and velocities, read from ``body_kinematics`` (the kernel keeps no reference).
         self._pose_buffer = np.zeros((nb, 3, 4))
         self._velocity_buffer = np.zeros((nb, 6))
+        try:
+            self._tree: PlantTree | None = PlantTree(plant)
+        except ConfigError:
+            self._tree = None
+        # Work arrays of the generalized force: every plant body's spatial force, and its kinematics
+        # when read from the lists.
+        self._body_forces = np.zeros((plant.num_bodies(), 6))
+        self._list_kinematics = np.zeros((plant.num_bodies(), KINEMATICS_SIZE))
         options = dict(config.body_options if body_options is None else body_options)
         self._check_body_options(options, self.body_names, where)
         self._pack(plant, bodies, shapes_per_body, config, options)
@@ -258,6 +275,13 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
             prerequisites_of_calc=result_prerequisites,
         )
         result_ticket = {self._cache.ticket()}
+        if self._tree is not None:
+            self.DeclareVectorOutputPort(
+                "liquid_generalized_force",
+                plant.num_velocities(),
+                self._output_generalized_force,
+                prerequisites_of_calc={*result_ticket, self._kinematics_port.ticket(), self._poses_port.ticket(), self._velocities_port.ticket()},
+            )
         force_template = ExternallyAppliedSpatialForce()
         force_template.body_index = self.body_indices[0]
         force_template.p_BoBq_B = np.zeros(3)
@@ -410,7 +434,7 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
         return self._bodies[body, 4:7].copy()
 
     def _empty_result(self) -> LiquidForcesResult:
-        return LiquidForcesResult(np.zeros((self._num_bodies, OUT_SIZE)), [], body_indices=list(self.body_indices))
+        return LiquidForcesResult(np.zeros((self._num_bodies, OUT_SIZE)), body_indices=list(self.body_indices))
 
     # ----- per-step evaluation --------------------------------------------------------
 
@@ -450,7 +474,7 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
         result.finite = finite
         result.liquid_state[:] = held[2:_HELD_HEADER]
         result.table[:] = table
-        result.build_forces()
+        result.changed()
 
     def _calc_fresh(self, context: Context, result: LiquidForcesResult) -> None:
         height, density, viscosity, finite = self._liquid_state(context)
@@ -460,13 +484,13 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
         offset = height - self._reference_height
         if not finite:
             table[:] = 0.0
-            result.forces = []
+            result.changed()
             result.finite = False
             return
         if self._highest_knot + offset <= 0.0:
             # Dry everywhere: no need to read the plant.
             table[:] = 0.0
-            result.forces = []
+            result.changed()
             result.finite = True
             return
         if self.has_input(self._kinematics_port, context):
@@ -492,13 +516,30 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
         )
         if not result.finite:
             table[:, 20] = float(self._timeline.surface(0.0, height))
-            result.forces = []
-            return
-        result.build_forces()
+        result.changed()
 
     def result(self, context: Context) -> LiquidForcesResult:
         """The cached evaluation for ``context`` (computed if out of date)."""
         return self._cache.Eval(context)
+
+    def _output_generalized_force(self, context: Context, output: BasicVector) -> None:
+        tau = output.get_mutable_value()
+        result = self._cache.Eval(context)
+        if not result.finite or scatter_forces(result.table, self._rows, self._body_forces) == 0:
+            tau[:] = 0.0
+            return
+        # The forces (held or fresh) at the bodies' current poses, as the spatial-force output acts.
+        if self.has_input(self._kinematics_port, context):
+            kinematics = self._kinematics_port.Eval(context)
+        else:
+            poses, velocities = kinematics_from_lists(self._poses_port.Eval(context), self._velocities_port.Eval(context))
+            kinematics = self._list_kinematics
+            kinematics[:, 0:12] = poses.reshape(-1, 12)
+            kinematics[:, 12:18] = velocities
+        tree = self._tree
+        tree_generalized_force(
+            kinematics, self._body_forces, tree.order, tree.parent, tree.joint_type, tree.v_start, tree.X_PF, tree.X_MB, tree.axis, tau
+        )
 
     def _output_forces(self, context: Context, output: AbstractValue) -> None:
         output.set_value(self._cache.Eval(context).forces)
@@ -521,6 +562,21 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
 
     def _output_not_finite(self, context: Context, output: BasicVector) -> None:
         output.SetAtIndex(0, 0.0 if self._cache.Eval(context).finite else 1.0)
+
+
+@njit
+def scatter_forces(table: np.ndarray, rows: np.ndarray, forces: np.ndarray) -> int:
+    """``forces`` (plant bodies x 6) = each body's spatial force [torque, force] of ``table`` (kernel
+    layout) in its plant row ``rows[b]`` where the force acts (column 21), zero elsewhere; returns
+    the number of bodies on which a force acts."""
+    forces[:, :] = 0.0
+    acting = 0
+    for b in range(rows.shape[0]):
+        if table[b, 21] != 0.0:
+            acting += 1
+            for a in range(6):
+                forces[rows[b], a] = table[b, a]
+    return acting
 
 
 def make_liquid_forces(config: LiquidForces, ctx: BuildContext) -> LiquidForcesSystem:

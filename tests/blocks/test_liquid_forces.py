@@ -156,3 +156,39 @@ def test_a_liquid_held_for_one_plant_step_walks_bit_for_bit_like_the_unheld_one(
     assert held.metrics["status"] == "ok" and set(held.logs) == set(unheld.logs)
     for key, log in unheld.logs.items():
         np.testing.assert_array_equal(held.logs[key], log, err_msg=key)
+
+
+def test_the_generalized_force_is_the_jacobian_transpose_of_the_applied_wrenches():
+    """liquid_generalized_force = sum over the wrenches of J_b^T F_b, J_b the plant's spatial-velocity
+    Jacobian of the body origin (Drake's), with the block reading the plant's lists or the vector."""
+    from pydrake.multibody.tree import BodyIndex, JacobianWrtVariable
+
+    from hydrowalk.body_kinematics import BodyKinematicsSystem
+
+    alone = liquid_block(0.8)
+    u = np.array([0.5, -0.2, 0.3])
+    plant, pc = alone.plant, alone.plant_context
+    ctx = alone.context()
+    set_start_state(plant, pc, alone.model, "walking")
+    v = np.random.default_rng(3).normal(0.0, 0.5, plant.num_velocities())
+    v[3:6] = u
+    plant.SetVelocities(pc, v)
+    for name in ("body_poses", "body_spatial_velocities"):
+        alone.system.GetInputPort(name).FixValue(ctx, AbstractValue.Make(getattr(plant, f"get_{name}_output_port")().Eval(pc)))
+    expected = np.zeros(plant.num_velocities())
+    wrenches = alone.system.GetOutputPort("applied_spatial_force").Eval(ctx)
+    assert len(wrenches) > 5
+    world = plant.world_frame()
+    for w in wrenches:
+        frame = plant.get_body(BodyIndex(int(w.body_index))).body_frame()
+        J = plant.CalcJacobianSpatialVelocity(pc, JacobianWrtVariable.kV, frame, w.p_BoBq_B, world, world)
+        expected += J.T @ w.F_Bq_W.get_coeffs()
+    from_lists = alone.eval(ctx, "liquid_generalized_force")
+    np.testing.assert_allclose(from_lists, expected, rtol=0, atol=1e-10 * np.abs(expected).max())
+    kinematics = BodyKinematicsSystem(plant)
+    kinematics_context = kinematics.CreateDefaultContext()
+    kinematics.GetInputPort("state").FixValue(kinematics_context, plant.GetPositionsAndVelocities(pc))
+    alone.system.GetInputPort("body_kinematics").FixValue(ctx, kinematics.get_output_port().Eval(kinematics_context))
+    np.testing.assert_allclose(alone.eval(ctx, "liquid_generalized_force"), expected, rtol=0, atol=1e-10 * np.abs(expected).max())
+    dry = liquid_block(0.0)
+    np.testing.assert_array_equal(dry.eval(evaluate(dry, u), "liquid_generalized_force"), 0.0)
