@@ -18,7 +18,8 @@ every input port to the one output port of the same name (see
 ``hydrowalk.builder``); plant ports join that namespace as ``state``,
 ``body_poses``, ``body_spatial_velocities`` and ``contact_results``, and a block
 output named ``applied_generalized_force`` or ``applied_spatial_force`` drives the
-plant input of that name.
+plant input of that name (an output ``liquid_generalized_force`` is added to the
+first by an ``Adder``).
 """
 
 import dataclasses

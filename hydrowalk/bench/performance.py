@@ -55,9 +55,15 @@ def _environment(height: float) -> Environment:
     return Environment(name=f"water_{height}" if height > 0 else "dry", liquid=Liquid(height=height))
 
 
+PLANT_STEP_OUTPUTS = ("liquid_generalized_force",)
+"""Outputs a plant step reads from a block: a block with one also gets the cost of these alone,
+as ``<slot> (plant step)``."""
+
+
 def block_costs(built, context, repeats: int = 200) -> dict[str, float]:
     """Median microseconds to evaluate each block's outputs once its inputs are computed, at the
-    state of ``context`` (and of the ``body_kinematics`` converter, which the blocks share)."""
+    state of ``context`` (and of the ``body_kinematics`` converter, which the blocks share); for a
+    block with outputs in ``PLANT_STEP_OUTPUTS``, also those alone."""
     plant = built.plant
     pc = plant.GetMyMutableContextFromRoot(context)
     x = plant.GetPositionsAndVelocities(pc).copy()
@@ -69,18 +75,25 @@ def block_costs(built, context, repeats: int = 200) -> dict[str, float]:
         sc = system.GetMyContextFromRoot(context)
         inputs = [system.get_input_port(i) for i in range(system.num_input_ports())]
         outputs = [system.get_output_port(i) for i in range(system.num_output_ports())]
-        samples = []
-        for _ in range(repeats):
-            plant.SetPositionsAndVelocities(pc, x)  # invalidates every state-dependent cache
-            for port in inputs:
-                if port.HasValue(sc):
-                    port.Eval(sc)
-            t0 = time.perf_counter()
-            for port in outputs:
-                port.Eval(sc)
-            samples.append(time.perf_counter() - t0)
-        costs[slot] = 1e6 * float(np.median(samples))
+        costs[slot] = _evaluation_cost(plant, pc, x, sc, inputs, outputs, repeats)
+        step_outputs = [port for port in outputs if port.get_name() in PLANT_STEP_OUTPUTS]
+        if step_outputs:
+            costs[f"{slot} (plant step)"] = _evaluation_cost(plant, pc, x, sc, inputs, step_outputs, repeats)
     return costs
+
+
+def _evaluation_cost(plant, pc, x: np.ndarray, sc, inputs: list, outputs: list, repeats: int) -> float:
+    samples = []
+    for _ in range(repeats):
+        plant.SetPositionsAndVelocities(pc, x)  # invalidates every state-dependent cache
+        for port in inputs:
+            if port.HasValue(sc):
+                port.Eval(sc)
+        t0 = time.perf_counter()
+        for port in outputs:
+            port.Eval(sc)
+        samples.append(time.perf_counter() - t0)
+    return 1e6 * float(np.median(samples))
 
 
 @dataclasses.dataclass
