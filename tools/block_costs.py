@@ -5,8 +5,9 @@
 
 Builds ``paper.yaml`` in ``--water-height`` m of water (default 1.0), walks it to ``--time``
 (default 1 s) and writes ``hydrowalk.bench.performance.block_costs`` (µs to evaluate all of a
-block's outputs once its inputs are computed, median of ``--repeats``) with the commit of the
-code measured. ``--code`` imports hydrowalk from another checkout (e.g. ``git archive COMMIT |
+block's outputs once its inputs are computed, median of ``--repeats``) and ``plant_inputs_us``
+(µs to evaluate the plant's force inputs after a state change: what one plant step asks of the
+Python blocks) with the commit of the code measured. ``--code`` imports hydrowalk from another checkout (e.g. ``git archive COMMIT |
 tar -x -C DIR``), so that runs of two versions can alternate a few seconds apart: a change of a
 few µs is then not lost in the drift of a shared machine between two full benches.
 """
@@ -15,6 +16,28 @@ import argparse
 import json
 import sys
 from pathlib import Path
+
+
+def plant_inputs_cost(built, context, repeats: int) -> float:
+    """Median µs to evaluate the plant's ``applied_generalized_force`` and ``applied_spatial_force``
+    inputs after a change of its state: what a plant step asks of the Python blocks (the liquid and
+    what it reads; the controller's latched torque stays cached)."""
+    import time
+
+    import numpy as np
+
+    plant = built.plant
+    pc = plant.GetMyMutableContextFromRoot(context)
+    x = plant.GetPositionsAndVelocities(pc).copy()
+    ports = [port for port in (plant.get_applied_generalized_force_input_port(), plant.get_applied_spatial_force_input_port()) if port.HasValue(pc)]
+    samples = []
+    for _ in range(repeats):
+        plant.SetPositionsAndVelocities(pc, x)
+        t0 = time.perf_counter()
+        for port in ports:
+            port.Eval(pc)
+        samples.append(time.perf_counter() - t0)
+    return 1e6 * float(np.median(samples))
 
 
 def main() -> None:
@@ -51,9 +74,11 @@ def main() -> None:
         "walk": f"paper.yaml in {h} m, dt {built.plant.time_step():g}, at t = {args.time} s",
         "repeats": args.repeats,
         "block_us": block_costs(built, context, repeats=args.repeats),
+        "plant_inputs_us": plant_inputs_cost(built, context, args.repeats),
     }
     for block, us in sorted(result["block_us"].items(), key=lambda kv: -kv[1]):
         print(f"{us:8.1f} µs  {block}")
+    print(f"{result['plant_inputs_us']:8.1f} µs  the plant's force inputs after a state change")
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(result, indent=1) + "\n")
