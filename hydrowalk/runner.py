@@ -81,6 +81,25 @@ def make_simulator(built: BuiltDiagram) -> Simulator:
     return simulator
 
 
+def simulator_at_start(built: BuiltDiagram, scenario: Scenario, initialize: bool = True) -> Simulator:
+    """A simulator of ``built`` with the character in ``scenario``'s start state and the telemetry cleared.
+
+    With ``initialize`` it is also initialised and warmed up (:func:`initialize_simulator`), ready to advance."""
+    simulator = make_simulator(built)
+    plant_context = built.plant.GetMyMutableContextFromRoot(simulator.get_mutable_context())
+    place_at_start(built, plant_context, scenario, start_velocity(scenario))
+    built.telemetry.reset()
+    if initialize:
+        initialize_simulator(built, simulator)
+    return simulator
+
+
+def initialize_simulator(built: BuiltDiagram, simulator: Simulator) -> None:
+    """Initialise ``simulator`` and evaluate every block once (:func:`warm_up`), as every run does before its timed loop."""
+    simulator.Initialize()
+    warm_up(built, simulator.get_mutable_context())
+
+
 def run_scenario(
     scenario: Scenario,
     environment: Environment,
@@ -96,13 +115,11 @@ def run_scenario(
     returns true (the optimizer stops once its evaluation window is logged).
     """
     built = built or build_diagram(scenario, environment, meshcat)
-    simulator = make_simulator(built)
+    simulator = simulator_at_start(built, scenario, initialize=False)
     context = simulator.get_mutable_context()
     plant_context = built.plant.GetMyMutableContextFromRoot(context)
-    place_at_start(built, plant_context, scenario, start_velocity(scenario))
     pending = sorted(built.balls, key=lambda b: b.push.time)
     pushes: list[dict] = []
-    built.telemetry.reset()
     visualizer = _visualizer(built)
     if record and visualizer is not None:
         visualizer.StartRecording(False)
@@ -110,8 +127,7 @@ def run_scenario(
     wall = 0.0
     bar = _progress_bar(scenario.duration, progress)
     try:
-        simulator.Initialize()
-        warm_up(built, context)
+        initialize_simulator(built, simulator)
         chunk = 0.25
         t0 = wallclock.perf_counter()
         while context.get_time() < scenario.duration - 1e-9:

@@ -33,17 +33,14 @@ def main() -> None:
     from hydrowalk.builder import build_diagram
     from hydrowalk.environment import Environment
     from hydrowalk.liquid.medium import Liquid
-    from hydrowalk.runner import make_simulator, place_at_start, start_velocity, warm_up
+    from hydrowalk.runner import simulator_at_start
     from hydrowalk.scenario import load_scenario
 
     h = args.water_height
     scenario = load_scenario("paper", [f"duration: {args.time + 0.5}"])
     built = build_diagram(scenario, Environment(name=f"water_{h}" if h > 0 else "dry", liquid=Liquid(height=h)))
-    simulator = make_simulator(built)
+    simulator = simulator_at_start(built, scenario)
     context = simulator.get_mutable_context()
-    place_at_start(built, built.plant.GetMyMutableContextFromRoot(context), scenario, start_velocity(scenario))
-    simulator.Initialize()
-    warm_up(built, context)
     simulator.AdvanceTo(args.time)
     result = {
         "commit": source_commit() or args.label,

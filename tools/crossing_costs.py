@@ -33,7 +33,7 @@ from hydrowalk.bench.envelope import source_commit  # noqa: E402
 from hydrowalk.builder import build_diagram  # noqa: E402
 from hydrowalk.environment import Environment  # noqa: E402
 from hydrowalk.liquid.medium import Liquid  # noqa: E402
-from hydrowalk.runner import make_simulator, place_at_start, start_velocity, warm_up  # noqa: E402
+from hydrowalk.runner import simulator_at_start  # noqa: E402
 from hydrowalk.scenario import load_scenario  # noqa: E402
 
 
@@ -84,13 +84,10 @@ def crossing_costs(walk_time: float, repeats: int) -> dict:
     scenario = load_scenario("paper", [f"duration: {walk_time + 0.5}"])
     environment = Environment(name="water_1.0", liquid=Liquid(height=1.0))
     built = build_diagram(scenario, environment)
-    simulator = make_simulator(built)
+    simulator = simulator_at_start(built, scenario)
     context = simulator.get_mutable_context()
     plant = built.plant
     pc = plant.GetMyMutableContextFromRoot(context)
-    place_at_start(built, pc, scenario, start_velocity(scenario))
-    simulator.Initialize()
-    warm_up(built, context)
     simulator.AdvanceTo(walk_time)
     x = plant.GetPositionsAndVelocities(pc).copy()
 

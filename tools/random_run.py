@@ -11,7 +11,7 @@ from pathlib import Path
 from hydrowalk.bench.envelope import random_cell, sample_condition
 from hydrowalk.builder import build_diagram
 from hydrowalk.environment import load_environment
-from hydrowalk.runner import make_simulator, place_at_start, start_velocity, warm_up
+from hydrowalk.runner import simulator_at_start
 from hydrowalk.scenario import load_scenario, resolve_resource
 
 
@@ -36,10 +36,4 @@ def random_run(rng_seed: int, index: int, duration: float, overlays: list[str]):
 def started_simulation(scenario, environment):
     """The built diagram and its simulator, at the scenario's start and warmed up as ``hydrowalk run`` does."""
     built = build_diagram(scenario, environment)
-    simulator = make_simulator(built)
-    context = simulator.get_mutable_context()
-    place_at_start(built, built.plant.GetMyMutableContextFromRoot(context), scenario, start_velocity(scenario))
-    built.telemetry.reset()
-    simulator.Initialize()
-    warm_up(built, context)
-    return built, simulator
+    return built, simulator_at_start(built, scenario)

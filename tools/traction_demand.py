@@ -24,7 +24,7 @@ from random_run import random_run
 
 from hydrowalk.builder import build_diagram
 from hydrowalk.outputs import write_atomic
-from hydrowalk.runner import make_simulator, place_at_start, start_velocity
+from hydrowalk.runner import simulator_at_start
 
 GRAVITY = 9.81
 MU = 0.8
@@ -50,8 +50,7 @@ def drag_and_buoyancy(built, context, speed: float) -> tuple[float, float]:
 def demand_of(rng_seed: int, index: int) -> dict:
     condition, _cell, scenario, environment = random_run(rng_seed, index, 1.0, [])
     built = build_diagram(scenario, environment)
-    context = make_simulator(built).get_mutable_context()
-    place_at_start(built, built.plant.GetMyMutableContextFromRoot(context), scenario, start_velocity(scenario))
+    context = simulator_at_start(built, scenario, initialize=False).get_mutable_context()
     weight = built.plant.CalcTotalMass(built.plant.GetMyContextFromRoot(context), [built.model.instance]) * GRAVITY
     speeds = [condition["sagittal"]]
     event = condition.get("event") or {}

@@ -30,7 +30,7 @@ from pydrake.systems.analysis import Simulator
 from hydrowalk.builder import BuiltDiagram, build_diagram
 from hydrowalk.environment import Environment
 from hydrowalk.liquid.medium import Liquid
-from hydrowalk.runner import drake_version, make_simulator, place_at_start, start_velocity, warm_up
+from hydrowalk.runner import drake_version, simulator_at_start
 from hydrowalk.scenario import list_resources, load_scenario
 
 HEIGHTS = (0.0, 0.5, 1.0)
@@ -114,13 +114,7 @@ class _Run:
 def _start(cell: _Cell, duration: float) -> _Run:
     scenario = load_scenario(cell.diagram, [f"duration: {duration}", f"plant: {{time_step: {cell.dt}}}", *cell.extra])
     built = build_diagram(scenario, _environment(cell.height))
-    simulator = make_simulator(built)
-    context = simulator.get_mutable_context()
-    place_at_start(built, built.plant.GetMyMutableContextFromRoot(context), scenario, start_velocity(scenario))
-    built.telemetry.reset()
-    simulator.Initialize()
-    warm_up(built, context)
-    return _Run(cell, built, simulator)
+    return _Run(cell, built, simulator_at_start(built, scenario))
 
 
 def _advance(run: _Run, until: float) -> None:
