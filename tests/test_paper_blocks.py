@@ -105,8 +105,10 @@ def combiner(bip, standard, tmp_path_factory):
     return system, shifts
 
 
-def _eval_combiner(system, plant, model, sk, speed, height, phi=0.4):
+def _eval_combiner(system, plant, model, sk, speed, height, phi=0.4, liquid=None):
     ctx = system.CreateDefaultContext()
+    if liquid is not None:
+        system.GetInputPort("liquid_state").FixValue(ctx, liquid)
     sensors = sensors_from_plant(plant, posed(plant, model), sk)
     system.GetInputPort("sensors").FixValue(ctx, sensors)
     system.GetInputPort("gait_phase").FixValue(ctx, np.array([0.0, phi, 3.0, 1.0]))
@@ -166,6 +168,43 @@ def test_combiner_weights_change_only_at_step_events(bip, combiner):
     system.GetInputPort("gait_phase").FixValue(ctx, np.array([1.0, 0.0, 4.0, 1.0]))  # step event: new weights
     w1 = system.GetOutputPort("reference_weights").Eval(ctx)
     assert w1[3] == pytest.approx(1.0) and w0[0] == pytest.approx(1.0)
+
+
+def test_combiner_blends_a_thick_liquid_at_the_water_height_of_the_same_drag(bip, standard, combiner):
+    """The weights of (V, H) in a liquid of rho mu are those of (V, H0 + (H - H0) (rho mu / 1000)^p) in water, above H0."""
+    plant, model, sk = bip
+    system, shifts = combiner
+    grid = system.grid
+    thick = BlendedReferenceSystem(plant, model, CompiledReference(standard), grid, drag_height_exponent=1.0, drag_height_base=0.25)
+    half = BlendedReferenceSystem(plant, model, CompiledReference(standard), grid, drag_height_exponent=0.5, drag_height_base=0.25)
+
+    def weights(block, height, liquid):
+        ctx, _ = _eval_combiner(block, plant, model, sk, 0.4, height, liquid=liquid)
+        return block.GetOutputPort("reference_weights").Eval(ctx)
+
+    def water(height):
+        return grid_weights(0.4, height, grid.speeds, grid.heights).ravel()
+
+    # 0.45 m of a liquid 1.25 x as dense, 2 x as viscous: 0.2 m above H0 drags as 0.5 m of water (p = 1).
+    liquid = np.array([0.45, 1250.0, 2.0])
+    np.testing.assert_allclose(weights(thick, 0.45, liquid), water(0.75), atol=1e-12)
+    np.testing.assert_allclose(weights(half, 0.45, liquid), water(0.25 + 0.2 * math.sqrt(2.5)), atol=1e-12)
+    # Below H0, in water, without the liquid's state or with p = 0: the paper's weights at the height itself.
+    np.testing.assert_allclose(weights(thick, 0.2, np.array([0.2, 1250.0, 2.0])), water(0.2), atol=1e-12)
+    np.testing.assert_allclose(weights(thick, 0.45, np.array([0.45, 1000.0, 1.0])), water(0.45), atol=1e-12)
+    np.testing.assert_allclose(weights(thick, 0.45, None), water(0.45), atol=1e-12)
+    np.testing.assert_allclose(weights(system, 0.45, liquid), water(0.45), atol=1e-12)
+    # The blended swing height follows: the square law at 0.75 m (R_h = 0.25) over the shifted variants.
+    ctx, _ = _eval_combiner(thick, plant, model, sk, 0.4, 0.45, liquid=liquid)
+    rv, rh = 0.25**2, 0.5**2
+    expected = (
+        (1 - rv) * (1 - rh) * shifts[(0.3, 0.5)]
+        + rv * (1 - rh) * shifts[(0.7, 0.5)]
+        + (1 - rv) * rh * shifts[(0.3, 1.0)]
+        + rv * rh * shifts[(0.7, 1.0)]
+    )
+    base_h = catmull_rom(standard.swing_foot.height, 0.4)
+    assert thick.GetOutputPort("swing_foot_reference").Eval(ctx)[0] == pytest.approx(base_h + expected, abs=1e-12)
 
 
 def test_variants_must_keep_the_standard_structure_and_cover_the_grid(standard, tmp_path):

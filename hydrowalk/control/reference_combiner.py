@@ -17,11 +17,21 @@ swing-foot trajectory (``swing_foot_reference`` = [h(phi), s(phi), h(phi + dt/T)
 s(phi + dt/T)], consumed by ``!ImmersedIpm``), plus the weights (``reference_weights``,
 speeds major). Gains and the step time stay the standard's.
 
+With ``drag_height_exponent`` p > 0 the height the weights are read at is, above
+``drag_height_base`` H0, the water height of the same drag: H0 + (H - H0) (rho mu / 1000)^p for
+H > H0 (H itself below it, in water or without ``liquid_state``, which is read at the step end),
+rho the liquid's density [kg/m^3] and mu its viscosity factor. The variants were optimized in
+water, and the liquid's drag on the immersed body goes with rho mu (docs/LIQUID.md) as with the
+immersed height, so a thick liquid over the knee is walked with the gaits made for deeper water.
+Below H0 the shallow variants lift the swing foot out of the liquid, which its depth decides, not
+its drag. In water the weights are the paper's (docs/ROBUSTNESS.md#deep-thick-and-fast-the-stance-load-swings-with-the-swing-legs-drag).
+
 The baseline is ``!SingleReference`` (single_reference.py): the same outputs from the
 standard reference alone.
 """
 
 import dataclasses
+import math
 
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
@@ -34,6 +44,7 @@ from hydrowalk.control.reference import CompiledReference, ReferenceStack, scena
 from hydrowalk.control.reference_set import ReferenceGrid, find_variant_files, grid_weights, load_grid
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import Skeleton, clamp
+from hydrowalk.errors import ConfigError
 from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
@@ -50,6 +61,12 @@ class ReferenceCombiner:
     """Folder holding the variant files; empty = ``controllers/`` beside the diagram, else the shipped ones. Default empty."""
     period: float = 1e-3
     """Update period of the weights' state [s] (match GaitPhase). Default 1e-3."""
+    drag_height_exponent: float = 0.0
+    """p of the blend's height H0 + (H - H0) (rho mu / 1000)^p, the water height of the same drag [-];
+    0 = the liquid height itself, the paper (docs/ROBUSTNESS.md). Default 0."""
+    drag_height_base: float = 0.25
+    """H0: the liquid height below which the blend reads the height itself, whatever the liquid [m].
+    Default 0.25 (the shallow variants' height, whose swing foot clears the liquid)."""
 
 
 class BlendedReferenceSystem(ConnectedInputs, LeafSystem):
@@ -63,18 +80,29 @@ class BlendedReferenceSystem(ConnectedInputs, LeafSystem):
         - gait_phase
         - target
         - surface_height_at_root (optional)
+        - liquid_state (optional)
         output_ports:
         - reference_angles
         - swing_foot_reference
         - reference_weights
     """
 
-    optional_inputs = frozenset({"surface_height_at_root", "target"})
+    optional_inputs = frozenset({"surface_height_at_root", "target", "liquid_state"})
 
     def __init__(
-        self, plant, model, standard: CompiledReference, grid: ReferenceGrid, period: float = 1e-3, skeleton: Skeleton | None = None
+        self,
+        plant,
+        model,
+        standard: CompiledReference,
+        grid: ReferenceGrid,
+        period: float = 1e-3,
+        skeleton: Skeleton | None = None,
+        drag_height_exponent: float = 0.0,
+        drag_height_base: float = 0.25,
     ) -> None:
         super().__init__()
+        self._drag_exponent = drag_height_exponent
+        self._drag_base = drag_height_base
         sk = self.skeleton = skeleton or Skeleton(plant, model)
         self.standard = standard
         self.grid = grid
@@ -87,10 +115,18 @@ class BlendedReferenceSystem(ConnectedInputs, LeafSystem):
         self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
         self._target = self.DeclareVectorInputPort("target", 3)
         self._height = self.DeclareVectorInputPort("surface_height_at_root", 1)
+        self._liquid = self.DeclareVectorInputPort("liquid_state", 3)
         # State: the weights (n cells) and a valid flag.
         self.DeclareDiscreteState(np.zeros(self._n + 1))
         self.DeclarePeriodicDiscreteUpdateEvent(period, 0.0, self._update)
-        inputs = {self._sensors.ticket(), self._phase.ticket(), self._target.ticket(), self._height.ticket(), self.xd_ticket()}
+        inputs = {
+            self._sensors.ticket(),
+            self._phase.ticket(),
+            self._target.ticket(),
+            self._height.ticket(),
+            self._liquid.ticket(),
+            self.xd_ticket(),
+        }
         self.DeclareVectorOutputPort("reference_angles", max(standard.n_components, 1), self._calc_angles, prerequisites_of_calc=inputs)
         self.DeclareVectorOutputPort("swing_foot_reference", SWING_FOOT_REFERENCE_SIZE, self._calc_swing, prerequisites_of_calc=inputs)
         self.DeclareVectorOutputPort("reference_weights", self._n, self._calc_weights, prerequisites_of_calc=inputs)
@@ -98,9 +134,20 @@ class BlendedReferenceSystem(ConnectedInputs, LeafSystem):
     def weights_for(self, speed: float, height: float) -> np.ndarray:
         return grid_weights(speed, height, self.grid.speeds, self.grid.heights).ravel()
 
+    def blend_height(self, height: float, liquid_state: np.ndarray | None) -> float:
+        """The height the weights are read at: H0 + (H - H0) (rho mu / 1000)^p above H0 (module docstring)."""
+        if self._drag_exponent == 0.0 or liquid_state is None or height <= self._drag_base:
+            return height
+        factor = float(liquid_state[1]) * float(liquid_state[2]) / 1000.0
+        if not factor > 0.0:
+            return height
+        return self._drag_base + (height - self._drag_base) * factor**self._drag_exponent
+
     def _conditions(self, context: Context) -> tuple[float, float]:
         speed = float(self._target.Eval(context)[0]) if self.has_input(self._target, context) else 0.0
         height = float(self._height.Eval(context)[0]) if self.has_input(self._height, context) else 0.0
+        if self._drag_exponent != 0.0 and self.has_input(self._liquid, context):
+            height = self.blend_height(height, self._liquid.Eval(context))
         return speed, height
 
     def current_weights(self, context: Context) -> np.ndarray:
@@ -150,7 +197,20 @@ def make_reference_combiner(config: ReferenceCombiner, ctx: BuildContext) -> Ble
         if not files:
             files = find_variant_files(config.pattern)
     grid = load_grid(standard_ref, files, f"{where}.pattern {config.pattern!r}")
-    return BlendedReferenceSystem(ctx.plant, ctx.model, CompiledReference(standard_ref), grid, config.period, skeleton=ctx.skeleton)
+    if not (math.isfinite(config.drag_height_exponent) and config.drag_height_exponent >= 0.0):
+        raise ConfigError(f"{where}.drag_height_exponent: {config.drag_height_exponent}; allowed: >= 0 (0: the liquid height, the paper)")
+    if not (math.isfinite(config.drag_height_base) and config.drag_height_base >= 0.0):
+        raise ConfigError(f"{where}.drag_height_base: {config.drag_height_base}; allowed: a height >= 0 [m]")
+    return BlendedReferenceSystem(
+        ctx.plant,
+        ctx.model,
+        CompiledReference(standard_ref),
+        grid,
+        config.period,
+        skeleton=ctx.skeleton,
+        drag_height_exponent=config.drag_height_exponent,
+        drag_height_base=config.drag_height_base,
+    )
 
 
 REGISTRY.add(ReferenceCombiner, make_reference_combiner)
