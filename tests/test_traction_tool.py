@@ -85,3 +85,36 @@ def test_an_unloaded_foot_does_not_count_as_slipping():
     left, right = traction.per_step(data, KNEES)
     assert left["slip_mm"] == 0.0 and right["slip_mm"] == 0.0
     assert left["ratio_p90"] is None
+
+
+def test_phase_bins_split_the_ratio_load_and_drag_by_phase():
+    """tools/traction_phases.py on the same telemetry: each bin's figures against their definitions."""
+    phases = load_tool("traction_phases")
+    n = 40
+    data = logs(n)
+    phi = np.linspace(0, 0.99, n)
+    data["com"] = np.column_stack([np.zeros((2 * n, 2)), np.full(2 * n, 1.02)])
+    data["foot_placement_state"] = np.tile([0.0, -0.03, 0.0], (2 * n, 1))
+    # Body 3 (60 N back) is on no leg; body 9 (r_upper_leg, 40 N back) is the swing leg's in the left stance.
+    names = ["pelvis", "torso", "head", "l_upper_arm", "l_lower_arm", "r_upper_arm", "r_lower_arm"]
+    names += ["l_upper_leg", "l_lower_leg", "r_upper_leg", "r_lower_leg", "l_foot", "r_foot", "l_toes", "r_toes"]
+    data["drag_force"] = data["drag_force"].reshape(2 * n, 15, 3)
+    data["drag_force"][:, 9, 2] = 25.0
+    data["drag_force"] = data["drag_force"].reshape(2 * n, 45)
+    left, right = phases.per_step(data, names, 4)
+    assert (left["stance"], right["stance"]) == ("left", "right")
+    assert left["demand"] == pytest.approx(100.0 / 320.0, abs=1e-3)
+    assert (left["k_off"], left["delta_s"]) == (pytest.approx(0.01), pytest.approx(-0.03))
+    ramp = np.linspace(500.0, 100.0, n)
+    heading = 0.3
+    forward = 60.0 * np.cos(heading) + 80.0 * np.sin(heading)  # the left foot's friction along the heading
+    for k, b in enumerate(left["bins"]):
+        m = (phi >= 0.2 * k) & (phi < 0.2 * (k + 1))
+        assert b["phase"] == pytest.approx(0.2 * k)
+        assert b["ratio"] == pytest.approx(forward / ramp[m].mean(), abs=1e-3)
+        assert b["load"] == pytest.approx(ramp[m].mean() + 20.0, abs=0.05)
+        assert b["drag_x"] == pytest.approx(-100.0) and b["swing_x"] == pytest.approx(-40.0)
+        assert b["drag_z"] == pytest.approx(25.0) and b["com_z"] == pytest.approx(1.02)
+    # In the right stance the swing leg is the left one, which drags nothing here.
+    assert all(b["swing_x"] == pytest.approx(0.0) for b in right["bins"])
+    assert right["bins"][0]["ratio"] == pytest.approx(150.0 * np.cos(heading) / 300.0, abs=1e-3)
