@@ -112,6 +112,7 @@ def test_phase_bins_split_the_ratio_load_and_drag_by_phase():
         m = (phi >= 0.2 * k) & (phi < 0.2 * (k + 1))
         assert b["phase"] == pytest.approx(0.2 * k)
         assert b["ratio"] == pytest.approx(forward / ramp[m].mean(), abs=1e-3)
+        assert b["friction_x"] == pytest.approx(forward, abs=0.05)
         assert b["load"] == pytest.approx(ramp[m].mean() + 20.0, abs=0.05)
         assert b["drag_x"] == pytest.approx(-100.0) and b["swing_x"] == pytest.approx(-40.0)
         assert b["drag_z"] == pytest.approx(25.0) and b["com_z"] == pytest.approx(1.02)

@@ -9,7 +9,8 @@ mean speed and demand (-drag / load, as ``tools/traction_steps.py``), the veloci
 the foot-placement offset Delta_s at the step end, and per phase bin (``--bins`` of phase 0-0.8,
 the strike coming at about 0.8):
 
-- ``ratio``: the stance foot's mean forward friction over its mean load;
+- ``ratio``: the stance foot's mean forward friction over its mean load; ``friction_x``: that
+  friction [N];
 - ``load``: the mean vertical ground force on both feet [N];
 - ``drag_x``, ``drag_z``: the liquid's mean drag on the whole body, forward (heading frame) and
   vertical [N]; ``swing_x``: the part of ``drag_x`` on the swing leg (thigh, shank, foot, toes);
@@ -82,6 +83,7 @@ def per_step(logs: dict, body_names: list[str], bins: int) -> list[dict]:
                 {
                     "phase": round(float(a), 3),
                     "ratio": round(float(friction_x[m, side].mean() / n), 3) if n > 1.0 else None,
+                    "friction_x": round(float(friction_x[m, side].mean()), 1),
                     "load": round(float(load[m].sum(axis=1).mean()), 1),
                     "drag_x": round(float(drag_x[m].sum(axis=1).mean()), 1),
                     "swing_x": round(float(drag_x[m][:, swing_leg].sum(axis=1).mean()), 1),
