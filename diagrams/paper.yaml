@@ -13,7 +13,7 @@ start: {pose: walking, sagittal_velocity: 0.7, at_target_speed: true, approach_s
 blocks:
   sensors: !CharacterSensors {}
   gait_phase: !GaitPhase {start_phase: 0.2}
-  combiner: !ReferenceCombiner {}
+  combiner: !ReferenceCombiner {drag_height_exponent: 1.0}  # a thick liquid blended as the water of the same drag: docs/ROBUSTNESS.md#causes
   pose_targets: !PoseTargets {}
   foot_placement: !ImmersedIpm {alpha: 0.15, beta: 0.03, offset_hold_steps: 2}  # a speed change is not learned as a steady error: docs/CONTROL.md#foot-placement-offset-after-a-speed-change
   swing_ik: !SwingIk {}

@@ -7,6 +7,7 @@ YAML merge), so a loader that merged wrongly, dropped a key or leaked one from t
 
 import copy
 import dataclasses
+import re
 import typing
 from pathlib import Path
 
@@ -153,7 +154,7 @@ def test_the_resolved_listing_loads_back_to_the_same_scenario(tmp_path, name):
     # `hydrowalk blocks NAME` prints the resolved diagram; as a file without a base it is the same scenario.
     scenario = load_scenario(name)
     text = scenario_to_yaml(scenario)
-    assert "base:" not in text
+    assert not re.search(r"^base:", text, re.MULTILINE)  # no base key (a block may have a field named *_base)
     path = tmp_path / f"{name}.yaml"
     path.write_text(text.replace("- bip_walk_simbicon", f"- {ROOT / 'controllers' / 'bip_walk_simbicon.yaml'}"))
     again = load_scenario(path)

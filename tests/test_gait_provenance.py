@@ -36,4 +36,4 @@ def test_the_committed_record_is_the_tools_output(path):
     assert path.read_text() == tool.updated(path), "run tools/gait_provenance.py"
     # Every gait names its diagram; one optimized in another diagram than paper.yaml says how that differs.
     assert record["optimized_in"]["diagram"] == record["diagram"]
-    assert "blocks.combiner: !SingleReference {} (paper.yaml: !ReferenceCombiner {})" in record["optimized_in"]["differs_from_paper_yaml"]
+    assert "blocks.combiner: !SingleReference {} (paper.yaml: !ReferenceCombiner {drag_height_exponent: 1.0})" in record["optimized_in"]["differs_from_paper_yaml"]

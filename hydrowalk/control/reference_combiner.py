@@ -139,8 +139,8 @@ class BlendedReferenceSystem(ConnectedInputs, LeafSystem):
         if self._drag_exponent == 0.0 or liquid_state is None or height <= self._drag_base:
             return height
         factor = float(liquid_state[1]) * float(liquid_state[2]) / 1000.0
-        if not factor > 0.0:
-            return height
+        if factor == 1.0 or not factor > 0.0:
+            return height  # water: the paper's height, to the last bit
         return self._drag_base + (height - self._drag_base) * factor**self._drag_exponent
 
     def _conditions(self, context: Context) -> tuple[float, float]:
