@@ -8,7 +8,7 @@ description: The immersed-walking controller of the paper (combiner, immersed IP
 environment: water_0.5
 controllers: [bip_walk_simbicon]
 duration: 20.0
-target: {sagittal_speed: 0.6}
+target: {sagittal_speed: 0.6, max_speed_rate: 0.5}  # a new speed is approached at 0.5 m/s², not jumped to, so the tuner does not read the command as a push: docs/ROBUSTNESS.md#a-speed-command-that-jumps-is-read-as-a-push
 start: {pose: walking, sagittal_velocity: 0.7, at_target_speed: true, approach_speed: 0.6, stance_foot_at_rest: true}  # walks in at 0.6 m/s from a planted stance foot, then moves to the run's targets from 5 s (docs/ROBUSTNESS.md#start-state-the-stance-foot-at-rest)
 blocks:
   sensors: !CharacterSensors {}

@@ -226,17 +226,23 @@ def test_random_cell_sets_the_targets_liquid_and_event_from_the_start():
     from hydrowalk.targets import target_at
 
     conditions = {c["event"]["kind"]: c for c in _conditions(count=60)}
+    diagram_rate = load_scenario("paper").target.max_speed_rate
+    assert diagram_rate > 0.0
     for kind, c in conditions.items():
         cell = envelope.random_cell(c, "paper")
         scenario = load_scenario(cell.diagram, [*cell.overlays, f"duration: {cell.duration}", f"seed: {cell.seed}"])
         env = load_environment(resolve_resource(cell.environment, "environments"), list(cell.environment_overlays))
-        # The diagram's own start is kept: no approach ramp, the condition's targets from t = 0.
-        assert scenario.start.pose == "walking" and scenario.target.max_speed_rate == 0.0
+        # The diagram's own start and target rate are kept: no approach ramp of the sweep's own,
+        # the condition's targets from t = 0, a speed change approached at the diagram's rate.
+        assert scenario.start.pose == "walking" and scenario.target.max_speed_rate == diagram_rate
         assert np.allclose(target_at(scenario.target, 0.0)[:2], [c["sagittal"], c["coronal"]])
         assert env.liquid.height == c["height"] and env.liquid.density == c["density"] and env.liquid.viscosity == c["viscosity"]
         event = c["event"]
         if kind == "speed":
-            assert np.allclose(target_at(scenario.target, event["time"] + 1e-6)[:2], [event["sagittal_speed"], event["coronal_speed"]])
+            new_speeds = np.array([event["sagittal_speed"], event["coronal_speed"]])
+            reach = np.abs(new_speeds - [c["sagittal"], c["coronal"]]).max() / diagram_rate
+            assert np.allclose(target_at(scenario.target, event["time"] + reach + 1e-6)[:2], new_speeds)
+            assert not np.allclose(target_at(scenario.target, event["time"] + 0.5 * reach)[:2], new_speeds)
         if kind in ("liquid", "height"):
             (change,) = env.liquid.schedule
             assert change.time == event["time"]

@@ -1,6 +1,6 @@
 """Per gait step of one random-envelope run: its velocity against the target, averaged two ways.
 
-    python tools/push_recovery_steps.py --rng-seed 12 --index 17 [--from 38] [--out FILE.json]
+    python tools/push_recovery_steps.py --rng-seed 12 --index 17 [--from 38] [--set YAML] [--out FILE.json]
 
 Runs run INDEX of ``hydrowalk envelope --random N --rng-seed S`` for 60 s (its condition, seed,
 overlays and ball) and prints, for every step starting at or after ``--from`` seconds:
@@ -10,7 +10,12 @@ overlays and ball) and prints, for every step starting at or after ``--from`` se
   compares with its 0.05 m/s) [m/s];
 - ``mean_norm``: the step's mean of the instantaneous |v - v_d|, which also counts the gait's own
   sway within the step [m/s];
-- ``coronal_sway``: the largest |coronal velocity - its step mean| [m/s].
+- ``coronal_sway``: the largest |coronal velocity - its step mean| [m/s];
+- ``target``: the sagittal target at the step's start [m/s];
+- ``recovery``: 1 if the velocity tuner ran the step as a recovery step;
+- ``min_load``: the stance foot's lowest load over the middle half of the step [N].
+
+``--set`` overlays the run's diagram (repeatable), for a trial of a setting.
 """
 
 import argparse
@@ -33,10 +38,11 @@ def main() -> int:
     parser.add_argument("--rng-seed", type=int, required=True)
     parser.add_argument("--index", type=int, required=True)
     parser.add_argument("--from", dest="start", type=float, default=0.0, help="first step start listed [s] (default 0)")
+    parser.add_argument("--set", action="append", default=[], metavar="YAML", help="overlay on the run's diagram (repeatable)")
     parser.add_argument("--out", type=Path)
     args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.ERROR)
-    _condition, cell, scenario, environment = random_run(args.rng_seed, args.index, RANDOM_DURATION, [])
+    _condition, cell, scenario, environment = random_run(args.rng_seed, args.index, RANDOM_DURATION, args.set)
     result = run_scenario(scenario, environment, progress=False)
     logs = result.logs
     t = logs["time"]
@@ -44,6 +50,9 @@ def main() -> int:
     target = np.array([target_at(commanded_target(scenario), float(x)) for x in t])
     error = np.stack([sagittal - target[:, 0], coronal - target[:, 1]], axis=1)
     steps = logs["gait_phase"][:, 2]
+    stance, phase = logs["gait_phase"][:, 0].astype(int), logs["gait_phase"][:, 1]
+    stance_load = logs["foot_load"][np.arange(len(t)), stance]
+    middle = (phase > 0.25) & (phase < 0.75)
     rows = []
     for step in np.unique(steps):
         i = steps == step
@@ -58,6 +67,9 @@ def main() -> int:
                 "error": round(float(np.hypot(*error[i].mean(axis=0))), 4),
                 "mean_norm": round(float(np.hypot(error[i, 0], error[i, 1]).mean()), 4),
                 "coronal_sway": round(float(np.abs(coronal[i] - coronal[i].mean()).max()), 4),
+                "target": round(float(target[i][0, 0]), 3),
+                "recovery": int(logs["recovery"][i].max() > 0.5),
+                "min_load": round(float(stance_load[i & middle].min()), 1) if (i & middle).any() else None,
             }
         )
     columns = list(rows[0]) if rows else []
@@ -68,7 +80,8 @@ def main() -> int:
     print(f"status {m['status']}; pushes {m['pushes']}")
     if args.out:
         summary = {
-            "command": f"python tools/push_recovery_steps.py --rng-seed {args.rng_seed} --index {args.index} --from {args.start:g}",
+            "command": f"python tools/push_recovery_steps.py --rng-seed {args.rng_seed} --index {args.index} --from {args.start:g}"
+            + "".join(f" --set '{o}'" for o in args.set),
             "condition": dict(cell.labels),
             "status": m["status"],
             "pushes": m["pushes"],
