@@ -8,7 +8,7 @@ the ``Sagittal speed [m/s]`` slider set to TO at SWITCH. Per gait step it record
 character-frame COM speed and the velocity tuner's learned state at the step's end (K_off and
 the mean of the sagittal key points, which ``paper`` holds relative to the target) and the foot
 placement's sagittal offset Delta_s (``!ImmersedIpm``), and each run's status at its end. With
-``--max-speed-rate R`` both runs set ``target.max_speed_rate: R`` (default 0, a jump, which the live test needs to compare the two; ``paper`` has 0.5);
+``--max-speed-rate R`` both runs set ``target.max_speed_rate: R`` (default 0: a jump; ``paper`` has 0.5);
 each ``--set`` overlay (as ``hydrowalk run --set``) applies to both runs.
 """
 
