@@ -120,6 +120,18 @@ def _eval_combiner(system, plant, model, sk, speed, height, phi=0.4, liquid=None
     return ctx, sensors
 
 
+def _square_law_between_04_and_075(shifts: dict) -> float:
+    """The paper's square-law blend of the variants' shifts at 0.4 m/s and 0.75 m, by hand:
+    R_v = ((0.4 - 0.3) / 0.4)^2 over the speeds 0.3 and 0.7, R_h = ((0.75 - 0.5) / 0.5)^2 over the heights 0.5 and 1.0."""
+    rv, rh = 0.25**2, 0.5**2
+    return (
+        (1 - rv) * (1 - rh) * shifts[(0.3, 0.5)]
+        + rv * (1 - rh) * shifts[(0.7, 0.5)]
+        + (1 - rv) * rh * shifts[(0.3, 1.0)]
+        + rv * rh * shifts[(0.7, 1.0)]
+    )
+
+
 def test_combiner_gives_the_exact_reference_at_grid_points_and_the_square_law_between(bip, standard, combiner):
     plant, model, sk = bip
     system, shifts = combiner
@@ -141,13 +153,7 @@ def test_combiner_gives_the_exact_reference_at_grid_points_and_the_square_law_be
         assert swing[0] == pytest.approx(base_h + shift, abs=1e-12)
     # Between: square law over speed (0.4 m/s: R = 0.0625) and height (0.75 m: R = 0.25).
     ctx, _ = _eval_combiner(system, plant, model, sk, 0.4, 0.75)
-    rv, rh = 0.25**2, 0.5**2
-    expected = (
-        (1 - rv) * (1 - rh) * shifts[(0.3, 0.5)]
-        + rv * (1 - rh) * shifts[(0.7, 0.5)]
-        + (1 - rv) * rh * shifts[(0.3, 1.0)]
-        + rv * rh * shifts[(0.7, 1.0)]
-    )
+    expected = _square_law_between_04_and_075(shifts)
     angles = system.GetOutputPort("reference_angles").Eval(ctx)
     assert angles[root_pitch] == pytest.approx(base + expected, abs=1e-12)
     assert system.GetOutputPort("swing_foot_reference").Eval(ctx)[0] == pytest.approx(base_h + expected, abs=1e-12)
@@ -196,13 +202,7 @@ def test_combiner_blends_a_thick_liquid_at_the_water_height_of_the_same_drag(bip
     np.testing.assert_allclose(weights(system, 0.45, liquid), water(0.45), atol=1e-12)
     # The blended swing height follows: the square law at 0.75 m (R_h = 0.25) over the shifted variants.
     ctx, _ = _eval_combiner(thick, plant, model, sk, 0.4, 0.45, liquid=liquid)
-    rv, rh = 0.25**2, 0.5**2
-    expected = (
-        (1 - rv) * (1 - rh) * shifts[(0.3, 0.5)]
-        + rv * (1 - rh) * shifts[(0.7, 0.5)]
-        + (1 - rv) * rh * shifts[(0.3, 1.0)]
-        + rv * rh * shifts[(0.7, 1.0)]
-    )
+    expected = _square_law_between_04_and_075(shifts)
     base_h = catmull_rom(standard.swing_foot.height, 0.4)
     assert thick.GetOutputPort("swing_foot_reference").Eval(ctx)[0] == pytest.approx(base_h + expected, abs=1e-12)
 

@@ -37,3 +37,16 @@ def started_simulation(scenario, environment):
     """The built diagram and its simulator, at the scenario's start and warmed up as ``hydrowalk run`` does."""
     built = build_diagram(scenario, environment)
     return built, simulator_at_start(built, scenario)
+
+
+def run_record(command: str, cell, overlays: list[str], metrics: dict) -> dict:
+    """The head of a tool's results file: its command (with the ``--set`` overlays), the run's
+    condition and overlays, and how the run ended."""
+    return {
+        "command": command + "".join(f" --set '{o}'" for o in overlays),
+        "condition": {key: value for key, value in cell.labels},
+        "overlays": [*cell.overlays, *cell.environment_overlays, *overlays],
+        "status": metrics["status"],
+        "fall_time": metrics["fall_time"],
+        "reason": metrics["reason"],
+    }

@@ -25,7 +25,7 @@ import json
 import logging
 
 import numpy as np
-from random_run import add_run_arguments, random_run
+from random_run import add_run_arguments, random_run, run_record
 
 from hydrowalk.outputs import write_atomic
 from hydrowalk.runner import run_scenario
@@ -117,14 +117,8 @@ def main() -> int:
     print(f"status {m['status']} at {m['fall_time']} s: {m['reason']}")
     if args.out:
         command = f"python tools/traction_phases.py --rng-seed {args.rng_seed} --index {args.index} --duration {args.duration:g} --bins {args.bins}"
-        command += "".join(f" --set '{s}'" for s in args.set)
         summary = {
-            "command": command,
-            "condition": {key: value for key, value in cell.labels},
-            "overlays": [*cell.overlays, *cell.environment_overlays, *args.set],
-            "status": m["status"],
-            "fall_time": m["fall_time"],
-            "reason": m["reason"],
+            **run_record(command, cell, args.set, m),
             "steps": rows,
         }
         write_atomic(args.out, json.dumps(summary, indent=1) + "\n")

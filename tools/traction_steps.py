@@ -30,7 +30,7 @@ import json
 import logging
 
 import numpy as np
-from random_run import add_run_arguments, random_run
+from random_run import add_run_arguments, random_run, run_record
 
 from hydrowalk.metrics import character_frame_velocity
 from hydrowalk.outputs import write_atomic
@@ -137,14 +137,8 @@ def main() -> int:
     if args.out:
         command = f"python tools/traction_steps.py --rng-seed {args.rng_seed} --index {args.index} --duration {args.duration:g}"
         command += f" --log-period {args.log_period:g}" + (f" --samples {args.samples[0]:g} {args.samples[1]:g}" if args.samples else "")
-        command += "".join(f" --set '{s}'" for s in args.set)
         summary = {
-            "command": command,
-            "condition": {key: value for key, value in cell.labels},
-            "overlays": [*cell.overlays, *cell.environment_overlays, *args.set],
-            "status": m["status"],
-            "fall_time": m["fall_time"],
-            "reason": m["reason"],
+            **run_record(command, cell, args.set, m),
             "steps": rows,
             "samples": listed,
         }
