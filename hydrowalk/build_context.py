@@ -12,6 +12,7 @@ from hydrowalk.model.plant import CharacterModel
 
 if TYPE_CHECKING:
     from hydrowalk.control.skeleton import Skeleton
+    from hydrowalk.model.tree import PlantTree
 
 
 @dataclasses.dataclass
@@ -23,7 +24,8 @@ class BuildContext:
     wires ports by name. ``slot`` is the block's key in the diagram file, used as
     the system's name and in error messages as ``source: blocks.<slot>``.
     ``skeleton`` is the character's index arrays, built once per diagram and shared
-    by every block (read-only); None where a caller builds a single block by hand.
+    by every block (read-only); ``tree`` the plant's kinematic tree (``PlantTree``), likewise
+    built once and shared; each None where a caller builds a single block by hand.
     """
 
     builder: DiagramBuilder
@@ -36,3 +38,4 @@ class BuildContext:
     slot: str
     source: str
     skeleton: "Skeleton | None" = None
+    tree: "PlantTree | None" = None

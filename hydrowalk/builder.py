@@ -5,11 +5,11 @@ Wiring is by port name. The namespace of outputs holds the plant's ``state``,
 velocities as one vector ``body_kinematics`` (``hydrowalk.body_kinematics``), the targets'
 ``target``, and every block output. Each block input is connected to the one
 output of the same name; a block lists inputs it can do without in its
-``optional_inputs`` attribute. Block outputs named ``applied_generalized_force``
-and ``applied_spatial_force`` drive the plant inputs of those names. A block output named
-``liquid_generalized_force`` (the liquid's forces as one generalized force) is summed with
-``applied_generalized_force`` by a Drake ``Adder`` into the plant's generalized-force input;
-that block's own ``applied_spatial_force`` then stays off the plant (the same forces). The
+``optional_inputs`` attribute. Every block output whose name ends in ``_generalized_force``
+(the controller's ``applied_generalized_force``, the liquid's ``liquid_generalized_force``, ...)
+drives the plant's generalized-force input, summed by a Drake ``Adder`` when there are several;
+a block output ``applied_spatial_force`` drives the spatial-force input unless the same block
+also supplies a generalized force (the same forces, handed over once). The
 ``applied_generalized_force`` signal (logs, energy) remains the controller's torque alone.
 """
 
@@ -34,6 +34,7 @@ from hydrowalk.errors import ConfigError
 from hydrowalk.model.character import CharacterSpec
 from hydrowalk.model.plant import CharacterModel, add_character, add_ground, exclude_self_collisions
 from hydrowalk.model.sdformat import BIP_SDF_PATH, add_sdf_character
+from hydrowalk.model.tree import PlantTree
 from hydrowalk.pushes import Ball, add_balls
 from hydrowalk.registry import REGISTRY
 from hydrowalk.scenario import Scenario
@@ -41,9 +42,8 @@ from hydrowalk.targets import TargetSource, commanded_target
 from hydrowalk.telemetry import Telemetry
 
 PLANT_OUTPUTS = ("state", "body_poses", "body_spatial_velocities", "contact_results")
-PLANT_INPUTS = ("applied_generalized_force", "applied_spatial_force")
-LIQUID_GENERALIZED_FORCE = "liquid_generalized_force"
-"""A block output added to ``applied_generalized_force`` at the plant's input (see the module docstring)."""
+GENERALIZED_FORCE_SUFFIX = "_generalized_force"
+"""Block outputs whose names end so are summed into the plant's generalized force (module docstring)."""
 
 
 @dataclasses.dataclass
@@ -138,7 +138,8 @@ def build_diagram(
         "body_spatial_velocities": ("plant", plant.get_body_spatial_velocities_output_port()),
         "contact_results": ("plant", plant.get_contact_results_output_port()),
     }
-    kinematics = builder.AddSystem(BodyKinematicsSystem(plant))
+    tree = PlantTree(plant)  # one for all blocks, like the skeleton below
+    kinematics = builder.AddSystem(BodyKinematicsSystem(plant, tree))
     kinematics.set_name("body_kinematics")
     builder.Connect(plant.get_state_output_port(), kinematics.GetInputPort("state"))
     providers["body_kinematics"] = ("body_kinematics", kinematics.get_output_port())
@@ -149,7 +150,7 @@ def build_diagram(
     blocks: dict[str, System] = {}
     for slot, config in scenario.blocks.items():
         block_type = REGISTRY.for_config(config)
-        ctx = BuildContext(builder, plant, scene_graph, model, environment, scenario, meshcat, slot, source, skeleton)
+        ctx = BuildContext(builder, plant, scene_graph, model, environment, scenario, meshcat, slot, source, skeleton, tree)
         system = block_type.factory(config, ctx)
         system.set_name(slot)
         builder.AddSystem(system)
@@ -199,17 +200,18 @@ def build_diagram(
 
 
 def _connect_plant_inputs(builder: DiagramBuilder, plant: MultibodyPlant, providers: dict[str, tuple[str, OutputPort]]) -> None:
-    generalized = [providers[name][1] for name in (*PLANT_INPUTS[:1], LIQUID_GENERALIZED_FORCE) if name in providers]
-    if len(generalized) == 2:
-        adder = builder.AddSystem(Adder(2, plant.num_velocities()))
+    generalized = {name: provider for name, provider in sorted(providers.items()) if name.endswith(GENERALIZED_FORCE_SUFFIX)}
+    ports = [port for _, port in generalized.values()]
+    if len(ports) > 1:
+        adder = builder.AddSystem(Adder(len(ports), plant.num_velocities()))
         adder.set_name("generalized_force_sum")
-        for i, port in enumerate(generalized):
+        for i, port in enumerate(ports):
             builder.Connect(port, adder.get_input_port(i))
         builder.Connect(adder.get_output_port(), plant.get_applied_generalized_force_input_port())
-    elif generalized:
-        builder.Connect(generalized[0], plant.get_applied_generalized_force_input_port())
+    elif ports:
+        builder.Connect(ports[0], plant.get_applied_generalized_force_input_port())
     spatial = providers.get("applied_spatial_force")
-    if spatial is not None and (LIQUID_GENERALIZED_FORCE not in providers or providers[LIQUID_GENERALIZED_FORCE][0] != spatial[0]):
+    if spatial is not None and spatial[0] not in {slot for slot, _ in generalized.values()}:
         builder.Connect(spatial[1], plant.get_applied_spatial_force_input_port())
 
 

@@ -16,10 +16,9 @@ the entry point names a module whose import runs ``@register_block`` decorators.
 Blocks never talk to each other except through ports. The diagram builder wires
 every input port to the one output port of the same name (see
 ``hydrowalk.builder``); plant ports join that namespace as ``state``,
-``body_poses``, ``body_spatial_velocities`` and ``contact_results``, and a block
-output named ``applied_generalized_force`` or ``applied_spatial_force`` drives the
-plant input of that name (an output ``liquid_generalized_force`` is added to the
-first by an ``Adder``).
+``body_poses``, ``body_spatial_velocities`` and ``contact_results``; block outputs
+whose names end in ``_generalized_force`` are summed into the plant's generalized-force
+input, and an output ``applied_spatial_force`` drives its spatial-force input.
 """
 
 import dataclasses

@@ -34,6 +34,7 @@ def register_fakes(monkeypatch) -> None:
     monkeypatch.setattr(REGISTRY, "_types", dict(REGISTRY._types))
     REGISTRY.add(ExplodingTorque, lambda config, ctx: ExplodingTorqueSystem(ctx.plant.num_velocities(), config.start, config.value))
     REGISTRY.add(BuggyBlock, lambda config, ctx: BuggyBlockSystem(ctx.plant.num_velocities(), config.start))
+    REGISTRY.add(ConstantGeneralizedForce, lambda config, ctx: ConstantGeneralizedForceSystem(ctx.plant.num_velocities(), config.value))
 
 
 @dataclasses.dataclass
@@ -64,3 +65,16 @@ class BuggyBlockSystem(LeafSystem):
         if context.get_time() >= self._start:
             raise KeyError("no such joint 'l_kneee'")
         output.SetFromVector(np.zeros(self._nv))
+
+
+@dataclasses.dataclass
+class ConstantGeneralizedForce:
+    """Test block: a constant generalized force ``value`` on every velocity [N or N m], as ``extra_generalized_force``."""
+
+    value: float = 3.0
+
+
+class ConstantGeneralizedForceSystem(LeafSystem):
+    def __init__(self, nv: int, value: float) -> None:
+        super().__init__()
+        self.DeclareVectorOutputPort("extra_generalized_force", nv, lambda context, output: output.SetFromVector(np.full(nv, value)))

@@ -133,3 +133,29 @@ def test_the_plant_gets_the_torque_plus_the_liquid_and_the_logs_see_the_torque_a
         else:
             assert name == "standing" and not built.diagram.HasSubsystemNamed("generalized_force_sum")
             np.testing.assert_array_equal(applied, torque)
+
+
+def test_every_generalized_force_output_is_summed_into_the_plant_input(monkeypatch):
+    """A further block output ending in ``_generalized_force`` joins the torque and the liquid's
+    generalized force at the plant's input; alone with a torque, the two are summed."""
+    from tests.fakes import register_fakes
+
+    register_fakes(monkeypatch)
+    for name, env, expected_terms in (
+        ("paper", load_environment(ROOT / "environments" / "water_1.0.yaml"), 3),
+        ("standing", Environment(name="dry"), 2),
+    ):
+        built = build_diagram(load_scenario(name, ["duration: 0.01", "blocks: {extra: !ConstantGeneralizedForce {value: 3.0}}"]), env)
+        context = built.diagram.CreateDefaultContext()
+        plant_context = built.plant.GetMyMutableContextFromRoot(context)
+        set_start_state(built.plant, plant_context, built.model, "walking")
+        terms = [
+            system.GetOutputPort(port).Eval(system.GetMyContextFromRoot(context))
+            for system in built.blocks.values()
+            for port in (system.get_output_port(i).get_name() for i in range(system.num_output_ports()))
+            if port.endswith("_generalized_force")
+        ]
+        assert len(terms) == expected_terms
+        applied = built.plant.get_applied_generalized_force_input_port().Eval(plant_context)
+        np.testing.assert_allclose(applied, np.sum(terms, axis=0), rtol=1e-14, atol=1e-12)
+        assert any(np.array_equal(term, np.full(built.plant.num_velocities(), 3.0)) for term in terms)

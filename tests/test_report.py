@@ -57,17 +57,26 @@ def test_report_quotes_the_largest_random_sweep_and_judges_its_runs_again(tmp_pa
     results.mkdir()
     (results / "envelope.json").write_text(json.dumps({"diagram": "paper", "cells": 0, "duration": 30.0, "seeds": [0], "wall_time": 1.0, "rows": []}))
 
-    def sweep(n: int, singular_index: int) -> dict:
+    def sweep(n: int, singular_index: int, fingerprint: str = "f") -> dict:
         runs = []
         for i, cell in enumerate(make_random_cells("paper", n, 0)):
             ok = {"status": "ok", "target_sagittal_speed": 0.5, "sagittal_speed_error": 0.01, "target_coronal_speed": 0.0, "coronal_speed_error": 0.01}
             bad = {"status": "diverged", "fall_time": 7.5, "reason": "ball joint l_hip reached pitch 1.43 rad, near its singularity"}
             # A stale "passed" flag in the file must not count: the rule is applied again.
             runs.append({"cell": dataclasses.asdict(cell), "metrics": bad if i == singular_index else ok, "passed": True})
-        return {"diagram": "paper", "rng_seed": 0, "duration": 60.0, "wall_time": 120.0, "commit": "abc", "code_fingerprint": "f", "results": runs}
+        return {"diagram": "paper", "rng_seed": 0, "duration": 60.0, "wall_time": 120.0, "commit": "abc", "code_fingerprint": fingerprint, "results": runs}
 
     (results / "envelope_random_3_s0.json").write_text(json.dumps(sweep(3, 0)))
     (results / "envelope_random_4_s0.json").write_text(json.dumps(sweep(4, 2)))
     text = write_report(results, tmp_path / "docs").read_text()
     assert "3 of 4 runs passed (75.0 %" in text
     assert "| diverged: l_hip at its singular pitch | 1 | 2: 7.5" in text
+
+    # A whole sweep of the code as it is wins over a larger one of other code; a selection of
+    # runs (``_runs_``) of the code as it is does not.
+    from hydrowalk.bench.envelope import code_fingerprint
+
+    (results / "envelope_random_3_s1.json").write_text(json.dumps(sweep(3, 1, code_fingerprint())))
+    (results / "envelope_random_4_s0_runs_0_1.json").write_text(json.dumps(sweep(4, 3, code_fingerprint())))
+    text = write_report(results, tmp_path / "docs").read_text()
+    assert "2 of 3 runs passed (66.7 %" in text and "| 1: 7.5" in text

@@ -221,15 +221,21 @@ def write_report(results_dir: Path, docs_dir: Path) -> Path:
 
 
 def random_section(results_dir: Path) -> list[str]:
-    """The randomized envelope's summary from the largest ``envelope_random_*.json`` in the
-    folder (judged again from its runs' metrics), or nothing without one."""
-    from hydrowalk.bench.envelope import summarize_random
+    """The randomized envelope's summary (judged again from its runs' metrics), or nothing
+    without one: of the ``envelope_random_*.json`` in the folder, a whole sweep before a
+    selection of its runs (``..._runs_...``), one made by the code as it is (the same code
+    fingerprint) before older ones, then the most runs and the lower rng seed."""
+    from hydrowalk.bench.envelope import code_fingerprint, summarize_random
 
-    docs = [json.loads(p.read_text()) for p in sorted(results_dir.glob("envelope_random_*.json"))]
-    docs = [d for d in docs if d.get("results")]
+    current = code_fingerprint()
+    docs = []
+    for path in sorted(results_dir.glob("envelope_random_*.json")):
+        doc = json.loads(path.read_text())
+        if doc.get("results"):
+            docs.append(("_runs_" not in path.name, doc.get("code_fingerprint") == current, len(doc["results"]), -doc.get("rng_seed", 0), doc))
     if not docs:
         return []
-    doc = max(docs, key=lambda d: (len(d["results"]), -d.get("rng_seed", 0)))
+    doc = max(docs, key=lambda entry: entry[:4])[-1]
     r = summarize_random(doc["results"])
     low, high = r["pass_rate_95"]
     lines = ["## Randomized envelope (`hydrowalk envelope --random`)", ""]

@@ -37,7 +37,7 @@ from hydrowalk.liquid.medium import Liquid
 from hydrowalk.liquid.scene_geometry import ROLES, plant_volumes
 from hydrowalk.liquid.surface import LiquidTimeline, check_liquid
 from hydrowalk.liquid.surface_elements import SurfaceElements, sample_body
-from hydrowalk.model.tree import PlantTree, tree_generalized_force
+from hydrowalk.model.tree import PlantTree
 from hydrowalk.ports import ConnectedInputs
 from hydrowalk.registry import REGISTRY
 
@@ -203,6 +203,7 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
         config: LiquidForces | None = None,
         where: str = "LiquidForces",
         body_options: Mapping[str, LiquidBodyOptions] | None = None,
+        tree: PlantTree | None = None,
     ) -> None:
         LeafSystem.__init__(self)
         config = config or LiquidForces()
@@ -231,10 +232,12 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
         # Each evaluation's poses and velocities, read from ``body_kinematics`` (the kernel keeps no reference).
         self._pose_buffer = np.zeros((nb, 3, 4))
         self._velocity_buffer = np.zeros((nb, 6))
-        try:
-            self._tree: PlantTree | None = PlantTree(plant)
-        except ConfigError:
-            self._tree = None
+        self._tree: PlantTree | None = tree
+        if tree is None:
+            try:
+                self._tree = PlantTree(plant)
+            except ConfigError:  # a joint the kernels do not know: the generalized force comes from Drake
+                pass
         # Work arrays of the generalized force: every plant body's spatial force, and its kinematics
         # when read from the lists.
         self._body_forces = np.zeros((plant.num_bodies(), 6))
@@ -536,10 +539,7 @@ class LiquidForcesSystem(ConnectedInputs, LeafSystem):
             kinematics = self._list_kinematics
             kinematics[:, 0:12] = poses.reshape(-1, 12)
             kinematics[:, 12:18] = velocities
-        tree = self._tree
-        tree_generalized_force(
-            kinematics, self._body_forces, tree.order, tree.parent, tree.joint_type, tree.v_start, tree.X_PF, tree.X_MB, tree.axis, tau
-        )
+        self._tree.generalized_force(kinematics, self._body_forces, tau)
 
     def _output_forces(self, context: Context, output: AbstractValue) -> None:
         output.set_value(self._cache.Eval(context).forces)
@@ -599,7 +599,7 @@ def make_liquid_forces(config: LiquidForces, ctx: BuildContext) -> LiquidForcesS
             volumes = plant_volumes(ctx.plant, ctx.scene_graph, instances, config.bodies, config.geometry)
         except ConfigError as error:
             raise ConfigError(f"{where}: {error}") from None
-    system = LiquidForcesSystem(ctx.plant, volumes, ctx.environment.liquid, config, where)
+    system = LiquidForcesSystem(ctx.plant, volumes, ctx.environment.liquid, config, where, tree=ctx.tree)
     if ctx.slot:
         system.set_name(ctx.slot)
     return system

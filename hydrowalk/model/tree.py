@@ -39,6 +39,8 @@ JOINT_TYPES = {
     "ball_rpy": BALL_RPY,
     "quaternion_floating": QUATERNION_FLOATING,
 }
+ORDER, PARENT, TYPE, Q_START, V_START = 0, 1, 2, 3, 4
+"""Columns of ``PlantTree.topology``."""
 KINEMATICS_SIZE = 18
 """Entries per body of a kinematics vector: X_WB as [R | p] row-major (12), w_WB (3), v_WBo (3)."""
 
@@ -72,11 +74,11 @@ class PlantTree:
 
         order = sorted(range(1, self.num_bodies), key=lambda b: (depth_of(b), b))
         n = len(order)
-        self.order = np.array(order, dtype=np.int64)
-        self.parent = np.zeros(n, dtype=np.int64)
-        self.joint_type = np.zeros(n, dtype=np.int64)
-        self.q_start = np.zeros(n, dtype=np.int64)
-        self.v_start = np.zeros(n, dtype=np.int64)
+        self.topology = np.zeros((n, 5), dtype=np.int64)
+        """Per row: the body, its parent body, the inboard joint's type code, first position and
+        first velocity (columns ``ORDER``, ``PARENT``, ``TYPE``, ``Q_START``, ``V_START``)."""
+        self.order, self.parent, self.joint_type, self.q_start, self.v_start = self.topology.T
+        self.order[:] = order
         self.X_PF = np.zeros((n, 3, 4))
         """Pose of the joint frame F in the parent body's frame (a weld's X_FM folded in)."""
         self.X_MB = np.zeros((n, 3, 4))
@@ -105,7 +107,7 @@ class PlantTree:
         the plant's state [q; v]."""
         if out is None:
             out = np.empty(KINEMATICS_SIZE * self.num_bodies)
-        tree_kinematics(state, self.nq, self.order, self.parent, self.joint_type, self.q_start, self.v_start, self.X_PF, self.X_MB, self.axis, out)
+        tree_kinematics(state, self.nq, self.topology, self.X_PF, self.X_MB, self.axis, out)
         return out
 
     def generalized_force(self, kinematics: np.ndarray, forces: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
@@ -114,7 +116,7 @@ class PlantTree:
         as the kernel's work array: its rows are overwritten."""
         if out is None:
             out = np.empty(self.nv)
-        tree_generalized_force(kinematics, forces, self.order, self.parent, self.joint_type, self.v_start, self.X_PF, self.X_MB, self.axis, out)
+        tree_generalized_force(kinematics, forces, self.topology, self.X_PF, self.X_MB, self.axis, out)
         return out
 
 
@@ -178,19 +180,16 @@ def _joint_motion(code: int, q: np.ndarray, v: np.ndarray, qs: int, vs: int, axi
 
 
 @njit
-def tree_kinematics(
-    state: np.ndarray,
-    nq: int,
-    order: np.ndarray,
-    parent: np.ndarray,
-    joint_type: np.ndarray,
-    q_start: np.ndarray,
-    v_start: np.ndarray,
-    X_PF: np.ndarray,
-    X_MB: np.ndarray,
-    axis: np.ndarray,
-    out: np.ndarray,
-) -> None:
+def _joint_frame_in_world(Pr: np.ndarray, X_PF: np.ndarray, R_WF: np.ndarray, p_WF: np.ndarray) -> None:
+    """X_WF = X_WP X_PF, the parent's pose ``Pr`` in the kinematics layout."""
+    for i in range(3):
+        for j in range(3):
+            R_WF[i, j] = Pr[4 * i] * X_PF[0, j] + Pr[4 * i + 1] * X_PF[1, j] + Pr[4 * i + 2] * X_PF[2, j]
+        p_WF[i] = Pr[4 * i] * X_PF[0, 3] + Pr[4 * i + 1] * X_PF[1, 3] + Pr[4 * i + 2] * X_PF[2, 3] + Pr[4 * i + 3]
+
+
+@njit
+def tree_kinematics(state: np.ndarray, nq: int, topology: np.ndarray, X_PF: np.ndarray, X_MB: np.ndarray, axis: np.ndarray, out: np.ndarray) -> None:
     """``out`` = every body's [R_WB | p_WBo] (row-major), w_WB and v_WBo (world) from state = [q; v]
     (``PlantTree`` arrays; body b's entries start at 18 b; the world body's are the identity and zero)."""
     q, v = state[:nq], state[nq:]
@@ -200,15 +199,11 @@ def tree_kinematics(
     R_FM, p_FM, w_FM, u_FM = np.empty((3, 3)), np.empty(3), np.empty(3), np.empty(3)
     R_WF, p_WF, R_WM, p_WM = np.empty((3, 3)), np.empty(3), np.empty((3, 3)), np.empty(3)
     w_F, u_F = np.empty(3), np.empty(3)
-    for row in range(order.shape[0]):
-        b, P = order[row], parent[row]
-        _joint_motion(joint_type[row], q, v, q_start[row], v_start[row], axis[row], R_FM, p_FM, w_FM, u_FM)
+    for row in range(topology.shape[0]):
+        b, P = topology[row, ORDER], topology[row, PARENT]
+        _joint_motion(topology[row, TYPE], q, v, topology[row, Q_START], topology[row, V_START], axis[row], R_FM, p_FM, w_FM, u_FM)
         Pr = table[P]
-        # X_WF = X_WP X_PF
-        for i in range(3):
-            for j in range(3):
-                R_WF[i, j] = Pr[4 * i] * X_PF[row, 0, j] + Pr[4 * i + 1] * X_PF[row, 1, j] + Pr[4 * i + 2] * X_PF[row, 2, j]
-            p_WF[i] = Pr[4 * i] * X_PF[row, 0, 3] + Pr[4 * i + 1] * X_PF[row, 1, 3] + Pr[4 * i + 2] * X_PF[row, 2, 3] + Pr[4 * i + 3]
+        _joint_frame_in_world(Pr, X_PF[row], R_WF, p_WF)
         # X_WM = X_WF X_FM; V_FM in world: w_F, u_F
         for i in range(3):
             for j in range(3):
@@ -234,32 +229,20 @@ def tree_kinematics(
 
 @njit
 def tree_generalized_force(
-    kinematics: np.ndarray,
-    forces: np.ndarray,
-    order: np.ndarray,
-    parent: np.ndarray,
-    joint_type: np.ndarray,
-    v_start: np.ndarray,
-    X_PF: np.ndarray,
-    X_MB: np.ndarray,
-    axis: np.ndarray,
-    out: np.ndarray,
+    kinematics: np.ndarray, forces: np.ndarray, topology: np.ndarray, X_PF: np.ndarray, X_MB: np.ndarray, axis: np.ndarray, out: np.ndarray
 ) -> None:
     """``out`` (nv) = J^T F of spatial forces ``forces`` (n bodies x 6, [torque, force] about each body
     origin, world) at the poses of ``kinematics`` (``tree_kinematics`` layout). ``forces`` is
     overwritten by the subtree sums."""
     out[:] = 0.0
     table = kinematics.reshape(-1, 18)
-    R_WF, R_WM, p_M = np.empty((3, 3)), np.empty((3, 3)), np.empty(3)
-    for row in range(order.shape[0] - 1, -1, -1):
-        b, P = order[row], parent[row]
+    R_WF, p_WF, R_WM, p_M = np.empty((3, 3)), np.empty(3), np.empty((3, 3)), np.empty(3)
+    for row in range(topology.shape[0] - 1, -1, -1):
+        b, P, code = topology[row, ORDER], topology[row, PARENT], topology[row, TYPE]
         Br, Pr, F = table[b], table[P], forces[b]
-        code = joint_type[row]
         if code != WELD:
-            # R_WM = R_WB R_MB^T, p_WMo = p_WBo - R_WM p_MB; R_WF = R_WP R_PF
-            for i in range(3):
-                for j in range(3):
-                    R_WF[i, j] = Pr[4 * i] * X_PF[row, 0, j] + Pr[4 * i + 1] * X_PF[row, 1, j] + Pr[4 * i + 2] * X_PF[row, 2, j]
+            # R_WM = R_WB R_MB^T, p_WMo = p_WBo - R_WM p_MB
+            _joint_frame_in_world(Pr, X_PF[row], R_WF, p_WF)
             for i in range(3):
                 for j in range(3):
                     R_WM[i, j] = Br[4 * i] * X_MB[row, j, 0] + Br[4 * i + 1] * X_MB[row, j, 1] + Br[4 * i + 2] * X_MB[row, j, 2]
@@ -271,7 +254,7 @@ def tree_generalized_force(
             t0 = F[0] + d1 * f2 - d2 * f1
             t1 = F[1] + d2 * f0 - d0 * f2
             t2 = F[2] + d0 * f1 - d1 * f0
-            vs = v_start[row]
+            vs = topology[row, V_START]
             if code == REVOLUTE or code == PRISMATIC:
                 e0 = R_WF[0, 0] * axis[row, 0] + R_WF[0, 1] * axis[row, 1] + R_WF[0, 2] * axis[row, 2]
                 e1 = R_WF[1, 0] * axis[row, 0] + R_WF[1, 1] * axis[row, 1] + R_WF[1, 2] * axis[row, 2]
