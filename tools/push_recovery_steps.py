@@ -75,7 +75,7 @@ def main() -> int:
     columns = list(rows[0]) if rows else []
     print(" ".join(f"{c:>12}" for c in columns))
     for row in rows:
-        print(" ".join(f"{row[c]:>12}" for c in columns))
+        print(" ".join(f"{'-' if row[c] is None else row[c]:>12}" for c in columns))
     m = result.metrics
     print(f"status {m['status']}; pushes {m['pushes']}")
     if args.out:
