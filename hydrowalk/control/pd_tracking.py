@@ -44,7 +44,7 @@ from hydrowalk.build_context import BuildContext
 from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
 from hydrowalk.control.pose_targets import JointTargetLayout
 from hydrowalk.control.reference import CompiledReference, Gains, scenario_reference
-from hydrowalk.control.rotations import matmul3, matmul3_nt, rotation_log3
+from hydrowalk.control.rotations import matmul3, matmul3_nt, matmul3_tn, rotation_log3
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import GRAVITY, Skeleton, q_to_rotations_kernel, torque_to_generalized_kernel
 from hydrowalk.errors import ConfigError
@@ -79,6 +79,11 @@ class PdTracking:
     yaw_excess_to_swing_hip: bool = False
     """The swing hip applies the part of the stance hip's yaw torque that ``yaw_grip`` and
     ``yaw_grip_flat`` take away, so the pelvis gets its whole make-up torque (docs/PARAMETERS.md). Default false."""
+    yaw_excess_within_swing_twist: bool = False
+    """With ``yaw_excess_to_swing_hip``: no excess goes to the swing hip while its twist coordinate is at
+    or beyond the joint's range in the excess's direction. The excess cancels the swing hip's own
+    twist PD (its reaction on the pelvis is part of the make-up), so without a bound it spins the
+    light swing leg about its axis instead of holding the pelvis (docs/ROBUSTNESS.md#causes). Default false."""
     stance_foot_yaw_damping: float = 0.0
     """Added to the stance hip's yaw torque: minus this times the stance foot's vertical angular
     velocity [N m s/rad]; 0 = off (docs/PARAMETERS.md). Default 0."""
@@ -137,6 +142,9 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
         self._buoyancy = self.DeclareVectorInputPort("buoyancy_force", 3 * sk.n_bodies)
         self._weight = sk.total_mass * GRAVITY
         self._knee_v = np.array([model.velocity_slice(name).start for name in ("l_knee", "r_knee")], dtype=int)
+        # The twist (third) coordinate's range of each hip, when ``yaw_excess_within_swing_twist`` bounds the excess.
+        twist = [self._hip_dofs[side, 2] for side in range(2)]
+        self._twist_range = np.array([[sk.lower[d], sk.upper[d]] for d in twist]) if config.yaw_excess_within_swing_twist else np.full((2, 2), np.nan)
         self.DeclareVectorOutputPort(
             "pd_torque",
             sk.nv,
@@ -168,7 +176,7 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
             self._kp, self._kd, self._scale, self._root_kp, self._root_kd, self._root_scale, sk.root_body, sk.root_children,
             self._hips, self._hip_dofs, self._knees, self._knee_dofs,
             cfg.min_contact_force, cfg.yaw_grip, cfg.yaw_grip_flat, cfg.grip_share, self._feet, cfg.grip_spin_rate,
-            cfg.yaw_excess_to_swing_hip, cfg.stance_foot_yaw_damping, knee_gain, tau,
+            cfg.yaw_excess_to_swing_hip, cfg.stance_foot_yaw_damping, knee_gain, self._twist_range, tau,
         )  # fmt: skip
         return tau
 
@@ -228,6 +236,7 @@ def pd_joint_torques(
     excess_to_swing: bool,
     foot_yaw_damping: float,
     stance_knee_gain: float,
+    twist_range: np.ndarray,
     tau: np.ndarray,
 ) -> None:
     """``tau`` (n_joints, 3): the PD torques of ``PdTrackingSystem`` (module docstring) in world."""
@@ -314,9 +323,29 @@ def pd_joint_torques(
             excess = twist - np.sign(twist) * bound
             tau[stance_hip, 2] = tau[stance_hip, 2] - excess
             if excess_to_swing and total > min_contact_force:
-                tau[swing_hip, 2] = tau[swing_hip, 2] + excess
+                lower, upper = twist_range[1 - stance, 0], twist_range[1 - stance, 1]
+                if not (lower == lower):  # no range given: the excess always goes
+                    tau[swing_hip, 2] = tau[swing_hip, 2] + excess
+                else:
+                    twist = hip_twist(R[parent[swing_hip]], R[child[swing_hip]], R_PF[swing_hip])
+                    if not ((excess > 0 and twist >= upper) or (excess < 0 and twist <= lower)):
+                        tau[swing_hip, 2] = tau[swing_hip, 2] + excess
     if foot_yaw_damping > 0:
         tau[stance_hip, 2] = tau[stance_hip, 2] - foot_yaw_damping * w[feet[stance], 2]
+
+
+@njit
+def hip_twist(R_P: np.ndarray, R_C: np.ndarray, F: np.ndarray) -> float:
+    """The ball joint's yaw (twist) coordinate for parent and child rotations R_P, R_C and joint frame F:
+    R_FM = F^T R_P^T R_C F = Rz(yaw) Ry(pitch) Rx(roll), so yaw = atan2(R_FM[1, 0], R_FM[0, 0])."""
+    R_rel = np.empty((3, 3))
+    matmul3_tn(R_P, R_C, R_rel)
+    m10, m00 = 0.0, 0.0
+    for r in range(3):
+        for c in range(3):
+            m10 += F[r, 1] * R_rel[r, c] * F[c, 0]
+            m00 += F[r, 0] * R_rel[r, c] * F[c, 0]
+    return math.atan2(m10, m00)
 
 
 PD_TRACKING_RANGES = {

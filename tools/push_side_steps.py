@@ -1,0 +1,213 @@
+"""Coronal balance of one random-envelope ball run, from before the hit to the end, per step and per sample.
+
+    python tools/push_side_steps.py --rng-seed 15 --index 42 [--from 13] [--duration 18] [--period 0.01]
+        [--set YAML ...] [--out FILE.json]
+
+Runs run INDEX of ``hydrowalk envelope --random N --rng-seed S`` (its condition, seed, overlays and
+ball, thrown as the runner does) and every ``--period`` seconds from ``--from`` reads, in the
+heading frame (y to the left):
+
+- the COM's position relative to the stance ankle and its velocity, and the capture point's
+  coronal offset from the COM, v_y sqrt(h / g) (h the COM's height above the stance foot);
+- the swing ankle's and its target's coronal offsets from the COM (``!ImmersedIpm``'s
+  ``swing_foot_target``), whether the IPM drives the target, and whether the step is a recovery step;
+- the ground's vertical load on each foot, the pelvis's roll, and the stance and swing hips' and
+  the stance ankle's roll torques as applied [N m] (positive rolls the child to the left about the
+  heading's x axis).
+
+It prints one row per step: at its strike the swing foot's coronal offset from the COM and the
+capture point's, at its start the COM velocity, the step's extreme coronal velocity, the lowest
+stance load and the largest |hip roll| torques; ``--out`` writes the steps and every sample.
+"""
+
+import argparse
+import json
+import logging
+import math
+
+import numpy as np
+from random_run import add_run_arguments, random_run, run_record, started_simulation
+
+from hydrowalk.control.sensors import SensorLayout
+from hydrowalk.control.skeleton import GRAVITY
+from hydrowalk.outputs import write_atomic
+from hydrowalk.pushes import launch
+from hydrowalk.runner import _heading
+
+SOURCES = {
+    "pd": ("pd", "pd_torque"),
+    "compensator": ("compensator", "compensation_torque"),
+    "tuner": ("velocity_controller", "velocity_torque"),
+}
+"""The torque sources split per hip: (block slot, output port)."""
+
+
+def _roll_axis_torque(plant, pc, model, joint: str, tau: np.ndarray, heading_x: np.ndarray) -> float:
+    """The joint's torque (generalized forces ``tau`` of its DOFs) as a world vector, on the heading's x axis."""
+    return _axis_torque(plant, pc, model, joint, tau, heading_x)
+
+
+def _axis_torque(plant, pc, model, joint: str, tau: np.ndarray, axis: np.ndarray) -> float:
+    """The joint's torque (generalized forces ``tau`` of its DOFs) as a world vector, on the world ``axis``."""
+    j = plant.GetJointByName(joint, model.instance)
+    vs = model.velocity_slice(joint)
+    X_WF = j.frame_on_parent().CalcPoseInWorld(pc)
+    t = tau[vs]
+    spec = model.spec.joint(joint)
+    if spec.type == "ball":
+        world = X_WF.rotation().matrix() @ t
+    else:
+        # universal: the first axis fixed in the parent, the second in the child
+        axes = np.asarray(spec.axes, float)
+        R_P = j.parent_body().EvalPoseInWorld(pc).rotation().matrix()
+        R_C = j.child_body().EvalPoseInWorld(pc).rotation().matrix()
+        world = t[0] * (R_P @ axes[0]) + t[1] * (R_C @ axes[1])
+    return float(world @ axis)
+
+
+def sample_run(rng_seed: int, index: int, start: float, duration: float, period: float, overlays: list[str]):
+    condition, cell, scenario, environment = random_run(rng_seed, index, duration, overlays)
+    built, simulator = started_simulation(scenario, environment)
+    plant, model, blocks = built.plant, built.model, built.blocks
+    root = simulator.get_mutable_context()
+    pc = plant.GetMyMutableContextFromRoot(root)
+    pending = sorted(built.balls, key=lambda b: b.push.time)
+    pushes = []
+
+    def out(slot: str, port: str) -> np.ndarray:
+        system = blocks[slot]
+        return np.asarray(system.GetOutputPort(port).Eval(system.GetMyContextFromRoot(root)))
+
+    ankles = ("l_ankle", "r_ankle")
+    feet = [model.bodies[n] for n in ("l_foot", "r_foot")]
+    rows, ended = [], "ok"
+    t = 0.0
+    while t < duration - 1e-9:
+        nxt = min(t + (period if t >= start - 1e-9 else max(start - t, period)), duration)
+        if pending and pending[0].push.time <= nxt:
+            nxt = max(pending[0].push.time, t)
+        simulator.AdvanceTo(nxt)
+        t = root.get_time()
+        if built.telemetry.status.status != "ok":
+            s = built.telemetry.status
+            ended = f"{s.status} at {s.time} s: {s.reason}"
+            break
+        if pending and t >= pending[0].push.time - 1e-12:
+            ball = pending.pop(0)
+            heading = _heading(plant.EvalBodyPoseInWorld(pc, model.root))
+            pushes.append(launch(plant, pc, ball, model.bodies[ball.push.target], heading))
+        if t < start - 1e-9:
+            continue
+        phase = out("gait_phase", "gait_phase")
+        stance = round(float(phase[0]))
+        heading = _heading(plant.EvalBodyPoseInWorld(pc, model.root))
+        c, s = math.cos(heading), math.sin(heading)
+        hx, hy = np.array([c, s, 0.0]), np.array([-s, c, 0.0])
+        com = plant.CalcCenterOfMassPositionInWorld(pc, [model.instance])
+        v = plant.CalcCenterOfMassTranslationalVelocityInWorld(pc, [model.instance])
+        ankle = [plant.GetJointByName(a, model.instance).frame_on_child().CalcPoseInWorld(pc).translation() for a in ankles]
+        foot_z = plant.EvalBodyPoseInWorld(pc, feet[stance]).translation()[2]
+        h = max(com[2] - foot_z, 0.1)
+        target = out("foot_placement", "swing_foot_target")
+        fps = out("foot_placement", "foot_placement_state")
+        recovery = float(out("velocity_controller", "recovery")[0])
+        tau = out("torque_limiter", "applied_generalized_force")
+        sources = {k: out(slot, port) for k, (slot, port) in SOURCES.items()}
+        force = out("velocity_controller", "virtual_force")
+        sensors = out("sensors", "sensors")
+        load = sensors[SensorLayout((len(sensors) - 16) // 18).foot_force]
+        R_pelvis = plant.EvalBodyPoseInWorld(pc, model.root).rotation().matrix()
+        swing = 1 - stance
+        side = "lr"
+        rows.append(
+            {
+                "time": round(t, 4),
+                "stance": stance,
+                "phase": round(float(phase[1]), 3),
+                "step": int(phase[2]),
+                "recovery": int(recovery > 0.5),
+                "ipm": int(fps[0] > 0.5),
+                "com_x": round(float((com - ankle[stance]) @ hx), 4),
+                "com_y": round(float((com - ankle[stance]) @ hy), 4),
+                "com_z": round(float(com[2]), 4),
+                "v_x": round(float(v @ hx), 4),
+                "v_y": round(float(v @ hy), 4),
+                "capture_y": round(float(v @ hy) * math.sqrt(h / GRAVITY), 4),
+                "swing_y": round(float((ankle[swing] - com) @ hy), 4),
+                "target_y": round(float((target[:3] - com) @ hy), 4),
+                "swing_x": round(float((ankle[swing] - com) @ hx), 4),
+                "target_x": round(float((target[:3] - com) @ hx), 4),
+                "load": [round(float(x), 1) for x in load],
+                "pelvis_roll": round(math.atan2(R_pelvis[2, 1], R_pelvis[2, 2]), 4),
+                "stance_hip_roll": round(_roll_axis_torque(plant, pc, model, f"{side[stance]}_hip", tau, hx), 1),
+                "swing_hip_roll": round(_roll_axis_torque(plant, pc, model, f"{side[swing]}_hip", tau, hx), 1),
+                "stance_ankle_roll": round(_roll_axis_torque(plant, pc, model, f"{side[stance]}_ankle", tau, hx), 1),
+                "force_y": round(float(force @ hy), 1),
+                **{
+                    f"{leg}_hip_roll_{k}": round(_roll_axis_torque(plant, pc, model, f"{side[i]}_hip", src, hx), 1)
+                    for k, src in sources.items()
+                    for leg, i in (("stance", stance), ("swing", swing))
+                },
+                "swing_hip_yaw_pd": round(_axis_torque(plant, pc, model, f"{side[swing]}_hip", sources["pd"], np.array([0.0, 0.0, 1.0])), 1),
+                "stance_hip_yaw_pd": round(_axis_torque(plant, pc, model, f"{side[stance]}_hip", sources["pd"], np.array([0.0, 0.0, 1.0])), 1),
+                "swing_hip_yaw": round(_axis_torque(plant, pc, model, f"{side[swing]}_hip", tau, np.array([0.0, 0.0, 1.0])), 1),
+                "yaw_rates": [round(float(plant.EvalBodySpatialVelocityInWorld(pc, model.bodies[b]).rotational()[2]), 2) for b in ("pelvis", f"{side[swing]}_upper_leg", f"{side[stance]}_foot")],
+                "heading": round(heading, 3),
+                "swing_target_hip": [round(float(x), 3) for x in out("swing_ik", "swing_leg_targets")[:5]],
+                "swing_hip_q": [round(float(x), 3) for x in plant.GetPositions(pc)[model.position_slice(f"{side[swing]}_hip")]],
+            }
+        )
+    return condition, cell, rows, ended, pushes
+
+
+def per_step(rows: list[dict]) -> list[dict]:
+    steps = []
+    for step in sorted({r["step"] for r in rows}):
+        rs = [r for r in rows if r["step"] == step]
+        if len(rs) < 3:
+            continue
+        first, last = rs[0], rs[-1]
+        steps.append(
+            {
+                "step": step,
+                "start": first["time"],
+                "stance": "lr"[first["stance"]],
+                "rec": first["recovery"],
+                "v_y0": first["v_y"],
+                "com_y0": first["com_y"],
+                "v_y_ext": max((r["v_y"] for r in rs), key=abs),
+                "end_swing_y": last["swing_y"],
+                "end_target_y": last["target_y"],
+                "end_capture_y": last["capture_y"],
+                "min_load": min(r["load"][r["stance"]] for r in rs if 0.25 < r["phase"] < 0.75) if any(0.25 < r["phase"] < 0.75 for r in rs) else None,
+                "st_hip": max((r["stance_hip_roll"] for r in rs), key=abs),
+                "sw_hip": max((r["swing_hip_roll"] for r in rs), key=abs),
+                "st_ankle": max((r["stance_ankle_roll"] for r in rs), key=abs),
+            }
+        )
+    return steps
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    add_run_arguments(parser, duration=60.0)
+    parser.add_argument("--from", dest="start", type=float, default=0.0, help="first sample [s] (default 0)")
+    parser.add_argument("--period", type=float, default=0.01, help="sample period [s] (default 0.01)")
+    args = parser.parse_args()
+    logging.getLogger("drake").setLevel(logging.ERROR)
+    _condition, cell, rows, ended, pushes = sample_run(args.rng_seed, args.index, args.start, args.duration, args.period, args.set)
+    steps = per_step(rows)
+    columns = list(steps[0]) if steps else []
+    print(" ".join(f"{c:>12}" for c in columns))
+    for row in steps:
+        print(" ".join(f"{'' if row[c] is None else row[c]:>12}" for c in columns))
+    print(f"{ended}; pushes {pushes}")
+    if args.out:
+        command = f"python tools/push_side_steps.py --rng-seed {args.rng_seed} --index {args.index} --from {args.start:g} --duration {args.duration:g} --period {args.period:g}"
+        record = run_record(command, cell, args.set, {"status": ended.split(" ")[0], "fall_time": None, "reason": ended})
+        write_atomic(args.out, json.dumps({**record, "pushes": pushes, "steps": steps, "samples": rows}, indent=1) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
