@@ -79,11 +79,12 @@ class PdTracking:
     yaw_excess_to_swing_hip: bool = False
     """The swing hip applies the part of the stance hip's yaw torque that ``yaw_grip`` and
     ``yaw_grip_flat`` take away, so the pelvis gets its whole make-up torque (docs/PARAMETERS.md). Default false."""
-    yaw_excess_within_swing_twist: bool = False
-    """With ``yaw_excess_to_swing_hip``: no excess goes to the swing hip while its twist coordinate is at
-    or beyond the joint's range in the excess's direction. The excess cancels the swing hip's own
-    twist PD (its reaction on the pelvis is part of the make-up), so without a bound it spins the
-    light swing leg about its axis instead of holding the pelvis (docs/ROBUSTNESS.md#causes). Default false."""
+    swing_twist_excess_bound: float = math.inf
+    """With ``yaw_excess_to_swing_hip``: no excess goes to the swing hip while its twist coordinate's
+    magnitude is at or above this and the excess would twist it further. The excess cancels the swing
+    hip's own twist PD (the reaction of that PD on the pelvis is part of the make-up), so unbounded it
+    can spin the light swing leg about its axis past a quarter turn, where the knee bends sideways
+    (docs/ROBUSTNESS.md#a-side-hit-the-swing-leg-spins-about-its-axis) [rad]. Default inf (no bound)."""
     stance_foot_yaw_damping: float = 0.0
     """Added to the stance hip's yaw torque: minus this times the stance foot's vertical angular
     velocity [N m s/rad]; 0 = off (docs/PARAMETERS.md). Default 0."""
@@ -142,9 +143,6 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
         self._buoyancy = self.DeclareVectorInputPort("buoyancy_force", 3 * sk.n_bodies)
         self._weight = sk.total_mass * GRAVITY
         self._knee_v = np.array([model.velocity_slice(name).start for name in ("l_knee", "r_knee")], dtype=int)
-        # The twist (third) coordinate's range of each hip, when ``yaw_excess_within_swing_twist`` bounds the excess.
-        twist = [self._hip_dofs[side, 2] for side in range(2)]
-        self._twist_range = np.array([[sk.lower[d], sk.upper[d]] for d in twist]) if config.yaw_excess_within_swing_twist else np.full((2, 2), np.nan)
         self.DeclareVectorOutputPort(
             "pd_torque",
             sk.nv,
@@ -176,7 +174,7 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
             self._kp, self._kd, self._scale, self._root_kp, self._root_kd, self._root_scale, sk.root_body, sk.root_children,
             self._hips, self._hip_dofs, self._knees, self._knee_dofs,
             cfg.min_contact_force, cfg.yaw_grip, cfg.yaw_grip_flat, cfg.grip_share, self._feet, cfg.grip_spin_rate,
-            cfg.yaw_excess_to_swing_hip, cfg.stance_foot_yaw_damping, knee_gain, self._twist_range, tau,
+            cfg.yaw_excess_to_swing_hip, cfg.stance_foot_yaw_damping, knee_gain, cfg.swing_twist_excess_bound, tau,
         )  # fmt: skip
         return tau
 
@@ -236,7 +234,7 @@ def pd_joint_torques(
     excess_to_swing: bool,
     foot_yaw_damping: float,
     stance_knee_gain: float,
-    twist_range: np.ndarray,
+    twist_bound: float,
     tau: np.ndarray,
 ) -> None:
     """``tau`` (n_joints, 3): the PD torques of ``PdTrackingSystem`` (module docstring) in world."""
@@ -323,13 +321,9 @@ def pd_joint_torques(
             excess = twist - np.sign(twist) * bound
             tau[stance_hip, 2] = tau[stance_hip, 2] - excess
             if excess_to_swing and total > min_contact_force:
-                lower, upper = twist_range[1 - stance, 0], twist_range[1 - stance, 1]
-                if not (lower == lower):  # no range given: the excess always goes
+                twist = hip_twist(R[parent[swing_hip]], R[child[swing_hip]], R_PF[swing_hip]) if twist_bound < np.inf else 0.0
+                if not (abs(twist) >= twist_bound and excess * twist > 0):
                     tau[swing_hip, 2] = tau[swing_hip, 2] + excess
-                else:
-                    twist = hip_twist(R[parent[swing_hip]], R[child[swing_hip]], R_PF[swing_hip])
-                    if not ((excess > 0 and twist >= upper) or (excess < 0 and twist <= lower)):
-                        tau[swing_hip, 2] = tau[swing_hip, 2] + excess
     if foot_yaw_damping > 0:
         tau[stance_hip, 2] = tau[stance_hip, 2] - foot_yaw_damping * w[feet[stance], 2]
 
@@ -368,6 +362,8 @@ def make_pd_tracking(config: PdTracking, ctx: BuildContext) -> PdTrackingSystem:
         value = getattr(config, key)
         if not (math.isfinite(value) and lo <= value <= hi):
             raise ConfigError(f"{ctx.source}: blocks.{ctx.slot}.{key}: {value!r}; allowed: {lo:g} to {hi:g}")
+    if not config.swing_twist_excess_bound > 0:
+        raise ConfigError(f"{ctx.source}: blocks.{ctx.slot}.swing_twist_excess_bound: {config.swing_twist_excess_bound!r}; allowed: > 0 rad (.inf: no bound)")
     ref = scenario_reference(ctx, override=config.reference)
     CompiledReference(ref)
     return PdTrackingSystem(ctx.plant, ctx.model, config, ref.gains, skeleton=ctx.skeleton)
