@@ -544,3 +544,52 @@ def test_port_names_are_spelled_as_documented(bip, reference):
             assert f"- {name}" in doc, (type(system).__name__, name)
         for name in getattr(system, "optional_inputs", ()):
             assert f"- {name} (optional)" in doc, (type(system).__name__, name)
+
+
+def test_pd_gives_no_yaw_excess_to_a_swing_hip_twisted_past_the_bound(bip, reference):
+    """swing_twist_excess_bound b: the pd_torque output (FixValue -> Eval) is the moved excess's
+    (yaw_excess_to_swing_hip alone) while the swing hip's twist coordinate, set in the plant, is
+    within +-b or the excess turns it back towards 0; it is the bounded PD's (no excess) when
+    |twist| >= b and the excess twists it further."""
+    plant, model, sk = bip
+    b = 0.8
+    systems = {
+        name: PdTrackingSystem(plant, model, cfg, reference.ref.gains)
+        for name, cfg in (
+            ("bounded", PdTracking()),
+            ("moved", PdTracking(yaw_excess_to_swing_hip=True)),
+            ("within", PdTracking(yaw_excess_to_swing_hip=True, swing_twist_excess_bound=b)),
+        )
+    }
+    load = 400.0
+    seen = set()
+    for stance in (0, 1):
+        swing_name = ("r_hip", "l_hip")[stance]
+        twist_v = model.velocity_slice(swing_name).start + 2
+        phase = np.array([float(stance), 0.3, 0, 0])
+        forces = (load, 0.0) if stance == 0 else (0.0, load)
+        on_heel = (load, 0.0, 0.0, 0.0) if stance == 0 else (0.0, 0.0, load, 0.0)
+        for heading in (0.5, -0.5):
+            targets_sys = PoseTargetsSystem(plant, model, PoseTargets(heading=heading), reference)
+            for twist in (-b - 0.3, -b + 0.1, 0.2, b - 0.1, b + 0.3):
+                ctx = posed(plant, model)
+                q = plant.GetPositions(ctx)
+                q[model.position_slice(swing_name).start + 2] = twist
+                plant.SetPositions(ctx, q)
+                sensors = sensors_from_plant(plant, ctx, sk, foot_force=forces, heel_toe_force=on_heel)
+                targets = targets_sys.evaluate(sensors, phase)
+                out = {}
+                for name, system in systems.items():
+                    context = system.CreateDefaultContext()
+                    system.GetInputPort("sensors").FixValue(context, sensors)
+                    system.GetInputPort("gait_phase").FixValue(context, phase)
+                    system.GetInputPort("joint_targets").FixValue(context, targets)
+                    out[name] = system.GetOutputPort("pd_torque").Eval(context).copy()
+                # The heading error asks the heel for more twist than it holds: there is an excess to move.
+                assert not np.allclose(out["moved"], out["bounded"], atol=1e-9)
+                # The excess's sign on the swing hip's twist coordinate, from the two other PDs.
+                excess = out["moved"][twist_v] - out["bounded"][twist_v]
+                blocked = abs(twist) >= b and excess * twist > 0
+                seen.add(blocked)
+                np.testing.assert_allclose(out["within"], out["bounded" if blocked else "moved"], atol=1e-9)
+    assert seen == {True, False}

@@ -11,6 +11,7 @@ heading frame (y to the left):
   coronal offset from the COM, v_y sqrt(h / g) (h the COM's height above the stance foot);
 - the swing ankle's and its target's coronal offsets from the COM (``!ImmersedIpm``'s
   ``swing_foot_target``), whether the IPM drives the target, and whether the step is a recovery step;
+- the ball's velocity and the COM's (world), for the momentum the hit gives;
 - the ground's vertical load on each foot, the pelvis's roll, and the stance and swing hips' and
   the stance ankle's roll torques as applied [N m] (positive rolls the child to the left about the
   heading's x axis).
@@ -153,6 +154,8 @@ def sample_run(rng_seed: int, index: int, start: float, duration: float, period:
                 "swing_hip_yaw": round(_axis_torque(plant, pc, model, f"{side[swing]}_hip", tau, np.array([0.0, 0.0, 1.0])), 1),
                 "yaw_rates": [round(float(plant.EvalBodySpatialVelocityInWorld(pc, model.bodies[b]).rotational()[2]), 2) for b in ("pelvis", f"{side[swing]}_upper_leg", f"{side[stance]}_foot")],
                 "heading": round(heading, 3),
+                "ball_v": [round(float(x), 3) for x in plant.EvalBodySpatialVelocityInWorld(pc, built.balls[0].body).translational()] if built.balls else None,
+                "com_v": [round(float(x), 4) for x in v],
                 "swing_target_hip": [round(float(x), 3) for x in out("swing_ik", "swing_leg_targets")[:5]],
                 "swing_hip_q": [round(float(x), 3) for x in plant.GetPositions(pc)[model.position_slice(f"{side[swing]}_hip")]],
             }

@@ -80,11 +80,9 @@ class PdTracking:
     """The swing hip applies the part of the stance hip's yaw torque that ``yaw_grip`` and
     ``yaw_grip_flat`` take away, so the pelvis gets its whole make-up torque (docs/PARAMETERS.md). Default false."""
     swing_twist_excess_bound: float = math.inf
-    """With ``yaw_excess_to_swing_hip``: no excess goes to the swing hip while its twist coordinate's
-    magnitude is at or above this and the excess would twist it further. The excess cancels the swing
-    hip's own twist PD (the reaction of that PD on the pelvis is part of the make-up), so unbounded it
-    can spin the light swing leg about its axis past a quarter turn, where the knee bends sideways
-    (docs/ROBUSTNESS.md#a-side-hit-the-swing-leg-spins-about-its-axis) [rad]. Default inf (no bound)."""
+    """With ``yaw_excess_to_swing_hip``: no excess goes to the swing hip while the magnitude of its twist
+    coordinate is at or above this and the excess would twist it further (docs/PARAMETERS.md) [rad].
+    Default inf (no bound)."""
     stance_foot_yaw_damping: float = 0.0
     """Added to the stance hip's yaw torque: minus this times the stance foot's vertical angular
     velocity [N m s/rad]; 0 = off (docs/PARAMETERS.md). Default 0."""
