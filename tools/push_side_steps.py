@@ -12,6 +12,9 @@ heading frame (y to the left):
 - the swing ankle's and its target's coronal offsets from the COM (``!ImmersedIpm``'s
   ``swing_foot_target``), whether the IPM drives the target, and whether the step is a recovery step;
 - the ball's velocity and the COM's (world), for the momentum the hit gives;
+- the swing hip's PD torque on the thigh's long axis with and without the stance hip's yaw excess
+  (``yaw_excess_to_swing_hip``), the stance hip's yaw make-up before the sole's grip bound, and the
+  thigh's twist rate relative to the pelvis;
 - the ground's vertical load on each foot, the pelvis's roll, and the stance and swing hips' and
   the stance ankle's roll torques as applied [N m] (positive rolls the child to the left about the
   heading's x axis).
@@ -22,6 +25,7 @@ stance load and the largest |hip roll| torques; ``--out`` writes the steps and e
 """
 
 import argparse
+import dataclasses
 import json
 import logging
 import math
@@ -66,6 +70,32 @@ def _axis_torque(plant, pc, model, joint: str, tau: np.ndarray, axis: np.ndarray
     return float(world @ axis)
 
 
+def _twist_parts(pd, root) -> dict:
+    """The swing hip's PD torque on the thigh's long axis with and without the stance hip's yaw excess,
+    the stance hip's yaw make-up before the sole's grip bound (world z) [N m], and the thigh's twist
+    rate relative to the pelvis [rad/s]."""
+    context = pd.GetMyContextFromRoot(root)
+    inputs = [pd.GetInputPort(n).Eval(context) for n in ("sensors", "gait_phase", "joint_targets", "swing_leg_targets")]
+    sensors, phase = inputs[0], inputs[1]
+    cfg, sk = pd._cfg, pd.skeleton
+    stance = round(float(phase[0]))
+    swing_hip, stance_hip = pd._hips[1 - stance], pd._hips[stance]
+    sv = pd._sl.unpack(sensors)
+    thigh = sk.child[swing_hip]
+    axis = sv.R[thigh][:, 2]
+    parts = {}
+    for name, change in (("with", {}), ("own", {"yaw_excess_to_swing_hip": False}), ("plain", {"yaw_grip": 0.0, "yaw_grip_flat": 0.0, "stance_foot_yaw_damping": 0.0})):
+        pd._cfg = dataclasses.replace(cfg, **change)
+        parts[name] = pd.joint_torques(*inputs, None)
+    pd._cfg = cfg
+    return {
+        "swing_twist_pd": round(float(parts["with"][swing_hip] @ axis), 1),
+        "swing_twist_own_pd": round(float(parts["own"][swing_hip] @ axis), 1),
+        "stance_yaw_makeup": round(float(parts["plain"][stance_hip][2]), 1),
+        "swing_twist_rate": round(float((sv.w[thigh] - sv.w[sk.root_body]) @ axis), 2),
+    }
+
+
 def sample_run(rng_seed: int, index: int, start: float, duration: float, period: float, overlays: list[str]):
     condition, cell, scenario, environment = random_run(rng_seed, index, duration, overlays)
     built, simulator = started_simulation(scenario, environment)
@@ -99,6 +129,7 @@ def sample_run(rng_seed: int, index: int, start: float, duration: float, period:
             pushes.append(launch(plant, pc, ball, model.bodies[ball.push.target], heading))
         if t < start - 1e-9:
             continue
+        twist_parts = _twist_parts(blocks["pd"], root)
         phase = out("gait_phase", "gait_phase")
         stance = round(float(phase[0]))
         heading = _heading(plant.EvalBodyPoseInWorld(pc, model.root))
@@ -154,6 +185,7 @@ def sample_run(rng_seed: int, index: int, start: float, duration: float, period:
                 "swing_hip_yaw": round(_axis_torque(plant, pc, model, f"{side[swing]}_hip", tau, np.array([0.0, 0.0, 1.0])), 1),
                 "yaw_rates": [round(float(plant.EvalBodySpatialVelocityInWorld(pc, model.bodies[b]).rotational()[2]), 2) for b in ("pelvis", f"{side[swing]}_upper_leg", f"{side[stance]}_foot")],
                 "heading": round(heading, 3),
+                **twist_parts,
                 "ball_v": [round(float(x), 3) for x in plant.EvalBodySpatialVelocityInWorld(pc, built.balls[0].body).translational()] if built.balls else None,
                 "com_v": [round(float(x), 4) for x in v],
                 "swing_target_hip": [round(float(x), 3) for x in out("swing_ik", "swing_leg_targets")[:5]],
