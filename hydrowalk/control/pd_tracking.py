@@ -44,7 +44,7 @@ from hydrowalk.build_context import BuildContext
 from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
 from hydrowalk.control.pose_targets import JointTargetLayout
 from hydrowalk.control.reference import CompiledReference, Gains, scenario_reference
-from hydrowalk.control.rotations import matmul3, matmul3_nt, rotation_log3
+from hydrowalk.control.rotations import matmul3, matmul3_nt, matmul3_tn, rotation_log3
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import GRAVITY, Skeleton, q_to_rotations_kernel, torque_to_generalized_kernel
 from hydrowalk.errors import ConfigError
@@ -79,6 +79,10 @@ class PdTracking:
     yaw_excess_to_swing_hip: bool = False
     """The swing hip applies the part of the stance hip's yaw torque that ``yaw_grip`` and
     ``yaw_grip_flat`` take away, so the pelvis gets its whole make-up torque (docs/PARAMETERS.md). Default false."""
+    swing_twist_excess_bound: float = math.inf
+    """With ``yaw_excess_to_swing_hip``: no excess goes to the swing hip while the magnitude of its twist
+    coordinate is at or above this and the excess would twist it further (docs/PARAMETERS.md) [rad].
+    Default inf (no bound)."""
     stance_foot_yaw_damping: float = 0.0
     """Added to the stance hip's yaw torque: minus this times the stance foot's vertical angular
     velocity [N m s/rad]; 0 = off (docs/PARAMETERS.md). Default 0."""
@@ -168,7 +172,7 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
             self._kp, self._kd, self._scale, self._root_kp, self._root_kd, self._root_scale, sk.root_body, sk.root_children,
             self._hips, self._hip_dofs, self._knees, self._knee_dofs,
             cfg.min_contact_force, cfg.yaw_grip, cfg.yaw_grip_flat, cfg.grip_share, self._feet, cfg.grip_spin_rate,
-            cfg.yaw_excess_to_swing_hip, cfg.stance_foot_yaw_damping, knee_gain, tau,
+            cfg.yaw_excess_to_swing_hip, cfg.stance_foot_yaw_damping, knee_gain, cfg.swing_twist_excess_bound, tau,
         )  # fmt: skip
         return tau
 
@@ -228,6 +232,7 @@ def pd_joint_torques(
     excess_to_swing: bool,
     foot_yaw_damping: float,
     stance_knee_gain: float,
+    twist_bound: float,
     tau: np.ndarray,
 ) -> None:
     """``tau`` (n_joints, 3): the PD torques of ``PdTrackingSystem`` (module docstring) in world."""
@@ -314,9 +319,25 @@ def pd_joint_torques(
             excess = twist - np.sign(twist) * bound
             tau[stance_hip, 2] = tau[stance_hip, 2] - excess
             if excess_to_swing and total > min_contact_force:
-                tau[swing_hip, 2] = tau[swing_hip, 2] + excess
+                twist = hip_twist(R[parent[swing_hip]], R[child[swing_hip]], R_PF[swing_hip]) if twist_bound < np.inf else 0.0
+                if not (abs(twist) >= twist_bound and excess * twist > 0):
+                    tau[swing_hip, 2] = tau[swing_hip, 2] + excess
     if foot_yaw_damping > 0:
         tau[stance_hip, 2] = tau[stance_hip, 2] - foot_yaw_damping * w[feet[stance], 2]
+
+
+@njit
+def hip_twist(R_P: np.ndarray, R_C: np.ndarray, F: np.ndarray) -> float:
+    """The ball joint's yaw (twist) coordinate for parent and child rotations R_P, R_C and joint frame F:
+    R_FM = F^T R_P^T R_C F = Rz(yaw) Ry(pitch) Rx(roll), so yaw = atan2(R_FM[1, 0], R_FM[0, 0])."""
+    R_rel = np.empty((3, 3))
+    matmul3_tn(R_P, R_C, R_rel)
+    m10, m00 = 0.0, 0.0
+    for r in range(3):
+        for c in range(3):
+            m10 += F[r, 1] * R_rel[r, c] * F[c, 0]
+            m00 += F[r, 0] * R_rel[r, c] * F[c, 0]
+    return math.atan2(m10, m00)
 
 
 PD_TRACKING_RANGES = {
@@ -339,6 +360,8 @@ def make_pd_tracking(config: PdTracking, ctx: BuildContext) -> PdTrackingSystem:
         value = getattr(config, key)
         if not (math.isfinite(value) and lo <= value <= hi):
             raise ConfigError(f"{ctx.source}: blocks.{ctx.slot}.{key}: {value!r}; allowed: {lo:g} to {hi:g}")
+    if not config.swing_twist_excess_bound > 0:
+        raise ConfigError(f"{ctx.source}: blocks.{ctx.slot}.swing_twist_excess_bound: {config.swing_twist_excess_bound!r}; allowed: > 0 rad (.inf: no bound)")
     ref = scenario_reference(ctx, override=config.reference)
     CompiledReference(ref)
     return PdTrackingSystem(ctx.plant, ctx.model, config, ref.gains, skeleton=ctx.skeleton)
