@@ -2,8 +2,8 @@
 # tracking with constant-gain PD and torque limits, inverted-pendulum foot placement
 # driving swing-leg IK, gravity compensation and virtual-force speed control.
 # It is paper.yaml with four blocks swapped for the Coros 2010 ones, the paper's constant-gain
-# stance knee, no bound on the stance foot's centre of pressure and the 0.7 m/s start its dry
-# results were measured with: the ablation in one file (docs/CONTROL.md).
+# stance knee and the 0.7 m/s start its dry results were measured with: the ablation in one file
+# (docs/CONTROL.md).
 base: paper
 name: coros2010
 description: Coros 2010 controller (IPM foot placement, swing IK, gravity compensation, virtual force) on dry ground.
@@ -15,4 +15,3 @@ blocks:
   pd: !PdTracking {stance_knee_weight_exponent: 0.0, stance_knee_full_weight_share: 1.0}
   compensator: !GravityCompensator {}
   velocity_controller: !VirtualForce {}
-  torque_limiter: !TorqueLimiter {keep_cop_in_sole: false}  # its dry slow walks lean on the heel rocker: docs/CONTROL.md#stance-foot-pivot-at-low-speed

@@ -23,5 +23,5 @@ blocks:
   pd: !PdTracking {stance_knee_weight_exponent: 1.0, stance_knee_full_weight_share: 0.85, yaw_excess_to_swing_hip: true, stance_foot_yaw_damping: 20.0, stance_knee_rise_damping: 300.0}
   compensator: !ForceFieldCompensator {drag_gain: 1.0, drag_baseline: 1000.0}  # the swing leg's drag beyond water's fed forward, so the swing foot reaches its placement: an extension (docs/PAPER.md#swing-leg-drag-fed-forward)
   velocity_controller: !LearnedVelocityTuner {coronal_offset_per_stride: true, coronal_lean: 0.06}  # coronal K_off per stride, its lean explicit: docs/PAPER.md#coronal-offset-per-stride-and-coronal-lean
-  torque_limiter: !TorqueLimiter {keep_cop_in_sole: true}
+  torque_limiter: !TorqueLimiter {}
   liquid: !LiquidForces {}

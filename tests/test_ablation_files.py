@@ -140,10 +140,6 @@ def test_coros2010_is_paper_yaml_with_four_blocks_swapped():
         stance_knee_weight_exponent=knee.stance_knee_weight_exponent,
         stance_knee_full_weight_share=knee.stance_knee_full_weight_share,
     )
-    # paper.yaml keeps the stance foot's centre of pressure inside the sole (docs/PAPER.md#the-centre-of-pressure-kept-inside-the-sole);
-    # coros2010.yaml, whose dry slow walks lean on the heel rocker, has the limiter without that bound.
-    assert paper.blocks["torque_limiter"].keep_cop_in_sole
-    assert coros.blocks["torque_limiter"] == REGISTRY.get("TorqueLimiter").config_type()
     # Two start settings differ: paper.yaml starts moving at its target speed, which holds its
     # start in deep water, and walks in at 0.6 m/s before it moves to a run's own speeds
     # (docs/ROBUSTNESS.md), while coros2010.yaml keeps the direct 0.7 m/s start its dry results
