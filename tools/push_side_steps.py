@@ -19,9 +19,16 @@ heading frame (y to the left):
   the stance ankle's roll torques as applied [N m] (positive rolls the child to the left about the
   heading's x axis).
 
+- both axes: the capture point's sagittal offset v_x sqrt(h / g), the tuner's virtual force, the
+  DOFs the torque limiter clamped, the knee angles (stance, swing), the pelvis's height and pitch,
+  the stance foot's horizontal speed, and the tuner's K_off and Delta_avg (sagittal, coronal).
+
 It prints one row per step: at its strike the swing foot's coronal offset from the COM and the
 capture point's, at its start the COM velocity, the step's extreme coronal velocity, the lowest
-stance load and the largest |hip roll| torques; ``--out`` writes the steps and every sample.
+stance load and the largest |hip roll| torques; then a row per step in both axes
+(``per_step_balance``: duration, recovery, the IPM's share, the swing ankle, its target and the
+capture point at the strike, the tuner's force at its bounds, the clamped DOFs). ``--out`` writes
+both tables (``steps``, ``balance_steps``) and every sample.
 """
 
 import argparse
@@ -70,6 +77,16 @@ def _axis_torque(plant, pc, model, joint: str, tau: np.ndarray, axis: np.ndarray
     return float(world @ axis)
 
 
+def _dof_names(plant, model) -> list[str]:
+    """A name per generalized velocity: the joint's, with the DOF's index for a joint of more than one."""
+    names = [""] * plant.num_velocities()
+    for spec in model.spec.joints:
+        vs = model.velocity_slice(spec.name)
+        for k, i in enumerate(range(vs.start, vs.stop)):
+            names[i] = spec.name if vs.stop - vs.start == 1 else f"{spec.name}[{k}]"
+    return names
+
+
 def _twist_parts(pd, root) -> dict:
     """The swing hip's PD torque on the thigh's long axis with and without the stance hip's yaw excess,
     the stance hip's yaw make-up before the sole's grip bound (world z) [N m], and the thigh's twist
@@ -109,6 +126,7 @@ def sample_run(rng_seed: int, index: int, start: float, duration: float, period:
         system = blocks[slot]
         return np.asarray(system.GetOutputPort(port).Eval(system.GetMyContextFromRoot(root)))
 
+    dof_names = _dof_names(plant, model)
     ankles = ("l_ankle", "r_ankle")
     feet = [model.bodies[n] for n in ("l_foot", "r_foot")]
     rows, ended = [], "ok"
@@ -151,6 +169,11 @@ def sample_run(rng_seed: int, index: int, start: float, duration: float, period:
         R_pelvis = plant.EvalBodyPoseInWorld(pc, model.root).rotation().matrix()
         swing = 1 - stance
         side = "lr"
+        saturation = out("torque_limiter", "saturation")
+        curves = out("velocity_controller", "learned_velocity_curves")
+        q = plant.GetPositions(pc)
+        pelvis_z = plant.EvalBodyPoseInWorld(pc, model.root).translation()[2]
+        stance_foot_v = plant.EvalBodySpatialVelocityInWorld(pc, feet[stance]).translational()
         rows.append(
             {
                 "time": round(t, 4),
@@ -186,6 +209,15 @@ def sample_run(rng_seed: int, index: int, start: float, duration: float, period:
                 "yaw_rates": [round(float(plant.EvalBodySpatialVelocityInWorld(pc, model.bodies[b]).rotational()[2]), 2) for b in ("pelvis", f"{side[swing]}_upper_leg", f"{side[stance]}_foot")],
                 "heading": round(heading, 3),
                 **twist_parts,
+                "force_x": round(float(force @ hx), 1),
+                "capture_x": round(float(v @ hx) * math.sqrt(h / GRAVITY), 4),
+                "saturated": [dof_names[i] for i in np.flatnonzero(saturation > 0.5)],
+                "knee": [round(float(q[model.position_slice(f"{side[i]}_knee")][0]), 3) for i in (stance, swing)],
+                "pelvis_z": round(float(pelvis_z), 4),
+                "pelvis_pitch": round(math.asin(max(-1.0, min(1.0, -float(R_pelvis[2, 0])))), 4),
+                "stance_foot_speed": round(float(np.hypot(stance_foot_v[0], stance_foot_v[1])), 3),
+                "k_off": [round(float(x), 4) for x in curves[-4:-2]],
+                "delta_avg": [round(float(x), 4) for x in curves[-2:]],
                 "ball_v": [round(float(x), 3) for x in plant.EvalBodySpatialVelocityInWorld(pc, built.balls[0].body).translational()] if built.balls else None,
                 "com_v": [round(float(x), 4) for x in v],
                 "swing_target_hip": [round(float(x), 3) for x in out("swing_ik", "swing_leg_targets")[:5]],
@@ -223,6 +255,56 @@ def per_step(rows: list[dict]) -> list[dict]:
     return steps
 
 
+def per_step_balance(rows: list[dict]) -> list[dict]:
+    """Per step, both axes (heading frame): its duration, the COM velocity at its start, the COM
+    relative to the stance ankle after the strike, the swing ankle, its target and the capture point
+    relative to the COM just before the next strike, the share of samples with the IPM on and with
+    the tuner's force at its bounds, the DOFs the limiter clamped (samples), the lowest mid-stance
+    load and pelvis height, the stance foot's fastest slide while loaded, and the tuner's K_off and
+    Delta_avg at the step's end."""
+    steps = []
+    numbers = sorted({r["step"] for r in rows})
+    for n, step in enumerate(numbers):
+        rs = [r for r in rows if r["step"] == step]
+        if len(rs) < 3:
+            continue
+        first, last = rs[0], rs[-1]
+        following = [r for r in rows if r["step"] == numbers[n + 1]] if n + 1 < len(numbers) else []
+        end = following[0]["time"] if following else last["time"]
+        saturated: dict[str, int] = {}
+        for r in rs:
+            for name in r["saturated"]:
+                saturated[name] = saturated.get(name, 0) + 1
+        middle = [r["load"][r["stance"]] for r in rs if 0.25 < r["phase"] < 0.75]
+        loaded = [r["stance_foot_speed"] for r in rs if r["load"][r["stance"]] > 50.0]
+        steps.append(
+            {
+                "step": step,
+                "start": first["time"],
+                "duration": round(end - first["time"], 3),
+                "stance": "lr"[first["stance"]],
+                "recovery": first["recovery"],
+                "ipm_share": round(sum(r["ipm"] for r in rs) / len(rs), 2),
+                "v0": [first["v_x"], first["v_y"]],
+                "com0": [first["com_x"], first["com_y"]],
+                "strike_swing": [last["swing_x"], last["swing_y"]],
+                "strike_target": [last["target_x"], last["target_y"]],
+                "strike_capture": [last["capture_x"], last["capture_y"]],
+                "force_at_bound": [
+                    round(sum(abs(r["force_x"]) >= 59.9 for r in rs) / len(rs), 2),
+                    round(sum(abs(r["force_y"]) >= 99.9 for r in rs) / len(rs), 2),
+                ],
+                "saturated": saturated,
+                "min_load": round(min(middle), 1) if middle else None,
+                "min_pelvis_z": min(r["pelvis_z"] for r in rs),
+                "max_slide": max(loaded) if loaded else None,
+                "k_off": last["k_off"],
+                "delta_avg": last["delta_avg"],
+            }
+        )
+    return steps
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     add_run_arguments(parser, duration=60.0)
@@ -236,11 +318,14 @@ def main() -> int:
     print(" ".join(f"{c:>12}" for c in columns))
     for row in steps:
         print(" ".join(f"{'' if row[c] is None else row[c]:>12}" for c in columns))
+    balance = per_step_balance(rows)
+    for row in balance:
+        print(" ".join(f"{k}={v}" for k, v in row.items()))
     print(f"{ended}; pushes {pushes}")
     if args.out:
         command = f"python tools/push_side_steps.py --rng-seed {args.rng_seed} --index {args.index} --from {args.start:g} --duration {args.duration:g} --period {args.period:g}"
         record = run_record(command, cell, args.set, {"status": ended.split(" ")[0], "fall_time": None, "reason": ended})
-        write_atomic(args.out, json.dumps({**record, "pushes": pushes, "steps": steps, "samples": rows}, indent=1) + "\n")
+        write_atomic(args.out, json.dumps({**record, "pushes": pushes, "steps": steps, "balance_steps": balance, "samples": rows}, indent=1) + "\n")
     return 0
 
 
