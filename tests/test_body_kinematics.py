@@ -14,6 +14,7 @@ from hydrowalk.liquid.liquid_forces import LiquidForces
 from hydrowalk.liquid.medium import Liquid
 from hydrowalk.model.poses import set_start_state
 from tests.blocks.harness import build_alone
+from tests.drake_kinematics import assert_kinematics_are_drakes
 
 LIST_PORTS = ("body_poses", "body_spatial_velocities")
 
@@ -47,14 +48,7 @@ def test_the_vector_is_drakes_body_poses_and_velocities(sensors):
     plant, pc = sensors.plant, sensors.plant_context
     moving_plant(sensors)
     table = kinematics_of(sensors).reshape(-1, KINEMATICS_SIZE)
-    assert table.shape[0] == plant.num_bodies()
-    for i in range(plant.num_bodies()):
-        body = plant.get_body(BodyIndex(i))
-        X = plant.EvalBodyPoseInWorld(pc, body)
-        V = plant.EvalBodySpatialVelocityInWorld(pc, body)
-        np.testing.assert_allclose(table[i, 0:12].reshape(3, 4), X.GetAsMatrix34(), rtol=0, atol=1e-13, err_msg=body.name())
-        np.testing.assert_allclose(table[i, 12:15], V.rotational(), rtol=0, atol=1e-13, err_msg=body.name())
-        np.testing.assert_allclose(table[i, 15:18], V.translational(), rtol=0, atol=1e-13, err_msg=body.name())
+    assert_kinematics_are_drakes(plant, pc, table, atol=1e-13)
     rows = [3, 1]
     gathered_poses, gathered_velocities = np.full((2, 3, 4), np.nan), np.full((2, 6), np.nan)
     gather_kinematics(table.ravel(), np.array(rows, dtype=np.int64), gathered_poses, gathered_velocities)

@@ -23,6 +23,7 @@ from hydrowalk.control.sensors import CharacterSensors
 from hydrowalk.errors import ConfigError
 from hydrowalk.model.tree import KINEMATICS_SIZE, PlantTree
 from tests.blocks.harness import build_alone
+from tests.drake_kinematics import assert_kinematics_are_drakes
 
 
 def bip_plant():
@@ -82,13 +83,7 @@ def test_poses_and_velocities_are_drakes_at_random_states(plant_and_context):
     tree = PlantTree(plant)
     rng = np.random.default_rng(1)
     for _ in range(5):
-        table = tree.kinematics(random_state(plant, context, rng)).reshape(-1, KINEMATICS_SIZE)
-        for index in range(plant.num_bodies()):
-            body = plant.get_body(BodyIndex(index))
-            X = plant.EvalBodyPoseInWorld(context, body)
-            V = plant.EvalBodySpatialVelocityInWorld(context, body)
-            np.testing.assert_allclose(table[index, 0:12].reshape(3, 4), X.GetAsMatrix34(), rtol=0, atol=1e-12, err_msg=body.name())
-            np.testing.assert_allclose(table[index, 12:18], V.get_coeffs(), rtol=0, atol=1e-12, err_msg=body.name())
+        assert_kinematics_are_drakes(plant, context, tree.kinematics(random_state(plant, context, rng)), atol=1e-12)
 
 
 def test_generalized_force_gives_drakes_accelerations_and_power(plant_and_context):
