@@ -133,12 +133,20 @@ def test_coros2010_is_paper_yaml_with_four_blocks_swapped():
     swapped = {slot for slot in paper.blocks if type(paper.blocks[slot]) is not type(coros.blocks[slot])}
     assert swapped == {"combiner", "foot_placement", "compensator", "velocity_controller"}
     # paper.yaml weakens the stance knee where buoyancy carries over 15 % of the weight
-    # (docs/PAPER.md#stance-knee-gain-scaled-by-the-weight-on-the-legs); coros2010.yaml, measured on dry ground, keeps the paper's PD.
-    knee = REGISTRY.get("PdTracking").config_type()
+    # (docs/PAPER.md#stance-knee-gain-scaled-by-the-weight-on-the-legs) and adds three PD
+    # extensions (docs/ROBUSTNESS.md#causes); coros2010.yaml, measured on dry ground, keeps the
+    # paper's PD: each of those fields at the block's default, the rest as in paper.yaml.
+    default = REGISTRY.get("PdTracking").config_type()
+    extensions = (
+        "stance_knee_weight_exponent",
+        "stance_knee_full_weight_share",
+        "yaw_excess_to_swing_hip",
+        "stance_foot_yaw_damping",
+        "stance_knee_rise_damping",
+    )
+    assert all(getattr(paper.blocks["pd"], f) != getattr(default, f) for f in extensions)
     assert coros.blocks["pd"] == dataclasses.replace(
-        paper.blocks["pd"],
-        stance_knee_weight_exponent=knee.stance_knee_weight_exponent,
-        stance_knee_full_weight_share=knee.stance_knee_full_weight_share,
+        paper.blocks["pd"], **{f: getattr(default, f) for f in extensions}
     )
     # Two start settings differ: paper.yaml starts moving at its target speed, which holds its
     # start in deep water, and walks in at 0.6 m/s before it moves to a run's own speeds
