@@ -4,6 +4,8 @@ say what the cell metrics say."""
 import dataclasses
 import json
 
+import pytest
+
 from hydrowalk.bench.envelope import make_cells
 from hydrowalk.bench.report import write_report
 
@@ -80,3 +82,25 @@ def test_report_quotes_the_largest_random_sweep_and_judges_its_runs_again(tmp_pa
     (results / "envelope_random_4_s0_runs_0_1.json").write_text(json.dumps(sweep(4, 3, code_fingerprint())))
     text = write_report(results, tmp_path / "docs").read_text()
     assert "2 of 3 runs passed (66.7 %" in text and "| 1: 7.5" in text
+
+
+def test_without_a_sweep_of_the_code_as_it_is_the_report_quotes_the_newest_commits(tmp_path):
+    from hydrowalk.bench.envelope import make_random_cells, source_commit
+
+    head = source_commit()
+    if head is None:
+        pytest.skip("needs the git checkout the package runs from")
+    results = tmp_path / "results"
+    results.mkdir()
+    (results / "envelope.json").write_text(json.dumps({"diagram": "paper", "cells": 0, "duration": 30.0, "seeds": [0], "wall_time": 1.0, "rows": []}))
+
+    def sweep(n: int, rng_seed: int, commit: str) -> dict:
+        ok = {"status": "ok", "target_sagittal_speed": 0.5, "sagittal_speed_error": 0.01, "target_coronal_speed": 0.0, "coronal_speed_error": 0.01}
+        runs = [{"cell": dataclasses.asdict(c), "metrics": ok} for c in make_random_cells("paper", n, rng_seed)]
+        return {"diagram": "paper", "rng_seed": rng_seed, "duration": 60.0, "wall_time": 1.0, "commit": commit, "code_fingerprint": "other", "results": runs}
+
+    # Both of other code: the larger sweep's commit is unknown to git, the smaller one's is HEAD.
+    (results / "envelope_random_5_s1.json").write_text(json.dumps(sweep(5, 1, "0000000")))
+    (results / "envelope_random_3_s9.json").write_text(json.dumps(sweep(3, 9, head)))
+    text = write_report(results, tmp_path / "docs").read_text()
+    assert "3 of 3 runs passed" in text and "rng seed 9" in text

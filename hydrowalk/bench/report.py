@@ -220,11 +220,30 @@ def write_report(results_dir: Path, docs_dir: Path) -> Path:
     return out
 
 
+def _commit_time(commit: str | None) -> int:
+    """Commit time [s since the epoch] of ``commit`` in the checkout the package runs from; 0 when
+    unknown (no git, or a commit not in this history)."""
+    import subprocess
+
+    if not commit:
+        return 0
+    root = Path(__file__).resolve().parents[2]
+    try:
+        out = subprocess.run(
+            ["git", "-C", str(root), "log", "-1", "--format=%ct", commit.removesuffix("+changes"), "--"],
+            capture_output=True, text=True, check=True,
+        ).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return 0
+    return int(out) if out.isdigit() else 0
+
+
 def random_section(results_dir: Path) -> list[str]:
     """The randomized envelope's summary (judged again from its runs' metrics), or nothing
     without one: of the ``envelope_random_*.json`` in the folder, a whole sweep before a
     selection of its runs (``..._runs_...``), one made by the code as it is (the same code
-    fingerprint) before older ones, then the most runs and the lower rng seed."""
+    fingerprint) before older ones, then the one of the newest commit, the most runs and the
+    lower rng seed."""
     from hydrowalk.bench.envelope import code_fingerprint, summarize_random
 
     current = code_fingerprint()
@@ -232,10 +251,11 @@ def random_section(results_dir: Path) -> list[str]:
     for path in sorted(results_dir.glob("envelope_random_*.json")):
         doc = json.loads(path.read_text())
         if doc.get("results"):
-            docs.append(("_runs_" not in path.name, doc.get("code_fingerprint") == current, len(doc["results"]), -doc.get("rng_seed", 0), doc))
+            key = ("_runs_" not in path.name, doc.get("code_fingerprint") == current, _commit_time(doc.get("commit")), len(doc["results"]), -doc.get("rng_seed", 0))
+            docs.append((key, doc))
     if not docs:
         return []
-    doc = max(docs, key=lambda entry: entry[:4])[-1]
+    doc = max(docs, key=lambda entry: entry[0])[1]
     r = summarize_random(doc["results"])
     low, high = r["pass_rate_95"]
     lines = ["## Randomized envelope (`hydrowalk envelope --random`)", ""]
