@@ -49,6 +49,7 @@ _BUILTIN_MODULES = (
     "hydrowalk.control.learned_velocity_tuner",
     "hydrowalk.control.weight_shift_start",
     "hydrowalk.liquid.liquid_forces",
+    "hydrowalk.model.joint_limits",
     "hydrowalk.live.controls",
 )
 
