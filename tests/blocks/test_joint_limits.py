@@ -64,7 +64,7 @@ def test_a_ball_joint_past_its_limit_gets_the_springs_force_through_the_rpy_rate
 
 
 def test_damping_resists_moving_further_out_and_never_pulls_back_in():
-    alone = build_alone(JointLimits(stiffness=K, damping=C))
+    alone = build_alone(JointLimits(stiffness=K, damping=C, stability_limit=0.0))
     spec = alone.model.spec.joint("l_ankle")  # universal: velocities are the coordinates' rates
     k = alone.model.velocity_slice("l_ankle").start
     past = 0.05
@@ -84,3 +84,26 @@ def test_only_the_named_joints_are_limited_and_a_wrong_name_is_one_line():
         build_alone(JointLimits(joints=["l_knee"]))
     with pytest.raises(ConfigError, match=r"blocks\.block\.stiffness: -1\.0"):
         build_alone(JointLimits(stiffness=-1.0))
+
+
+def test_gains_are_capped_where_an_explicit_force_would_be_unstable():
+    alone = build_alone(JointLimits(stiffness=K, damping=C))
+    plant = alone.plant
+    ctx = pose_plant(alone, "standing")
+    inertia = 1.0 / np.diag(np.linalg.inv(plant.CalcMassMatrix(ctx)))
+    dt = plant.time_step()
+
+    def gains(joint: str, c: int) -> tuple[float, float]:
+        """Stiffness and damping read off the output: the force at 0.01 rad past the upper limit, at rest and moving out."""
+        spec, k = alone.model.spec.joint(joint), alone.model.velocity_slice(joint).start + c
+        rest = limit_force(alone, state_of(alone, {(joint, c): spec.upper[c] + 0.01}))[k]
+        v = np.zeros(plant.num_velocities())
+        v[k] = 0.1
+        moving = limit_force(alone, state_of(alone, {(joint, c): spec.upper[c] + 0.01}, v=v))[k]
+        return -rest / 0.01, -(moving - rest) / 0.1
+
+    # The ankle's second axis (0.003 kg m^2) gets less damping than asked; the back's twist the full gains.
+    k_ankle, d_ankle = gains("l_ankle", 1)
+    assert d_ankle < C and d_ankle * dt / inertia[alone.model.velocity_slice("l_ankle").start + 1] == pytest.approx(0.4)
+    assert k_ankle == pytest.approx(K)
+    assert gains("pelvis_torso", 2) == pytest.approx((K, C))
