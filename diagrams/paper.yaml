@@ -25,4 +25,3 @@ blocks:
   velocity_controller: !LearnedVelocityTuner {coronal_offset_per_stride: true, coronal_lean: 0.06}  # coronal K_off per stride, its lean explicit: docs/PAPER.md#coronal-offset-per-stride-and-coronal-lean
   torque_limiter: !TorqueLimiter {}
   liquid: !LiquidForces {}
-  joint_limits: !JointLimits {}  # the Bip's ball and universal joint limits, which the plant holds only on hinges: docs/MODEL.md#joint-limits
