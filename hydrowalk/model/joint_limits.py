@@ -39,10 +39,9 @@ class JointLimits:
     damping: float = 10.0
     """Restoring torque per rad/s of a coordinate moving further past its limit [N m s/rad]. Default 10."""
     stability_limit: float = 0.4
-    """The force is explicit in the plant's step dt: per coordinate, with I its effective inertia
-    1 / (M^-1)_ii in the standing pose, the stiffness is capped at this fraction of I / dt^2 and the
-    damping at this fraction of I / dt [-]; 0 disables the cap. Default 0.4 (the ankles' damping
-    is capped at 2.3 N m s/rad at dt 5e-4)."""
+    """Per coordinate, stiffness capped at this fraction of I / dt^2 and damping at this fraction of
+    I / dt (I its effective inertia in the standing pose, dt the plant's step; the force is
+    explicit) [-]; 0 disables the cap. Default 0.4."""
     joints: list[str] = dataclasses.field(default_factory=list)
     """Ball and universal joints to limit, by name. Default empty: all of them."""
 
