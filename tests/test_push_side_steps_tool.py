@@ -88,3 +88,19 @@ def test_balance_steps_follow_their_definitions():
     assert first["k_off"] == [pytest.approx(0.09), 0.0]
     assert second["duration"] == pytest.approx(0.02)  # the last step ends at its last sample
     assert second["max_slide"] == pytest.approx(0.0)
+
+
+def test_balance_steps_give_the_swing_twist_and_the_hand_over_share():
+    rows = []
+    for i in range(10):  # the excess changes the swing hip's axial torque by 295 N m in samples 1-3, by 20 N m (the threshold) in 4
+        twist = [-0.1, -0.5, -0.9, -1.0, -0.6, 0.0, 0.4, 0.5, 0.3, 0.2][i]
+        own = 300.0 if i in (1, 2, 3) else (25.0 if i == 4 else 5.0)
+        rows.append(sample(0.01 * i, 7, 0, i / 10, swing_hip_q=[-0.3, 0.1, twist], swing_twist_pd=5.0, swing_twist_own_pd=own))
+    for i in range(3):
+        rows.append(sample(0.1 + 0.01 * i, 8, 1, 0.1 * i, swing_hip_q=[-0.1, 0.1, 0.0], swing_twist_pd=0.0, swing_twist_own_pd=0.0))
+    first, second = side.per_step_balance(rows)
+    assert first["twist_range"] == [-1.0, 0.5]
+    assert first["strike_twist"] == 0.2  # the last sample before the strike
+    assert first["handover_share"] == pytest.approx(0.3)
+    assert second["handover_share"] == 0.0
+    assert side.per_step_balance([sample(0.0, 1, 0, 0.0), sample(0.01, 1, 0, 0.1), sample(0.02, 1, 0, 0.2)])[0]["twist_range"] is None

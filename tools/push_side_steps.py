@@ -21,13 +21,15 @@ heading frame (y to the left):
 
 - both axes: the capture point's sagittal offset v_x sqrt(h / g), the tuner's virtual force, the
   DOFs the torque limiter clamped, the knee angles (stance, swing), the pelvis's height and pitch,
-  the stance foot's horizontal speed, and the tuner's K_off and Delta_avg (sagittal, coronal).
+  the stance foot's horizontal speed, and the tuner's K_off and Delta_avg (sagittal, coronal);
+  the swing hip's angles (roll, pitch, twist) and their targets from ``!SwingIk``.
 
 It prints one row per step: at its strike the swing foot's coronal offset from the COM and the
 capture point's, at its start the COM velocity, the step's extreme coronal velocity, the lowest
 stance load and the largest |hip roll| torques; then a row per step in both axes
 (``per_step_balance``: duration, recovery, the IPM's share, the swing ankle, its target and the
-capture point at the strike, the tuner's force at its bounds, the clamped DOFs). ``--out`` writes
+capture point at the strike, the tuner's force at its bounds, the clamped DOFs, the swing hip's
+twist range and its twist at the strike, the share of samples with the yaw excess handed over). ``--out`` writes
 both tables (``steps``, ``balance_steps``) and every sample.
 """
 
@@ -52,6 +54,8 @@ SOURCES = {
     "tuner": ("velocity_controller", "velocity_torque"),
 }
 """The torque sources split per hip: (block slot, output port)."""
+HANDED_OVER = 20.0
+"""Change of the swing hip's torque on the thigh's axis above which a sample counts as one where the yaw excess is handed over [N m]."""
 
 
 def _roll_axis_torque(plant, pc, model, joint: str, tau: np.ndarray, heading_x: np.ndarray) -> float:
@@ -260,8 +264,11 @@ def per_step_balance(rows: list[dict]) -> list[dict]:
     relative to the stance ankle after the strike, the swing ankle, its target and the capture point
     relative to the COM just before the next strike, the share of samples with the IPM on and with
     the tuner's force at its bounds, the DOFs the limiter clamped (samples), the lowest mid-stance
-    load and pelvis height, the stance foot's fastest slide while loaded, and the tuner's K_off and
-    Delta_avg at the step's end."""
+    load and pelvis height, the stance foot's fastest slide while loaded, the tuner's K_off and
+    Delta_avg at the step's end, the swing hip's twist coordinate (its range over the step and its
+    value just before the strike) and the share of samples in which the stance hip's yaw excess
+    handed to the swing hip changes that hip's torque on the thigh's axis by more than
+    ``HANDED_OVER``."""
     steps = []
     numbers = sorted({r["step"] for r in rows})
     for n, step in enumerate(numbers):
@@ -277,6 +284,8 @@ def per_step_balance(rows: list[dict]) -> list[dict]:
                 saturated[name] = saturated.get(name, 0) + 1
         middle = [r["load"][r["stance"]] for r in rs if 0.25 < r["phase"] < 0.75]
         loaded = [r["stance_foot_speed"] for r in rs if r["load"][r["stance"]] > 50.0]
+        twists = [r["swing_hip_q"][2] for r in rs if "swing_hip_q" in r]
+        handed = [abs(r["swing_twist_pd"] - r["swing_twist_own_pd"]) > HANDED_OVER for r in rs if "swing_twist_pd" in r]
         steps.append(
             {
                 "step": step,
@@ -300,6 +309,9 @@ def per_step_balance(rows: list[dict]) -> list[dict]:
                 "max_slide": max(loaded) if loaded else None,
                 "k_off": last["k_off"],
                 "delta_avg": last["delta_avg"],
+                "twist_range": [min(twists), max(twists)] if twists else None,
+                "strike_twist": last["swing_hip_q"][2] if "swing_hip_q" in last else None,
+                "handover_share": round(sum(handed) / len(handed), 2) if handed else None,
             }
         )
     return steps
