@@ -593,3 +593,45 @@ def test_pd_gives_no_yaw_excess_to_a_swing_hip_twisted_past_the_bound(bip, refer
                 seen.add(blocked)
                 np.testing.assert_allclose(out["within"], out["bounded" if blocked else "moved"], atol=1e-9)
     assert seen == {True, False}
+
+
+def test_pd_takes_the_shallow_twist_bound_where_buoyancy_leaves_the_weight_on_the_legs(bip, reference):
+    """shallow_swing_twist_excess_bound b_s with shallow_weight_share w_s: with a buoyancy_force input
+    that leaves w = 1 - B / (M g) >= w_s of the weight, pd_torque is the one of swing_twist_excess_bound
+    b_s; below w_s it is the one of swing_twist_excess_bound (here inf: the excess always moved)."""
+    plant, model, sk = bip
+    b = 0.8
+    weight = float(np.sum(sk.masses)) * GRAVITY
+    systems = {
+        name: PdTrackingSystem(plant, model, cfg, reference.ref.gains)
+        for name, cfg in (
+            ("moved", PdTracking(yaw_excess_to_swing_hip=True)),
+            ("within", PdTracking(yaw_excess_to_swing_hip=True, swing_twist_excess_bound=b)),
+            ("shallow", PdTracking(yaw_excess_to_swing_hip=True, shallow_swing_twist_excess_bound=b, shallow_weight_share=0.7)),
+        )
+    }
+    stance, swing_name, load = 0, "r_hip", 400.0
+    phase = np.array([float(stance), 0.3, 0, 0])
+    targets_sys = PoseTargetsSystem(plant, model, PoseTargets(heading=0.5), reference)
+    differs = []
+    for twist in (-b - 0.3, 0.2, b + 0.3):
+        ctx = posed(plant, model)
+        q = plant.GetPositions(ctx)
+        q[model.position_slice(swing_name).start + 2] = twist
+        plant.SetPositions(ctx, q)
+        sensors = sensors_from_plant(plant, ctx, sk, foot_force=(load, 0.0), heel_toe_force=(load, 0.0, 0.0, 0.0))
+        targets = targets_sys.evaluate(sensors, phase)
+        for lift_share, expected in ((0.0, "within"), (0.3, "within"), (0.31, "moved"), (0.6, "moved")):
+            buoyancy = np.zeros(3 * sk.n_bodies)
+            buoyancy[2] = lift_share * weight  # all on one body: only the sum counts
+            out = {}
+            for name, system in systems.items():
+                context = system.CreateDefaultContext()
+                system.GetInputPort("sensors").FixValue(context, sensors)
+                system.GetInputPort("gait_phase").FixValue(context, phase)
+                system.GetInputPort("joint_targets").FixValue(context, targets)
+                system.GetInputPort("buoyancy_force").FixValue(context, buoyancy)
+                out[name] = system.GetOutputPort("pd_torque").Eval(context).copy()
+            np.testing.assert_allclose(out["shallow"], out[expected], atol=1e-9)
+            differs.append(not np.allclose(out["within"], out["moved"], atol=1e-9))
+    assert any(differs)  # some twist is past the bound the way the excess would turn it

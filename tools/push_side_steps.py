@@ -98,6 +98,8 @@ def _twist_parts(pd, root) -> dict:
     context = pd.GetMyContextFromRoot(root)
     inputs = [pd.GetInputPort(n).Eval(context) for n in ("sensors", "gait_phase", "joint_targets", "swing_leg_targets")]
     sensors, phase = inputs[0], inputs[1]
+    port = pd.GetInputPort("buoyancy_force")
+    buoyancy = port.Eval(context) if pd.has_input(port, context) else None
     cfg, sk = pd._cfg, pd.skeleton
     stance = round(float(phase[0]))
     swing_hip, stance_hip = pd._hips[1 - stance], pd._hips[stance]
@@ -107,7 +109,7 @@ def _twist_parts(pd, root) -> dict:
     parts = {}
     for name, change in (("with", {}), ("own", {"yaw_excess_to_swing_hip": False}), ("plain", {"yaw_grip": 0.0, "yaw_grip_flat": 0.0, "stance_foot_yaw_damping": 0.0})):
         pd._cfg = dataclasses.replace(cfg, **change)
-        parts[name] = pd.joint_torques(*inputs, None)
+        parts[name] = pd.joint_torques(*inputs, buoyancy)
     pd._cfg = cfg
     return {
         "swing_twist_pd": round(float(parts["with"][swing_hip] @ axis), 1),

@@ -83,6 +83,14 @@ class PdTracking:
     """With ``yaw_excess_to_swing_hip``: no excess goes to the swing hip while the magnitude of its twist
     coordinate is at or above this and the excess would twist it further (docs/PARAMETERS.md) [rad].
     Default inf (no bound)."""
+    shallow_swing_twist_excess_bound: float = math.inf
+    """The twist bound that replaces ``swing_twist_excess_bound`` while buoyancy leaves at least
+    ``shallow_weight_share`` of the weight on the legs (needs the ``buoyancy_force`` input): in a
+    shallow liquid the excess is mostly the swing PD's own reaction, and handing it back lets the
+    thigh twist a radian and overshoot (docs/PARAMETERS.md) [rad]. Default inf (off)."""
+    shallow_weight_share: float = 0.85
+    """Weight share w = 1 - B / (M g) at and above which ``shallow_swing_twist_excess_bound``
+    applies [-]. Default 0.85."""
     stance_foot_yaw_damping: float = 0.0
     """Added to the stance hip's yaw torque: minus this times the stance foot's vertical angular
     velocity [N m s/rad]; 0 = off (docs/PARAMETERS.md). Default 0."""
@@ -152,18 +160,34 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
         self, sensors: np.ndarray, gait_phase: np.ndarray, targets: np.ndarray, swing: np.ndarray | None, buoyancy: np.ndarray | None = None
     ) -> np.ndarray:
         """World-frame joint torques (14, 3) including the root make-up at the hips."""
-        return self._joint_torques(self._sl.unpack(sensors), round(float(gait_phase[0])), targets, swing, self.stance_knee_gain(buoyancy))
+        return self._joint_torques(
+            self._sl.unpack(sensors), round(float(gait_phase[0])), targets, swing, self.stance_knee_gain(buoyancy), self.twist_bound(buoyancy)
+        )
 
     def stance_knee_gain(self, buoyancy: np.ndarray | None) -> float:
         """min(1, w / w_full)^p (module docstring) for per-body buoyancy forces (3 nb, world) or None (dry)."""
         p = self._cfg.stance_knee_weight_exponent
         if buoyancy is None or p == 0.0:
             return 1.0
-        lift = float(np.sum(np.asarray(buoyancy).reshape(-1, 3)[:, 2]))
-        share = min(max(1.0 - lift / self._weight, 0.0), 1.0)
-        return min(share / self._cfg.stance_knee_full_weight_share, 1.0) ** p
+        return min(self.weight_share(buoyancy) / self._cfg.stance_knee_full_weight_share, 1.0) ** p
 
-    def _joint_torques(self, sv, stance: int, targets: np.ndarray, swing: np.ndarray | None, knee_gain: float = 1.0) -> np.ndarray:
+    def weight_share(self, buoyancy: np.ndarray | None) -> float:
+        """w = 1 - B / (M g), clipped to [0, 1], for per-body buoyancy forces (3 nb, world); 1 for None (dry)."""
+        if buoyancy is None:
+            return 1.0
+        lift = float(np.sum(np.asarray(buoyancy).reshape(-1, 3)[:, 2]))
+        return min(max(1.0 - lift / self._weight, 0.0), 1.0)
+
+    def twist_bound(self, buoyancy: np.ndarray | None) -> float:
+        """The swing hip's twist bound for the hand-over: the shallow one where w >= ``shallow_weight_share``."""
+        cfg = self._cfg
+        if math.isfinite(cfg.shallow_swing_twist_excess_bound) and self.weight_share(buoyancy) >= cfg.shallow_weight_share:
+            return cfg.shallow_swing_twist_excess_bound
+        return cfg.swing_twist_excess_bound
+
+    def _joint_torques(
+        self, sv, stance: int, targets: np.ndarray, swing: np.ndarray | None, knee_gain: float = 1.0, twist_bound: float | None = None
+    ) -> np.ndarray:
         sk, cfg = self.skeleton, self._cfg
         tau = np.empty((sk.n_joints, 3))
         pd_joint_torques(
@@ -172,16 +196,25 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
             self._kp, self._kd, self._scale, self._root_kp, self._root_kd, self._root_scale, sk.root_body, sk.root_children,
             self._hips, self._hip_dofs, self._knees, self._knee_dofs,
             cfg.min_contact_force, cfg.yaw_grip, cfg.yaw_grip_flat, cfg.grip_share, self._feet, cfg.grip_spin_rate,
-            cfg.yaw_excess_to_swing_hip, cfg.stance_foot_yaw_damping, knee_gain, cfg.swing_twist_excess_bound, tau,
+            cfg.yaw_excess_to_swing_hip, cfg.stance_foot_yaw_damping, knee_gain,
+            cfg.swing_twist_excess_bound if twist_bound is None else twist_bound, tau,
         )  # fmt: skip
         return tau
 
     def _calc(self, context: Context, output: BasicVector) -> None:
         swing = self._swing.Eval(context) if self.has_input(self._swing, context) else None
-        weighed = self._cfg.stance_knee_weight_exponent != 0.0 and self.has_input(self._buoyancy, context)
+        uses_weight = self._cfg.stance_knee_weight_exponent != 0.0 or math.isfinite(self._cfg.shallow_swing_twist_excess_bound)
+        weighed = uses_weight and self.has_input(self._buoyancy, context)
         buoyancy = self._buoyancy.Eval(context) if weighed else None  # no pull on the liquid block when off
         sv = self._sl.unpack(self._sensors.Eval(context))
-        tau = self._joint_torques(sv, round(float(self._phase.Eval(context)[0])), self._targets.Eval(context), swing, self.stance_knee_gain(buoyancy))
+        tau = self._joint_torques(
+            sv,
+            round(float(self._phase.Eval(context)[0])),
+            self._targets.Eval(context),
+            swing,
+            self.stance_knee_gain(buoyancy),
+            self.twist_bound(buoyancy),
+        )
         sk = self.skeleton
         out = np.zeros(sk.nv)
         torque_to_generalized_kernel(sv.R, tau, sk.dof_body, sk.dof_axis, sk.dof_joint, out[6:])
@@ -350,6 +383,7 @@ PD_TRACKING_RANGES = {
     "stance_foot_yaw_damping": (0.0, 1000.0),
     "stance_knee_weight_exponent": (0.0, 10.0),
     "stance_knee_full_weight_share": (0.05, 1.0),
+    "shallow_weight_share": (0.0, 1.0),
     "stance_knee_rise_damping": (0.0, 1e4),
 }
 """Allowed range of each numeric field (units as documented on the field)."""
@@ -362,6 +396,10 @@ def make_pd_tracking(config: PdTracking, ctx: BuildContext) -> PdTrackingSystem:
             raise ConfigError(f"{ctx.source}: blocks.{ctx.slot}.{key}: {value!r}; allowed: {lo:g} to {hi:g}")
     if not config.swing_twist_excess_bound > 0:
         raise ConfigError(f"{ctx.source}: blocks.{ctx.slot}.swing_twist_excess_bound: {config.swing_twist_excess_bound!r}; allowed: > 0 rad (.inf: no bound)")
+    if not config.shallow_swing_twist_excess_bound > 0:
+        raise ConfigError(
+            f"{ctx.source}: blocks.{ctx.slot}.shallow_swing_twist_excess_bound: {config.shallow_swing_twist_excess_bound!r}; allowed: > 0 rad (.inf: off)"
+        )
     ref = scenario_reference(ctx, override=config.reference)
     CompiledReference(ref)
     return PdTrackingSystem(ctx.plant, ctx.model, config, ref.gains, skeleton=ctx.skeleton)
