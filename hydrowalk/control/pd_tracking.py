@@ -28,6 +28,11 @@ vertical velocity: a knee that lands bent is straightened by its PD within the f
 stance and lifts the COM at 0.3-0.5 m/s, more than the straight leg can follow, so that the body
 leaves the stance foot in mid-stance (docs/ROBUSTNESS.md#why-the-stance-load-swings-to-zero-the-knee-lands-bent-and-throws-the-body-up).
 
+With ``yaw_excess_to_swing_hip`` the swing hip applies what the sole's grip bound takes from the
+stance hip's yaw make-up; ``swing_twist_excess_bound`` stops that once the swing hip's twist
+coordinate is past it and the excess would twist it further, and ``shallow_swing_twist_excess_bound``
+replaces that bound while w >= ``shallow_weight_share`` (w = 1 without the input).
+
 An optional ``swing_leg_targets`` input (from ``!SwingIk``) = [valid, 4 positions,
 4 velocities] of the swing hip (ball, 3) and knee (1) replaces their targets with
 local (parent-relative) ones.
@@ -84,10 +89,8 @@ class PdTracking:
     coordinate is at or above this and the excess would twist it further (docs/PARAMETERS.md) [rad].
     Default inf (no bound)."""
     shallow_swing_twist_excess_bound: float = math.inf
-    """The twist bound that replaces ``swing_twist_excess_bound`` while buoyancy leaves at least
-    ``shallow_weight_share`` of the weight on the legs (needs the ``buoyancy_force`` input): in a
-    shallow liquid the excess is mostly the swing PD's own reaction, and handing it back lets the
-    thigh twist a radian and overshoot (docs/PARAMETERS.md) [rad]. Default inf (off)."""
+    """Replaces ``swing_twist_excess_bound`` while buoyancy leaves at least ``shallow_weight_share``
+    of the weight on the legs (dry: always; docs/PARAMETERS.md) [rad]. Default inf (off)."""
     shallow_weight_share: float = 0.85
     """Weight share w = 1 - B / (M g) at and above which ``shallow_swing_twist_excess_bound``
     applies [-]. Default 0.85."""
