@@ -21,6 +21,18 @@ the ankle pitch torque moves the CoP forward by dτ / F, one of the roll torque 
 dτ / F. A foot already on an edge gets its torque moved back until the CoP is inside again,
 which is what keeps the sole flat and its yaw friction whole. Only with ``period`` > 0 (the
 latched torque is the last applied one).
+
+With ``friction_share`` s > 0 (a friction-cone bound), the stance hip's torque about the horizontal
+axis across the heading is bounded so that the forward friction it asks of the stance foot stays
+within s mu F_z, F_z the foot's measured load and mu the character's friction coefficient
+(``friction`` of the character file); the excess is dropped. The friction a hip torque asks comes
+from the stance leg's statics (thigh to toes as one body whose inertia and liquid forces are
+neglected): about the hip point, tau_hip + sum_b (p_b - p_hip) x m_b g + (c - p_hip) x F = 0,
+with c the foot's centre of pressure (``foot_cop``) on its sole and F the ground force, so the
+friction along the heading d is F_d = (K . l) / h, K = tau_hip + sum_b (p_b - p_hip) x m_b g +
+(c - p_hip) x (0, 0, F_z), l = z x d and h the hip's height above c. The stance is the gait phase's;
+a stance foot carrying less than ``friction_min_load`` is left alone
+(docs/ROBUSTNESS.md#deep-thick-and-fast-a-friction-cone-bound-on-the-stance-hip).
 """
 
 import dataclasses
@@ -31,7 +43,9 @@ from pydrake.systems.framework import BasicVector, Context, DiscreteValues, Leaf
 
 from hydrowalk._jit import njit
 from hydrowalk.build_context import BuildContext
+from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
 from hydrowalk.control.sensors import SensorLayout
+from hydrowalk.control.skeleton import GRAVITY, Skeleton
 from hydrowalk.errors import ConfigError
 from hydrowalk.model.plant import CharacterModel
 from hydrowalk.ports import ConnectedInputs
@@ -53,6 +67,11 @@ class TorqueLimiter:
     """How far inside the sole's edges the centre of pressure is kept [m]. Default 0.01."""
     cop_min_load: float = 30.0
     """Feet carrying less vertical force than this are left alone [N]. Default 30."""
+    friction_share: float = 0.0
+    """s in the bound |F_d| <= s mu F_z on the forward friction the stance hip's torque asks of the
+    stance foot (module docstring) [-]; 0 = off. Default 0: the paper's controller has no such bound."""
+    friction_min_load: float = 30.0
+    """With ``friction_share``: a stance foot carrying less vertical force than this is left alone [N]. Default 30."""
 
 
 class TorqueLimiterSystem(ConnectedInputs, LeafSystem):
@@ -68,25 +87,33 @@ class TorqueLimiterSystem(ConnectedInputs, LeafSystem):
         - start_torque (optional)
         - start_weight (optional)
         - sensors (optional)
+        - gait_phase (optional)
         output_ports:
         - applied_generalized_force
         - saturation
     """
 
-    optional_inputs = frozenset({"compensation_torque", "velocity_torque", "start_torque", "start_weight", "sensors"})
+    optional_inputs = frozenset({"compensation_torque", "velocity_torque", "start_torque", "start_weight", "sensors", "gait_phase"})
 
-    def __init__(self, nv: int, limits: np.ndarray, config: TorqueLimiter, sole: "SoleSupport | None" = None) -> None:
+    def __init__(
+        self, nv: int, limits: np.ndarray, config: TorqueLimiter, sole: "SoleSupport | None" = None, grip: "StanceGrip | None" = None
+    ) -> None:
         super().__init__()
         self._nv = nv
         self._sole = sole
+        self._grip = grip
         self._limits = np.asarray(limits, float) * config.limit_scale
         self._inputs = [self.DeclareVectorInputPort(n, nv) for n in ("pd_torque", "compensation_torque", "velocity_torque")]
         # From a gait-initiation block: total = (1 - w) (walking torques) + w start_torque.
         self._start_torque = self.DeclareVectorInputPort("start_torque", nv)
         self._start_weight = self.DeclareVectorInputPort("start_weight", 1)
         tickets = {p.ticket() for p in (*self._inputs, self._start_torque, self._start_weight)}
-        if sole is not None:
-            self._sensors = self.DeclareVectorInputPort("sensors", sole.sensors_size)
+        if sole is not None or grip is not None:
+            self._sensors = self.DeclareVectorInputPort("sensors", (sole or grip).sensors_size)
+            tickets.add(self._sensors.ticket())
+        if grip is not None:
+            self._gait_phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
+            tickets.add(self._gait_phase.ticket())
         self._period = config.period
         if config.period > 0:
             self._xd = self.DeclareDiscreteState(2 * nv)
@@ -104,6 +131,14 @@ class TorqueLimiterSystem(ConnectedInputs, LeafSystem):
 
     def _limited_both(self, context: Context) -> np.ndarray:
         total = self._total(context)
+        if self._grip is not None:
+            g, sensors = self._grip, self._sensors.Eval(context)
+            stance = round(float(self._gait_phase.Eval(context)[0]))
+            bound_stance_friction(
+                total, stance, sensors[g.rotations].reshape(-1, 3, 3), sensors[g.positions].reshape(-1, 3), sensors[g.load], sensors[g.cop],
+                g.pelvis, g.hip_in_pelvis, g.hip_dofs, g.hip_dof_body, g.hip_dof_axis, g.legs, g.leg_masses, g.feet, g.sole_z,
+                g.share * g.mu, g.min_load,
+            )  # fmt: skip
         if self._sole is not None:  # period > 0 here (sole_support checks), so the latched torque is the last applied one
             sole, sensors = self._sole, self._sensors.Eval(context)
             previous = context.get_discrete_state(0).get_value()[: self._nv]
@@ -180,6 +215,149 @@ def keep_cop_in_sole(
             total[d] = min(max(total[d], t_lo), t_hi)
 
 
+@njit
+def bound_stance_friction(
+    total: np.ndarray,
+    stance: int,
+    R: np.ndarray,
+    p: np.ndarray,
+    load: np.ndarray,
+    cop: np.ndarray,
+    pelvis: int,
+    hip_in_pelvis: np.ndarray,
+    hip_dofs: np.ndarray,
+    hip_dof_body: np.ndarray,
+    hip_dof_axis: np.ndarray,
+    legs: np.ndarray,
+    leg_masses: np.ndarray,
+    feet: np.ndarray,
+    sole_z: np.ndarray,
+    limit: float,
+    min_load: float,
+) -> None:
+    """Change, in place, ``total``'s stance hip DOFs so that the forward friction the stance leg's
+    statics give (module docstring) lies within +-limit x load[stance]."""
+    k = stance
+    F = load[k]
+    if F < min_load:
+        return
+    Rp = R[pelvis]
+    hip = p[pelvis] + rotate(Rp, hip_in_pelvis[k])
+    A = np.empty((3, 3))  # rows: the world axes of the hip's DOFs; generalized force = A tau
+    g = np.empty(3)
+    for a in range(3):
+        A[a] = rotate(R[hip_dof_body[k, a]], hip_dof_axis[k, a])
+        g[a] = total[hip_dofs[k, a]]
+    K = solve3(A, g)
+    for i in range(legs.shape[1]):
+        r = p[legs[k, i]] - hip
+        w = leg_masses[k, i] * GRAVITY
+        K[0] += -r[1] * w  # r x (0, 0, -w)
+        K[1] += r[0] * w
+    foot = feet[k]
+    c = p[foot] + rotate(R[foot], np.array([cop[2 * k], cop[2 * k + 1], sole_z[k]]))
+    r = c - hip
+    K[0] += r[1] * F  # r x (0, 0, F)
+    K[1] -= r[0] * F
+    h = -r[2]
+    dx, dy = Rp[0, 0], Rp[1, 0]
+    n = math.hypot(dx, dy)
+    if h <= 0.0 or n < 1e-9:
+        return
+    lx, ly = -dy / n, dx / n  # l = z x d
+    forward = (K[0] * lx + K[1] * ly) / h
+    bound = limit * F
+    if abs(forward) <= bound:
+        return
+    change = (math.copysign(bound, forward) - forward) * h
+    for a in range(3):
+        total[hip_dofs[k, a]] += change * (A[a, 0] * lx + A[a, 1] * ly)
+
+
+@njit
+def rotate(R: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """R v for a 3 x 3 R."""
+    out = np.empty(3)
+    for i in range(3):
+        out[i] = R[i, 0] * v[0] + R[i, 1] * v[1] + R[i, 2] * v[2]
+    return out
+
+
+@njit
+def solve3(A: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """x with A x = b for a regular 3 x 3 A (Cramer's rule: x = (b0 c0 + b1 c1 + b2 c2) / det A, c the
+    cross products of A's other rows)."""
+    c = np.empty((3, 3))
+    for i in range(3):
+        u, v = A[(i + 1) % 3], A[(i + 2) % 3]
+        c[i, 0] = u[1] * v[2] - u[2] * v[1]
+        c[i, 1] = u[2] * v[0] - u[0] * v[2]
+        c[i, 2] = u[0] * v[1] - u[1] * v[0]
+    det = A[0, 0] * c[0, 0] + A[0, 1] * c[0, 1] + A[0, 2] * c[0, 2]
+    return (b[0] * c[0] + b[1] * c[1] + b[2] * c[2]) / det
+
+
+@dataclasses.dataclass
+class StanceGrip:
+    """What ``bound_stance_friction`` needs of the character: the hips' DOFs and axes, the legs'
+    bodies and masses, the soles' height in the foot frame, the friction coefficient."""
+
+    sensors_size: int
+    rotations: slice
+    positions: slice
+    load: slice
+    cop: slice
+    pelvis: int
+    hip_in_pelvis: np.ndarray
+    hip_dofs: np.ndarray
+    hip_dof_body: np.ndarray
+    hip_dof_axis: np.ndarray
+    legs: np.ndarray
+    leg_masses: np.ndarray
+    feet: np.ndarray
+    sole_z: np.ndarray
+    mu: float
+    share: float
+    min_load: float
+
+
+def stance_grip(model: CharacterModel, sk: Skeleton, config: TorqueLimiter, where: str = "TorqueLimiter") -> StanceGrip:
+    """The legs and soles from the character file (``ConfigError`` naming ``where`` and the key if unusable)."""
+    if not (math.isfinite(config.friction_share) and 0 < config.friction_share <= 1):
+        raise ConfigError(f"{where}.friction_share: {config.friction_share!r}; allowed: 0 (off) or a share in (0, 1]")
+    if not (math.isfinite(config.friction_min_load) and config.friction_min_load > 0):
+        raise ConfigError(f"{where}.friction_min_load: {config.friction_min_load!r}; allowed: a finite force > 0 [N]")
+    spec = model.spec
+    hip_in_pelvis, hip_dofs, legs, masses, feet, sole_z = [], [], [], [], [], []
+    for side in ("l", "r"):
+        hip = sk.j(f"{side}_hip")
+        if sk.joint_types[hip] != "ball" or spec.bodies[sk.parent[hip]].name != spec.root:
+            raise ConfigError(f"{where}.friction_share: {side}_hip must be a ball joint on the root body")
+        hip_in_pelvis.append(sk.pos_in_parent[hip])
+        hip_dofs.append(np.flatnonzero(sk.dof_joint == hip))
+        # The leg: every body below the hip.
+        leg, frontier = [], [int(sk.child[hip])]
+        while frontier:
+            b = frontier.pop()
+            leg.append(b)
+            frontier += [int(sk.child[j]) for j in range(sk.n_joints) if sk.parent[j] == b]
+        legs.append(sorted(leg))
+        masses.append(sk.masses[sorted(leg)])
+        foot = spec.body(f"{side}_foot")
+        feet.append(sk.body_index[foot.name])
+        sole_z.append(min(float(c.center[2]) - float(c.radius) for c in foot.contact))
+    if len({len(leg) for leg in legs}) != 1:
+        raise ConfigError(f"{where}.friction_share: the legs must have as many bodies")
+    layout = SensorLayout(sk.n_bodies)
+    dofs = np.array(hip_dofs, dtype=np.int64)
+    return StanceGrip(
+        layout.size, layout.rotations, layout.positions, layout.foot_force, layout.foot_cop, sk.body_index[spec.root],
+        np.array(hip_in_pelvis), dofs + 6, sk.dof_body[dofs].astype(np.int64), sk.dof_axis[dofs], np.array(legs, dtype=np.int64),
+        np.array(masses), np.array(feet, dtype=np.int64), np.array(sole_z), float(spec.friction), config.friction_share,
+        config.friction_min_load,
+    )  # fmt: skip
+
+
 @dataclasses.dataclass
 class SoleSupport:
     """What ``keep_cop_in_sole`` needs of the character: ankle DOFs, the sign by which each moves
@@ -232,8 +410,10 @@ def sole_support(model: CharacterModel, config: TorqueLimiter, where: str = "Tor
 
 def make_torque_limiter(config: TorqueLimiter, ctx: BuildContext) -> TorqueLimiterSystem:
     nv = ctx.plant.num_velocities()
-    sole = sole_support(ctx.model, config, f"{ctx.source}: blocks.{ctx.slot}") if config.keep_cop_in_sole else None
-    return TorqueLimiterSystem(nv, ctx.model.effort_limits(nv), config, sole)
+    where = f"{ctx.source}: blocks.{ctx.slot}"
+    sole = sole_support(ctx.model, config, where) if config.keep_cop_in_sole else None
+    grip = stance_grip(ctx.model, ctx.skeleton or Skeleton(ctx.plant, ctx.model), config, where) if config.friction_share != 0.0 else None
+    return TorqueLimiterSystem(nv, ctx.model.effort_limits(nv), config, sole, grip)
 
 
 REGISTRY.add(TorqueLimiter, make_torque_limiter)
