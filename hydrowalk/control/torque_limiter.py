@@ -216,6 +216,56 @@ def keep_cop_in_sole(
 
 
 @njit
+def stance_leg_friction(
+    total: np.ndarray,
+    stance: int,
+    R: np.ndarray,
+    p: np.ndarray,
+    load: np.ndarray,
+    cop: np.ndarray,
+    pelvis: int,
+    hip_in_pelvis: np.ndarray,
+    hip_dofs: np.ndarray,
+    hip_dof_body: np.ndarray,
+    hip_dof_axis: np.ndarray,
+    legs: np.ndarray,
+    leg_masses: np.ndarray,
+    feet: np.ndarray,
+    sole_z: np.ndarray,
+) -> tuple[float, float, float, float, np.ndarray]:
+    """(forward friction F_d, the hip's height h above the centre of pressure, l_x, l_y, A) of the
+    stance leg's statics under ``total``'s stance hip torque (module docstring); A's rows are the
+    world axes of the hip's DOFs. h = 0 where the pelvis has no heading or the hip is not above c."""
+    k = stance
+    F = load[k]
+    Rp = R[pelvis]
+    hip = p[pelvis] + rotate(Rp, hip_in_pelvis[k])
+    A = np.empty((3, 3))  # generalized force = A tau
+    g = np.empty(3)
+    for a in range(3):
+        A[a] = rotate(R[hip_dof_body[k, a]], hip_dof_axis[k, a])
+        g[a] = total[hip_dofs[k, a]]
+    K = solve3(A, g)
+    for i in range(legs.shape[1]):
+        r = p[legs[k, i]] - hip
+        w = leg_masses[k, i] * GRAVITY
+        K[0] += -r[1] * w  # r x (0, 0, -w)
+        K[1] += r[0] * w
+    foot = feet[k]
+    c = p[foot] + rotate(R[foot], np.array([cop[2 * k], cop[2 * k + 1], sole_z[k]]))
+    r = c - hip
+    K[0] += r[1] * F  # r x (0, 0, F)
+    K[1] -= r[0] * F
+    h = -r[2]
+    dx, dy = Rp[0, 0], Rp[1, 0]
+    n = math.hypot(dx, dy)
+    if h <= 0.0 or n < 1e-9:
+        return 0.0, 0.0, 0.0, 0.0, A
+    lx, ly = -dy / n, dx / n  # l = z x d
+    return (K[0] * lx + K[1] * ly) / h, h, lx, ly, A
+
+
+@njit
 def bound_stance_friction(
     total: np.ndarray,
     stance: int,
@@ -236,42 +286,19 @@ def bound_stance_friction(
     min_load: float,
 ) -> None:
     """Change, in place, ``total``'s stance hip DOFs so that the forward friction the stance leg's
-    statics give (module docstring) lies within +-limit x load[stance]."""
-    k = stance
-    F = load[k]
+    statics give (``stance_leg_friction``) lies within +-limit x load[stance]."""
+    F = load[stance]
     if F < min_load:
         return
-    Rp = R[pelvis]
-    hip = p[pelvis] + rotate(Rp, hip_in_pelvis[k])
-    A = np.empty((3, 3))  # rows: the world axes of the hip's DOFs; generalized force = A tau
-    g = np.empty(3)
-    for a in range(3):
-        A[a] = rotate(R[hip_dof_body[k, a]], hip_dof_axis[k, a])
-        g[a] = total[hip_dofs[k, a]]
-    K = solve3(A, g)
-    for i in range(legs.shape[1]):
-        r = p[legs[k, i]] - hip
-        w = leg_masses[k, i] * GRAVITY
-        K[0] += -r[1] * w  # r x (0, 0, -w)
-        K[1] += r[0] * w
-    foot = feet[k]
-    c = p[foot] + rotate(R[foot], np.array([cop[2 * k], cop[2 * k + 1], sole_z[k]]))
-    r = c - hip
-    K[0] += r[1] * F  # r x (0, 0, F)
-    K[1] -= r[0] * F
-    h = -r[2]
-    dx, dy = Rp[0, 0], Rp[1, 0]
-    n = math.hypot(dx, dy)
-    if h <= 0.0 or n < 1e-9:
-        return
-    lx, ly = -dy / n, dx / n  # l = z x d
-    forward = (K[0] * lx + K[1] * ly) / h
+    forward, h, lx, ly, A = stance_leg_friction(
+        total, stance, R, p, load, cop, pelvis, hip_in_pelvis, hip_dofs, hip_dof_body, hip_dof_axis, legs, leg_masses, feet, sole_z
+    )
     bound = limit * F
-    if abs(forward) <= bound:
+    if h <= 0.0 or abs(forward) <= bound:
         return
     change = (math.copysign(bound, forward) - forward) * h
     for a in range(3):
-        total[hip_dofs[k, a]] += change * (A[a, 0] * lx + A[a, 1] * ly)
+        total[hip_dofs[stance, a]] += change * (A[a, 0] * lx + A[a, 1] * ly)
 
 
 @njit
