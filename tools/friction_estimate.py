@@ -81,7 +81,8 @@ def per_step(s: dict[str, np.ndarray], bins: int) -> list[dict]:
             continue
         loaded = i[s["load"][i] > LOADED]
         ok = loaded[np.isfinite(s["pred"][loaded])]
-        corr = float(np.corrcoef(s["pred"][ok], s["meas"][ok])[0, 1]) if len(ok) > 3 else None
+        varies = len(ok) > 3 and np.std(s["pred"][ok]) > 0 and np.std(s["meas"][ok]) > 0
+        corr = float(np.corrcoef(s["pred"][ok], s["meas"][ok])[0, 1]) if varies else None
         row = {"step": int(step), "start": round(float(s["time"][i[0]]), 3), "corr": None if corr is None else round(corr, 3), "bins": []}
         for a, b in itertools.pairwise(edges):
             m = i[(s["phase"][i] >= a) & (s["phase"][i] < b)]
