@@ -154,7 +154,7 @@ def _capped_gains(plant, model: CharacterModel, config: JointLimits) -> tuple[np
     dt = plant.time_step()
     if config.stability_limit > 0 and dt > 0:
         context = plant.CreateDefaultContext()
-        plant.SetPositions(context, pose_positions(plant, model, "standing"))
+        plant.SetPositions(context, model.instance, pose_positions(plant, model, "standing"))  # balls keep theirs
         inertia = 1.0 / np.diag(np.linalg.inv(plant.CalcMassMatrix(context)))
         k = np.minimum(k, config.stability_limit * inertia / dt**2)
         d = np.minimum(d, config.stability_limit * inertia / dt)

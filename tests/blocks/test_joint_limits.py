@@ -107,3 +107,25 @@ def test_gains_are_capped_where_an_explicit_force_would_be_unstable():
     assert d_ankle < C and d_ankle * dt / inertia[alone.model.velocity_slice("l_ankle").start + 1] == pytest.approx(0.4)
     assert k_ankle == pytest.approx(K)
     assert gains("pelvis_torso", 2) == pytest.approx((K, C))
+
+
+def test_a_diagram_with_a_ball_builds_and_holds_only_the_characters_joints():
+    # A thrown ball adds a free body to the plant: the block reads the character's coordinates
+    # inside the plant's longer state and leaves the ball's alone.
+    from hydrowalk.builder import build_diagram
+    from hydrowalk.environment import Environment
+    from hydrowalk.pushes import Push
+    from hydrowalk.scenario import load_scenario
+
+    built = build_diagram(load_scenario("standing", ["blocks: {limits: !JointLimits {}}"]), Environment(name="dry", pushes=[Push()]))
+    plant = built.plant
+    assert plant.num_positions() == built.model.spec.num_joint_dofs + 7 + 7
+    block = built.blocks["limits"]
+    context = block.CreateDefaultContext()
+    x = plant.GetPositionsAndVelocities(plant.CreateDefaultContext())
+    spec = built.model.spec.joint("l_hip")
+    x[built.model.position_slice("l_hip").start + 2] = spec.upper[2] + 0.1
+    block.GetInputPort("state").FixValue(context, x)
+    tau = block.GetOutputPort("joint_limit_generalized_force").Eval(context)
+    assert tau.size == plant.num_velocities() and not tau[built.model.spec.num_joint_dofs + 6 :].any()
+    assert tau[built.model.velocity_slice("l_hip").start + 2] < 0.0
