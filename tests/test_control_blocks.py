@@ -546,6 +546,18 @@ def test_port_names_are_spelled_as_documented(bip, reference):
             assert f"- {name} (optional)" in doc, (type(system).__name__, name)
 
 
+def pd_torques(systems: dict, **inputs) -> dict:
+    """Each !PdTracking system's pd_torque with ``inputs`` (port name -> value) fixed."""
+    out = {}
+    for name, system in systems.items():
+        context = system.CreateDefaultContext()
+        for port, value in inputs.items():
+            system.GetInputPort(port).FixValue(context, value)
+        out[name] = system.GetOutputPort("pd_torque").Eval(context).copy()
+    return out
+
+
+
 def test_pd_gives_no_yaw_excess_to_a_swing_hip_twisted_past_the_bound(bip, reference):
     """swing_twist_excess_bound b: the pd_torque output (FixValue -> Eval) is the moved excess's
     (yaw_excess_to_swing_hip alone) while the swing hip's twist coordinate, set in the plant, is
@@ -578,13 +590,7 @@ def test_pd_gives_no_yaw_excess_to_a_swing_hip_twisted_past_the_bound(bip, refer
                 plant.SetPositions(ctx, q)
                 sensors = sensors_from_plant(plant, ctx, sk, foot_force=forces, heel_toe_force=on_heel)
                 targets = targets_sys.evaluate(sensors, phase)
-                out = {}
-                for name, system in systems.items():
-                    context = system.CreateDefaultContext()
-                    system.GetInputPort("sensors").FixValue(context, sensors)
-                    system.GetInputPort("gait_phase").FixValue(context, phase)
-                    system.GetInputPort("joint_targets").FixValue(context, targets)
-                    out[name] = system.GetOutputPort("pd_torque").Eval(context).copy()
+                out = pd_torques(systems, sensors=sensors, gait_phase=phase, joint_targets=targets)
                 # The heading error asks the heel for more twist than it holds: there is an excess to move.
                 assert not np.allclose(out["moved"], out["bounded"], atol=1e-9)
                 # The excess's sign on the swing hip's twist coordinate, from the two other PDs.
@@ -624,14 +630,7 @@ def test_pd_takes_the_shallow_twist_bound_where_buoyancy_leaves_the_weight_on_th
         for lift_share, expected in ((0.0, "within"), (0.3, "within"), (0.31, "moved"), (0.6, "moved")):
             buoyancy = np.zeros(3 * sk.n_bodies)
             buoyancy[2] = lift_share * weight  # all on one body: only the sum counts
-            out = {}
-            for name, system in systems.items():
-                context = system.CreateDefaultContext()
-                system.GetInputPort("sensors").FixValue(context, sensors)
-                system.GetInputPort("gait_phase").FixValue(context, phase)
-                system.GetInputPort("joint_targets").FixValue(context, targets)
-                system.GetInputPort("buoyancy_force").FixValue(context, buoyancy)
-                out[name] = system.GetOutputPort("pd_torque").Eval(context).copy()
+            out = pd_torques(systems, sensors=sensors, gait_phase=phase, joint_targets=targets, buoyancy_force=buoyancy)
             np.testing.assert_allclose(out["shallow"], out[expected], atol=1e-9)
             differs.append(not np.allclose(out["within"], out["moved"], atol=1e-9))
     assert any(differs)  # some twist is past the bound the way the excess would turn it

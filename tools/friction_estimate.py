@@ -52,10 +52,7 @@ def sample_run(built, simulator, duration: float, period: float) -> dict[str, np
         stance = round(float(phase[0]))
         R, p = sensors[grip.rotations].reshape(-1, 3, 3), sensors[grip.positions].reshape(-1, 3)
         load, cop = sensors[grip.load], sensors[grip.cop]
-        pred, h, lx, ly, _ = stance_leg_friction(
-            np.asarray(tau, float), stance, R, p, load, cop, grip.pelvis, grip.hip_in_pelvis, grip.hip_dofs, grip.hip_dof_body,
-            grip.hip_dof_axis, grip.legs, grip.leg_masses, grip.feet, grip.sole_z,
-        )  # fmt: skip
+        pred, h, lx, ly, _ = stance_leg_friction(np.asarray(tau, float), stance, R, p, load, cop, grip.geometry)
         contacts = plant.get_contact_results_output_port().Eval(pc)
         force = np.zeros(3)
         for i in range(contacts.num_point_pair_contacts()):

@@ -136,8 +136,7 @@ class TorqueLimiterSystem(ConnectedInputs, LeafSystem):
             stance = round(float(self._gait_phase.Eval(context)[0]))
             bound_stance_friction(
                 total, stance, sensors[g.rotations].reshape(-1, 3, 3), sensors[g.positions].reshape(-1, 3), sensors[g.load], sensors[g.cop],
-                g.pelvis, g.hip_in_pelvis, g.hip_dofs, g.hip_dof_body, g.hip_dof_axis, g.legs, g.leg_masses, g.feet, g.sole_z,
-                g.share * g.mu, g.min_load,
+                g.geometry, g.share * g.mu, g.min_load,
             )  # fmt: skip
         if self._sole is not None:  # period > 0 here (sole_support checks), so the latched torque is the last applied one
             sole, sensors = self._sole, self._sensors.Eval(context)
@@ -223,19 +222,13 @@ def stance_leg_friction(
     p: np.ndarray,
     load: np.ndarray,
     cop: np.ndarray,
-    pelvis: int,
-    hip_in_pelvis: np.ndarray,
-    hip_dofs: np.ndarray,
-    hip_dof_body: np.ndarray,
-    hip_dof_axis: np.ndarray,
-    legs: np.ndarray,
-    leg_masses: np.ndarray,
-    feet: np.ndarray,
-    sole_z: np.ndarray,
+    geometry: tuple,
 ) -> tuple[float, float, float, float, np.ndarray]:
     """(forward friction F_d, the hip's height h above the centre of pressure, l_x, l_y, A) of the
     stance leg's statics under ``total``'s stance hip torque (module docstring); A's rows are the
-    world axes of the hip's DOFs. h = 0 where the pelvis has no heading or the hip is not above c."""
+    world axes of the hip's DOFs. h = 0 where the pelvis has no heading or the hip is not above c.
+    ``geometry`` is ``StanceGrip.geometry``."""
+    pelvis, hip_in_pelvis, hip_dofs, hip_dof_body, hip_dof_axis, legs, leg_masses, feet, sole_z = geometry
     k = stance
     F = load[k]
     Rp = R[pelvis]
@@ -273,15 +266,7 @@ def bound_stance_friction(
     p: np.ndarray,
     load: np.ndarray,
     cop: np.ndarray,
-    pelvis: int,
-    hip_in_pelvis: np.ndarray,
-    hip_dofs: np.ndarray,
-    hip_dof_body: np.ndarray,
-    hip_dof_axis: np.ndarray,
-    legs: np.ndarray,
-    leg_masses: np.ndarray,
-    feet: np.ndarray,
-    sole_z: np.ndarray,
+    geometry: tuple,
     limit: float,
     min_load: float,
 ) -> None:
@@ -290,9 +275,8 @@ def bound_stance_friction(
     F = load[stance]
     if F < min_load:
         return
-    forward, h, lx, ly, A = stance_leg_friction(
-        total, stance, R, p, load, cop, pelvis, hip_in_pelvis, hip_dofs, hip_dof_body, hip_dof_axis, legs, leg_masses, feet, sole_z
-    )
+    forward, h, lx, ly, A = stance_leg_friction(total, stance, R, p, load, cop, geometry)
+    hip_dofs = geometry[2]
     bound = limit * F
     if h <= 0.0 or abs(forward) <= bound:
         return
@@ -346,6 +330,15 @@ class StanceGrip:
     mu: float
     share: float
     min_load: float
+
+    @property
+    def geometry(self) -> tuple:
+        """The kernels' one argument for the character: pelvis, hip_in_pelvis, hip_dofs, hip_dof_body,
+        hip_dof_axis, legs, leg_masses, feet, sole_z."""
+        return (
+            self.pelvis, self.hip_in_pelvis, self.hip_dofs, self.hip_dof_body, self.hip_dof_axis,
+            self.legs, self.leg_masses, self.feet, self.sole_z,
+        )  # fmt: skip
 
 
 def stance_grip(model: CharacterModel, sk: Skeleton, config: TorqueLimiter, where: str = "TorqueLimiter") -> StanceGrip:
