@@ -216,13 +216,7 @@ def keep_cop_in_sole(
 
 @njit
 def stance_leg_friction(
-    total: np.ndarray,
-    stance: int,
-    R: np.ndarray,
-    p: np.ndarray,
-    load: np.ndarray,
-    cop: np.ndarray,
-    geometry: tuple,
+    total: np.ndarray, stance: int, R: np.ndarray, p: np.ndarray, load: np.ndarray, cop: np.ndarray, geometry: tuple
 ) -> tuple[float, float, float, float, np.ndarray]:
     """(forward friction F_d, the hip's height h above the centre of pressure, l_x, l_y, A) of the
     stance leg's statics under ``total``'s stance hip torque (module docstring); A's rows are the
@@ -260,15 +254,7 @@ def stance_leg_friction(
 
 @njit
 def bound_stance_friction(
-    total: np.ndarray,
-    stance: int,
-    R: np.ndarray,
-    p: np.ndarray,
-    load: np.ndarray,
-    cop: np.ndarray,
-    geometry: tuple,
-    limit: float,
-    min_load: float,
+    total: np.ndarray, stance: int, R: np.ndarray, p: np.ndarray, load: np.ndarray, cop: np.ndarray, geometry: tuple, limit: float, min_load: float
 ) -> None:
     """Change, in place, ``total``'s stance hip DOFs so that the forward friction the stance leg's
     statics give (``stance_leg_friction``) lies within +-limit x load[stance]."""
