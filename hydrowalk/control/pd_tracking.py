@@ -164,7 +164,7 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
     ) -> np.ndarray:
         """World-frame joint torques (14, 3) including the root make-up at the hips."""
         return self._joint_torques(
-            self._sl.unpack(sensors), round(float(gait_phase[0])), targets, swing, self.stance_knee_gain(buoyancy), self.twist_bound(buoyancy)
+            self._sl.unpack(sensors), round(float(gait_phase[0])), targets, swing, *self._weight_settings(buoyancy)
         )
 
     def stance_knee_gain(self, buoyancy: np.ndarray | None) -> float:
@@ -172,7 +172,11 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
         p = self._cfg.stance_knee_weight_exponent
         if buoyancy is None or p == 0.0:
             return 1.0
-        return min(self.weight_share(buoyancy) / self._cfg.stance_knee_full_weight_share, 1.0) ** p
+        return self._knee_gain_at(self.weight_share(buoyancy))
+
+    def _knee_gain_at(self, share: float) -> float:
+        p = self._cfg.stance_knee_weight_exponent
+        return 1.0 if p == 0.0 else min(share / self._cfg.stance_knee_full_weight_share, 1.0) ** p
 
     def weight_share(self, buoyancy: np.ndarray | None) -> float:
         """w = 1 - B / (M g), clipped to [0, 1], for per-body buoyancy forces (3 nb, world); 1 for None (dry)."""
@@ -183,10 +187,18 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
 
     def twist_bound(self, buoyancy: np.ndarray | None) -> float:
         """The swing hip's twist bound for the hand-over: the shallow one where w >= ``shallow_weight_share``."""
+        return self._twist_bound_at(self.weight_share(buoyancy))
+
+    def _twist_bound_at(self, share: float) -> float:
         cfg = self._cfg
-        if math.isfinite(cfg.shallow_swing_twist_excess_bound) and self.weight_share(buoyancy) >= cfg.shallow_weight_share:
+        if math.isfinite(cfg.shallow_swing_twist_excess_bound) and share >= cfg.shallow_weight_share:
             return cfg.shallow_swing_twist_excess_bound
         return cfg.swing_twist_excess_bound
+
+    def _weight_settings(self, buoyancy: np.ndarray | None) -> tuple[float, float]:
+        """(stance knee gain, swing twist bound) from one sum of the buoyancy (dry: w = 1)."""
+        share = self.weight_share(buoyancy)
+        return self._knee_gain_at(share), self._twist_bound_at(share)
 
     def _joint_torques(
         self, sv, stance: int, targets: np.ndarray, swing: np.ndarray | None, knee_gain: float = 1.0, twist_bound: float | None = None
@@ -215,8 +227,7 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
             round(float(self._phase.Eval(context)[0])),
             self._targets.Eval(context),
             swing,
-            self.stance_knee_gain(buoyancy),
-            self.twist_bound(buoyancy),
+            *self._weight_settings(buoyancy),
         )
         sk = self.skeleton
         out = np.zeros(sk.nv)
