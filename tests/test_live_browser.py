@@ -121,12 +121,23 @@ def test_drive_the_live_page_from_chromium(tmp_path):
             # of Playwright's round trips only between two frames, so an action can take seconds.
             before = len(_log(log_path))
             _wait(lambda: len(_log(log_path)) >= before + 10, "10 steps after the speed change", deadline, process, log_path)
-            after = _log(log_path)[before:]
-            # The new target shows within one step (the step that was under way may end first).
-            targets = [line["target_sagittal_speed"] for line in after]
+            # The target leaves 0.6 within one step (the step that was under way may end first), then
+            # ramps at the diagram's target.max_speed_rate: 0.6 - rate (t - t_change) until it is 0.3.
+            # The change reached the controls between the last line logged at the old target and the
+            # first at a new one, so each later target lies between the ramps from those two times.
+            rate = load_scenario("paper", []).target.max_speed_rate
+            log = _log(log_path)
+            targets = [line["target_sagittal_speed"] for line in log]
+            moved = next(i for i, target in enumerate(targets) if target < 0.6 - 1e-9)  # the wait above saw 0.6
+            assert moved <= before + 1, f"target first below 0.6 {moved - before} steps after the change: {targets[before:]}"
+            earliest, latest = log[moved - 1]["time"], log[moved]["time"]
+            for line in log[moved:]:
+                t, target = line["time"], line["target_sagittal_speed"]
+                low, high = (max(0.3, 0.6 - rate * (t - t0)) for t0 in (earliest, latest))
+                assert low - 1e-9 <= target <= high + 1e-9, f"target {target} at {t:.2f} s outside the ramp [{low:.4f}, {high:.4f}]: {targets[before:]}"
+            after, targets = log[before:], targets[before:]
             changed = next((i for i, target in enumerate(targets) if target == pytest.approx(0.3)), None)
             assert changed is not None, f"logged targets after the change: {targets}"
-            assert changed <= 1, f"target 0.3 first logged {changed} steps after the change"
             within = [i for i, line in enumerate(after[changed:]) if abs(line["step_sagittal_speed"] - 0.3) <= 0.05]
             speeds = [round(x["step_sagittal_speed"], 3) for x in after]
             assert within and within[0] < 10, f"no step within 0.05 m/s of 0.3 in the 10 steps after the change: {speeds}"
