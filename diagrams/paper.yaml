@@ -25,3 +25,4 @@ blocks:
   velocity_controller: !LearnedVelocityTuner {coronal_offset_per_stride: true, coronal_lean: 0.06}  # coronal K_off per stride, its lean explicit: docs/PAPER.md#coronal-offset-per-stride-and-coronal-lean
   torque_limiter: !TorqueLimiter {}
   liquid: !LiquidForces {}
+  joint_limits: !JointLimits {joints: [pelvis_torso, torso_head]}  # the back and neck held at their limits, so a pelvis spun by the legs takes the torso along: docs/ROBUSTNESS.md#the-pelvis-spins-under-the-torso-joints-past-their-limits

@@ -106,7 +106,7 @@ def _block_entries(path: Path) -> set[str]:
 
 def test_no_block_line_of_paper_yaml_is_copied_into_another_diagram():
     paper = _block_entries(DIAGRAMS / "paper.yaml")
-    assert len(paper) == 11
+    assert len(paper) == 12
     for path in sorted(DIAGRAMS.glob("*.yaml")):
         if path.stem == "paper":
             continue

@@ -142,7 +142,7 @@ def test_every_generalized_force_output_is_summed_into_the_plant_input(monkeypat
 
     register_fakes(monkeypatch)
     for name, env, expected_terms in (
-        ("paper", load_environment(ROOT / "environments" / "water_1.0.yaml"), 3),
+        ("paper", load_environment(ROOT / "environments" / "water_1.0.yaml"), 4),  # torque, liquid, joint limits, extra
         ("standing", Environment(name="dry"), 2),
     ):
         built = build_diagram(load_scenario(name, ["duration: 0.01", "blocks: {extra: !ConstantGeneralizedForce {value: 3.0}}"]), env)
