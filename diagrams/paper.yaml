@@ -18,9 +18,9 @@ blocks:
   foot_placement: !ImmersedIpm {alpha: 0.15, beta: 0.03, offset_hold_steps: 2}  # a speed change is not learned as a steady error: docs/CONTROL.md#foot-placement-offset-after-a-speed-change
   swing_ik: !SwingIk {}
   # stance knee weaker where buoyancy carries over 15 % of the weight: docs/PAPER.md#stance-knee-gain-scaled-by-the-weight-on-the-legs;
-  # the pelvis yaw the sole cannot hold applied by the swing hip, a spinning stance foot damped: docs/ROBUSTNESS.md#causes;
+  # the pelvis yaw the sole cannot hold applied by the swing hip (its twist bounded tighter in shallow liquid), a spinning stance foot damped: docs/ROBUSTNESS.md#causes;
   # the stance knee bent while the COM rises, so a bent landing does not throw the body off the stance foot (same page)
-  pd: !PdTracking {stance_knee_weight_exponent: 1.0, stance_knee_full_weight_share: 0.85, yaw_excess_to_swing_hip: true, swing_twist_excess_bound: 1.57, stance_foot_yaw_damping: 20.0, stance_knee_rise_damping: 300.0}
+  pd: !PdTracking {stance_knee_weight_exponent: 1.0, stance_knee_full_weight_share: 0.85, yaw_excess_to_swing_hip: true, swing_twist_excess_bound: 1.57, shallow_swing_twist_excess_bound: 0.5, stance_foot_yaw_damping: 20.0, stance_knee_rise_damping: 300.0}
   compensator: !ForceFieldCompensator {drag_gain: 1.0, drag_baseline: 1000.0}  # the swing leg's drag beyond water's fed forward, so the swing foot reaches its placement: an extension (docs/PAPER.md#swing-leg-drag-fed-forward)
   velocity_controller: !LearnedVelocityTuner {coronal_offset_per_stride: true, coronal_lean: 0.06}  # coronal K_off per stride, its lean explicit: docs/PAPER.md#coronal-offset-per-stride-and-coronal-lean
   torque_limiter: !TorqueLimiter {}
