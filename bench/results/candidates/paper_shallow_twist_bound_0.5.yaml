@@ -1,5 +1,5 @@
 # paper.yaml with the swing hip's twist excess bound at 0.5 rad where buoyancy leaves at least 85 % of
-# the weight on the legs (a candidate for paper.yaml, measured on a whole sweep):
+# the weight on the legs: paper.yaml's blocks as they are shipped, run on code whose paper.yaml was without it
 # docs/ROBUSTNESS.md#a-shallow-sideways-walk-the-swing-thigh-twists-and-overshoots
 name: paper_shallow_twist_bound_0.5
 base: paper
