@@ -274,6 +274,10 @@ def _random_result(index: int, metrics: dict, kind: str = "none", event_time: fl
     return {"cell": {"sweep": "random", "labels": labels}, "metrics": metrics}
 
 
+def causes_of(summary: dict) -> dict:
+    return {f["cause"]: f for f in summary["failures"]}
+
+
 def test_random_summary_counts_passes_and_groups_failures_by_cause():
     walk = {"status": "ok", "target_sagittal_speed": 0.6, "sagittal_speed_error": 0.01, "target_coronal_speed": 0.1, "coronal_speed_error": 0.02}
     singular = {"status": "diverged", "fall_time": 5.1, "reason": "ball joint r_hip reached pitch 1.43 rad, near its singularity"}
@@ -286,11 +290,17 @@ def test_random_summary_counts_passes_and_groups_failures_by_cause():
         _random_result(5, {**walk, "sagittal_speed_error": 0.3, "pushes": [{"steps_to_recover": 4, "time_to_recover": None}]}, "ball", 15.0),
         _random_result(6, {**walk, "pushes": [{"steps_to_recover": None, "time_to_recover": None}]}, "ball", 15.0),
         _random_result(7, {"status": "fell", "fall_time": 12.0, "reason": "l_knee touched the ground"}),
+        _random_result(8, {"status": "launched", "fall_time": 18.6, "reason": "both feet above 0.5 m (the lower at 0.50 m): the body left the ground"}),
+        _random_result(9, {"status": "launched", "fall_time": 20.5, "reason": "both feet above 0.5 m (the lower at 0.51 m): the body left the ground"}),
+        _random_result(10, {"status": "launched", "fall_time": 3.0, "reason": "pelvis at 3.02 m, above 3.0 m: the body left the ground"}),
     ]
     s = envelope.summarize_random(results)
     # A ball run is judged on its recovery, not on the second-half error.
-    assert s["runs"] == 8 and s["passed"] == 2 and s["pass_rate"] == 0.25
-    assert s["pass_rate_95"] == list(envelope.wilson_interval(2, 8))
+    assert s["runs"] == 11 and s["passed"] == 2 and s["pass_rate"] == 2 / 11
+    assert s["pass_rate_95"] == list(envelope.wilson_interval(2, 11))
+    # Launches group by the test that ended them, whatever height each reason quotes.
+    assert [r["index"] for r in causes_of(s)["launched: both feet off the floor"]["runs"]] == [8, 9]
+    assert [r["index"] for r in causes_of(s)["launched: pelvis high"]["runs"]] == [10]
     causes = {f["cause"]: f for f in s["failures"]}
     assert causes["diverged: r_hip at its singular pitch"]["count"] == 2
     assert [r["after_event"] for r in causes["diverged: r_hip at its singular pitch"]["runs"]] == [False, True]
@@ -299,7 +309,7 @@ def test_random_summary_counts_passes_and_groups_failures_by_cause():
     assert causes["stood: coronal error above 0.05 m/s"]["runs"][0]["index"] == 1
     assert causes["stood: not back within 0.05 m/s after the ball"]["runs"][0]["index"] == 6
     assert s["failures"][0]["count"] == 2  # the largest group first
-    assert s["by_event"]["ball"] == {"runs": 2, "passed": 1} and s["by_event"]["none"] == {"runs": 4, "passed": 1}
+    assert s["by_event"]["ball"] == {"runs": 2, "passed": 1} and s["by_event"]["none"] == {"runs": 7, "passed": 1}
     assert sum(f["count"] for f in s["failures"]) == s["runs"] - s["passed"]
 
 

@@ -488,6 +488,8 @@ def failure_cause(metrics: dict) -> str:
     if status == "diverged":
         singular = SINGULAR_REASON.search(reason)
         return f"diverged: {singular.group(1)} at its singular pitch" if singular else "diverged: simulation failed"
+    if status == "launched":  # the reason's heights differ from run to run; the cause is which test ended it
+        return "launched: both feet off the floor" if reason.startswith("both feet") else "launched: pelvis high"
     if status != "ok":
         return f"{status}: {reason.split(':')[0]}" if reason else str(status)
     if metrics.get("pushes"):
