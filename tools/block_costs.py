@@ -10,6 +10,8 @@ block's outputs once its inputs are computed, median of ``--repeats``) and ``pla
 Python blocks) with the commit of the code measured. ``--code`` imports hydrowalk from another checkout (e.g. ``git archive COMMIT |
 tar -x -C DIR``), so that runs of two versions can alternate a few seconds apart: a change of a
 few µs is then not lost in the drift of a shared machine between two full benches.
+``--profile SLOT`` also prints a cProfile of that block's output evaluations alone (its inputs
+computed outside the profiled part), the functions with the most own time per evaluation.
 """
 
 import argparse
@@ -40,6 +42,35 @@ def plant_inputs_cost(built, context, repeats: int) -> float:
     return 1e6 * float(np.median(samples))
 
 
+def profile_block(built, context, slot: str, repeats: int, top: int = 25) -> None:
+    """Print cProfile's own time per evaluation of all of block ``slot``'s outputs, at the state of ``context``."""
+    import cProfile
+    import pstats
+
+    plant = built.plant
+    pc = plant.GetMyMutableContextFromRoot(context)
+    x = plant.GetPositionsAndVelocities(pc).copy()
+    system = dict(built.blocks)[slot]
+    sc = system.GetMyContextFromRoot(context)
+    inputs = [system.get_input_port(i) for i in range(system.num_input_ports())]
+    outputs = [system.get_output_port(i) for i in range(system.num_output_ports())]
+    profiler = cProfile.Profile()
+    for _ in range(repeats):
+        plant.SetPositionsAndVelocities(pc, x)
+        for port in inputs:
+            if port.HasValue(sc):
+                port.Eval(sc)
+        profiler.enable()
+        for port in outputs:
+            port.Eval(sc)
+        profiler.disable()
+    stats = pstats.Stats(profiler).stats
+    rows = sorted(((tt, nc, f) for f, (cc, nc, tt, ct, callers) in stats.items()), reverse=True)
+    print(f"{slot}: own µs per evaluation of all outputs (profiled), calls per evaluation")
+    for tt, nc, (file, line, name) in rows[:top]:
+        print(f"{1e6 * tt / repeats:8.2f} µs {nc / repeats:6.2f}  {Path(file).name}:{line}({name})")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--code", type=Path, default=Path(__file__).resolve().parents[1], help="checkout to import hydrowalk from")
@@ -48,6 +79,7 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=1000)
     parser.add_argument("--label", help="the commit of --code when it is not a git checkout (e.g. an archive)")
     parser.add_argument("--json", type=Path, help="also write the result here")
+    parser.add_argument("--profile", action="append", default=[], metavar="SLOT", help="also print a cProfile of this block's outputs")
     args = parser.parse_args()
     sys.path.insert(0, str(args.code.resolve()))
 
@@ -65,6 +97,8 @@ def main() -> None:
     simulator = simulator_at_start(built, scenario)
     context = simulator.get_mutable_context()
     simulator.AdvanceTo(args.time)
+    for slot in args.profile:
+        profile_block(built, context, slot, args.repeats)
     result = {
         "commit": source_commit() or args.label,
         "code": str(args.code.resolve()),

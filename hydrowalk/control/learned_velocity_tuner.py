@@ -62,7 +62,7 @@ from pydrake.systems.framework import BasicVector, Context, DiscreteValues, Leaf
 
 from hydrowalk._jit import njit
 from hydrowalk.build_context import BuildContext
-from hydrowalk.control.catmull_rom import catmull_rom_uniform, horner, segment_coefficients, uniform_segment
+from hydrowalk.control.catmull_rom import catmull_rom_uniform
 from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import Skeleton, clamp, joint_positions_kernel, torque_to_generalized_kernel
@@ -220,6 +220,21 @@ class LearnedVelocityTunerSystem(LeafSystem):
         m = sk.masses
         self._M = float(m[[self._legs[0][3], self._legs[0][4], self._pelvis, self._torso]].sum())
         self._sl = SensorLayout(sk.n_bodies)
+        self._feet = np.array([leg[5] for leg in self._legs], dtype=np.int64)
+        # The force kernel's settings (``tuner_force``'s ``params``) and state offsets (curves, K_off, valid).
+        self._force_params = np.array(
+            [
+                config.kv_sagittal, config.kv_coronal, config.kd_coronal, config.coronal_com_offset, config.max_sagittal,
+                config.max_coronal, config.min_contact_force, sk.total_mass, config.coronal_lean,
+                float(config.sagittal_relative_to_target), float(config.coronal_offset_per_stride),
+            ]
+        )  # fmt: skip
+        self._state_offsets = np.array([S.curves.start, S.offset.start, S.valid], dtype=np.int64)
+        self._ankle_params = np.array(
+            [config.toe_force, config.min_heel_share, config.max_ankle_roll, config.max_ankle_pitch, float(config.back_reaction_at_hip)]
+        )
+        self._F = np.zeros(3)
+        self._joint_tau = np.zeros((sk.n_joints, 3))
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
         self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
         self._target = self.DeclareVectorInputPort("target", 3)
@@ -355,36 +370,16 @@ class LearnedVelocityTunerSystem(LeafSystem):
         return offset
 
     def force(self, sv, gait_phase: np.ndarray, target: np.ndarray, x: np.ndarray) -> np.ndarray:
-        cfg, sk = self._cfg, self.skeleton
-        stance = round(float(gait_phase[0]))
-        if sv.foot_force[stance] < cfg.min_contact_force:
-            return np.zeros(3)
-        c, s, v0, v1, _, d1 = self._mirrored(sv, stance)
-        vt0, vt1 = self._target_velocity(x, float(gait_phase[1]), target, stance)
-        a_sag = cfg.kv_sagittal * (vt0 - v0)
-        # Mirrored frame: the swing side is -y in either stance.
-        d_des = -0.5 * float(target[2]) * cfg.coronal_com_offset
-        a_cor = cfg.kd_coronal * (d_des - d1) + cfg.kv_coronal * (vt1 - v1)
-        sign = 1.0 if stance == 0 else -1.0
-        f0 = clamp(a_sag * sk.total_mass, -cfg.max_sagittal, cfg.max_sagittal)
-        f1 = sign * clamp(a_cor * sk.total_mass, -cfg.max_coronal, cfg.max_coronal)
-        return np.array([c * f0 - s * f1, s * f0 + c * f1, 0.0])
+        """The virtual force (world, 3) for sensors ``sv`` (``SensorView``), gait phase, target and state ``x``."""
+        F = np.zeros(3)
+        tuner_force(
+            self._sl.pack(sv), self._sl.n, gait_phase, target, x, self._pelvis, self._feet, self._force_params, self._k, self._state_offsets, F
+        )  # fmt: skip
+        return F
 
     def _target_velocity(self, x: np.ndarray, phi: float, target: np.ndarray, stance: int) -> tuple[float, float]:
-        """``target_velocity`` as two floats (both curves evaluated on Python floats)."""
-        S, k = self.state_layout, self._k
-        coronal = (1.0 if stance == 0 else -1.0) * float(target[1])
-        if x[S.valid] < 0.5:
-            return float(target[0]), coronal
-        i, s = uniform_segment(phi, k)
-        curves, offset = x[S.curves].tolist(), x[S.offset].tolist()
-        out = []
-        for row in (0, k):
-            p = curves[row + max(i - 1, 0)], curves[row + i], curves[row + i + 1], curves[row + min(i + 2, k - 1)]
-            out.append(horner(*segment_coefficients(*p), s))
-        sagittal = float(target[0]) if self._cfg.sagittal_relative_to_target else 0.0
-        coronal_offset = -offset[1] if self._cfg.coronal_offset_per_stride and stance == 1 else offset[1]
-        return out[0] + offset[0] + sagittal, out[1] + coronal_offset + coronal - self._cfg.coronal_lean
+        """``target_velocity`` as two floats (both curves evaluated on floats, in ``learned_target_velocity``)."""
+        return learned_target_velocity(x, float(phi), target, stance, self._k, self._state_offsets, self._force_params)
 
     def levers(self, sv, stance: int) -> tuple[np.ndarray, np.ndarray]:
         """Mass-weighted levers r_j (world) of chain 1 (ankle, knee, hip) and chain 2 (back)."""
@@ -418,22 +413,30 @@ class LearnedVelocityTunerSystem(LeafSystem):
         x = context.get_discrete_state(0).get_value()
         discrete_state.set_value(0, self.next_state(x, self._sensors.Eval(context), self._phase.Eval(context), self._target.Eval(context)))
 
-    def _force_now(self, context: Context):
-        sv = self._sl.unpack(self._sensors.Eval(context))
-        gp = self._phase.Eval(context)
-        x = context.get_discrete_state(0).get_value()
-        return sv, gp, self.force(sv, gp, self._target.Eval(context), x)
-
     def _calc_torque(self, context: Context, output: BasicVector) -> None:
-        sv, gp, F = self._force_now(context)
         sk = self.skeleton
         out = np.zeros(sk.nv)
+        tau = self._joint_tau
+        tau[:] = 0.0
+        sensors, gp, F = self._sensors.Eval(context), self._phase.Eval(context), self._F
+        x = context.get_discrete_state(0).get_value()
+        tuner_force(
+            sensors, self._sl.n, gp, self._target.Eval(context), x, self._pelvis, self._feet, self._force_params, self._k, self._state_offsets, F
+        )  # fmt: skip
         if F[0] != 0.0 or F[1] != 0.0 or F[2] != 0.0:
-            torque_to_generalized_kernel(sv.R, self.joint_torques(sv, gp, F), sk.dof_body, sk.dof_axis, sk.dof_joint, out[6:])
+            tuner_torques(
+                sensors, self._sl.n, F, gp, self._leg_array, self._back, self._torso, self._pelvis, sk.masses, self._M, sk.parent,
+                sk.pos_in_parent, self._ankle_params, tau, sk.dof_body, sk.dof_axis, sk.dof_joint, out[6:],
+            )  # fmt: skip
         output.SetFromVector(out)
 
     def _calc_force(self, context: Context, output: BasicVector) -> None:
-        output.SetFromVector(self._force_now(context)[2])
+        F = self._F
+        tuner_force(
+            self._sensors.Eval(context), self._sl.n, self._phase.Eval(context), self._target.Eval(context), context.get_discrete_state(0).get_value(),
+            self._pelvis, self._feet, self._force_params, self._k, self._state_offsets, F,
+        )  # fmt: skip
+        output.SetFromVector(F)
 
     def _calc_recovery(self, context: Context, output: BasicVector) -> None:
         output.SetFromVector([context.get_discrete_state(0).get_value()[self.state_layout.recovery]])
@@ -523,6 +526,113 @@ def velocity_joint_torques(
     if back_reaction_at_hip:
         for a in range(3):
             tau[hip, a] -= tau[back, a]
+
+
+@njit
+def learned_target_velocity(
+    x: np.ndarray, phi: float, target: np.ndarray, stance: int, k: int, offsets: np.ndarray, params: np.ndarray
+) -> tuple[float, float]:
+    """The learned target velocity (sagittal, coronal; stance-mirrored frame) at ``phi``: the state's
+    curves (Catmull-Rom on k uniform key points) + K_off + the target (module docstring). ``offsets``
+    = state offsets of the curves, K_off and the valid flag; ``params`` as ``tuner_force``'s."""
+    coronal = (1.0 if stance == 0 else -1.0) * target[1]
+    if x[offsets[2]] < 0.5:
+        return target[0], coronal
+    u = (0.0 if phi < 0.0 else 1.0 if phi > 1.0 else phi) * (k - 1)
+    i = min(int(u), k - 2)
+    s = u - i
+    value = np.empty(2)
+    for a in range(2):
+        row = offsets[0] + a * k
+        p0, p1, p2, p3 = x[row + max(i - 1, 0)], x[row + i], x[row + i + 1], x[row + min(i + 2, k - 1)]
+        m1, m2 = 0.5 * (p2 - p0), 0.5 * (p3 - p1)
+        c2, c3 = -3 * p1 - 2 * m1 + 3 * p2 - m2, 2 * p1 + m1 - 2 * p2 + m2
+        value[a] = p1 + s * (m1 + s * (c2 + s * c3))
+    sagittal = target[0] if params[9] > 0.5 else 0.0
+    offset = x[offsets[1] + 1]
+    coronal_offset = -offset if params[10] > 0.5 and stance == 1 else offset
+    return value[0] + x[offsets[1]] + sagittal, value[1] + coronal_offset + coronal - params[8]
+
+
+@njit
+def tuner_force(
+    sensors: np.ndarray,
+    n: int,
+    gait_phase: np.ndarray,
+    target: np.ndarray,
+    x: np.ndarray,
+    pelvis: int,
+    feet: np.ndarray,
+    params: np.ndarray,
+    k: int,
+    offsets: np.ndarray,
+    F: np.ndarray,
+) -> None:
+    """``F`` (3, world) = the virtual force of ``LearnedVelocityTunerSystem`` for the ``sensors``
+    vector of n bodies (``SensorLayout``). ``params`` = kv sagittal, kv coronal, kd coronal, coronal
+    COM offset, max sagittal, max coronal, min contact force, total mass, coronal lean, sagittal curve
+    relative to the target (1/0), coronal offset per stride (1/0); ``offsets`` as in ``learned_target_velocity``."""
+    F[0] = F[1] = F[2] = 0.0
+    stance = round(gait_phase[0])
+    o_com = 18 * n
+    if sensors[o_com + 6 + stance] < params[6]:
+        return
+    # The stance-mirrored heading frame (as ``stance_frame``): heading of the pelvis, COM velocity and COM - stance foot.
+    yaw = math.atan2(sensors[9 * pelvis + 3], sensors[9 * pelvis])
+    c, s = math.cos(yaw), math.sin(yaw)
+    o_foot = 9 * n + 3 * feet[stance]
+    dx, dy = sensors[o_com] - sensors[o_foot], sensors[o_com + 1] - sensors[o_foot + 1]
+    vel0, vel1 = sensors[o_com + 3], sensors[o_com + 4]
+    sign = 1.0 if stance == 0 else -1.0
+    v0, v1 = c * vel0 + s * vel1, sign * (-s * vel0 + c * vel1)
+    d1 = sign * (-s * dx + c * dy)
+    vt0, vt1 = learned_target_velocity(x, gait_phase[1], target, stance, k, offsets, params)
+    a_sag = params[0] * (vt0 - v0)
+    # Mirrored frame: the swing side is -y in either stance.
+    d_des = -0.5 * target[2] * params[3]
+    a_cor = params[2] * (d_des - d1) + params[1] * (vt1 - v1)
+    f0, f1 = a_sag * params[7], a_cor * params[7]
+    f0 = -params[4] if f0 < -params[4] else params[4] if f0 > params[4] else f0  # ``clamp``
+    f1 = sign * (-params[5] if f1 < -params[5] else params[5] if f1 > params[5] else f1)
+    F[0] = c * f0 - s * f1
+    F[1] = s * f0 + c * f1
+
+
+@njit
+def tuner_torques(
+    sensors: np.ndarray,
+    n: int,
+    F: np.ndarray,
+    gait_phase: np.ndarray,
+    legs: np.ndarray,
+    back: int,
+    torso: int,
+    pelvis: int,
+    masses: np.ndarray,
+    M: float,
+    parent: np.ndarray,
+    pos_in_parent: np.ndarray,
+    ankle: np.ndarray,
+    tau: np.ndarray,
+    dof_body: np.ndarray,
+    dof_axis: np.ndarray,
+    dof_joint: np.ndarray,
+    out: np.ndarray,
+) -> None:
+    """``velocity_joint_torques`` of the force F into ``tau`` (zeroed) and their generalized forces
+    into ``out`` (the joint DOFs), from the ``sensors`` vector of n bodies; ``legs`` (2, 6) both
+    legs' (ankle, knee, hip, shank, thigh, foot), ``ankle`` = toe force, min heel share, max ankle
+    roll, max ankle pitch, back reaction at the hip (1/0)."""
+    stance = round(gait_phase[0])
+    R = sensors[: 9 * n].reshape(n, 3, 3)
+    p = sensors[9 * n : 12 * n].reshape(n, 3)
+    w = sensors[12 * n : 15 * n].reshape(n, 3)
+    o = 18 * n + 6
+    velocity_joint_torques(
+        R, p, w, sensors[o : o + 2], sensors[o + 2 : o + 6], F, stance, gait_phase[1], legs[stance], back, torso, pelvis,
+        masses, M, parent, pos_in_parent, ankle[0], ankle[1], ankle[2], ankle[3], ankle[4] > 0.5, tau,
+    )  # fmt: skip
+    torque_to_generalized_kernel(R, tau, dof_body, dof_axis, dof_joint, out)
 
 
 def make_learned_velocity_tuner(config: LearnedVelocityTuner, ctx: BuildContext) -> LearnedVelocityTunerSystem:
