@@ -148,3 +148,16 @@ def test_blended_references_are_the_weighted_sum_of_each_by_hand():
                 R[t.joint] = AngleAxis(angles[k], np.asarray(c.axis, float) / np.linalg.norm(c.axis)).rotation() @ R[t.joint]
                 k += 1
         np.testing.assert_allclose(compiled[0].compose(angles), np.array([R[r] for r in ROLES]), atol=TOL)
+
+
+@pytest.mark.parametrize("n", [1, 7, 8, 15, 16, 23, 128])
+def test_pairwise_sum_is_numpys_sum_to_the_bit(n):
+    """``pairwise_sum`` (the PD's buoyancy sum) equals np.sum of the same strided elements exactly,
+    for counts below, at and above numpy's eight partial sums, on values of mixed magnitude."""
+    from hydrowalk.control.pd_tracking import pairwise_sum
+
+    rng = np.random.default_rng(n)
+    for _ in range(200):
+        x = rng.normal(size=3 * n) * 10.0 ** rng.uniform(-3, 3, size=3 * n)
+        assert pairwise_sum(x, 2, n, 3) == np.sum(x.reshape(-1, 3)[:, 2])
+    assert pairwise_sum(np.zeros(3 * n), 2, n, 3) == 0.0

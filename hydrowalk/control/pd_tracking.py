@@ -152,6 +152,18 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
         self._buoyancy = self.DeclareVectorInputPort("buoyancy_force", 3 * sk.n_bodies)
         self._weight = sk.total_mass * GRAVITY
         self._knee_v = np.array([model.velocity_slice(name).start for name in ("l_knee", "r_knee")], dtype=int)
+        self._uses_weight = config.stance_knee_weight_exponent != 0.0 or math.isfinite(config.shallow_swing_twist_excess_bound)
+        self._no_buoyancy = np.zeros(3 * sk.n_bodies)
+        # ``pd_generalized_forces``'s weight_params.
+        self._weight_params = np.array(
+            [
+                self._weight, config.stance_knee_weight_exponent, config.stance_knee_full_weight_share,
+                config.shallow_swing_twist_excess_bound, config.shallow_weight_share, config.swing_twist_excess_bound,
+                config.stance_knee_rise_damping,
+            ],
+            dtype=float,
+        )  # fmt: skip
+        self._tau = np.empty((sk.n_joints, 3))
         self.DeclareVectorOutputPort(
             "pd_torque",
             sk.nv,
@@ -217,27 +229,123 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
         return tau
 
     def _calc(self, context: Context, output: BasicVector) -> None:
-        swing = self._swing.Eval(context) if self.has_input(self._swing, context) else None
-        uses_weight = self._cfg.stance_knee_weight_exponent != 0.0 or math.isfinite(self._cfg.shallow_swing_twist_excess_bound)
-        weighed = uses_weight and self.has_input(self._buoyancy, context)
-        buoyancy = self._buoyancy.Eval(context) if weighed else None  # no pull on the liquid block when off
-        sv = self._sl.unpack(self._sensors.Eval(context))
-        tau = self._joint_torques(
-            sv,
-            round(float(self._phase.Eval(context)[0])),
-            self._targets.Eval(context),
-            swing,
-            *self._weight_settings(buoyancy),
-        )
-        sk = self.skeleton
+        cfg, sk = self._cfg, self.skeleton
+        swing = self._swing.Eval(context) if self.has_input(self._swing, context) else self._no_swing
+        weighed = self._uses_weight and self.has_input(self._buoyancy, context)
+        buoyancy = self._buoyancy.Eval(context) if weighed else self._no_buoyancy  # no pull on the liquid block when off
         out = np.zeros(sk.nv)
-        torque_to_generalized_kernel(sv.R, tau, sk.dof_body, sk.dof_axis, sk.dof_joint, out[6:])
-        c = self._cfg.stance_knee_rise_damping
-        if c > 0:
-            stance = round(float(self._phase.Eval(context)[0]))
-            if sv.foot_force[stance] > self._cfg.min_contact_force:
-                out[self._knee_v[stance]] += c * max(float(sv.com_velocity[2]), 0.0)
+        pd_generalized_forces(
+            self._sensors.Eval(context), self._sl.n, self._phase.Eval(context), self._targets.Eval(context), swing, buoyancy, weighed,
+            self._weight_params, self._knee_v,
+            sk.parent, sk.child, sk.joint_code, sk.dof_offset, sk.R_PF, sk.joint_axis, sk.dof_joint, sk.dof_body, sk.dof_axis,
+            self._kp, self._kd, self._scale, self._root_kp, self._root_kd, self._root_scale, sk.root_body, sk.root_children,
+            self._hips, self._hip_dofs, self._knees, self._knee_dofs,
+            cfg.min_contact_force, cfg.yaw_grip, cfg.yaw_grip_flat, cfg.grip_share, self._feet, cfg.grip_spin_rate,
+            cfg.yaw_excess_to_swing_hip, cfg.stance_foot_yaw_damping, self._tau, out,
+        )  # fmt: skip
         output.SetFromVector(out)
+
+
+@njit
+def pairwise_sum(a: np.ndarray, start: int, n: int, stride: int) -> float:
+    """The sum of a[start + i stride], i < n, in numpy's order for a reduction of up to 128
+    elements (eight partial sums, then the rest one by one), so that it equals ``np.sum`` to the bit."""
+    if n < 8:
+        res = 0.0
+        for i in range(n):
+            res += a[start + i * stride]
+        return res
+    r = np.empty(8)
+    for j in range(8):
+        r[j] = a[start + j * stride]
+    i = 8
+    while i < n - n % 8:
+        for j in range(8):
+            r[j] += a[start + (i + j) * stride]
+        i += 8
+    res = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]))
+    while i < n:
+        res += a[start + i * stride]
+        i += 1
+    return res
+
+
+@njit
+def pd_generalized_forces(
+    sensors: np.ndarray,
+    n: int,
+    gait_phase: np.ndarray,
+    targets: np.ndarray,
+    swing: np.ndarray,
+    buoyancy: np.ndarray,
+    weighed: bool,
+    weight_params: np.ndarray,
+    knee_v: np.ndarray,
+    parent: np.ndarray,
+    child: np.ndarray,
+    code: np.ndarray,
+    offset: np.ndarray,
+    R_PF: np.ndarray,
+    joint_axis: np.ndarray,
+    dof_joint: np.ndarray,
+    dof_body: np.ndarray,
+    dof_axis: np.ndarray,
+    kp: np.ndarray,
+    kd: np.ndarray,
+    scale: np.ndarray,
+    root_kp: float,
+    root_kd: float,
+    root_scale: np.ndarray,
+    pelvis: int,
+    root_children: np.ndarray,
+    hips: np.ndarray,
+    hip_dofs: np.ndarray,
+    knees: np.ndarray,
+    knee_dofs: np.ndarray,
+    min_contact_force: float,
+    yaw_grip: float,
+    yaw_grip_flat: float,
+    grip_share: float,
+    feet: np.ndarray,
+    grip_spin_rate: float,
+    excess_to_swing: bool,
+    foot_yaw_damping: float,
+    tau: np.ndarray,
+    out: np.ndarray,
+) -> None:
+    """``out`` (nv, zeroed) = the ``pd_torque`` of ``PdTrackingSystem`` from the ``sensors`` vector of n
+    bodies: ``pd_joint_torques`` into ``tau`` with the stance knee gain and the swing twist bound of
+    the weight share (from the per-body ``buoyancy`` when ``weighed``, else w = 1), their generalized
+    forces, and the stance knee's rise damping. ``weight_params`` = M g, p, w_full, the shallow twist
+    bound, the shallow weight share, the twist bound, the rise damping c; ``knee_v`` the knees' velocity indices."""
+    R = sensors[: 9 * n].reshape(n, 3, 3)
+    w = sensors[12 * n : 15 * n].reshape(n, 3)
+    o = 18 * n
+    foot_force, heel_toe_force = sensors[o + 6 : o + 8], sensors[o + 8 : o + 12]
+    stance = round(gait_phase[0])
+    share = 1.0
+    if weighed:
+        share = 1.0 - (0.0 + pairwise_sum(buoyancy, 2, buoyancy.shape[0] // 3, 3)) / weight_params[0]
+        share = 0.0 if 0.0 > share else share  # max(share, 0.0), then min(share, 1.0), as Python's
+        share = 1.0 if 1.0 < share else share
+    p = weight_params[1]
+    knee_gain = 1.0
+    if p != 0.0:
+        ratio = share / weight_params[2]
+        knee_gain = (1.0 if 1.0 < ratio else ratio) ** p
+    shallow = math.isfinite(weight_params[3]) and share >= weight_params[4]
+    twist_bound = weight_params[3] if shallow else weight_params[5]
+    pd_joint_torques(
+        R, w, foot_force, heel_toe_force, targets, swing, stance, parent, child, code, offset, R_PF, joint_axis, dof_joint, dof_body,
+        dof_axis, kp, kd, scale, root_kp, root_kd, root_scale, pelvis, root_children, hips, hip_dofs, knees, knee_dofs,
+        min_contact_force, yaw_grip, yaw_grip_flat, grip_share, feet, grip_spin_rate, excess_to_swing, foot_yaw_damping,
+        knee_gain, twist_bound, tau,
+    )  # fmt: skip
+    torque_to_generalized_kernel(R, tau, dof_body, dof_axis, dof_joint, out[6:])
+    c = weight_params[6]
+    if c > 0 and foot_force[stance] > min_contact_force:
+        vz = sensors[o + 5]
+        out[knee_v[stance]] += c * (0.0 if 0.0 > vz else vz)
 
 
 @njit
