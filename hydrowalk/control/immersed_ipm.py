@@ -38,6 +38,7 @@ import math
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, DiscreteValues
 
+from hydrowalk._jit import njit
 from hydrowalk.build_context import BuildContext
 from hydrowalk.control.linear_ipm import SWING_FOOT_TARGET_SIZE, IpmPlacement, IpmPlacementSystem
 from hydrowalk.control.reference import CompiledReference, ReferenceStack, scenario_reference
@@ -111,6 +112,9 @@ class ImmersedIpmSystem(IpmPlacementSystem):
         super().__init__(plant, model, config, reference, skeleton)
         self._profile = ReferenceStack([reference])
         self._one = np.ones(1)
+        self._vz = self._sl.com_velocity.start + 2
+        # ``placement_xy``'s params.
+        self._params = np.array([config.sagittal_gain, config.coronal_gain, config.alpha, config.alpha_coronal, *config.sagittal_limits, *config.coronal_limits], dtype=float)
         self._recovery = self.DeclareVectorInputPort("recovery", 1)
         self._swing_ref = self.DeclareVectorInputPort("swing_foot_reference", SWING_FOOT_REFERENCE_SIZE)
         self.DeclareDiscreteState(np.zeros(_STATE_SIZE))
@@ -132,7 +136,8 @@ class ImmersedIpmSystem(IpmPlacementSystem):
 
     @staticmethod
     def heading_velocity(sv, root_body: int) -> np.ndarray:
-        c, s = _heading_cos_sin(sv.R[root_body])
+        R = sv.R[root_body]
+        c, s = _heading_cos_sin(R[1, 0], R[0, 0])
         v = sv.com_velocity
         return np.array([c * v[0] + s * v[1], -s * v[0] + c * v[1]])
 
@@ -182,28 +187,14 @@ class ImmersedIpmSystem(IpmPlacementSystem):
     ) -> np.ndarray:
         """World position of the placement target on the floor: IPM of the measured velocity
         (``use_ipm``) or of the user's planned velocity (``planned``, heading frame; V_d when None), - alpha V_d + Delta_s."""
-        cs = _heading_cos_sin(sv.R[self.skeleton.root_body])
+        R = sv.R[self.skeleton.root_body]
+        c, s = _heading_cos_sin(R[1, 0], R[0, 0])
         foot_z = float(sv.p[self._feet[stance]][2])
-        x, y = self._placement_xy(cs, foot_z, stance, target.tolist(), com.tolist(), velocity.tolist(), delta.tolist(), use_ipm, planned)
+        v = target[:2] if planned is None else planned
+        x, y = placement_xy(
+            c, s, foot_z, stance, target, com[0], com[1], com[2], velocity[0], velocity[1], delta[0], delta[1], use_ipm, v[0], v[1], self._params
+        )  # fmt: skip
         return np.array([x, y, 0.0])
-
-    def _placement_xy(self, cs, foot_z: float, stance: int, target, com, velocity, delta, use_ipm: bool, planned) -> tuple[float, float]:
-        """``placement`` on floats (lists): its x and y, with the heading's (cos, sin) ``cs``."""
-        cfg = self._cfg
-        c, s = cs
-        h = max(com[2] - foot_z, 0.1)
-        if use_ipm:
-            # Rh^T v with Rh = Rz(heading).
-            v0, v1 = c * velocity[0] + s * velocity[1], -s * velocity[0] + c * velocity[1]
-        else:
-            v0, v1 = (target[0], target[1]) if planned is None else (float(planned[0]), float(planned[1]))
-        sag = cfg.sagittal_gain * _ipm_offset(v0, h) - cfg.alpha * target[0] + delta[0]
-        cor = cfg.coronal_gain * _ipm_offset(v1, h) - cfg.alpha_coronal * target[1] + delta[1]
-        outward = -1.0 if stance == 0 else 1.0
-        cor = cor + outward * 0.5 * target[2]
-        sag = clamp(sag, *cfg.sagittal_limits)
-        cor = outward * clamp(outward * cor, *cfg.coronal_limits)
-        return com[0] + (c * sag - s * cor), com[1] + (s * sag + c * cor)
 
     def swing_profile(self, phi: float) -> np.ndarray:
         return self._profile.blend_swing(self._one, phi, min(phi + 1e-3 / self._T, 1.0))
@@ -212,34 +203,26 @@ class ImmersedIpmSystem(IpmPlacementSystem):
         self, sensors: np.ndarray, gait_phase: np.ndarray, target: np.ndarray, x: np.ndarray, recovery: bool, profile: np.ndarray | None
     ) -> tuple[np.ndarray, bool]:
         """(swing_foot_target, whether the IPM drives it) for state ``x``."""
-        sv = self._sl.unpack(sensors)
         cfg = self._cfg
         stance = round(float(gait_phase[0]))
         phase = float(gait_phase[1])
-        phi = clamp(phase, 0.0, 1.0)
-        xs = x.tolist()
-        lift_off, planned = xs[_LIFT], xs[_PLANNED]
-        if xs[_VALID] < 0.5 or gait_phase[3] > 0.5:
-            lift_off = self.ankle_position(sv, 1 - stance).tolist()
+        if x[_VALID] < 0.5 or gait_phase[3] > 0.5:
+            sv = self._sl.unpack(sensors)
+            lift_off = self.ankle_position(sv, 1 - stance)
             planned = self.heading_velocity(sv, self.skeleton.root_body) if cfg.rising_velocity == "lift_off" else target[:2]
-        use_ipm = bool(recovery or xs[_FALLING] > 0.5 or self.falling_now(sv, phase))
-        onset = xs[_ONSET] if xs[_FALLING] > 0.5 else phase
+        else:
+            lift_off, planned = x[_LIFT], x[_PLANNED]
+        falling = x[_FALLING] > 0.5
+        use_ipm = bool(recovery or falling or (sensors[self._vz] < -cfg.falling_speed and phase >= cfg.min_falling_phase))
+        onset = x[_ONSET] if falling else phase
         blend = 1.0 if recovery or cfg.handover <= 0 else clamp((phase - onset) / cfg.handover, 0.0, 1.0)
-        profile = (self.swing_profile(phi) if profile is None else profile).tolist()
-        cs = _heading_cos_sin(sv.R[self.skeleton.root_body])
-        foot_z = float(sv.p[self._feet[stance]][2])
-        tg, com, vel, delta = target.tolist(), sv.com.tolist(), sv.com_velocity.tolist(), xs[_DELTA]
-        dt = 1e-3
-        positions = []
-        for k, at in enumerate((com, [com[i] + vel[i] * dt for i in range(3)])):
-            px, py = self._placement_xy(cs, foot_z, stance, tg, at, vel, delta, False, planned)
-            if use_ipm:
-                ix, iy = self._placement_xy(cs, foot_z, stance, tg, at, vel, delta, True, None)
-                px, py = px + blend * (ix - px), py + blend * (iy - py)
-            h, s = profile[2 * k], profile[2 * k + 1]
-            positions.append(((1.0 - s) * lift_off[0] + s * px, (1.0 - s) * lift_off[1] + s * py, self._rest_height + h))
-        (x0, y0, z0), (x1, y1, z1) = positions
-        out = np.array([x0, y0, z0, (x1 - x0) / dt, (y1 - y0) / dt, (z1 - z0) / dt])
+        if profile is None:
+            profile = self.swing_profile(clamp(phase, 0.0, 1.0))
+        out = np.empty(SWING_FOOT_TARGET_SIZE)
+        ipm_swing_target(
+            sensors, self._sl.n, self.skeleton.root_body, self._feet[stance], stance, target, lift_off, planned, x[_DELTA], use_ipm,
+            blend, profile, self._params, self._rest_height, out,
+        )  # fmt: skip
         return out, use_ipm
 
     # --- Drake callbacks ---------------------------------------------------------------
@@ -268,15 +251,103 @@ class ImmersedIpmSystem(IpmPlacementSystem):
         output.SetFromVector([1.0 if falling else 0.0, x[4], x[5]])
 
 
-def _heading_cos_sin(R: np.ndarray) -> tuple[float, float]:
-    """cos and sin of the heading (yaw) of rotation ``R``."""
-    yaw = math.atan2(R[1, 0], R[0, 0])
+@njit
+def _heading_cos_sin(R10: float, R00: float) -> tuple[float, float]:
+    """cos and sin of the heading (yaw) of a rotation with entries R[1, 0], R[0, 0]."""
+    yaw = math.atan2(R10, R00)
     return math.cos(yaw), math.sin(yaw)
 
 
+@njit
 def _ipm_offset(v: float, h: float) -> float:
     """``linear_ipm.ipm_step`` for one component: v sqrt(h/g + v^2/(4 g^2))."""
     return v * math.sqrt(h / GRAVITY + v * v / (4.0 * GRAVITY * GRAVITY))
+
+
+@njit
+def _clamp(x: float, lo: float, hi: float) -> float:
+    return lo if x < lo else hi if x > hi else x
+
+
+@njit
+def placement_xy(
+    c: float,
+    s: float,
+    foot_z: float,
+    stance: int,
+    target: np.ndarray,
+    com0: float,
+    com1: float,
+    com2: float,
+    vel0: float,
+    vel1: float,
+    delta0: float,
+    delta1: float,
+    use_ipm: bool,
+    planned0: float,
+    planned1: float,
+    params: np.ndarray,
+) -> tuple[float, float]:
+    """x and y (world) of the placement target of ``ImmersedIpmSystem.placement`` for the heading's
+    cos and sin (c, s), the COM at ``com``, the IPM of the COM velocity (``use_ipm``) or of the
+    planned velocity (heading frame); ``params`` = sagittal gain, coronal gain, alpha, alpha coronal,
+    sagittal limits (2), coronal limits (2)."""
+    h = com2 - foot_z
+    h = 0.1 if 0.1 > h else h  # max(h, 0.1), as Python's
+    if use_ipm:
+        # Rh^T v with Rh = Rz(heading).
+        v0, v1 = c * vel0 + s * vel1, -s * vel0 + c * vel1
+    else:
+        v0, v1 = planned0, planned1
+    sag = params[0] * _ipm_offset(v0, h) - params[2] * target[0] + delta0
+    cor = params[1] * _ipm_offset(v1, h) - params[3] * target[1] + delta1
+    outward = -1.0 if stance == 0 else 1.0
+    cor = cor + outward * 0.5 * target[2]
+    sag = _clamp(sag, params[4], params[5])
+    cor = outward * _clamp(outward * cor, params[6], params[7])
+    return com0 + (c * sag - s * cor), com1 + (s * sag + c * cor)
+
+
+@njit
+def ipm_swing_target(
+    sensors: np.ndarray,
+    n: int,
+    root: int,
+    foot: int,
+    stance: int,
+    target: np.ndarray,
+    lift_off: np.ndarray,
+    planned: np.ndarray,
+    delta: np.ndarray,
+    use_ipm: bool,
+    blend: float,
+    profile: np.ndarray,
+    params: np.ndarray,
+    rest_height: float,
+    out: np.ndarray,
+) -> None:
+    """``out`` = ``swing_foot_target`` of ``ImmersedIpmSystem`` (ankle target, its velocity) from the
+    ``sensors`` vector of n bodies: the user's placement (``planned`` velocity), blended by ``blend``
+    towards the IPM's when ``use_ipm``, a fraction s of the way from ``lift_off``, at the height h
+    above ``rest_height`` (``profile`` = h, s now and one tick later), at the COM now and one tick later."""
+    c, s = _heading_cos_sin(sensors[9 * root + 3], sensors[9 * root])
+    foot_z = sensors[9 * n + 3 * foot + 2]
+    o = 18 * n
+    com0, com1, com2 = sensors[o], sensors[o + 1], sensors[o + 2]
+    vel0, vel1, vel2 = sensors[o + 3], sensors[o + 4], sensors[o + 5]
+    dt = 1e-3
+    for k in range(2):
+        a0, a1, a2 = (com0, com1, com2) if k == 0 else (com0 + vel0 * dt, com1 + vel1 * dt, com2 + vel2 * dt)
+        px, py = placement_xy(c, s, foot_z, stance, target, a0, a1, a2, vel0, vel1, delta[0], delta[1], False, planned[0], planned[1], params)
+        if use_ipm:
+            ix, iy = placement_xy(c, s, foot_z, stance, target, a0, a1, a2, vel0, vel1, delta[0], delta[1], True, 0.0, 0.0, params)
+            px, py = px + blend * (ix - px), py + blend * (iy - py)
+        h, f = profile[2 * k], profile[2 * k + 1]
+        out[3 * k] = (1.0 - f) * lift_off[0] + f * px
+        out[3 * k + 1] = (1.0 - f) * lift_off[1] + f * py
+        out[3 * k + 2] = rest_height + h
+    for a in range(3):
+        out[3 + a] = (out[3 + a] - out[a]) / dt
 
 
 def make_immersed_ipm(config: ImmersedIpm, ctx: BuildContext) -> ImmersedIpmSystem:
