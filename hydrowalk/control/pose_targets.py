@@ -24,8 +24,10 @@ from pydrake.systems.framework import BasicVector, Context, LeafSystem
 
 from hydrowalk._jit import njit
 from hydrowalk.build_context import BuildContext
+from hydrowalk.control.catmull_rom import catmull_rom_rows
 from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
 from hydrowalk.control.reference import ROLES, CompiledReference, role_joint, scenario_reference
+from hydrowalk.control.reference.blending import compose_roles
 from hydrowalk.control.rotations import matmul3, matmul3_tn
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import Skeleton, clamp, rotations_to_q_kernel, yaw_matrix
@@ -63,15 +65,21 @@ def stance_frame(sv, skeleton: Skeleton, stance: int) -> tuple[np.ndarray, np.nd
     """
     R = sv.R[skeleton.root_body]
     yaw = math.atan2(R[1, 0], R[0, 0])
+    c, s, d0, d1, d2, v0, v1, v2 = stance_frame_values(R, sv.p[skeleton.foot_bodies[stance]], sv.com, sv.com_velocity, stance)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]), np.array([d0, d1, d2]), np.array([v0, v1, v2]), yaw
+
+
+@njit
+def stance_frame_values(
+    R: np.ndarray, foot: np.ndarray, com: np.ndarray, vel: np.ndarray, stance: int
+) -> tuple[float, float, float, float, float, float, float, float]:
+    """``stance_frame`` as floats: cos and sin of the heading of the root rotation R, d (3) and v (3)."""
+    yaw = math.atan2(R[1, 0], R[0, 0])
     c, s = math.cos(yaw), math.sin(yaw)
-    foot = sv.p[skeleton.foot_bodies[stance]].tolist()
-    com, vel = sv.com.tolist(), sv.com_velocity.tolist()
     dx, dy, dz = com[0] - foot[0], com[1] - foot[1], com[2] - foot[2]
     sign = 1.0 if stance == 0 else -1.0
     # Rh^T x with Rh = Rz(yaw), written out (Rh^T x = [c x0 + s x1, -s x0 + c x1, x2]).
-    d = np.array([c * dx + s * dy, sign * (-s * dx + c * dy), dz])
-    v = np.array([c * vel[0] + s * vel[1], sign * (-s * vel[0] + c * vel[1]), vel[2]])
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]), d, v, yaw
+    return c, s, c * dx + s * dy, sign * (-s * dx + c * dy), dz, c * vel[0] + s * vel[1], sign * (-s * vel[0] + c * vel[1]), vel[2]
 
 
 @dataclasses.dataclass
@@ -114,6 +122,8 @@ class PoseTargetsSystem(ConnectedInputs, LeafSystem):
         self._stance_hip = np.array([sk.j("l_hip"), sk.j("r_hip")], dtype=int)
         self._frame = reference.frame.astype(np.int64)
         self._R_heading = yaw_matrix(self._heading)
+        self._R_roles = np.empty((len(ROLES), 3, 3))
+        self._strengths = np.empty(len(ROLES))
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
         self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
         self._angles = self.DeclareVectorInputPort("reference_angles", max(reference.n_components, 1))
@@ -139,8 +149,65 @@ class PoseTargetsSystem(ConnectedInputs, LeafSystem):
         return out
 
     def _calc(self, context: Context, output: BasicVector) -> None:
-        angles = self._angles.Eval(context) if self.has_input(self._angles, context) else None
-        output.SetFromVector(self.evaluate(self._sensors.Eval(context), self._phase.Eval(context), angles))
+        if not self.has_input(self._angles, context):
+            output.SetFromVector(self.evaluate(self._sensors.Eval(context), self._phase.Eval(context)))
+            return
+        sk, ref, st = self.skeleton, self.reference, self.reference.strength
+        out = np.zeros(self.layout.size)
+        pose_targets_from_angles(
+            self._sensors.Eval(context), self._sl.n, self._phase.Eval(context), self._angles.Eval(context), sk.root_body,
+            ref.axes, ref.comp_slot, self._R_roles, st.x, st.coef, st.x0, st.inv_span, self._strengths, self._role_joint, self._frame,
+            self._stance_hip, self._R_heading, sk.parent, sk.joint_code, sk.dof_offset, sk.R_PF, sk.joint_axis, sk.lower, sk.upper, out,
+        )  # fmt: skip
+        output.SetFromVector(out)
+
+
+@njit
+def pose_targets_from_angles(
+    sensors: np.ndarray,
+    n: int,
+    gait_phase: np.ndarray,
+    angles: np.ndarray,
+    root: int,
+    axes: np.ndarray,
+    comp_slot: np.ndarray,
+    R_roles: np.ndarray,
+    sx: np.ndarray,
+    scoef: np.ndarray,
+    sx0: np.ndarray,
+    sinv: np.ndarray,
+    strengths: np.ndarray,
+    role_joint: np.ndarray,
+    frame: np.ndarray,
+    stance_hip: np.ndarray,
+    R_heading: np.ndarray,
+    parent: np.ndarray,
+    code: np.ndarray,
+    offset: np.ndarray,
+    R_PF: np.ndarray,
+    axis: np.ndarray,
+    lower: np.ndarray,
+    upper: np.ndarray,
+    out: np.ndarray,
+) -> None:
+    """``out`` (zeroed) = ``PoseTargetsSystem.evaluate`` of the component ``angles`` from the ``sensors``
+    vector of n bodies: the role rotations (``compose_roles``, into ``R_roles``), the role strengths
+    at the phase (the strength table sx, scoef, sx0, sinv; into ``strengths``) and ``pose_targets_kernel``
+    in the heading frame of the root; ``role_joint`` and ``stance_hip`` of both stances."""
+    stance = round(gait_phase[0])
+    phi = gait_phase[1]
+    phi = 0.0 if phi < 0.0 else 1.0 if phi > 1.0 else phi
+    R = sensors[: 9 * n].reshape(n, 3, 3)
+    yaw = math.atan2(R[root, 1, 0], R[root, 0, 0])
+    c, s = math.cos(yaw), math.sin(yaw)
+    Rh = np.zeros((3, 3))
+    Rh[0, 0], Rh[0, 1], Rh[1, 0], Rh[1, 1], Rh[2, 2] = c, -s, s, c, 1.0
+    compose_roles(axes, angles, comp_slot, R_roles)
+    catmull_rom_rows(sx, scoef, sx0, sinv, phi, strengths)
+    pose_targets_kernel(
+        R_roles, strengths, stance, Rh, R, role_joint[stance], frame, stance_hip[stance], R_heading, parent, code, offset, R_PF, axis,
+        lower, upper, out,
+    )  # fmt: skip
 
 
 @njit
