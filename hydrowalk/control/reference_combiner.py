@@ -36,11 +36,13 @@ import math
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
 
+from hydrowalk._jit import njit
 from hydrowalk.build_context import BuildContext
 from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
 from hydrowalk.control.immersed_ipm import SWING_FOOT_REFERENCE_SIZE
-from hydrowalk.control.pose_targets import stance_frame
+from hydrowalk.control.pose_targets import stance_frame, stance_frame_values
 from hydrowalk.control.reference import CompiledReference, ReferenceStack, scenario_reference
+from hydrowalk.control.reference.blending import blend_component_angles
 from hydrowalk.control.reference_set import ReferenceGrid, find_variant_files, grid_weights, load_grid
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import Skeleton, clamp
@@ -111,6 +113,7 @@ class BlendedReferenceSystem(ConnectedInputs, LeafSystem):
         self._stack = ReferenceStack(self._flat)
         self._T = standard.step_time
         self._sl = SensorLayout(sk.n_bodies)
+        self._feet = np.array(sk.foot_bodies, dtype=np.int64)
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
         self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
         self._target = self.DeclareVectorInputPort("target", 3)
@@ -150,9 +153,11 @@ class BlendedReferenceSystem(ConnectedInputs, LeafSystem):
             height = self.blend_height(height, self._liquid.Eval(context))
         return speed, height
 
-    def current_weights(self, context: Context) -> np.ndarray:
+    def current_weights(self, context: Context, gait_phase: np.ndarray | None = None) -> np.ndarray:
+        """The weights of this step: the state's, or those of the conditions now at a step's first
+        tick (``gait_phase``: its value, when the caller has read it)."""
         x = context.get_discrete_state(0).get_value()
-        if x[-1] > 0.5 and self._phase.Eval(context)[3] < 0.5:
+        if x[-1] > 0.5 and (self._phase.Eval(context) if gait_phase is None else gait_phase)[3] < 0.5:
             return x[:-1]
         return self.weights_for(*self._conditions(context))
 
@@ -173,15 +178,57 @@ class BlendedReferenceSystem(ConnectedInputs, LeafSystem):
         return self._stack.blend_swing(weights, phi, min(phi + 1e-3 / self._T, 1.0))
 
     def _calc_angles(self, context: Context, output: BasicVector) -> None:
-        w = self.current_weights(context)
-        out = self.blend_angles(w, self._sensors.Eval(context), self._phase.Eval(context))
-        output.SetFromVector(out if out.size else np.zeros(1))
+        gp = self._phase.Eval(context)
+        if not self._stack.n_components:
+            output.SetFromVector(np.zeros(1))
+            return
+        out = np.zeros(self._stack.n_components)
+        st, k, vs = self._stack, self._stack.knots, self._stack.v_scale
+        blend_angles_from_sensors(
+            self._sensors.Eval(context), self._sl.n, gp, self.current_weights(context, gp), self.skeleton.root_body, self._feet,
+            k.x, k.coef, k.x0, k.inv_span, vs.x, vs.lin, vs.x0, vs.inv_span, st.fb, st.fb_axis, st.fb_lim, out,
+        )  # fmt: skip
+        output.SetFromVector(out)
 
     def _calc_swing(self, context: Context, output: BasicVector) -> None:
-        output.SetFromVector(self.blend_swing(self.current_weights(context), self._phase.Eval(context)))
+        gp = self._phase.Eval(context)
+        output.SetFromVector(self.blend_swing(self.current_weights(context, gp), gp))
 
     def _calc_weights(self, context: Context, output: BasicVector) -> None:
         output.SetFromVector(self.current_weights(context))
+
+
+@njit
+def blend_angles_from_sensors(
+    sensors: np.ndarray,
+    n: int,
+    gait_phase: np.ndarray,
+    weights: np.ndarray,
+    root: int,
+    feet: np.ndarray,
+    kx: np.ndarray,
+    kcoef: np.ndarray,
+    kx0: np.ndarray,
+    kinv: np.ndarray,
+    vx: np.ndarray,
+    vlin: np.ndarray,
+    vx0: np.ndarray,
+    vinv: np.ndarray,
+    fb: np.ndarray,
+    fb_axis: np.ndarray,
+    fb_lim: np.ndarray,
+    out: np.ndarray,
+) -> None:
+    """``out`` (zeroed) += ``BlendedReferenceSystem.blend_angles`` from the ``sensors`` vector of n
+    bodies: d and v of ``stance_frame_values`` at the stance foot (``feet``: left, right) and
+    ``blend_component_angles`` of the stack's tables at the clamped phase."""
+    stance = round(gait_phase[0])
+    phi = gait_phase[1]
+    phi = 0.0 if phi < 0.0 else 1.0 if phi > 1.0 else phi
+    R = sensors[9 * root : 9 * root + 9].reshape(3, 3)
+    o_foot, o = 9 * n + 3 * feet[stance], 18 * n
+    _, _, d0, d1, _, v0, v1, _ = stance_frame_values(R, sensors[o_foot : o_foot + 3], sensors[o : o + 3], sensors[o + 3 : o + 6], stance)
+    blend_component_angles(weights, phi, d0, d1, v0, v1, kx, kcoef, kx0, kinv, vx, vlin, vx0, vinv, fb, fb_axis, fb_lim, out)
 
 
 def make_reference_combiner(config: ReferenceCombiner, ctx: BuildContext) -> BlendedReferenceSystem:
