@@ -204,6 +204,13 @@ class SwingIkSystem(LeafSystem):
         self._hip_q = [np.flatnonzero(sk.dof_joint == h) for h in self._hips]
         self._knee_q = [np.flatnonzero(sk.dof_joint == sk.j(n))[0] for n in ("l_knee", "r_knee")]
         self._hip_offset = [np.ascontiguousarray(sk.pos_in_parent[h]) for h in self._hips]
+        # ``swing_ik_kernel``'s leg per swing side, and where the pelvis's R, p, w and v start in the sensors vector.
+        self._legs = [
+            (self._thigh, self._shank, self._F, sk.lower[qs], sk.upper[qs], sk.lower[kq], sk.upper[kq], config.min_reach, config.max_reach)
+            for qs, kq in zip(self._hip_q, self._knee_q, strict=True)
+        ]
+        n, pelvis = sk.n_bodies, sk.root_body
+        self._pelvis_rows = (9 * pelvis, 9 * n + 3 * pelvis, 12 * n + 3 * pelvis, 15 * n + 3 * pelvis)
         self._sl = SensorLayout(sk.n_bodies)
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
         self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
@@ -216,16 +223,16 @@ class SwingIkSystem(LeafSystem):
         )
 
     def evaluate(self, sensors: np.ndarray, gait_phase: np.ndarray, foot_target: np.ndarray) -> np.ndarray:
-        sk, cfg = self.skeleton, self._cfg
+        cfg = self._cfg
         out = np.zeros(SWING_LEG_TARGET_SIZE)
         if gait_phase[1] < cfg.start_phase:
             return out
-        sv = self._sl.unpack(sensors)
         swing = 1 - round(float(gait_phase[0]))
-        pelvis = sk.root_body
-        qs, kq = self._hip_q[swing], self._knee_q[swing]
-        leg = (self._thigh, self._shank, self._F, sk.lower[qs], sk.upper[qs], sk.lower[kq], sk.upper[kq], cfg.min_reach, cfg.max_reach)
-        swing_ik_kernel(sv.R[pelvis], sv.p[pelvis], sv.v[pelvis], sv.w[pelvis], self._hip_offset[swing], foot_target, leg, cfg.dt, cfg.max_rate, out)
+        o_R, o_p, o_w, o_v = self._pelvis_rows
+        swing_ik_kernel(
+            sensors[o_R : o_R + 9].reshape(3, 3), sensors[o_p : o_p + 3], sensors[o_v : o_v + 3], sensors[o_w : o_w + 3],
+            self._hip_offset[swing], foot_target, self._legs[swing], cfg.dt, cfg.max_rate, out,
+        )  # fmt: skip
         return out
 
     def _calc(self, context: Context, output: BasicVector) -> None:
