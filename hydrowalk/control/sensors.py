@@ -153,6 +153,9 @@ class CharacterSensorsSystem(ConnectedInputs, LeafSystem):
         # Each evaluation's poses and velocities, read from ``body_kinematics`` (pack_sensors keeps no reference).
         self._pose_buffer = np.zeros((len(self._idx), 3, 4))
         self._velocity_buffer = np.zeros((len(self._idx), 6))
+        # Each evaluation's foot contacts (``_calc``, ``reserve_contacts``) and foot values.
+        self.reserve_contacts(16)
+        self._forces = np.zeros(10)
         self.optional_inputs = frozenset({"body_kinematics"})
         """Inputs the diagram builder may leave unconnected."""
         self.DeclareVectorOutputPort(
@@ -163,32 +166,83 @@ class CharacterSensorsSystem(ConnectedInputs, LeafSystem):
         )
 
     def _calc(self, context: Context, output: BasicVector) -> None:
+        # Per contact on a foot or toe body: its code, the sign of the force on it, fz and the point (world).
+        m = 0
+        contacts: ContactResults = self._contacts.Eval(context)
+        count = contacts.num_point_pair_contacts()
+        if count > self._codes.shape[0]:
+            self.reserve_contacts(count)
+        for c in range(count):
+            info = contacts.point_pair_contact_info(c)
+            code, sign = self._code.get(int(info.bodyB_index())), 1.0  # the force is on B, world
+            if code is None:
+                code, sign = self._code.get(int(info.bodyA_index())), -1.0
+                if code is None:
+                    continue
+            self._codes[m] = code
+            self._signs[m] = sign
+            self._fz[m] = info.contact_force()[2]
+            self._points[m] = info.contact_point()
+            m += 1
+        contact_args = (self._feet, self._codes, self._signs, self._fz, self._points, m, self._split, self._masses, self._forces)
         if self.has_input(self._kinematics, context):
             M, C = self._pose_buffer, self._velocity_buffer
-            gather_kinematics(self._kinematics.Eval(context), self._rows, M, C)
+            sensors_from_kinematics(self._kinematics.Eval(context), self._rows, M, C, *contact_args, output.get_mutable_value())
         else:
             M, C = kinematics_from_lists(self._poses.Eval(context), self._vels.Eval(context), self._idx)
-        # Per contact on a foot or toe body: its code, the sign of the force on it, fz and the point (world).
-        codes, signs, fz, points = [], [], [], []
-        contacts: ContactResults = self._contacts.Eval(context)
-        for c in range(contacts.num_point_pair_contacts()):
-            info = contacts.point_pair_contact_info(c)
-            body, sign = int(info.bodyB_index()), 1.0  # the force is on B, world
-            if body not in self._code:
-                body, sign = int(info.bodyA_index()), -1.0
-                if body not in self._code:
-                    continue
-            codes.append(self._code[body])
-            signs.append(sign)
-            fz.append(info.contact_force()[2])
-            points.append(info.contact_point())
-        forces = np.zeros(10)
-        if codes:
-            foot_contact_sums(
-                M, self._feet, np.array(codes, dtype=np.int64), np.array(signs), np.array(fz), np.array(points), self._split, forces
-            )
-        foot_contact_means(forces)
-        pack_sensors(M, C, self._masses, forces, output.get_mutable_value())
+            pack_with_contacts(M, C, *contact_args, output.get_mutable_value())
+
+    def reserve_contacts(self, count: int) -> None:
+        """Room for ``count`` foot contacts in the buffers each evaluation fills (grown as needed)."""
+        self._codes = np.zeros(count, dtype=np.int64)
+        self._signs = np.zeros(count)
+        self._fz = np.zeros(count)
+        self._points = np.zeros((count, 3))
+
+
+@njit
+def pack_with_contacts(
+    M: np.ndarray,
+    C: np.ndarray,
+    feet: np.ndarray,
+    codes: np.ndarray,
+    signs: np.ndarray,
+    fz: np.ndarray,
+    points: np.ndarray,
+    m: int,
+    split: float,
+    masses: np.ndarray,
+    forces: np.ndarray,
+    out: np.ndarray,
+) -> None:
+    """``out`` = the sensors vector of the poses M and velocities C (``pack_sensors``) with the foot
+    values of the first m contacts (``foot_contact_sums``, ``foot_contact_means``; ``forces`` the 10 of them)."""
+    forces[:] = 0.0
+    foot_contact_sums(M, feet, codes[:m], signs[:m], fz[:m], points[:m], split, forces)
+    foot_contact_means(forces)
+    pack_sensors(M, C, masses, forces, out)
+
+
+@njit
+def sensors_from_kinematics(
+    kinematics: np.ndarray,
+    rows: np.ndarray,
+    M: np.ndarray,
+    C: np.ndarray,
+    feet: np.ndarray,
+    codes: np.ndarray,
+    signs: np.ndarray,
+    fz: np.ndarray,
+    points: np.ndarray,
+    m: int,
+    split: float,
+    masses: np.ndarray,
+    forces: np.ndarray,
+    out: np.ndarray,
+) -> None:
+    """``pack_with_contacts`` of the bodies ``rows`` of the ``body_kinematics`` vector (gathered into M and C)."""
+    gather_kinematics(kinematics, rows, M, C)
+    pack_with_contacts(M, C, feet, codes, signs, fz, points, m, split, masses, forces, out)
 
 
 @njit

@@ -80,3 +80,23 @@ def test_standing_feet_carry_the_contact_force_symmetrically(alone):
         if (foot.inverse() @ contacts.point_pair_contact_info(i).contact_point())[1] > -0.05
     ]
     assert min(xs) - 1e-9 <= cop[0, 0] <= max(xs) + 1e-9
+
+
+def test_more_foot_contacts_than_its_buffers_hold_give_the_same_vector(alone):
+    """Buffers for one contact, four or more contacts standing: the block makes room for all of them
+    and its vector is the one it computes with room to spare, every contact counted."""
+    plant, model, pc = alone.plant, alone.model, alone.plant_context
+    set_start_state(plant, pc, model, "standing")
+    q = plant.GetPositions(pc)
+    q[6] -= 0.002
+    plant.SetPositions(pc, q)
+    plant.SetVelocities(pc, np.zeros(plant.num_velocities()))
+    ctx = alone.context()
+    fix_from_plant(alone, ctx)
+    roomy = alone.eval(ctx, "sensors").copy()
+    alone.system.reserve_contacts(1)
+    ctx = alone.context()
+    fix_from_plant(alone, ctx)
+    np.testing.assert_array_equal(alone.eval(ctx, "sensors"), roomy)
+    count = plant.get_contact_results_output_port().Eval(pc).num_point_pair_contacts()
+    assert count >= 4 and alone.system._codes.shape[0] == count
