@@ -55,6 +55,7 @@ _VALID = 3
 _DELTA = slice(4, 6)
 _FALLING = 6
 _VSUM = slice(7, 9)
+_VSUM_X, _VSUM_Y = _VSUM.start, _VSUM.start + 1  # for the kernels
 _COUNT = 9
 _PLANNED = slice(10, 12)
 _ONSET = 12
@@ -131,9 +132,6 @@ class ImmersedIpmSystem(IpmPlacementSystem):
         self.DeclareVectorOutputPort("foot_placement_state", FOOT_PLACEMENT_STATE_SIZE, self._calc_state, prerequisites_of_calc=tickets)
 
     # --- pieces (public for tests) -------------------------------------------------------
-    def falling_now(self, sv, phi: float) -> bool:
-        return bool(sv.com_velocity[2] < -self._cfg.falling_speed and phi >= self._cfg.min_falling_phase)
-
     @staticmethod
     def heading_velocity(sv, root_body: int) -> np.ndarray:
         R = sv.R[root_body]
@@ -144,13 +142,13 @@ class ImmersedIpmSystem(IpmPlacementSystem):
     def next_state(self, x: np.ndarray, sensors: np.ndarray, gait_phase: np.ndarray, target: np.ndarray) -> np.ndarray:
         """The state after one update: on a step event, lift-off and Delta_s <- Delta_s + beta (V - V_d)."""
         cfg = self._cfg
-        sv = self._sl.unpack(sensors)
         x = x.copy()
-        v = self.heading_velocity(sv, self.skeleton.root_body)
         if x[_VALID] > 0.5 and np.any(target[:2] != x[_PREV_TARGET]):
             x[_CHANGED] = 1.0
         x[_PREV_TARGET] = target[:2]
         if gait_phase[3] > 0.5 or x[_VALID] < 0.5:
+            sv = self._sl.unpack(sensors)
+            v = self.heading_velocity(sv, self.skeleton.root_body)
             if x[_CHANGED] > 0.5:
                 x[_HOLD] = float(cfg.offset_hold_steps)
                 x[_CHANGED] = 0.0
@@ -167,11 +165,7 @@ class ImmersedIpmSystem(IpmPlacementSystem):
             x[_VSUM] = 0.0
             x[_COUNT] = 0.0
         else:
-            if self.falling_now(sv, gait_phase[1]) and x[_FALLING] < 0.5:
-                x[_FALLING] = 1.0
-                x[_ONSET] = gait_phase[1]
-            x[_VSUM] += v
-            x[_COUNT] += 1.0
+            ipm_tick(x, sensors, self._sl.n, self.skeleton.root_body, gait_phase[1], cfg.falling_speed, cfg.min_falling_phase)
         return x
 
     def placement(
@@ -256,6 +250,22 @@ def _heading_cos_sin(R10: float, R00: float) -> tuple[float, float]:
     """cos and sin of the heading (yaw) of a rotation with entries R[1, 0], R[0, 0]."""
     yaw = math.atan2(R10, R00)
     return math.cos(yaw), math.sin(yaw)
+
+
+@njit
+def ipm_tick(x: np.ndarray, sensors: np.ndarray, n: int, root: int, phase: float, falling_speed: float, min_falling_phase: float) -> None:
+    """``ImmersedIpmSystem.next_state`` within a step, on ``x`` in place: the falling latch (and its
+    onset phase) once the COM's vertical velocity is below -falling_speed from ``min_falling_phase``,
+    and the COM velocity in the heading frame of the root added to the step's sum (``sensors`` of n bodies)."""
+    o = 18 * n
+    if sensors[o + 5] < -falling_speed and phase >= min_falling_phase and x[_FALLING] < 0.5:
+        x[_FALLING] = 1.0
+        x[_ONSET] = phase
+    c, s = _heading_cos_sin(sensors[9 * root + 3], sensors[9 * root])
+    v0, v1 = sensors[o + 3], sensors[o + 4]
+    x[_VSUM_X] += c * v0 + s * v1
+    x[_VSUM_Y] += -s * v0 + c * v1
+    x[_COUNT] += 1.0
 
 
 @njit

@@ -65,7 +65,7 @@ from hydrowalk.build_context import BuildContext
 from hydrowalk.control.catmull_rom import catmull_rom_uniform
 from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
 from hydrowalk.control.sensors import SensorLayout
-from hydrowalk.control.skeleton import Skeleton, clamp, joint_positions_kernel, torque_to_generalized_kernel
+from hydrowalk.control.skeleton import Skeleton, joint_positions_kernel, torque_to_generalized_kernel
 from hydrowalk.errors import ConfigError
 from hydrowalk.registry import REGISTRY
 
@@ -322,23 +322,6 @@ class LearnedVelocityTunerSystem(LeafSystem):
         x[S.step_count] = 0.0
         return x
 
-    def record(self, x: np.ndarray, v, phi: float, vd: np.ndarray) -> np.ndarray:
-        """``x`` with the COM velocity ``v`` (sagittal, coronal; mirrored frame) added to its key point's
-        bin, relative to this tick's mirrored target ``vd`` on the axes whose curve is relative, and
-        ``v`` and ``vd`` added to the step's sums. Taking the target per tick, not at the step end,
-        keeps a ramping target from reading as a lag (docs/CONTROL.md#step-integral-against-the-mean-target-of-the-step, the same fault in
-        ``!VirtualForce``)."""
-        S, k = self.state_layout, self._k
-        x = x.copy()
-        i = round(clamp(phi, 0.0, 1.0) * (k - 1))
-        x[S.bin_sum.start + i] += v[0] - (vd[0] if self._cfg.sagittal_relative_to_target else 0.0)
-        x[S.bin_sum.start + k + i] += v[1] - vd[1]
-        x[S.bin_count.start + i] += 1.0
-        x[S.step_sum] += v
-        x[S.step_target_sum] += vd
-        x[S.step_count] += 1.0
-        return x
-
     def next_state(self, x: np.ndarray, sensors: np.ndarray, gait_phase: np.ndarray, target: np.ndarray) -> np.ndarray:
         S = self.state_layout
         stance = round(float(gait_phase[0]))
@@ -348,8 +331,14 @@ class LearnedVelocityTunerSystem(LeafSystem):
             x[S.valid] = 1.0
         elif gait_phase[3] > 0.5:
             x = self.end_of_step(x, target, 1 - stance)
-        _, _, v0, v1, _, _ = self._mirrored(self._sl.unpack(sensors), stance)
-        return self.record(x, (v0, v1), gait_phase[1], self.mirrored_target(target, stance))
+        x = x.copy()
+        S = self.state_layout
+        tuner_record(
+            x, sensors, self._sl.n, self._pelvis, self._feet[stance], stance, gait_phase[1], target, self._k,
+            S.bin_sum.start, S.bin_count.start, S.step_sum.start, S.step_target_sum.start, S.step_count,
+            self._cfg.sagittal_relative_to_target,
+        )  # fmt: skip
+        return x
 
     # --- force and torques -------------------------------------------------------------
     def target_velocity(self, x: np.ndarray, phi: float, target: np.ndarray, stance: int) -> np.ndarray:
@@ -552,6 +541,48 @@ def learned_target_velocity(
     offset = x[offsets[1] + 1]
     coronal_offset = -offset if params[10] > 0.5 and stance == 1 else offset
     return value[0] + x[offsets[1]] + sagittal, value[1] + coronal_offset + coronal - params[8]
+
+
+@njit
+def tuner_record(
+    x: np.ndarray,
+    sensors: np.ndarray,
+    n: int,
+    pelvis: int,
+    foot: int,
+    stance: int,
+    phi: float,
+    target: np.ndarray,
+    k: int,
+    bin_sum: int,
+    bin_count: int,
+    step_sum: int,
+    step_target_sum: int,
+    step_count: int,
+    relative: bool,
+) -> None:
+    """One tick's record in ``x`` (in place): this tick's COM velocity v in the stance-mirrored heading
+    frame (``sensors`` of n bodies) added to its key point's bin, relative to this tick's mirrored target
+    vd on the axes whose curve is relative, and v and vd added to the step's sums. Taking the target
+    per tick, not at the step end, keeps a ramping target from reading as a lag
+    (docs/CONTROL.md#step-integral-against-the-mean-target-of-the-step, the same fault in ``!VirtualForce``).
+    The offsets are those of ``StateLayout``, ``relative`` the sagittal curve's ``sagittal_relative_to_target``."""
+    yaw = math.atan2(sensors[9 * pelvis + 3], sensors[9 * pelvis])
+    c, s = math.cos(yaw), math.sin(yaw)
+    o = 18 * n
+    vel0, vel1 = sensors[o + 3], sensors[o + 4]
+    sign = 1.0 if stance == 0 else -1.0
+    v0, v1 = c * vel0 + s * vel1, sign * (-s * vel0 + c * vel1)
+    vd0, vd1 = target[0], sign * target[1]
+    i = round((0.0 if phi < 0.0 else 1.0 if phi > 1.0 else phi) * (k - 1))
+    x[bin_sum + i] += v0 - (vd0 if relative else 0.0)
+    x[bin_sum + k + i] += v1 - vd1
+    x[bin_count + i] += 1.0
+    x[step_sum] += v0
+    x[step_sum + 1] += v1
+    x[step_target_sum] += vd0
+    x[step_target_sum + 1] += vd1
+    x[step_count] += 1.0
 
 
 @njit
