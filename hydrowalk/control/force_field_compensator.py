@@ -99,6 +99,7 @@ class ForceFieldCompensatorSystem(ConnectedInputs, LeafSystem):
         self._rows = np.array([names.index(n) for n in sk.body_names], dtype=int)
         self._same_rows = len(names) == sk.n_bodies and bool(np.all(self._rows == np.arange(sk.n_bodies)))
         self._no_buoyancy = np.zeros((sk.n_bodies, 3))
+        self._tau = np.empty((sk.n_joints, 3))
         nb = len(names)
         self._sl = SensorLayout(sk.n_bodies)
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
@@ -183,7 +184,8 @@ class ForceFieldCompensatorSystem(ConnectedInputs, LeafSystem):
         return max(0.0, 1.0 - baseline / product) if product > 0 else 0.0
 
     def _calc(self, context: Context, output: BasicVector) -> None:
-        sv = self._sl.unpack(self._sensors.Eval(context))
+        sensors, n = self._sensors.Eval(context), self._sl.n
+        R, p = sensors[: 9 * n].reshape(n, 3, 3), sensors[9 * n : 12 * n].reshape(n, 3)
         stance = round(float(self._phase.Eval(context)[0]))
         buoyancy = center = None
         if self.has_input(self._buoyancy, context) and self.has_input(self._center, context):
@@ -199,11 +201,43 @@ class ForceFieldCompensatorSystem(ConnectedInputs, LeafSystem):
         if share > 0 and self.has_input(self._drag, context) and self.has_input(self._drag_torque, context):
             drag = share * self._drag.Eval(context).reshape(-1, 3)[self._rows]
             drag_torque = share * self._drag_torque.Eval(context).reshape(-1, 3)[self._rows]
-        tau = self.joint_torques(sv.R, sv.p, stance, buoyancy, center, drag, drag_torque)
         sk = self.skeleton
         out = np.zeros(sk.nv)
-        torque_to_generalized_kernel(sv.R, tau, sk.dof_body, sk.dof_axis, sk.dof_joint, out[6:])
+        if drag is None:
+            has_buoyancy = buoyancy is not None
+            b = buoyancy if has_buoyancy else self._no_buoyancy
+            c = center if has_buoyancy else self._no_buoyancy
+            force_field_generalized_forces(
+                R, p, self._C[stance], self._W, b, c, self._cfg.buoyancy_gain, has_buoyancy, sk.parent, sk.pos_in_parent, self._tau,
+                sk.dof_body, sk.dof_axis, sk.dof_joint, out[6:],
+            )  # fmt: skip
+        else:
+            tau = self.joint_torques(R, p, stance, buoyancy, center, drag, drag_torque)
+            torque_to_generalized_kernel(R, tau, sk.dof_body, sk.dof_axis, sk.dof_joint, out[6:])
         output.SetFromVector(out)
+
+
+@njit
+def force_field_generalized_forces(
+    R: np.ndarray,
+    p: np.ndarray,
+    C: np.ndarray,
+    W: np.ndarray,
+    buoyancy: np.ndarray,
+    center: np.ndarray,
+    buoyancy_gain: float,
+    has_buoyancy: bool,
+    parent: np.ndarray,
+    pos_in_parent: np.ndarray,
+    tau: np.ndarray,
+    dof_body: np.ndarray,
+    dof_axis: np.ndarray,
+    dof_joint: np.ndarray,
+    out: np.ndarray,
+) -> None:
+    """``force_field_torques`` into ``tau`` and their generalized forces into ``out`` (the joint DOFs): the compensation without drag."""
+    force_field_torques(R, p, C, W, buoyancy, center, buoyancy_gain, has_buoyancy, parent, pos_in_parent, tau)
+    torque_to_generalized_kernel(R, tau, dof_body, dof_axis, dof_joint, out)
 
 
 @njit
