@@ -21,6 +21,7 @@ foot_cop              4       centre of pressure of foot + toes in the foot fram
 """
 
 import dataclasses
+import operator
 
 import numpy as np
 from pydrake.common.value import AbstractValue
@@ -167,22 +168,24 @@ class CharacterSensorsSystem(ConnectedInputs, LeafSystem):
 
     def _calc(self, context: Context, output: BasicVector) -> None:
         # Per contact on a foot or toe body: its code, the sign of the force on it, fz and the point (world).
-        m = 0
         contacts: ContactResults = self._contacts.Eval(context)
         count = contacts.num_point_pair_contacts()
         if count > self._codes.shape[0]:
             self.reserve_contacts(count)
+        m = 0
+        code_of, pair = self._code.get, contacts.point_pair_contact_info
+        codes, signs, fz, points = self._codes, self._signs, self._fz, self._points
         for c in range(count):
-            info = contacts.point_pair_contact_info(c)
-            code, sign = self._code.get(int(info.bodyB_index())), 1.0  # the force is on B, world
+            info = pair(c)
+            code, sign = code_of(operator.index(info.bodyB_index())), 1.0  # the force is on B, world
             if code is None:
-                code, sign = self._code.get(int(info.bodyA_index())), -1.0
+                code, sign = code_of(operator.index(info.bodyA_index())), -1.0
                 if code is None:
                     continue
-            self._codes[m] = code
-            self._signs[m] = sign
-            self._fz[m] = info.contact_force()[2]
-            self._points[m] = info.contact_point()
+            codes[m] = code
+            signs[m] = sign
+            fz[m] = info.contact_force()[2]
+            points[m] = info.contact_point()
             m += 1
         contact_args = (self._feet, self._codes, self._signs, self._fz, self._points, m, self._split, self._masses, self._forces)
         if self.has_input(self._kinematics, context):
