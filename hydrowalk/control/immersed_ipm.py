@@ -143,7 +143,7 @@ class ImmersedIpmSystem(IpmPlacementSystem):
         """The state after one update: on a step event, lift-off and Delta_s <- Delta_s + beta (V - V_d)."""
         cfg = self._cfg
         x = x.copy()
-        if x[_VALID] > 0.5 and np.any(target[:2] != x[_PREV_TARGET]):
+        if x[_VALID] > 0.5 and (target[0] != x[_PREV_TARGET.start] or target[1] != x[_PREV_TARGET.start + 1]):
             x[_CHANGED] = 1.0
         x[_PREV_TARGET] = target[:2]
         if gait_phase[3] > 0.5 or x[_VALID] < 0.5:
