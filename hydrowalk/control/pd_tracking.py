@@ -164,6 +164,17 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
             dtype=float,
         )  # fmt: skip
         self._tau = np.empty((sk.n_joints, 3))
+        self._nv = sk.nv
+        # What ``pd_generalized_forces`` takes after the inputs, but for ``out``: fixed at construction.
+        c = config
+        self._kernel_constants = (
+            self._weight_params, self._knee_v,
+            sk.parent, sk.child, sk.joint_code, sk.dof_offset, sk.R_PF, sk.joint_axis, sk.dof_joint, sk.dof_body, sk.dof_axis,
+            self._kp, self._kd, self._scale, self._root_kp, self._root_kd, self._root_scale, sk.root_body, sk.root_children,
+            self._hips, self._hip_dofs, self._knees, self._knee_dofs,
+            c.min_contact_force, c.yaw_grip, c.yaw_grip_flat, c.grip_share, self._feet, c.grip_spin_rate,
+            c.yaw_excess_to_swing_hip, c.stance_foot_yaw_damping, self._tau,
+        )  # fmt: skip
         self.DeclareVectorOutputPort(
             "pd_torque",
             sk.nv,
@@ -229,19 +240,13 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
         return tau
 
     def _calc(self, context: Context, output: BasicVector) -> None:
-        cfg, sk = self._cfg, self.skeleton
         swing = self._swing.Eval(context) if self.has_input(self._swing, context) else self._no_swing
         weighed = self._uses_weight and self.has_input(self._buoyancy, context)
         buoyancy = self._buoyancy.Eval(context) if weighed else self._no_buoyancy  # no pull on the liquid block when off
-        out = np.zeros(sk.nv)
+        out = np.zeros(self._nv)
         pd_generalized_forces(
             self._sensors.Eval(context), self._sl.n, self._phase.Eval(context), self._targets.Eval(context), swing, buoyancy, weighed,
-            self._weight_params, self._knee_v,
-            sk.parent, sk.child, sk.joint_code, sk.dof_offset, sk.R_PF, sk.joint_axis, sk.dof_joint, sk.dof_body, sk.dof_axis,
-            self._kp, self._kd, self._scale, self._root_kp, self._root_kd, self._root_scale, sk.root_body, sk.root_children,
-            self._hips, self._hip_dofs, self._knees, self._knee_dofs,
-            cfg.min_contact_force, cfg.yaw_grip, cfg.yaw_grip_flat, cfg.grip_share, self._feet, cfg.grip_spin_rate,
-            cfg.yaw_excess_to_swing_hip, cfg.stance_foot_yaw_damping, self._tau, out,
+            *self._kernel_constants, out,
         )  # fmt: skip
         output.SetFromVector(out)
 

@@ -124,6 +124,13 @@ class PoseTargetsSystem(ConnectedInputs, LeafSystem):
         self._R_heading = yaw_matrix(self._heading)
         self._R_roles = np.empty((len(ROLES), 3, 3))
         self._strengths = np.empty(len(ROLES))
+        # What ``pose_targets_from_angles`` takes after the inputs, but for ``out``: fixed at construction.
+        st = reference.strength
+        self._kernel_constants = (
+            sk.root_body, reference.axes, reference.comp_slot, self._R_roles, st.x, st.coef, st.x0, st.inv_span, self._strengths,
+            self._role_joint, self._frame, self._stance_hip, self._R_heading, sk.parent, sk.joint_code, sk.dof_offset, sk.R_PF,
+            sk.joint_axis, sk.lower, sk.upper,
+        )  # fmt: skip
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
         self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
         self._angles = self.DeclareVectorInputPort("reference_angles", max(reference.n_components, 1))
@@ -152,13 +159,10 @@ class PoseTargetsSystem(ConnectedInputs, LeafSystem):
         if not self.has_input(self._angles, context):
             output.SetFromVector(self.evaluate(self._sensors.Eval(context), self._phase.Eval(context)))
             return
-        sk, ref, st = self.skeleton, self.reference, self.reference.strength
         out = np.zeros(self.layout.size)
         pose_targets_from_angles(
-            self._sensors.Eval(context), self._sl.n, self._phase.Eval(context), self._angles.Eval(context), sk.root_body,
-            ref.axes, ref.comp_slot, self._R_roles, st.x, st.coef, st.x0, st.inv_span, self._strengths, self._role_joint, self._frame,
-            self._stance_hip, self._R_heading, sk.parent, sk.joint_code, sk.dof_offset, sk.R_PF, sk.joint_axis, sk.lower, sk.upper, out,
-        )  # fmt: skip
+            self._sensors.Eval(context), self._sl.n, self._phase.Eval(context), self._angles.Eval(context), *self._kernel_constants, out
+        )
         output.SetFromVector(out)
 
 
