@@ -7,7 +7,8 @@ Builds ``paper.yaml`` in ``--water-height`` m of water (default 1.0), walks it t
 (default 1 s) and writes ``hydrowalk.bench.performance.block_costs`` (µs to evaluate all of a
 block's outputs once its inputs are computed, median of ``--repeats``) and ``plant_inputs_us``
 (µs to evaluate the plant's force inputs after a state change: what one plant step asks of the
-Python blocks) with the commit of the code measured. ``--code`` imports hydrowalk from another checkout (e.g. ``git archive COMMIT |
+Python blocks) with the commit of the code measured, and the CPU and wall time of the walk to ``--time``
+(``walk_cpu_s``, ``walk_wall_s``: the whole diagram, controller ticks and plant steps). ``--code`` imports hydrowalk from another checkout (e.g. ``git archive COMMIT |
 tar -x -C DIR``), so that runs of two versions can alternate a few seconds apart: a change of a
 few µs is then not lost in the drift of a shared machine between two full benches.
 ``--profile SLOT`` also prints a cProfile of that block's output evaluations alone (its inputs
@@ -17,6 +18,7 @@ computed outside the profiled part), the functions with the most own time per ev
 import argparse
 import json
 import sys
+import time
 from pathlib import Path
 
 
@@ -96,7 +98,9 @@ def main() -> None:
     built = build_diagram(scenario, Environment(name=f"water_{h}" if h > 0 else "dry", liquid=Liquid(height=h)))
     simulator = simulator_at_start(built, scenario)
     context = simulator.get_mutable_context()
+    cpu0, wall0 = time.process_time(), time.perf_counter()
     simulator.AdvanceTo(args.time)
+    walk_cpu, walk_wall = time.process_time() - cpu0, time.perf_counter() - wall0
     for slot in args.profile:
         profile_block(built, context, slot, args.repeats)
     result = {
@@ -106,10 +110,13 @@ def main() -> None:
         "repeats": args.repeats,
         "block_us": block_costs(built, context, repeats=args.repeats),
         "plant_inputs_us": plant_inputs_cost(built, context, args.repeats),
+        "walk_cpu_s": walk_cpu,
+        "walk_wall_s": walk_wall,
     }
     for block, us in sorted(result["block_us"].items(), key=lambda kv: -kv[1]):
         print(f"{us:8.1f} µs  {block}")
     print(f"{result['plant_inputs_us']:8.1f} µs  the plant's force inputs after a state change")
+    print(f"{walk_cpu:8.2f} s   CPU time of the walk to t = {args.time} s ({walk_wall:.2f} s wall)")
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(result, indent=1) + "\n")
