@@ -27,6 +27,7 @@ def test_the_coros2010_diagram_builds_and_wires_every_block():
         "velocity_controller",
         "torque_limiter",
         "liquid",
+        "joint_limits",
     }
 
 
