@@ -207,16 +207,23 @@ def run_scenario(
 
 
 def warm_up(built: BuiltDiagram, context) -> None:
-    """Evaluate every block's outputs once in ``context`` before the timed loop.
+    """Evaluate every block's outputs once in ``context`` before the timed loop, then call the
+    ``warm_up(context)`` of each block that has one.
 
     The first evaluation of a numba kernel compiles it (or loads it from numba's disk cache),
     which would otherwise land in the first simulated tick and in the run's wall time. The
     values computed are the ones the first step computes anyway (Drake's caches hold them
-    until the state changes), so the run itself is unchanged."""
+    until the state changes), so the run itself is unchanged. A block's ``warm_up`` runs the
+    kernels its outputs do not reach (its state update's, a branch's) on scratch copies of its
+    state, writing nothing the run reads."""
     for system in built.blocks.values():
         system_context = system.GetMyContextFromRoot(context)
         for i in range(system.num_output_ports()):
             system.get_output_port(i).Eval(system_context)
+    for system in built.blocks.values():
+        block_warm_up = getattr(system, "warm_up", None)
+        if block_warm_up is not None:
+            block_warm_up(system.GetMyContextFromRoot(context))
 
 
 def _first_line(e: BaseException) -> str:

@@ -106,3 +106,44 @@ def test_a_bug_in_a_block_ends_the_run_with_status_error_and_keeps_the_logs(tmp_
     assert m["status"] == "error" and "KeyError" in m["reason"] and "l_kneee" in m["reason"]
     assert m["sim_time"] == pytest.approx(0.2, abs=0.01)
     assert len(result.logs["time"]) >= 20  # what was computed before the bug is kept
+
+
+def _kernel_signatures() -> dict[str, int]:
+    """How many compiled (or cache-loaded) signatures each of hydrowalk's numba kernels holds."""
+    import sys
+
+    from numba.core.registry import CPUDispatcher
+
+    counts = {}
+    for name, module in list(sys.modules.items()):
+        if name.startswith("hydrowalk"):
+            for attr, value in vars(module).items():
+                if isinstance(value, CPUDispatcher):
+                    counts[f"{name}.{attr}"] = len(value.signatures)
+    return counts
+
+
+@pytest.mark.skipif(not __import__("hydrowalk.liquid._jit", fromlist=["HAVE_NUMBA"]).HAVE_NUMBA, reason="numba not installed")
+def test_warm_up_loads_every_kernel_a_paper_walk_uses_and_leaves_the_state():
+    """After ``warm_up`` no kernel is compiled or loaded in the walk: over a step end and the ticks
+    within the next step (the state updates, the read-only arrays read from a block's state)."""
+    from hydrowalk.builder import build_diagram
+    from hydrowalk.liquid.medium import Liquid
+    from hydrowalk.runner import simulator_at_start
+
+    scenario = load_scenario("paper", ["duration: 1.2"])
+    built = build_diagram(scenario, Environment(name="water_0.5", liquid=Liquid(height=0.5)))
+    simulator = simulator_at_start(built, scenario, initialize=False)
+    simulator.Initialize()
+    context = simulator.get_mutable_context()
+    before = [context.get_discrete_state(i).get_value().copy() for i in range(context.num_discrete_state_groups())]
+    from hydrowalk.runner import warm_up
+
+    warm_up(built, context)
+    after = [context.get_discrete_state(i).get_value() for i in range(context.num_discrete_state_groups())]
+    assert all(np.array_equal(a, b) for a, b in zip(before, after, strict=True))
+    loaded = _kernel_signatures()
+    phase = built.blocks["gait_phase"]
+    simulator.AdvanceTo(1.2)
+    assert phase.get_output_port(0).Eval(phase.GetMyContextFromRoot(context))[2] >= 1  # a step ended
+    assert {k: n for k, n in _kernel_signatures().items() if n != loaded.get(k, 0)} == {}

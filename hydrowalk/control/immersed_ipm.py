@@ -224,6 +224,21 @@ class ImmersedIpmSystem(IpmPlacementSystem):
         x = context.get_discrete_state(0).get_value()
         discrete_state.set_value(0, self.next_state(x, self._sensors.Eval(context), self._phase.Eval(context), self._target.Eval(context)))
 
+    def warm_up(self, context: Context) -> None:
+        """Load the kernels of a tick within a step on scratch copies of the state, so that their first
+        use (a step's second tick) does not fall inside a run's timed loop: ``ipm_tick`` and
+        ``ipm_swing_target`` of the lift-off and planned velocity read from the state, whose arrays
+        are read-only (a kernel of its own for numba)."""
+        cfg, gait_phase, sensors = self._cfg, self._phase.Eval(context), self._sensors.Eval(context)
+        x = context.get_discrete_state(0).get_value().copy()
+        ipm_tick(x, sensors, self._sl.n, self.skeleton.root_body, gait_phase[1], cfg.falling_speed, cfg.min_falling_phase)
+        x[_VALID] = 1.0
+        x.setflags(write=False)
+        within_step = gait_phase.copy()
+        within_step[3] = 0.0
+        recovery, profile = self._inputs(context)
+        self.evaluate(sensors, within_step, self._target.Eval(context), x, recovery, profile)
+
     def _inputs(self, context: Context):
         recovery = bool(self.has_input(self._recovery, context) and self._recovery.Eval(context)[0] > 0.5)
         profile = self._swing_ref.Eval(context) if self.has_input(self._swing_ref, context) else None

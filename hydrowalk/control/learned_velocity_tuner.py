@@ -402,6 +402,18 @@ class LearnedVelocityTunerSystem(LeafSystem):
         x = context.get_discrete_state(0).get_value()
         discrete_state.set_value(0, self.next_state(x, self._sensors.Eval(context), self._phase.Eval(context), self._target.Eval(context)))
 
+    def warm_up(self, context: Context) -> None:
+        """Load the update's kernel (``tuner_record``) and the torques' (``tuner_torques``, run only
+        for a nonzero force) on scratch copies, so that their first use does not fall inside a run's
+        timed loop; the state and the outputs are left as they are."""
+        sk = self.skeleton
+        sensors, gp = self._sensors.Eval(context), self._phase.Eval(context)
+        self.next_state(context.get_discrete_state(0).get_value().copy(), sensors, gp, self._target.Eval(context))
+        tuner_torques(
+            sensors, self._sl.n, np.ones(3), gp, self._leg_array, self._back, self._torso, self._pelvis, sk.masses, self._M, sk.parent,
+            sk.pos_in_parent, self._ankle_params, np.zeros_like(self._joint_tau), sk.dof_body, sk.dof_axis, sk.dof_joint, np.zeros(sk.nv)[6:],
+        )  # fmt: skip
+
     def _calc_torque(self, context: Context, output: BasicVector) -> None:
         sk = self.skeleton
         out = np.zeros(sk.nv)

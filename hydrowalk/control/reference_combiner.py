@@ -177,6 +177,24 @@ class BlendedReferenceSystem(ConnectedInputs, LeafSystem):
         phi = clamp(gait_phase[1], 0.0, 1.0)
         return self._stack.blend_swing(weights, phi, min(phi + 1e-3 / self._T, 1.0))
 
+    def warm_up(self, context: Context) -> None:
+        """Load the kernels of the outputs for the weights read from the state within a step, which
+        are read-only (a kernel of its own for numba), so that their first use (a step's second
+        tick) does not fall inside a run's timed loop."""
+        gp = self._phase.Eval(context)
+        weights = self.current_weights(context, gp).copy()
+        weights.setflags(write=False)
+        if self._stack.n_components:
+            self._blend_angles_into(self._sensors.Eval(context), gp, weights, np.zeros(self._stack.n_components))
+        self.blend_swing(weights, gp)
+
+    def _blend_angles_into(self, sensors: np.ndarray, gp: np.ndarray, weights: np.ndarray, out: np.ndarray) -> None:
+        st, k, vs = self._stack, self._stack.knots, self._stack.v_scale
+        blend_angles_from_sensors(
+            sensors, self._sl.n, gp, weights, self.skeleton.root_body, self._feet,
+            k.x, k.coef, k.x0, k.inv_span, vs.x, vs.lin, vs.x0, vs.inv_span, st.fb, st.fb_axis, st.fb_lim, out,
+        )  # fmt: skip
+
     def _calc_angles(self, context: Context, output: BasicVector) -> None:
         gp = self._phase.Eval(context)
         if not self._stack.n_components:

@@ -163,6 +163,12 @@ class TorqueLimiterSystem(ConnectedInputs, LeafSystem):
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
         discrete_state.set_value(0, self._limited_both(context))
 
+    def warm_up(self, context: Context) -> None:
+        """Load the latched torque's kernels (those of ``_update``), its result discarded, so that their
+        first use does not fall inside a run's timed loop (the outputs' kernels load with the outputs)."""
+        if self._period > 0:
+            self._limited_both(context)
+
     def _out_latched(self, context: Context, output: BasicVector) -> None:
         output.SetFromVector(context.get_discrete_state(0).get_value()[: self._nv])
 
