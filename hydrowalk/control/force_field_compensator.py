@@ -202,7 +202,8 @@ class ForceFieldCompensatorSystem(ConnectedInputs, LeafSystem):
             drag = share * self._drag.Eval(context).reshape(-1, 3)[self._rows]
             drag_torque = share * self._drag_torque.Eval(context).reshape(-1, 3)[self._rows]
         sk = self.skeleton
-        out = np.zeros(sk.nv)
+        out = output.get_mutable_value()
+        out.fill(0.0)
         if drag is None:
             has_buoyancy = buoyancy is not None
             b = buoyancy if has_buoyancy else self._no_buoyancy
@@ -214,7 +215,6 @@ class ForceFieldCompensatorSystem(ConnectedInputs, LeafSystem):
         else:
             tau = self.joint_torques(R, p, stance, buoyancy, center, drag, drag_torque)
             torque_to_generalized_kernel(R, tau, sk.dof_body, sk.dof_axis, sk.dof_joint, out[6:])
-        output.SetFromVector(out)
 
 
 @njit

@@ -81,7 +81,7 @@ class GaitPhaseSystem(ConnectedInputs, LeafSystem):
         return self._T
 
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
-        stance, t_start, step, _ = context.get_discrete_state(0).get_value().tolist()
+        stance, t_start, step, event = context.get_discrete_state(0).get_value().tolist()
         t = context.get_time()
         if self.has_input(self._start_weight, context) and self._start_weight.Eval(context)[0] >= 1.0:
             discrete_state.set_value(0, np.array([stance, t - self._cfg.start_phase * self._T, step, 0.0]))
@@ -91,7 +91,7 @@ class GaitPhaseSystem(ConnectedInputs, LeafSystem):
         cfg = self._cfg
         if (phi >= cfg.min_phase and swing_force > cfg.strike_force) or phi >= cfg.timeout_phase:
             discrete_state.set_value(0, np.array([1.0 - stance, t, step + 1.0, 1.0]))
-        else:
+        elif event != 0.0:  # else the state stays as it is: Drake hands the update the current values
             discrete_state.set_value(0, np.array([stance, t_start, step, 0.0]))
 
     def _calc(self, context: Context, output: BasicVector) -> None:

@@ -194,9 +194,16 @@ class ImmersedIpmSystem(IpmPlacementSystem):
         return self._profile.blend_swing(self._one, phi, min(phi + 1e-3 / self._T, 1.0))
 
     def evaluate(
-        self, sensors: np.ndarray, gait_phase: np.ndarray, target: np.ndarray, x: np.ndarray, recovery: bool, profile: np.ndarray | None
+        self,
+        sensors: np.ndarray,
+        gait_phase: np.ndarray,
+        target: np.ndarray,
+        x: np.ndarray,
+        recovery: bool,
+        profile: np.ndarray | None,
+        out: np.ndarray | None = None,
     ) -> tuple[np.ndarray, bool]:
-        """(swing_foot_target, whether the IPM drives it) for state ``x``."""
+        """(swing_foot_target, whether the IPM drives it) for state ``x``; the target written into ``out`` when given."""
         cfg = self._cfg
         stance = round(float(gait_phase[0]))
         phase = float(gait_phase[1])
@@ -212,7 +219,8 @@ class ImmersedIpmSystem(IpmPlacementSystem):
         blend = 1.0 if recovery or cfg.handover <= 0 else clamp((phase - onset) / cfg.handover, 0.0, 1.0)
         if profile is None:
             profile = self.swing_profile(clamp(phase, 0.0, 1.0))
-        out = np.empty(SWING_FOOT_TARGET_SIZE)
+        if out is None:
+            out = np.empty(SWING_FOOT_TARGET_SIZE)
         ipm_swing_target(
             sensors, self._sl.n, self.skeleton.root_body, self._feet[stance], stance, target, lift_off, planned, x[_DELTA], use_ipm,
             blend, profile, self._params, self._rest_height, out,
@@ -247,8 +255,9 @@ class ImmersedIpmSystem(IpmPlacementSystem):
     def _calc(self, context: Context, output: BasicVector) -> None:
         recovery, profile = self._inputs(context)
         x = context.get_discrete_state(0).get_value()
-        out, _ = self.evaluate(self._sensors.Eval(context), self._phase.Eval(context), self._target.Eval(context), x, recovery, profile)
-        output.SetFromVector(out)
+        self.evaluate(
+            self._sensors.Eval(context), self._phase.Eval(context), self._target.Eval(context), x, recovery, profile, output.get_mutable_value()
+        )
 
     def _calc_state(self, context: Context, output: BasicVector) -> None:
         recovery, _ = self._inputs(context)

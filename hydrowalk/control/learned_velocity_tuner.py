@@ -416,7 +416,8 @@ class LearnedVelocityTunerSystem(LeafSystem):
 
     def _calc_torque(self, context: Context, output: BasicVector) -> None:
         sk = self.skeleton
-        out = np.zeros(sk.nv)
+        out = output.get_mutable_value()
+        out.fill(0.0)
         tau = self._joint_tau
         tau[:] = 0.0
         sensors, gp, F = self._sensors.Eval(context), self._phase.Eval(context), self._F
@@ -429,7 +430,6 @@ class LearnedVelocityTunerSystem(LeafSystem):
                 sensors, self._sl.n, F, gp, self._leg_array, self._back, self._torso, self._pelvis, sk.masses, self._M, sk.parent,
                 sk.pos_in_parent, self._ankle_params, tau, sk.dof_body, sk.dof_axis, sk.dof_joint, out[6:],
             )  # fmt: skip
-        output.SetFromVector(out)
 
     def _calc_force(self, context: Context, output: BasicVector) -> None:
         F = self._F

@@ -243,12 +243,12 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
         swing = self._swing.Eval(context) if self.has_input(self._swing, context) else self._no_swing
         weighed = self._uses_weight and self.has_input(self._buoyancy, context)
         buoyancy = self._buoyancy.Eval(context) if weighed else self._no_buoyancy  # no pull on the liquid block when off
-        out = np.zeros(self._nv)
+        out = output.get_mutable_value()
+        out.fill(0.0)
         pd_generalized_forces(
             self._sensors.Eval(context), self._sl.n, self._phase.Eval(context), self._targets.Eval(context), swing, buoyancy, weighed,
             *self._kernel_constants, out,
         )  # fmt: skip
-        output.SetFromVector(out)
 
 
 @njit

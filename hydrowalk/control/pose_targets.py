@@ -159,11 +159,11 @@ class PoseTargetsSystem(ConnectedInputs, LeafSystem):
         if not self.has_input(self._angles, context):
             output.SetFromVector(self.evaluate(self._sensors.Eval(context), self._phase.Eval(context)))
             return
-        out = np.zeros(self.layout.size)
+        out = output.get_mutable_value()
+        out.fill(0.0)
         pose_targets_from_angles(
             self._sensors.Eval(context), self._sl.n, self._phase.Eval(context), self._angles.Eval(context), *self._kernel_constants, out
         )
-        output.SetFromVector(out)
 
 
 @njit

@@ -200,13 +200,9 @@ class BlendedReferenceSystem(ConnectedInputs, LeafSystem):
         if not self._stack.n_components:
             output.SetFromVector(np.zeros(1))
             return
-        out = np.zeros(self._stack.n_components)
-        st, k, vs = self._stack, self._stack.knots, self._stack.v_scale
-        blend_angles_from_sensors(
-            self._sensors.Eval(context), self._sl.n, gp, self.current_weights(context, gp), self.skeleton.root_body, self._feet,
-            k.x, k.coef, k.x0, k.inv_span, vs.x, vs.lin, vs.x0, vs.inv_span, st.fb, st.fb_axis, st.fb_lim, out,
-        )  # fmt: skip
-        output.SetFromVector(out)
+        out = output.get_mutable_value()
+        out.fill(0.0)
+        self._blend_angles_into(self._sensors.Eval(context), gp, self.current_weights(context, gp), out)
 
     def _calc_swing(self, context: Context, output: BasicVector) -> None:
         gp = self._phase.Eval(context)

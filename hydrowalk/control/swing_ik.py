@@ -222,9 +222,13 @@ class SwingIkSystem(LeafSystem):
             prerequisites_of_calc={self._sensors.ticket(), self._phase.ticket(), self._target.ticket()},
         )
 
-    def evaluate(self, sensors: np.ndarray, gait_phase: np.ndarray, foot_target: np.ndarray) -> np.ndarray:
+    def evaluate(self, sensors: np.ndarray, gait_phase: np.ndarray, foot_target: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+        """The swing leg's targets (``SWING_LEG_TARGET_SIZE``), into ``out`` when given (zeroed here)."""
         cfg = self._cfg
-        out = np.zeros(SWING_LEG_TARGET_SIZE)
+        if out is None:
+            out = np.zeros(SWING_LEG_TARGET_SIZE)
+        else:
+            out.fill(0.0)
         if gait_phase[1] < cfg.start_phase:
             return out
         swing = 1 - round(float(gait_phase[0]))
@@ -236,7 +240,7 @@ class SwingIkSystem(LeafSystem):
         return out
 
     def _calc(self, context: Context, output: BasicVector) -> None:
-        output.SetFromVector(self.evaluate(self._sensors.Eval(context), self._phase.Eval(context), self._target.Eval(context)))
+        self.evaluate(self._sensors.Eval(context), self._phase.Eval(context), self._target.Eval(context), output.get_mutable_value())
 
 
 def make_swing_ik(config: SwingIk, ctx: BuildContext) -> SwingIkSystem:

@@ -132,9 +132,12 @@ class JointLimitsSystem(LeafSystem):
             "joint_limit_generalized_force", self._nv, self._calc, prerequisites_of_calc={self._state.ticket()}
         )
 
-    def forces(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        """The generalized forces (size nv) at positions ``q`` and velocities ``v``."""
-        out = np.zeros(self._nv)
+    def forces(self, q: np.ndarray, v: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+        """The generalized forces (size nv) at positions ``q`` and velocities ``v``, into ``out`` when given (zeroed here)."""
+        if out is None:
+            out = np.zeros(self._nv)
+        else:
+            out.fill(0.0)
         limit_forces(
             q, v, self._ball_q, self._ball_v, self._ball_lower, self._ball_upper,
             self._flat_q, self._flat_v, self._flat_lower, self._flat_upper,
@@ -144,7 +147,7 @@ class JointLimitsSystem(LeafSystem):
 
     def _calc(self, context: Context, output: BasicVector) -> None:
         x = self._state.Eval(context)
-        output.SetFromVector(self.forces(x[: self._nq], x[self._nq :]))
+        self.forces(x[: self._nq], x[self._nq :], output.get_mutable_value())
 
 
 def _capped_gains(plant, model: CharacterModel, config: JointLimits) -> tuple[np.ndarray, np.ndarray]:
