@@ -6,9 +6,12 @@ Builds ``paper.yaml`` in 1.0 m of water, walks it to ``--time`` (default 1 s) an
 median over ``--repeats`` calls in µs, the operations that the per-step and per-tick paths
 repeat and that no block can make cheaper without changing how it meets Drake: reading the
 plant's pose and velocity lists and converting them, building the liquid's force objects, a
-cached ``Eval`` of a vector input, a Python output's evaluation after its input changed (the
-call from C++ into Python), a contact's accessors, and numba's dispatch of a call by the number
-of its array arguments. The walk's own per-block costs are ``hydrowalk bench``'s table.
+cached ``Eval`` of a vector input, a block's read of its discrete state, an output's
+``SetFromVector`` against writing into the output's own vector, ``has_input`` of a connected
+input and ``HasValue`` of an unconnected one, a Python output's evaluation after its input
+changed (the call from C++ into Python), a contact's accessors, and numba's dispatch of a call by
+the number of its array arguments (and the same call made to the compiled entry point, without
+the dispatcher's type matching). The walk's own per-block costs are ``hydrowalk bench``'s table.
 """
 
 import argparse
@@ -77,6 +80,8 @@ def _dispatch_costs(repeats: int) -> dict[str, float]:
         arrays = [np.zeros(3) for _ in range(n)]
         kernel(*arrays)
         costs[f"numba_call_{n}_array_arguments"] = median_us(lambda k=kernel, a=arrays: k(*a), repeats)
+        entry = kernel.overloads[kernel.signatures[0]].entry_point
+        costs[f"numba_entry_point_{n}_array_arguments"] = median_us(lambda e=entry, a=arrays: e(*a), repeats)
     return costs
 
 
@@ -105,6 +110,16 @@ def crossing_costs(walk_time: float, repeats: int) -> dict:
     sensors_port, pd_context = pd.GetInputPort("sensors"), pd.GetMyContextFromRoot(context)
     contacts = built.blocks["sensors"].GetInputPort("contact_results").Eval(built.blocks["sensors"].GetMyContextFromRoot(context))
     info = contacts.point_pair_contact_info(0)
+    tuner = built.blocks["velocity_controller"]
+    tuner_context = tuner.GetMyContextFromRoot(context)
+    phase = built.blocks["gait_phase"]
+    start_weight, phase_context = phase.GetInputPort("start_weight"), phase.GetMyContextFromRoot(context)
+    nv = plant.num_velocities()
+    vector = pd.get_output_port().Allocate().get_mutable_value()
+    values = np.zeros(nv)
+
+    def write_in_place() -> None:
+        vector.get_mutable_value().fill(0.0)
     pass_through = _PassThrough()
     pass_context = pass_through.CreateDefaultContext()
     fixed = pass_through.u.FixValue(pass_context, np.zeros(3))
@@ -128,6 +143,14 @@ def crossing_costs(walk_time: float, repeats: int) -> dict:
         "python_output_eval_after_input_change": median_us(lambda: output.Eval(pass_context), repeats, before=fixed.GetMutableData),
         "input_change_only": median_us(lambda: None, repeats, before=fixed.GetMutableData),
         "contact_info_accessors": median_us(lambda: (info.bodyB_index(), info.contact_force(), info.contact_point()), repeats),
+        "contact_point_pair_info": median_us(lambda: contacts.point_pair_contact_info(0), repeats),
+        "discrete_state_get_value": median_us(lambda: tuner_context.get_discrete_state(0).get_value(), repeats),
+        "context_get_time": median_us(lambda: tuner_context.get_time(), repeats),
+        "has_input_connected": median_us(lambda: pd.has_input(sensors_port, pd_context), repeats),
+        "has_value_unconnected": median_us(lambda: start_weight.HasValue(phase_context), repeats),
+        "np_zeros_nv": median_us(lambda: np.zeros(nv), repeats),
+        "set_from_vector_nv": median_us(lambda: vector.SetFromVector(values), repeats),
+        "get_mutable_value_and_fill_nv": median_us(write_in_place, repeats),
     }
     costs.update(_dispatch_costs(repeats))
     return {

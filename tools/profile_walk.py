@@ -96,7 +96,10 @@ def profile_walk(diagram: str, water_height: float, duration: float, time_step: 
         for call in FRAMEWORK_CALLS:
             if name.endswith(f".{call}>"):
                 framework[call] = framework.get(call, 0.0) + calls / steps
+    from hydrowalk.bench.envelope import source_commit
+
     return {
+        "commit": source_commit(),
         "diagram": diagram,
         "water_height": water_height,
         "time_step": time_step,
