@@ -16,6 +16,7 @@ the dispatcher's type matching). The walk's own per-block costs are ``hydrowalk 
 
 import argparse
 import json
+import os
 import statistics
 import sys
 import time
@@ -155,6 +156,7 @@ def crossing_costs(walk_time: float, repeats: int) -> dict:
     costs.update(_dispatch_costs(repeats))
     return {
         "commit": source_commit(),
+        "load_average": list(os.getloadavg()),
         "walk": f"paper.yaml in 1.0 m of water, dt {plant.time_step():g}, at t = {walk_time} s",
         "bodies_in_lists": len(poses),
         "wet_bodies": wet,

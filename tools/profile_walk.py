@@ -19,6 +19,7 @@ the absolute numbers; `hydrowalk bench` measures speed.
 import argparse
 import cProfile
 import json
+import os
 import pstats
 import sys
 from pathlib import Path
@@ -100,6 +101,7 @@ def profile_walk(diagram: str, water_height: float, duration: float, time_step: 
 
     return {
         "commit": source_commit(),
+        "load_average": list(os.getloadavg()),
         "diagram": diagram,
         "water_height": water_height,
         "time_step": time_step,
