@@ -8,7 +8,8 @@ Builds ``paper.yaml`` in ``--water-height`` m of water (default 1.0), walks it t
 block's outputs once its inputs are computed, median of ``--repeats``) and ``plant_inputs_us``
 (µs to evaluate the plant's force inputs after a state change: what one plant step asks of the
 Python blocks) with the commit of the code measured, and the CPU and wall time of the walk to ``--time``
-(``walk_cpu_s``, ``walk_wall_s``: the whole diagram, controller ticks and plant steps). ``--code`` imports hydrowalk from another checkout (e.g. ``git archive COMMIT |
+(``walk_cpu_s``, ``walk_wall_s``: the whole diagram, controller ticks and plant steps), and the wall time of its
+first 20 ms (``first_ticks_wall_ms``). ``--code`` imports hydrowalk from another checkout (e.g. ``git archive COMMIT |
 tar -x -C DIR``), so that runs of two versions can alternate a few seconds apart: a change of a
 few µs is then not lost in the drift of a shared machine between two full benches.
 ``--profile SLOT`` also prints a cProfile of that block's output evaluations alone (its inputs
@@ -20,6 +21,10 @@ import json
 import sys
 import time
 from pathlib import Path
+
+FIRST_TICKS = 0.02
+"""The walk's first simulated seconds timed on their own (``first_ticks_wall_ms``) [s]: a step's first ticks, where a
+kernel that the warm-up did not load is loaded from numba's cache (or compiled)."""
 
 
 def plant_inputs_cost(built, context, repeats: int) -> float:
@@ -99,6 +104,8 @@ def main() -> None:
     simulator = simulator_at_start(built, scenario)
     context = simulator.get_mutable_context()
     cpu0, wall0 = time.process_time(), time.perf_counter()
+    simulator.AdvanceTo(FIRST_TICKS)
+    first_wall = time.perf_counter() - wall0
     simulator.AdvanceTo(args.time)
     walk_cpu, walk_wall = time.process_time() - cpu0, time.perf_counter() - wall0
     for slot in args.profile:
@@ -112,11 +119,13 @@ def main() -> None:
         "plant_inputs_us": plant_inputs_cost(built, context, args.repeats),
         "walk_cpu_s": walk_cpu,
         "walk_wall_s": walk_wall,
+        "first_ticks_wall_ms": 1e3 * first_wall,
     }
     for block, us in sorted(result["block_us"].items(), key=lambda kv: -kv[1]):
         print(f"{us:8.1f} µs  {block}")
     print(f"{result['plant_inputs_us']:8.1f} µs  the plant's force inputs after a state change")
     print(f"{walk_cpu:8.2f} s   CPU time of the walk to t = {args.time} s ({walk_wall:.2f} s wall)")
+    print(f"{1e3 * first_wall:8.1f} ms  wall time of its first {1e3 * FIRST_TICKS:g} ms (where kernels not loaded by the warm-up load)")
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(result, indent=1) + "\n")
