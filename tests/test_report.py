@@ -104,3 +104,25 @@ def test_without_a_sweep_of_the_code_as_it_is_the_report_quotes_the_newest_commi
     (results / "envelope_random_3_s9.json").write_text(json.dumps(sweep(3, 9, head)))
     text = write_report(results, tmp_path / "docs").read_text()
     assert "3 of 3 runs passed" in text and "rng seed 9" in text
+
+
+def test_the_random_map_puts_each_run_at_its_drawn_condition_and_judges_it_again(tmp_path):
+    from hydrowalk.bench.envelope import make_random_cells, sample_condition
+    from hydrowalk.bench.report import random_map
+
+    ok = {"status": "ok", "target_sagittal_speed": 0.5, "sagittal_speed_error": 0.01, "target_coronal_speed": 0.0, "coronal_speed_error": 0.01}
+    fell = {"status": "fell", "fall_time": 9.0, "reason": "pelvis low"}
+    cells = make_random_cells("paper", 6, 3)
+    # Run 4 passes in the file's stale flag but its second-half error is above 0.05 m/s.
+    metrics = [ok, fell, ok, ok, {**ok, "sagittal_speed_error": 0.08}, fell]
+    results = [{"cell": dataclasses.asdict(c), "metrics": m, "passed": True} for c, m in zip(cells, metrics, strict=True)]
+    path = tmp_path / "map.png"
+    points = random_map(results, path)
+    assert path.stat().st_size > 0
+    assert [p["passed"] for p in points] == [True, False, True, True, False, False]
+    for i, p in enumerate(points):
+        drawn = sample_condition(3, i)
+        assert p["index"] == i
+        assert p["height"] == pytest.approx(drawn["height"]) and p["speed"] == pytest.approx(drawn["sagittal"])
+        assert p["drag_factor"] == pytest.approx(drawn["density"] / 1000.0 * drawn["viscosity"])
+        assert 1.0 <= p["drag_factor"] <= 3.0 + 1e-9

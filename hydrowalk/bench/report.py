@@ -120,6 +120,60 @@ def push_curves(results: list[dict], path: Path, speed: float = 5.4) -> bool:
     return True
 
 
+def random_map(results: list[dict], path: Path) -> list[dict]:
+    """The randomized envelope as a map of its domain: each run at its water height and sagittal
+    target, a dot where it passed and a cross where it failed, coloured by its liquid's drag factor
+    (density / 1000 x viscosity), over the domain's outline (faster walks below the knee). Returns
+    the points drawn (index, height, speed, drag factor, passed), in the order of ``results``."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.lines import Line2D
+
+    from hydrowalk.bench.envelope import (
+        MAX_DRAG_FACTOR,
+        MAX_HEIGHT,
+        RANDOM_SPEED_RANGE,
+        SHALLOW_HEIGHT,
+        SHALLOW_MAX_SPEED,
+        random_run_passes,
+    )
+
+    points = []
+    for r in results:
+        labels = dict(map(tuple, r["cell"]["labels"]))
+        drag = labels.get("density", 1000.0) / 1000.0 * labels.get("viscosity", 1.0)
+        points.append(
+            {"index": labels.get("index"), "height": labels["height"], "speed": labels["sagittal"], "drag_factor": drag, "passed": random_run_passes(r["metrics"])}
+        )
+    fig, ax = plt.subplots(figsize=(6.4, 4.2), constrained_layout=True)
+    low, high = RANDOM_SPEED_RANGE
+    ax.plot([0.0, SHALLOW_HEIGHT, SHALLOW_HEIGHT, MAX_HEIGHT, MAX_HEIGHT, 0.0, 0.0], [SHALLOW_MAX_SPEED, SHALLOW_MAX_SPEED, high, high, low, low, SHALLOW_MAX_SPEED], color="0.6", lw=1.0, ls="--")
+    style = {"vmin": 1.0, "vmax": MAX_DRAG_FACTOR, "cmap": "viridis"}
+    ok = [p for p in points if p["passed"]]
+    bad = [p for p in points if not p["passed"]]
+    sc = ax.scatter([p["height"] for p in ok], [p["speed"] for p in ok], c=[p["drag_factor"] for p in ok], marker="o", s=28, edgecolors="k", linewidths=0.4, **style)
+    ax.scatter([p["height"] for p in bad], [p["speed"] for p in bad], c=[p["drag_factor"] for p in bad], marker="X", s=90, edgecolors="tab:red", linewidths=1.2, **style)
+    for p in bad:
+        ax.annotate(str(p["index"]), (p["height"], p["speed"]), textcoords="offset points", xytext=(5, 4), fontsize=7, color="tab:red")
+    fig.colorbar(sc, ax=ax, label="drag factor (density/1000 × viscosity)")
+    ax.legend(
+        handles=[
+            Line2D([], [], marker="o", ls="", color="0.5", markeredgecolor="k", label=f"passed ({len(ok)})"),
+            Line2D([], [], marker="X", ls="", color="0.5", markeredgecolor="tab:red", ms=9, label=f"failed ({len(bad)}), run index"),
+        ],
+        fontsize=8, loc="upper right",
+    )
+    ax.set_xlim(-0.03, MAX_HEIGHT + 0.03)
+    ax.set_xlabel("water height at the start [m]")
+    ax.set_ylabel("sagittal target at the start [m/s]")
+    ax.set_title("randomized envelope: each 60 s run at its start condition", fontsize=10)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return points
+
+
 def write_report(results_dir: Path, docs_dir: Path) -> Path:
     perf_path, env_path = results_dir / "performance.json", results_dir / "envelope.json"
     if not env_path.exists():
@@ -207,7 +261,7 @@ def write_report(results_dir: Path, docs_dir: Path) -> Path:
             err = "—" if r["sagittal_speed_error"] is None else f"{r['sagittal_speed_error']:.3f}"
             lines.append(f"| {r['diagram']} | {r['fall_rate']:.2f} | {err} | {r['recovery_steps']:.1f} | {', '.join(r['statuses'])} |")
         lines.append("")
-    lines += random_section(results_dir)
+    lines += random_section(results_dir, fig_dir)
     if perf:
         from hydrowalk.bench.performance import markdown_table
 
@@ -238,12 +292,12 @@ def _commit_time(commit: str | None) -> int:
     return int(out) if out.isdigit() else 0
 
 
-def random_section(results_dir: Path) -> list[str]:
+def random_section(results_dir: Path, fig_dir: Path | None = None) -> list[str]:
     """The randomized envelope's summary (judged again from its runs' metrics), or nothing
     without one: of the ``envelope_random_*.json`` in the folder, a whole sweep before a
     selection of its runs (``..._runs_...``), one made by the code as it is (the same code
     fingerprint) before older ones, then the one of the newest commit, the most runs and the
-    lower rng seed."""
+    lower rng seed. With ``fig_dir``, its map (``random_map``) goes to ``fig_dir/random_envelope.png``."""
     from hydrowalk.bench.envelope import code_fingerprint, summarize_random
 
     current = code_fingerprint()
@@ -273,6 +327,9 @@ def random_section(results_dir: Path) -> list[str]:
             ends = ", ".join(f"{x['index']}: {_num(x['time'], '.1f')} ({x['event']})" for x in f["runs"])
             lines.append(f"| {f['cause']} | {f['count']} | {ends} |")
     lines.append("")
+    if fig_dir is not None:
+        random_map(doc["results"], fig_dir / "random_envelope.png")
+        lines += ["![randomized envelope](results/random_envelope.png)", ""]
     return lines
 
 
