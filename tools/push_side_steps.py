@@ -1,10 +1,12 @@
 """Coronal balance of one random-envelope ball run, from before the hit to the end, per step and per sample.
 
     python tools/push_side_steps.py --rng-seed 15 --index 42 [--from 13] [--duration 18] [--period 0.01]
-        [--set YAML ...] [--out FILE.json]
+        [--set YAML ...] [--out FILE.json] [--keep-samples FROM TO]
+    python tools/push_side_steps.py --diagram paper --speed 0.2 --water-height 0.5 [--seed 0] ...
 
 Runs run INDEX of ``hydrowalk envelope --random N --rng-seed S`` (its condition, seed, overlays and
-ball, thrown as the runner does) and every ``--period`` seconds from ``--from`` reads, in the
+ball, thrown as the runner does), or with ``--diagram`` the run of ``hydrowalk run DIAGRAM --speed V
+--water-height H --seed S``, and every ``--period`` seconds from ``--from`` reads, in the
 heading frame (y to the left):
 
 - the COM's position relative to the stance ankle and its velocity, and the capture point's
@@ -14,7 +16,9 @@ heading frame (y to the left):
 - the ball's velocity and the COM's (world), for the momentum the hit gives;
 - the swing hip's PD torque on the thigh's long axis with and without the stance hip's yaw excess
   (``yaw_excess_to_swing_hip``), the stance hip's yaw make-up before the sole's grip bound, and the
-  thigh's twist rate relative to the pelvis;
+  thigh's twist rate relative to the pelvis; the weight share w = 1 - B / (M g) that ``!PdTracking``
+  reads, whether the shallow twist bound is in force at it, and the swing hip's torque on the thigh's axis
+  without any twist bound (so that a sample where the bound stops the hand-over shows);
 - the ground's vertical load on each foot, the pelvis's roll, and the stance and swing hips' and
   the stance ankle's roll torques as applied [N m] (positive rolls the child to the left about the
   heading's x axis).
@@ -30,7 +34,8 @@ stance load and the largest |hip roll| torques; then a row per step in both axes
 (``per_step_balance``: duration, recovery, the IPM's share, the swing ankle, its target and the
 capture point at the strike, the tuner's force at its bounds, the clamped DOFs, the swing hip's
 twist range and its twist at the strike, the share of samples with the yaw excess handed over). ``--out`` writes
-both tables (``steps``, ``balance_steps``) and every sample.
+both tables (``steps``, ``balance_steps``) and every sample, or with ``--keep-samples`` only those
+from FROM to TO seconds (the tables still cover every step).
 """
 
 import argparse
@@ -40,7 +45,7 @@ import logging
 import math
 
 import numpy as np
-from random_run import add_run_arguments, random_run, run_record, started_simulation
+from random_run import add_run_arguments, command_run, random_run, run_record, started_simulation
 
 from hydrowalk.control.sensors import SensorLayout
 from hydrowalk.control.skeleton import GRAVITY
@@ -107,20 +112,27 @@ def _twist_parts(pd, root) -> dict:
     thigh = sk.child[swing_hip]
     axis = sv.R[thigh][:, 2]
     parts = {}
-    for name, change in (("with", {}), ("own", {"yaw_excess_to_swing_hip": False}), ("plain", {"yaw_grip": 0.0, "yaw_grip_flat": 0.0, "stance_foot_yaw_damping": 0.0})):
+    unbounded = {"swing_twist_excess_bound": math.inf, "shallow_swing_twist_excess_bound": math.inf}
+    for name, change in (("with", {}), ("unbounded", unbounded), ("own", {"yaw_excess_to_swing_hip": False}), ("plain", {"yaw_grip": 0.0, "yaw_grip_flat": 0.0, "stance_foot_yaw_damping": 0.0})):
         pd._cfg = dataclasses.replace(cfg, **change)
         parts[name] = pd.joint_torques(*inputs, buoyancy)
     pd._cfg = cfg
     return {
         "swing_twist_pd": round(float(parts["with"][swing_hip] @ axis), 1),
         "swing_twist_own_pd": round(float(parts["own"][swing_hip] @ axis), 1),
+        "swing_twist_unbounded_pd": round(float(parts["unbounded"][swing_hip] @ axis), 1),
+        "weight_share": round(pd.weight_share(buoyancy), 5),
+        "shallow_bound": int(math.isfinite(cfg.shallow_swing_twist_excess_bound) and pd.twist_bound(buoyancy) == cfg.shallow_swing_twist_excess_bound),
         "stance_yaw_makeup": round(float(parts["plain"][stance_hip][2]), 1),
         "swing_twist_rate": round(float((sv.w[thigh] - sv.w[sk.root_body]) @ axis), 2),
     }
 
 
-def sample_run(rng_seed: int, index: int, start: float, duration: float, period: float, overlays: list[str]):
-    condition, cell, scenario, environment = random_run(rng_seed, index, duration, overlays)
+def sample_run(rng_seed: int, index: int, start: float, duration: float, period: float, overlays: list[str], command: dict | None = None):
+    if command is None:
+        condition, cell, scenario, environment = random_run(rng_seed, index, duration, overlays)
+    else:
+        condition, cell, scenario, environment = command_run(command["diagram"], command["speed"], command["water_height"], command["seed"], duration, overlays)
     built, simulator = started_simulation(scenario, environment)
     plant, model, blocks = built.plant, built.model, built.blocks
     root = simulator.get_mutable_context()
@@ -288,6 +300,9 @@ def per_step_balance(rows: list[dict]) -> list[dict]:
         loaded = [r["stance_foot_speed"] for r in rs if r["load"][r["stance"]] > 50.0]
         twists = [r["swing_hip_q"][2] for r in rs if "swing_hip_q" in r]
         handed = [abs(r["swing_twist_pd"] - r["swing_twist_own_pd"]) > HANDED_OVER for r in rs if "swing_twist_pd" in r]
+        blocked = [abs(r["swing_twist_pd"] - r["swing_twist_unbounded_pd"]) > HANDED_OVER for r in rs if "swing_twist_unbounded_pd" in r]
+        shares = [r["weight_share"] for r in rs if "weight_share" in r]
+        tight = [r["shallow_bound"] for r in rs if "shallow_bound" in r]
         steps.append(
             {
                 "step": step,
@@ -314,19 +329,31 @@ def per_step_balance(rows: list[dict]) -> list[dict]:
                 "twist_range": [min(twists), max(twists)] if twists else None,
                 "strike_twist": last["swing_hip_q"][2] if "swing_hip_q" in last else None,
                 "handover_share": round(sum(handed) / len(handed), 2) if handed else None,
+                "blocked_share": round(sum(blocked) / len(blocked), 2) if blocked else None,
+                "weight_share_range": [min(shares), max(shares)] if shares else None,
+                "tight_bound_share": round(sum(tight) / len(tight), 2) if tight else None,
             }
         )
     return steps
 
 
+def kept_samples(rows: list[dict], start: float, end: float) -> list[dict]:
+    """The samples from ``start`` to ``end`` [s]."""
+    return [r for r in rows if start - 1e-9 <= r["time"] <= end + 1e-9]
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    add_run_arguments(parser, duration=60.0)
+    add_run_arguments(parser, duration=60.0, command=True)
     parser.add_argument("--from", dest="start", type=float, default=0.0, help="first sample [s] (default 0)")
     parser.add_argument("--period", type=float, default=0.01, help="sample period [s] (default 0.01)")
+    parser.add_argument("--keep-samples", type=float, nargs=2, metavar=("FROM", "TO"), help="write only the samples in [FROM, TO] s")
     args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.ERROR)
-    _condition, cell, rows, ended, pushes = sample_run(args.rng_seed, args.index, args.start, args.duration, args.period, args.set)
+    if args.diagram is None and (args.rng_seed is None or args.index is None):
+        parser.error("give --rng-seed and --index, or --diagram")
+    command = None if args.diagram is None else {"diagram": args.diagram, "speed": args.speed, "water_height": args.water_height, "seed": args.seed}
+    _condition, cell, rows, ended, pushes = sample_run(args.rng_seed, args.index, args.start, args.duration, args.period, args.set, command)
     steps = per_step(rows)
     columns = list(steps[0]) if steps else []
     print(" ".join(f"{c:>12}" for c in columns))
@@ -337,8 +364,15 @@ def main() -> int:
         print(" ".join(f"{k}={v}" for k, v in row.items()))
     print(f"{ended}; pushes {pushes}")
     if args.out:
-        command = f"python tools/push_side_steps.py --rng-seed {args.rng_seed} --index {args.index} --from {args.start:g} --duration {args.duration:g} --period {args.period:g}"
-        record = run_record(command, cell, args.set, {"status": ended.split(" ")[0], "fall_time": None, "reason": ended})
+        if command is None:
+            which = f"--rng-seed {args.rng_seed} --index {args.index}"
+        else:
+            which = f"--diagram {args.diagram}" + "".join(f" --{k.replace('_', '-')} {v:g}" for k, v in command.items() if k != "diagram" and v is not None)
+        line = f"python tools/push_side_steps.py {which} --from {args.start:g} --duration {args.duration:g} --period {args.period:g}"
+        if args.keep_samples:
+            line += f" --keep-samples {args.keep_samples[0]:g} {args.keep_samples[1]:g}"
+            rows = kept_samples(rows, *args.keep_samples)
+        record = run_record(line, cell, args.set, {"status": ended.split(" ")[0], "fall_time": None, "reason": ended})
         write_atomic(args.out, json.dumps({**record, "pushes": pushes, "steps": steps, "balance_steps": balance, "samples": rows}, indent=1) + "\n")
     return 0
 
