@@ -104,3 +104,21 @@ def test_balance_steps_give_the_swing_twist_and_the_hand_over_share():
     assert first["handover_share"] == pytest.approx(0.3)
     assert second["handover_share"] == 0.0
     assert side.per_step_balance([sample(0.0, 1, 0, 0.0), sample(0.01, 1, 0, 0.1), sample(0.02, 1, 0, 0.2)])[0]["twist_range"] is None
+
+
+def test_balance_steps_give_the_blocked_share_the_weight_share_and_the_shallow_bound_share():
+    rows = []
+    for i in range(10):  # the twist bound changes the swing hip's axial torque by 186 N m in samples 2-4; the shallow bound in force from sample 6
+        unbounded = -67.0 if i in (2, 3, 4) else 119.0
+        rows.append(
+            sample(
+                0.01 * i, 3, 0, i / 10, swing_twist_pd=119.0, swing_twist_own_pd=119.0, swing_twist_unbounded_pd=unbounded,
+                weight_share=0.86 + 0.005 * i, shallow_bound=int(i >= 6),
+            )
+        )  # fmt: skip
+    rows.append(sample(0.1, 4, 1, 0.0))
+    (first,) = side.per_step_balance(rows)
+    assert first["blocked_share"] == pytest.approx(0.3)
+    assert first["weight_share_range"] == [pytest.approx(0.86), pytest.approx(0.905)]
+    assert first["shallow_bound_share"] == pytest.approx(0.4)
+    assert side.kept_samples(rows, 0.02, 0.05) == rows[2:6]

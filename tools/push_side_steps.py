@@ -282,7 +282,8 @@ def per_step_balance(rows: list[dict]) -> list[dict]:
     Delta_avg at the step's end, the swing hip's twist coordinate (its range over the step and its
     value just before the strike) and the share of samples in which the stance hip's yaw excess
     handed to the swing hip changes that hip's torque on the thigh's axis by more than
-    ``HANDED_OVER``."""
+    ``HANDED_OVER``; the share in which the twist bound changes it by as much (against no bound),
+    the range of the weight share w and the share of samples under the shallow twist bound."""
     steps = []
     numbers = sorted({r["step"] for r in rows})
     for n, step in enumerate(numbers):
@@ -302,7 +303,7 @@ def per_step_balance(rows: list[dict]) -> list[dict]:
         handed = [abs(r["swing_twist_pd"] - r["swing_twist_own_pd"]) > HANDED_OVER for r in rs if "swing_twist_pd" in r]
         blocked = [abs(r["swing_twist_pd"] - r["swing_twist_unbounded_pd"]) > HANDED_OVER for r in rs if "swing_twist_unbounded_pd" in r]
         shares = [r["weight_share"] for r in rs if "weight_share" in r]
-        tight = [r["shallow_bound"] for r in rs if "shallow_bound" in r]
+        shallow = [r["shallow_bound"] for r in rs if "shallow_bound" in r]
         steps.append(
             {
                 "step": step,
@@ -331,7 +332,7 @@ def per_step_balance(rows: list[dict]) -> list[dict]:
                 "handover_share": round(sum(handed) / len(handed), 2) if handed else None,
                 "blocked_share": round(sum(blocked) / len(blocked), 2) if blocked else None,
                 "weight_share_range": [min(shares), max(shares)] if shares else None,
-                "tight_bound_share": round(sum(tight) / len(tight), 2) if tight else None,
+                "shallow_bound_share": round(sum(shallow) / len(shallow), 2) if shallow else None,
             }
         )
     return steps
