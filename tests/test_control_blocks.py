@@ -634,3 +634,40 @@ def test_pd_takes_the_shallow_twist_bound_where_buoyancy_leaves_the_weight_on_th
             np.testing.assert_allclose(out["shallow"], out[expected], atol=1e-9)
             differs.append(not np.allclose(out["within"], out["moved"], atol=1e-9))
     assert any(differs)  # some twist is past the bound the way the excess would turn it
+
+
+def test_pd_twist_bound_goes_linearly_over_the_shallow_band(bip, reference):
+    """shallow_band d with shallow_band_bound b_e: for w_s <= w < w_s + d the swing twist bound is
+    b_e + (w - w_s) / d (b_s - b_e) (by hand: w_s 0.85, d 0.1, b_e 0.8, b_s 0.5 give 0.77 at w 0.86
+    and 0.65 at w 0.90), so pd_torque is the one of swing_twist_excess_bound at that value; below w_s
+    swing_twist_excess_bound's, from the band's top b_s's."""
+    plant, model, sk = bip
+    weight = float(np.sum(sk.masses)) * GRAVITY
+    band = PdTracking(
+        yaw_excess_to_swing_hip=True, swing_twist_excess_bound=1.5, shallow_swing_twist_excess_bound=0.5,
+        shallow_weight_share=0.85, shallow_band=0.1, shallow_band_bound=0.8,
+    )  # fmt: skip
+    system = PdTrackingSystem(plant, model, band, reference.ref.gains)
+    expected_bound = {0.8: 1.5, 0.86: 0.77, 0.9: 0.65, 0.95: 0.5, 0.99: 0.5}
+    stance, swing_name, load = 0, "r_hip", 400.0
+    phase = np.array([float(stance), 0.3, 0, 0])
+    targets_sys = PoseTargetsSystem(plant, model, PoseTargets(heading=0.5), reference)
+    differs = []
+    for twist in (-1.6, -0.7, 0.2, 0.7, 1.0, 1.6):
+        ctx = posed(plant, model)
+        q = plant.GetPositions(ctx)
+        q[model.position_slice(swing_name).start + 2] = twist
+        plant.SetPositions(ctx, q)
+        sensors = sensors_from_plant(plant, ctx, sk, foot_force=(load, 0.0), heel_toe_force=(load, 0.0, 0.0, 0.0))
+        targets = targets_sys.evaluate(sensors, phase)
+        by_share = {}
+        for share, bound in expected_bound.items():
+            buoyancy = np.zeros(3 * sk.n_bodies)
+            buoyancy[2] = (1.0 - share) * weight
+            assert system.twist_bound(buoyancy) == pytest.approx(bound, rel=1e-12)
+            fixed = PdTrackingSystem(plant, model, PdTracking(yaw_excess_to_swing_hip=True, swing_twist_excess_bound=bound), reference.ref.gains)
+            out = pd_torques({"band": system, "fixed": fixed}, sensors=sensors, gait_phase=phase, joint_targets=targets, buoyancy_force=buoyancy)
+            np.testing.assert_allclose(out["band"], out["fixed"], atol=1e-9)
+            by_share[share] = out["band"]
+        differs.append(not np.allclose(by_share[0.86], by_share[0.9], atol=1e-9))
+    assert any(differs)  # a twist between 0.65 and 0.77 rad: the band's bound decides the torque
