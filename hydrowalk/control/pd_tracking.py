@@ -31,9 +31,7 @@ leaves the stance foot in mid-stance (docs/ROBUSTNESS.md#why-the-stance-load-swi
 With ``yaw_excess_to_swing_hip`` the swing hip applies what the sole's grip bound takes from the
 stance hip's yaw make-up; ``swing_twist_excess_bound`` stops that once the swing hip's twist
 coordinate is past it and the excess would twist it further, and ``shallow_swing_twist_excess_bound``
-replaces that bound while w >= ``shallow_weight_share`` + ``shallow_band`` (w = 1 without the input).
-Over the band [w_s, w_s + band) the bound goes linearly in w from ``shallow_band_bound`` at w_s to
-the shallow bound at its top, so a walk whose w bobs within the band sees no jump of its bound.
+replaces that bound while w >= ``shallow_weight_share`` (w = 1 without the input).
 
 An optional ``swing_leg_targets`` input (from ``!SwingIk``) = [valid, 4 positions,
 4 velocities] of the swing hip (ball, 3) and knee (1) replaces their targets with
@@ -94,15 +92,8 @@ class PdTracking:
     """Replaces ``swing_twist_excess_bound`` while buoyancy leaves at least ``shallow_weight_share``
     of the weight on the legs (dry: always; docs/PARAMETERS.md) [rad]. Default inf (off)."""
     shallow_weight_share: float = 0.85
-    """Weight share w = 1 - B / (M g) at and above which ``shallow_swing_twist_excess_bound`` (or,
-    with ``shallow_band``, the band's bound) replaces ``swing_twist_excess_bound`` [-]. Default 0.85."""
-    shallow_band: float = 0.0
-    """Width of the band of w above ``shallow_weight_share`` over which the twist bound goes linearly
-    from ``shallow_band_bound`` to ``shallow_swing_twist_excess_bound`` [-]; 0 = the shallow bound
-    from ``shallow_weight_share`` on (docs/PARAMETERS.md). Default 0."""
-    shallow_band_bound: float = math.inf
-    """The twist bound at the band's bottom, w = ``shallow_weight_share`` [rad]; with ``shallow_band``
-    > 0 it must be finite, at least ``shallow_swing_twist_excess_bound``. Default inf (no band)."""
+    """Weight share w = 1 - B / (M g) at and above which ``shallow_swing_twist_excess_bound``
+    applies [-]. Default 0.85."""
     stance_foot_yaw_damping: float = 0.0
     """Added to the stance hip's yaw torque: minus this times the stance foot's vertical angular
     velocity [N m s/rad]; 0 = off (docs/PARAMETERS.md). Default 0."""
@@ -168,7 +159,7 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
             [
                 self._weight, config.stance_knee_weight_exponent, config.stance_knee_full_weight_share,
                 config.shallow_swing_twist_excess_bound, config.shallow_weight_share, config.swing_twist_excess_bound,
-                config.stance_knee_rise_damping, config.shallow_band, config.shallow_band_bound,
+                config.stance_knee_rise_damping,
             ],
             dtype=float,
         )  # fmt: skip
@@ -222,10 +213,10 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
         return self._twist_bound_at(self.weight_share(buoyancy))
 
     def _twist_bound_at(self, share: float) -> float:
-        c = self._cfg
-        return shallow_twist_bound(
-            share, c.swing_twist_excess_bound, c.shallow_swing_twist_excess_bound, c.shallow_weight_share, c.shallow_band, c.shallow_band_bound
-        )
+        cfg = self._cfg
+        if math.isfinite(cfg.shallow_swing_twist_excess_bound) and share >= cfg.shallow_weight_share:
+            return cfg.shallow_swing_twist_excess_bound
+        return cfg.swing_twist_excess_bound
 
     def _weight_settings(self, buoyancy: np.ndarray | None) -> tuple[float, float]:
         """(stance knee gain, swing twist bound) from one sum of the buoyancy (dry: w = 1)."""
@@ -285,18 +276,6 @@ def pairwise_sum(a: np.ndarray, start: int, n: int, stride: int) -> float:
 
 
 @njit
-def shallow_twist_bound(share: float, deep: float, shallow: float, start: float, band: float, band_bound: float) -> float:
-    """The swing twist bound at weight share ``share``: ``deep`` below ``start`` (and everywhere when
-    ``shallow`` is infinite), ``shallow`` from ``start`` + ``band`` on, and in between linear from
-    ``band_bound`` at ``start`` to ``shallow`` at the band's top."""
-    if not math.isfinite(shallow) or share < start:
-        return deep
-    if share >= start + band:
-        return shallow
-    return band_bound + (share - start) / band * (shallow - band_bound)
-
-
-@njit
 def pd_generalized_forces(
     sensors: np.ndarray,
     n: int,
@@ -343,8 +322,7 @@ def pd_generalized_forces(
     bodies: ``pd_joint_torques`` into ``tau`` with the stance knee gain and the swing twist bound of
     the weight share (from the per-body ``buoyancy`` when ``weighed``, else w = 1), their generalized
     forces, and the stance knee's rise damping. ``weight_params`` = M g, p, w_full, the shallow twist
-    bound, the shallow weight share, the twist bound, the rise damping c, the shallow band and its
-    bottom's bound; ``knee_v`` the knees' velocity indices."""
+    bound, the shallow weight share, the twist bound, the rise damping c; ``knee_v`` the knees' velocity indices."""
     R = sensors[: 9 * n].reshape(n, 3, 3)
     w = sensors[12 * n : 15 * n].reshape(n, 3)
     o = 18 * n
@@ -360,7 +338,8 @@ def pd_generalized_forces(
     if p != 0.0:
         ratio = share / weight_params[2]
         knee_gain = (1.0 if 1.0 < ratio else ratio) ** p
-    twist_bound = shallow_twist_bound(share, weight_params[5], weight_params[3], weight_params[4], weight_params[7], weight_params[8])
+    shallow = math.isfinite(weight_params[3]) and share >= weight_params[4]
+    twist_bound = weight_params[3] if shallow else weight_params[5]
     pd_joint_torques(
         R, w, foot_force, heel_toe_force, targets, swing, stance, parent, child, code, offset, R_PF, joint_axis, dof_joint, dof_body,
         dof_axis, kp, kd, scale, root_kp, root_kd, root_scale, pelvis, root_children, hips, hip_dofs, knees, knee_dofs,
@@ -532,7 +511,6 @@ PD_TRACKING_RANGES = {
     "stance_knee_weight_exponent": (0.0, 10.0),
     "stance_knee_full_weight_share": (0.05, 1.0),
     "shallow_weight_share": (0.0, 1.0),
-    "shallow_band": (0.0, 1.0),
     "stance_knee_rise_damping": (0.0, 1e4),
 }
 """Allowed range of each numeric field (units as documented on the field)."""
@@ -548,11 +526,6 @@ def make_pd_tracking(config: PdTracking, ctx: BuildContext) -> PdTrackingSystem:
     if not config.shallow_swing_twist_excess_bound > 0:
         raise ConfigError(
             f"{ctx.source}: blocks.{ctx.slot}.shallow_swing_twist_excess_bound: {config.shallow_swing_twist_excess_bound!r}; allowed: > 0 rad (.inf: off)"
-        )
-    if config.shallow_band > 0 and not (math.isfinite(config.shallow_band_bound) and config.shallow_band_bound >= config.shallow_swing_twist_excess_bound):
-        raise ConfigError(
-            f"{ctx.source}: blocks.{ctx.slot}.shallow_band_bound: {config.shallow_band_bound!r}; allowed with shallow_band > 0: "
-            f"finite, at least shallow_swing_twist_excess_bound ({config.shallow_swing_twist_excess_bound!r} rad)"
         )
     ref = scenario_reference(ctx, override=config.reference)
     CompiledReference(ref)

@@ -131,12 +131,3 @@ def test_the_stance_knee_bends_by_c_times_the_com_rise_while_its_foot_is_loaded(
         assert difference[knee] == pytest.approx(added, rel=1e-12)
         difference[knee] = 0.0
         np.testing.assert_allclose(difference, 0.0, atol=1e-9)
-
-
-@pytest.mark.parametrize("band_bound", [float("inf"), 0.4])
-def test_a_shallow_band_needs_a_finite_bound_at_its_bottom_no_tighter_than_its_top(band_bound):
-    from hydrowalk.errors import ConfigError
-
-    config = PdTracking(yaw_excess_to_swing_hip=True, shallow_swing_twist_excess_bound=0.5, shallow_band=0.1, shallow_band_bound=band_bound)
-    with pytest.raises(ConfigError, match=r"blocks\.block\.shallow_band_bound: .*allowed with shallow_band > 0: finite, at least"):
-        build_alone(config)
