@@ -151,6 +151,7 @@ class CharacterSensorsSystem(ConnectedInputs, LeafSystem):
         self._contacts = self.DeclareAbstractInputPort("contact_results", AbstractValue.Make(ContactResults()))
         self._kinematics = self.DeclareVectorInputPort("body_kinematics", KINEMATICS_SIZE * plant.num_bodies())
         self._rows = np.array(self._idx, dtype=np.int64)
+        self._no_kinematics, self._no_rows = np.zeros(0), np.zeros(0, dtype=np.int64)
         # Each evaluation's poses and velocities, read from ``body_kinematics`` (pack_sensors keeps no reference).
         self._pose_buffer = np.zeros((len(self._idx), 3, 4))
         self._velocity_buffer = np.zeros((len(self._idx), 6))
@@ -187,13 +188,15 @@ class CharacterSensorsSystem(ConnectedInputs, LeafSystem):
             fz[m] = info.contact_force()[2]
             points[m] = info.contact_point()
             m += 1
-        contact_args = (self._feet, self._codes, self._signs, self._fz, self._points, m, self._split, self._masses, self._forces)
         if self.has_input(self._kinematics, context):
-            M, C = self._pose_buffer, self._velocity_buffer
-            sensors_from_kinematics(self._kinematics.Eval(context), self._rows, M, C, *contact_args, output.get_mutable_value())
+            kinematics, rows, M, C = self._kinematics.Eval(context), self._rows, self._pose_buffer, self._velocity_buffer
         else:
+            kinematics, rows = self._no_kinematics, self._no_rows
             M, C = kinematics_from_lists(self._poses.Eval(context), self._vels.Eval(context), self._idx)
-            pack_with_contacts(M, C, *contact_args, output.get_mutable_value())
+        sensors_kernel(
+            kinematics, rows, M, C, self._feet, self._codes, self._signs, self._fz, self._points, m, self._split, self._masses, self._forces,
+            output.get_mutable_value(),
+        )  # fmt: skip
 
     def reserve_contacts(self, count: int) -> None:
         """Room for ``count`` foot contacts in the buffers each evaluation fills (grown as needed)."""
@@ -204,30 +207,7 @@ class CharacterSensorsSystem(ConnectedInputs, LeafSystem):
 
 
 @njit
-def pack_with_contacts(
-    M: np.ndarray,
-    C: np.ndarray,
-    feet: np.ndarray,
-    codes: np.ndarray,
-    signs: np.ndarray,
-    fz: np.ndarray,
-    points: np.ndarray,
-    m: int,
-    split: float,
-    masses: np.ndarray,
-    forces: np.ndarray,
-    out: np.ndarray,
-) -> None:
-    """``out`` = the sensors vector of the poses M and velocities C (``pack_sensors``) with the foot
-    values of the first m contacts (``foot_contact_sums``, ``foot_contact_means``; ``forces`` the 10 of them)."""
-    forces[:] = 0.0
-    foot_contact_sums(M, feet, codes[:m], signs[:m], fz[:m], points[:m], split, forces)
-    foot_contact_means(forces)
-    pack_sensors(M, C, masses, forces, out)
-
-
-@njit
-def sensors_from_kinematics(
+def sensors_kernel(
     kinematics: np.ndarray,
     rows: np.ndarray,
     M: np.ndarray,
@@ -243,9 +223,15 @@ def sensors_from_kinematics(
     forces: np.ndarray,
     out: np.ndarray,
 ) -> None:
-    """``pack_with_contacts`` of the bodies ``rows`` of the ``body_kinematics`` vector (gathered into M and C)."""
+    """``out`` = the sensors vector of the poses M and velocities C (``pack_sensors``) with the foot
+    values of the first m contacts (``foot_contact_sums``, ``foot_contact_means``; ``forces`` the 10 of
+    them). M and C are first gathered from the bodies ``rows`` of the ``body_kinematics`` vector
+    ``kinematics``; with no ``rows`` they are used as given."""
     gather_kinematics(kinematics, rows, M, C)
-    pack_with_contacts(M, C, feet, codes, signs, fz, points, m, split, masses, forces, out)
+    forces[:] = 0.0
+    foot_contact_sums(M, feet, codes[:m], signs[:m], fz[:m], points[:m], split, forces)
+    foot_contact_means(forces)
+    pack_sensors(M, C, masses, forces, out)
 
 
 @njit
