@@ -122,15 +122,14 @@ class ReferenceStack:
         self.fb = np.ascontiguousarray(np.concatenate([r.fb for r in refs]).reshape(-1, 2))
         self.fb_axis = np.concatenate([r.fb_axis for r in refs]).astype(np.int64)
         self.fb_lim = np.ascontiguousarray(np.concatenate([r.fb_lim for r in refs]).reshape(-1, 4))
+        k, vs = self.knots, self.v_scale
+        self.angle_tables = (k.x, k.coef, k.x0, k.inv_span, vs.x, vs.lin, vs.x0, vs.inv_span, self.fb, self.fb_axis, self.fb_lim)
+        """What ``blend_component_angles`` reads of the stack, one argument: the knot and v-scale tables and the feedback arrays."""
 
     def blend_angles(self, weights: np.ndarray, phi: float, d: np.ndarray, v: np.ndarray) -> np.ndarray:
         """sum_k w_k (component angles of reference k at ``phi`` with left-stance d, v)."""
         out = np.zeros(self.n_components)
-        k, vs = self.knots, self.v_scale
-        blend_component_angles(
-            weights, float(phi), float(d[0]), float(d[1]), float(v[0]), float(v[1]),
-            k.x, k.coef, k.x0, k.inv_span, vs.x, vs.lin, vs.x0, vs.inv_span, self.fb, self.fb_axis, self.fb_lim, out,
-        )  # fmt: skip
+        blend_component_angles(weights, float(phi), float(d[0]), float(d[1]), float(v[0]), float(v[1]), self.angle_tables, out)
         return out
 
     def blend_swing(self, weights: np.ndarray, phi0: float, phi1: float) -> np.ndarray:
@@ -149,20 +148,12 @@ def blend_component_angles(
     d1: float,
     v0: float,
     v1: float,
-    kx: np.ndarray,
-    kcoef: np.ndarray,
-    kx0: np.ndarray,
-    kinv: np.ndarray,
-    vx: np.ndarray,
-    vlin: np.ndarray,
-    vx0: np.ndarray,
-    vinv: np.ndarray,
-    fb: np.ndarray,
-    fb_axis: np.ndarray,
-    fb_lim: np.ndarray,
+    tables: tuple,
     out: np.ndarray,
 ) -> None:
-    """``out`` += sum over references k with w_k > 0 of w_k (base angle x v-scale + cd d + cv v), per component."""
+    """``out`` += sum over references k with w_k > 0 of w_k (base angle x v-scale + cd d + cv v), per
+    component; ``tables`` = ``ReferenceStack.angle_tables``."""
+    kx, kcoef, kx0, kinv, vx, vlin, vx0, vinv, fb, fb_axis, fb_lim = tables
     n = out.shape[0]
     for k in range(weights.shape[0]):
         if not weights[k] > 0.0:
