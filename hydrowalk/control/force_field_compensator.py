@@ -100,6 +100,8 @@ class ForceFieldCompensatorSystem(ConnectedInputs, LeafSystem):
         self._same_rows = len(names) == sk.n_bodies and bool(np.all(self._rows == np.arange(sk.n_bodies)))
         self._no_buoyancy = np.zeros((sk.n_bodies, 3))
         self._tau = np.empty((sk.n_joints, 3))
+        # ``force_field_generalized_forces``'s fixed arrays: chain matrices of both stances, weights, buoyancy gain, tree, tau buffer.
+        self._field = (self._C, self._W, config.buoyancy_gain, sk.tree, self._tau)
         nb = len(names)
         self._sl = SensorLayout(sk.n_bodies)
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
@@ -208,10 +210,7 @@ class ForceFieldCompensatorSystem(ConnectedInputs, LeafSystem):
             has_buoyancy = buoyancy is not None
             b = buoyancy if has_buoyancy else self._no_buoyancy
             c = center if has_buoyancy else self._no_buoyancy
-            force_field_generalized_forces(
-                R, p, self._C[stance], self._W, b, c, self._cfg.buoyancy_gain, has_buoyancy, sk.parent, sk.pos_in_parent, self._tau,
-                sk.dof_body, sk.dof_axis, sk.dof_joint, out[6:],
-            )  # fmt: skip
+            force_field_generalized_forces(R, p, stance, b, c, has_buoyancy, self._field, out[6:])
         else:
             tau = self.joint_torques(R, p, stance, buoyancy, center, drag, drag_torque)
             torque_to_generalized_kernel(R, tau, sk.dof_body, sk.dof_axis, sk.dof_joint, out[6:])
@@ -219,24 +218,14 @@ class ForceFieldCompensatorSystem(ConnectedInputs, LeafSystem):
 
 @njit
 def force_field_generalized_forces(
-    R: np.ndarray,
-    p: np.ndarray,
-    C: np.ndarray,
-    W: np.ndarray,
-    buoyancy: np.ndarray,
-    center: np.ndarray,
-    buoyancy_gain: float,
-    has_buoyancy: bool,
-    parent: np.ndarray,
-    pos_in_parent: np.ndarray,
-    tau: np.ndarray,
-    dof_body: np.ndarray,
-    dof_axis: np.ndarray,
-    dof_joint: np.ndarray,
-    out: np.ndarray,
+    R: np.ndarray, p: np.ndarray, stance: int, buoyancy: np.ndarray, center: np.ndarray, has_buoyancy: bool, field: tuple, out: np.ndarray
 ) -> None:
-    """``force_field_torques`` into ``tau`` and their generalized forces into ``out`` (the joint DOFs): the compensation without drag."""
-    force_field_torques(R, p, C, W, buoyancy, center, buoyancy_gain, has_buoyancy, parent, pos_in_parent, tau)
+    """``force_field_torques`` of the ``stance`` into ``tau`` and their generalized forces into ``out`` (the
+    joint DOFs): the compensation without drag. ``field`` = chain matrices of both stances (2, n_joints,
+    n_bodies), W, buoyancy gain, ``Skeleton.tree``, tau."""
+    C, W, buoyancy_gain, tree, tau = field
+    parent, pos_in_parent, dof_body, dof_axis, dof_joint = tree
+    force_field_torques(R, p, C[stance], W, buoyancy, center, buoyancy_gain, has_buoyancy, parent, pos_in_parent, tau)
     torque_to_generalized_kernel(R, tau, dof_body, dof_axis, dof_joint, out)
 
 

@@ -233,6 +233,8 @@ class LearnedVelocityTunerSystem(LeafSystem):
         self._ankle_params = np.array(
             [config.toe_force, config.min_heel_share, config.max_ankle_roll, config.max_ankle_pitch, float(config.back_reaction_at_hip)]
         )
+        # ``velocity_joint_torques``'s fixed arrays and numbers: both legs, back joint, torso, pelvis, masses, M, ankle settings, tree.
+        self._chains = (self._leg_array, self._back, self._torso, self._pelvis, sk.masses, self._M, self._ankle_params, sk.tree)
         self._F = np.zeros(3)
         self._joint_tau = np.zeros((sk.n_joints, 3))
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
@@ -385,15 +387,13 @@ class LearnedVelocityTunerSystem(LeafSystem):
         return r1, r2
 
     def joint_torques(self, sv, gait_phase: np.ndarray, F: np.ndarray) -> np.ndarray:
-        cfg, sk = self._cfg, self.skeleton
         stance = round(float(gait_phase[0]))
-        tau = np.zeros((sk.n_joints, 3))
+        tau = np.zeros((self.skeleton.n_joints, 3))
         if not (F[0] != 0.0 or F[1] != 0.0 or F[2] != 0.0):
             return tau
         velocity_joint_torques(
             sv.R, sv.p, sv.w, sv.foot_force, sv.heel_toe_force, np.ascontiguousarray(F, dtype=float), stance, float(gait_phase[1]),
-            self._leg_array[stance], self._back, self._torso, self._pelvis, sk.masses, self._M, sk.parent, sk.pos_in_parent,
-            cfg.toe_force, cfg.min_heel_share, cfg.max_ankle_roll, cfg.max_ankle_pitch, cfg.back_reaction_at_hip, tau,
+            self._chains, tau,
         )  # fmt: skip
         return tau
 
@@ -406,16 +406,11 @@ class LearnedVelocityTunerSystem(LeafSystem):
         """Load the update's kernel (``tuner_record``) and the torques' (``tuner_torques``, run only
         for a nonzero force) on scratch copies, so that their first use does not fall inside a run's
         timed loop; the state and the outputs are left as they are."""
-        sk = self.skeleton
         sensors, gp = self._sensors.Eval(context), self._phase.Eval(context)
         self.next_state(context.get_discrete_state(0).get_value().copy(), sensors, gp, self._target.Eval(context))
-        tuner_torques(
-            sensors, self._sl.n, np.ones(3), gp, self._leg_array, self._back, self._torso, self._pelvis, sk.masses, self._M, sk.parent,
-            sk.pos_in_parent, self._ankle_params, np.zeros_like(self._joint_tau), sk.dof_body, sk.dof_axis, sk.dof_joint, np.zeros(sk.nv)[6:],
-        )  # fmt: skip
+        tuner_torques(sensors, self._sl.n, np.ones(3), gp, self._chains, np.zeros_like(self._joint_tau), np.zeros(self.skeleton.nv)[6:])
 
     def _calc_torque(self, context: Context, output: BasicVector) -> None:
-        sk = self.skeleton
         out = output.get_mutable_value()
         out.fill(0.0)
         tau = self._joint_tau
@@ -426,10 +421,7 @@ class LearnedVelocityTunerSystem(LeafSystem):
             sensors, self._sl.n, gp, self._target.Eval(context), x, self._pelvis, self._feet, self._force_params, self._k, self._state_offsets, F
         )  # fmt: skip
         if F[0] != 0.0 or F[1] != 0.0 or F[2] != 0.0:
-            tuner_torques(
-                sensors, self._sl.n, F, gp, self._leg_array, self._back, self._torso, self._pelvis, sk.masses, self._M, sk.parent,
-                sk.pos_in_parent, self._ankle_params, tau, sk.dof_body, sk.dof_axis, sk.dof_joint, out[6:],
-            )  # fmt: skip
+            tuner_torques(sensors, self._sl.n, F, gp, self._chains, tau, out[6:])
 
     def _calc_force(self, context: Context, output: BasicVector) -> None:
         F = self._F
@@ -458,23 +450,18 @@ def velocity_joint_torques(
     F: np.ndarray,
     stance: int,
     phi: float,
-    leg: np.ndarray,
-    back: int,
-    torso: int,
-    pelvis: int,
-    masses: np.ndarray,
-    M: float,
-    parent: np.ndarray,
-    pos_in_parent: np.ndarray,
-    toe_force: float,
-    min_heel_share: float,
-    max_ankle_roll: float,
-    max_ankle_pitch: float,
-    back_reaction_at_hip: bool,
+    chains: tuple,
     tau: np.ndarray,
 ) -> None:
-    """``tau`` (n_joints, 3, zeroed): ``LearnedVelocityTunerSystem.joint_torques`` for the virtual force F;
-    ``leg`` = (ankle, knee, hip, shank, thigh, foot) of the stance leg."""
+    """``tau`` (n_joints, 3, zeroed): ``LearnedVelocityTunerSystem.joint_torques`` for the virtual force F.
+    ``chains`` = ``legs`` (2, 6) both legs' (ankle, knee, hip, shank, thigh, foot), back joint, torso,
+    pelvis, masses, M, ``ankle`` = toe force, min heel share, max ankle roll, max ankle pitch, back
+    reaction at the hip (1/0), ``Skeleton.tree``."""
+    legs, back, torso, pelvis, masses, M, ankle_params, tree = chains
+    parent, pos_in_parent = tree[0], tree[1]
+    toe_force, min_heel_share, max_ankle_roll, max_ankle_pitch = ankle_params[0], ankle_params[1], ankle_params[2], ankle_params[3]
+    back_reaction_at_hip = ankle_params[4] > 0.5
+    leg = legs[stance]
     ankle, knee, hip, shank, thigh, foot = leg[0], leg[1], leg[2], leg[3], leg[4], leg[5]
     pj = np.empty((parent.shape[0], 3))
     joint_positions_kernel(R, p, parent, pos_in_parent, pj)
@@ -643,38 +630,17 @@ def tuner_force(
 
 @njit
 def tuner_torques(
-    sensors: np.ndarray,
-    n: int,
-    F: np.ndarray,
-    gait_phase: np.ndarray,
-    legs: np.ndarray,
-    back: int,
-    torso: int,
-    pelvis: int,
-    masses: np.ndarray,
-    M: float,
-    parent: np.ndarray,
-    pos_in_parent: np.ndarray,
-    ankle: np.ndarray,
-    tau: np.ndarray,
-    dof_body: np.ndarray,
-    dof_axis: np.ndarray,
-    dof_joint: np.ndarray,
-    out: np.ndarray,
+    sensors: np.ndarray, n: int, F: np.ndarray, gait_phase: np.ndarray, chains: tuple, tau: np.ndarray, out: np.ndarray
 ) -> None:
     """``velocity_joint_torques`` of the force F into ``tau`` (zeroed) and their generalized forces
-    into ``out`` (the joint DOFs), from the ``sensors`` vector of n bodies; ``legs`` (2, 6) both
-    legs' (ankle, knee, hip, shank, thigh, foot), ``ankle`` = toe force, min heel share, max ankle
-    roll, max ankle pitch, back reaction at the hip (1/0)."""
+    into ``out`` (the joint DOFs), from the ``sensors`` vector of n bodies; ``chains`` as ``velocity_joint_torques``'s."""
     stance = round(gait_phase[0])
     R = sensors[: 9 * n].reshape(n, 3, 3)
     p = sensors[9 * n : 12 * n].reshape(n, 3)
     w = sensors[12 * n : 15 * n].reshape(n, 3)
     o = 18 * n + 6
-    velocity_joint_torques(
-        R, p, w, sensors[o : o + 2], sensors[o + 2 : o + 6], F, stance, gait_phase[1], legs[stance], back, torso, pelvis,
-        masses, M, parent, pos_in_parent, ankle[0], ankle[1], ankle[2], ankle[3], ankle[4] > 0.5, tau,
-    )  # fmt: skip
+    velocity_joint_torques(R, p, w, sensors[o : o + 2], sensors[o + 2 : o + 6], F, stance, gait_phase[1], chains, tau)
+    _, _, dof_body, dof_axis, dof_joint = chains[7]
     torque_to_generalized_kernel(R, tau, dof_body, dof_axis, dof_joint, out)
 
 

@@ -136,6 +136,8 @@ class Skeleton:
         self.dof_joint = np.array(dof_joint, dtype=int)
         self.dof_body = np.array(dof_body, dtype=int)
         self.dof_axis = np.array(dof_axis, float)
+        self.tree = (self.parent, self.pos_in_parent, self.dof_body, self.dof_axis, self.dof_joint)
+        """The arrays of ``joint_positions_kernel`` and ``torque_to_generalized_kernel`` as one argument of a block's kernel."""
         self.hinge = np.array([j for j, t in enumerate(self.joint_types) if t == "revolute"], dtype=int)
         self.dof_offset = self.q_start - 7  # first joint-coordinate index of each joint
         self.hinge_axis = np.array([spec.joints[j].axis for j in self.hinge], float).reshape(-1, 3)
