@@ -124,15 +124,14 @@ class PoseTargetsSystem(ConnectedInputs, LeafSystem):
         self._R_heading = yaw_matrix(self._heading)
         self._R_roles = np.empty((len(ROLES), 3, 3))
         self._strengths = np.empty(len(ROLES))
-        # The kernels' fixed arrays, one argument each: ``pose_targets_kernel``'s ``targets`` (the role joints and hips of
-        # both stances, the frames, the heading and the skeleton's joint tables) and ``pose_targets_from_angles``'s
-        # ``roles`` (the reference's role tables and the buffers of the role rotations and strengths).
-        self._targets = (
+        # What ``pose_targets_from_angles`` takes after the inputs, but for ``out``: fixed at construction (one by one:
+        # numba unboxes the arrays of a tuple argument slower than the same arrays on their own).
+        st = reference.strength
+        self._kernel_constants = (
+            sk.root_body, reference.axes, reference.comp_slot, self._R_roles, st.x, st.coef, st.x0, st.inv_span, self._strengths,
             self._role_joint, self._frame, self._stance_hip, self._R_heading, sk.parent, sk.joint_code, sk.dof_offset, sk.R_PF,
             sk.joint_axis, sk.lower, sk.upper,
         )  # fmt: skip
-        ref, st = reference, reference.strength
-        self._role_tables = (sk.root_body, ref.axes, ref.comp_slot, self._R_roles, st.x, st.coef, st.x0, st.inv_span, self._strengths)
         self._sensors = self.DeclareVectorInputPort("sensors", self._sl.size)
         self._phase = self.DeclareVectorInputPort("gait_phase", GAIT_PHASE_SIZE)
         self._angles = self.DeclareVectorInputPort("reference_angles", max(reference.n_components, 1))
@@ -144,14 +143,16 @@ class PoseTargetsSystem(ConnectedInputs, LeafSystem):
         )
 
     def evaluate(self, sensors: np.ndarray, gait_phase: np.ndarray, angles: np.ndarray | None = None) -> np.ndarray:
-        sk, ref, L = self.skeleton, self.reference, self.layout
-        sv = self._sl.unpack(sensors)
-        stance = round(float(gait_phase[0]))
-        phi = clamp(gait_phase[1], 0.0, 1.0)
-        Rh, d, v, _ = stance_frame(sv, sk, stance)
-        R_roles = ref.compose(ref.component_angles(phi, d[:2], v[:2]) if angles is None else angles)
-        out = np.zeros(L.size)
-        pose_targets_kernel(R_roles, ref.strengths(phi), stance, Rh, sv.R, self._targets, out)
+        """The ``joint_targets`` of the component ``angles`` (None: the reference's own at the phase, with
+        the balance feedback of d and v in the stance frame)."""
+        if angles is None:
+            _, d, v, _ = stance_frame(self._sl.unpack(sensors), self.skeleton, round(float(gait_phase[0])))
+            angles = self.reference.component_angles(clamp(gait_phase[1], 0.0, 1.0), d[:2], v[:2])
+        out = np.zeros(self.layout.size)
+        pose_targets_from_angles(
+            np.ascontiguousarray(sensors, dtype=float), self._sl.n, np.ascontiguousarray(gait_phase, dtype=float),
+            np.ascontiguousarray(angles, dtype=float), *self._kernel_constants, out,
+        )  # fmt: skip
         return out
 
     def _calc(self, context: Context, output: BasicVector) -> None:
@@ -160,20 +161,49 @@ class PoseTargetsSystem(ConnectedInputs, LeafSystem):
             return
         out = output.get_mutable_value()
         out.fill(0.0)
-        sensors, gait_phase, angles = self._sensors.Eval(context), self._phase.Eval(context), self._angles.Eval(context)
-        pose_targets_from_angles(sensors, self._sl.n, gait_phase, angles, self._role_tables, self._targets, out)
+        pose_targets_from_angles(
+            self._sensors.Eval(context), self._sl.n, self._phase.Eval(context), self._angles.Eval(context), *self._kernel_constants, out
+        )
 
 
 @njit
 def pose_targets_from_angles(
-    sensors: np.ndarray, n: int, gait_phase: np.ndarray, angles: np.ndarray, roles: tuple, targets: tuple, out: np.ndarray
+    sensors: np.ndarray,
+    n: int,
+    gait_phase: np.ndarray,
+    angles: np.ndarray,
+    root: int,
+    axes: np.ndarray,
+    comp_slot: np.ndarray,
+    R_roles: np.ndarray,
+    sx: np.ndarray,
+    scoef: np.ndarray,
+    sx0: np.ndarray,
+    sinv: np.ndarray,
+    strengths: np.ndarray,
+    role_joints: np.ndarray,
+    frame: np.ndarray,
+    stance_hips: np.ndarray,
+    R_heading: np.ndarray,
+    parent: np.ndarray,
+    code: np.ndarray,
+    offset: np.ndarray,
+    R_PF: np.ndarray,
+    axis: np.ndarray,
+    lower: np.ndarray,
+    upper: np.ndarray,
+    out: np.ndarray,
 ) -> None:
-    """``out`` (zeroed) = ``PoseTargetsSystem.evaluate`` of the component ``angles`` from the ``sensors``
-    vector of n bodies: the role rotations (``compose_roles``, into ``R_roles``), the role strengths
-    at the phase (the strength table sx, scoef, sx0, sinv; into ``strengths``) and ``pose_targets_kernel``
-    in the heading frame of the root. ``roles`` = root body, axes, comp_slot, R_roles, sx, scoef, sx0,
-    sinv, strengths; ``targets`` as ``pose_targets_kernel``'s."""
-    root, axes, comp_slot, R_roles, sx, scoef, sx0, sinv, strengths = roles
+    """``out`` (zeroed) = the ``joint_targets`` (``JointTargetLayout``, target velocities left 0) of the
+    component ``angles`` from the ``sensors`` vector of n bodies; ``role_joints`` and ``stance_hips`` of
+    both stances.
+
+    The role rotations (``compose_roles``, into ``R_roles``; left stance) and the role strengths at the
+    clamped phase (the strength table sx, scoef, sx0, sinv; into ``strengths``). Role r > 0 drives joint
+    ``role_joints[stance, r - 1]``; for right stance its rotation is mirrored (M R M, M = diag(1, -1, 1):
+    a sign flip of four entries). Character-frame targets become R_P^T Rh R_target relative to the
+    parent's current rotation, Rh the heading of the root; q is clamped to the limits.
+    """
     stance = round(gait_phase[0])
     phi = gait_phase[1]
     phi = 0.0 if phi < 0.0 else 1.0 if phi > 1.0 else phi
@@ -184,24 +214,6 @@ def pose_targets_from_angles(
     Rh[0, 0], Rh[0, 1], Rh[1, 0], Rh[1, 1], Rh[2, 2] = c, -s, s, c, 1.0
     compose_roles(axes, angles, comp_slot, R_roles)
     catmull_rom_rows(sx, scoef, sx0, sinv, phi, strengths)
-    pose_targets_kernel(R_roles, strengths, stance, Rh, R, targets, out)
-
-
-@njit
-def pose_targets_kernel(
-    R_roles: np.ndarray, strength_roles: np.ndarray, stance: int, Rh: np.ndarray, R: np.ndarray, targets: tuple, out: np.ndarray
-) -> None:
-    """Fill ``out`` (``JointTargetLayout``, target velocities left 0) from the left-stance role
-    rotations (n_roles, 3, 3), role strengths, heading rotation Rh and body rotations R.
-
-    Role r > 0 drives joint ``role_joint[r - 1]``; for right stance its rotation is mirrored
-    (M R M, M = diag(1, -1, 1): a sign flip of four entries). Character-frame targets become
-    R_P^T Rh R_target relative to the parent's current rotation; q is clamped to the limits.
-    ``targets`` = role joints (2, n_roles - 1) and stance hips (2) of both stances (indexed here by
-    ``stance``), role frames, R_heading and the skeleton's parent, joint_code, dof_offset, R_PF,
-    joint_axis, lower and upper.
-    """
-    role_joints, frame, stance_hips, R_heading, parent, code, offset, R_PF, axis, lower, upper = targets
     role_joint, stance_hip = role_joints[stance], stance_hips[stance]
     n_joints, n_dofs = role_joint.shape[0], lower.shape[0]
     o_char, o_strength, o_active, o_root = 2 * n_dofs, 2 * n_dofs + n_joints, 2 * n_dofs + 2 * n_joints, 2 * n_dofs + 3 * n_joints
@@ -219,7 +231,7 @@ def pose_targets_kernel(
         else:
             R_rel[j] = target
         out[o_char + j] = float(frame[r])
-        out[o_strength + j] = strength_roles[r]
+        out[o_strength + j] = strengths[r]
         out[o_active + j] = 0.0 if j == stance_hip else 1.0
     q = out[:n_dofs]
     rotations_to_q_kernel(R_rel, code, offset, R_PF, axis, q)

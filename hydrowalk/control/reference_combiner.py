@@ -189,7 +189,8 @@ class BlendedReferenceSystem(ConnectedInputs, LeafSystem):
         self.blend_swing(weights, gp)
 
     def _blend_angles_into(self, sensors: np.ndarray, gp: np.ndarray, weights: np.ndarray, out: np.ndarray) -> None:
-        blend_angles_from_sensors(sensors, self._sl.n, gp, weights, self.skeleton.root_body, self._feet, self._stack.angle_tables, out)
+        # The tables one by one: numba unboxes the arrays of a tuple argument slower than the same arrays on their own.
+        blend_angles_from_sensors(sensors, self._sl.n, gp, weights, self.skeleton.root_body, self._feet, *self._stack.angle_tables, out)
 
     def _calc_angles(self, context: Context, output: BasicVector) -> None:
         gp = self._phase.Eval(context)
@@ -216,18 +217,29 @@ def blend_angles_from_sensors(
     weights: np.ndarray,
     root: int,
     feet: np.ndarray,
-    tables: tuple,
+    kx: np.ndarray,
+    kcoef: np.ndarray,
+    kx0: np.ndarray,
+    kinv: np.ndarray,
+    vx: np.ndarray,
+    vlin: np.ndarray,
+    vx0: np.ndarray,
+    vinv: np.ndarray,
+    fb: np.ndarray,
+    fb_axis: np.ndarray,
+    fb_lim: np.ndarray,
     out: np.ndarray,
 ) -> None:
     """``out`` (zeroed) += ``BlendedReferenceSystem.blend_angles`` from the ``sensors`` vector of n
     bodies: d and v of ``stance_frame_values`` at the stance foot (``feet``: left, right) and
-    ``blend_component_angles`` of the stack's ``tables`` (``ReferenceStack.angle_tables``) at the clamped phase."""
+    ``blend_component_angles`` of the stack's tables (``ReferenceStack.angle_tables``, kx to fb_lim) at the clamped phase."""
     stance = round(gait_phase[0])
     phi = gait_phase[1]
     phi = 0.0 if phi < 0.0 else 1.0 if phi > 1.0 else phi
     R = sensors[9 * root : 9 * root + 9].reshape(3, 3)
     o_foot, o = 9 * n + 3 * feet[stance], 18 * n
     _, _, d0, d1, _, v0, v1, _ = stance_frame_values(R, sensors[o_foot : o_foot + 3], sensors[o : o + 3], sensors[o + 3 : o + 6], stance)
+    tables = (kx, kcoef, kx0, kinv, vx, vlin, vx0, vinv, fb, fb_axis, fb_lim)
     blend_component_angles(weights, phi, d0, d1, v0, v1, tables, out)
 
 

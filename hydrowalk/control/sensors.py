@@ -194,8 +194,8 @@ class CharacterSensorsSystem(ConnectedInputs, LeafSystem):
             kinematics, rows = self._no_kinematics, self._no_rows
             M, C = kinematics_from_lists(self._poses.Eval(context), self._vels.Eval(context), self._idx)
         sensors_kernel(
-            kinematics, rows, M, C, self._feet, self._codes, self._signs, self._fz, self._points, m, self._split, self._masses, self._forces,
-            output.get_mutable_value(),
+            kinematics, rows, M, C, self._feet, self._codes, self._signs, self._fz, self._points, m, self._split, self._masses,
+            self._forces, output.get_mutable_value(),
         )  # fmt: skip
 
     def reserve_contacts(self, count: int) -> None:
