@@ -11,7 +11,7 @@ cached ``Eval`` of a vector input, a block's read of its discrete state, an outp
 input and ``HasValue`` of an unconnected one, a Python output's evaluation after its input
 changed (the call from C++ into Python), a contact's accessors, and numba's dispatch of a call by
 the number of its array arguments (and the same call made to the compiled entry point, without
-the dispatcher's type matching). The walk's own per-block costs are ``hydrowalk bench``'s table.
+the dispatcher's type matching; and the same arrays passed as one tuple). The walk's own per-block costs are ``hydrowalk bench``'s table.
 """
 
 import argparse
@@ -66,14 +66,15 @@ class _PassThrough(LeafSystem):
 
 
 def _dispatch_costs(repeats: int) -> dict[str, float]:
-    """numba's call overhead for a kernel that reads one element, by its number of array arguments
-    (compiled here, not cached; none without numba)."""
+    """numba's call overhead for a kernel that reads one element, by its number of array arguments,
+    and for one that takes the same arrays as one tuple (compiled here, not cached; none without numba)."""
     if not HAVE_NUMBA:
         return {}
     import numba
 
     costs = {}
-    for n in (1, 10, 40):
+    bundle = numba.njit(lambda arrays: arrays[0][0])
+    for n in (1, 10, 20, 40):
         names = ", ".join(f"a{i}" for i in range(n))
         namespace: dict = {}
         exec(f"def kernel({names}):\n    return a0[0]\n", namespace)  # a kernel of n arguments, built for the measurement
@@ -83,6 +84,9 @@ def _dispatch_costs(repeats: int) -> dict[str, float]:
         costs[f"numba_call_{n}_array_arguments"] = median_us(lambda k=kernel, a=arrays: k(*a), repeats)
         entry = kernel.overloads[kernel.signatures[0]].entry_point
         costs[f"numba_entry_point_{n}_array_arguments"] = median_us(lambda e=entry, a=arrays: e(*a), repeats)
+        arrays_tuple = tuple(arrays)
+        bundle(arrays_tuple)
+        costs[f"numba_call_{n}_arrays_in_one_tuple"] = median_us(lambda a=arrays_tuple: bundle(a), repeats)
     return costs
 
 
