@@ -17,7 +17,8 @@ heading frame (y to the left):
 - the swing hip's PD torque on the thigh's long axis with and without the stance hip's yaw excess
   (``yaw_excess_to_swing_hip``), the stance hip's yaw make-up before the sole's grip bound, and the
   thigh's twist rate relative to the pelvis; the weight share w = 1 - B / (M g) that ``!PdTracking``
-  reads, whether the shallow twist bound is in force at it, and the swing hip's torque on the thigh's axis
+  reads, whether the shallow twist bound is in force at it, the liquid drag's moment on the swing
+  leg about its hip on the thigh's axis, and the swing hip's torque on the thigh's axis
   without any twist bound (so that a sample where the bound stops the hand-over shows);
 - the ground's vertical load on each foot, the pelvis's roll, and the stance and swing hips' and
   the stance ankle's roll torques as applied [N m] (positive rolls the child to the left about the
@@ -105,6 +106,8 @@ def _twist_parts(pd, root) -> dict:
     sensors, phase = inputs[0], inputs[1]
     port = pd.GetInputPort("buoyancy_force")
     buoyancy = port.Eval(context) if pd.has_input(port, context) else None
+    port = pd.GetInputPort("liquid_state")
+    liquid_state = port.Eval(context) if pd.has_input(port, context) else None
     cfg, sk = pd._cfg, pd.skeleton
     stance = round(float(phase[0]))
     swing_hip, stance_hip = pd._hips[1 - stance], pd._hips[stance]
@@ -115,17 +118,35 @@ def _twist_parts(pd, root) -> dict:
     unbounded = {"swing_twist_excess_bound": math.inf, "shallow_swing_twist_excess_bound": math.inf}
     for name, change in (("with", {}), ("unbounded", unbounded), ("own", {"yaw_excess_to_swing_hip": False}), ("plain", {"yaw_grip": 0.0, "yaw_grip_flat": 0.0, "stance_foot_yaw_damping": 0.0})):
         pd._cfg = dataclasses.replace(cfg, **change)
-        parts[name] = pd.joint_torques(*inputs, buoyancy)
+        parts[name] = pd.joint_torques(*inputs, buoyancy, liquid_state)
     pd._cfg = cfg
     return {
         "swing_twist_pd": round(float(parts["with"][swing_hip] @ axis), 1),
         "swing_twist_own_pd": round(float(parts["own"][swing_hip] @ axis), 1),
         "swing_twist_unbounded_pd": round(float(parts["unbounded"][swing_hip] @ axis), 1),
         "weight_share": round(pd.weight_share(buoyancy), 5),
-        "shallow_bound": int(math.isfinite(cfg.shallow_swing_twist_excess_bound) and pd.twist_bound(buoyancy) == cfg.shallow_swing_twist_excess_bound),
+        "shallow_bound": int(math.isfinite(cfg.shallow_swing_twist_excess_bound) and pd.twist_bound(buoyancy, liquid_state) == cfg.shallow_swing_twist_excess_bound),
         "stance_yaw_makeup": round(float(parts["plain"][stance_hip][2]), 1),
         "swing_twist_rate": round(float((sv.w[thigh] - sv.w[sk.root_body]) @ axis), 2),
     }
+
+
+def _leg_drag_twist(plant, pc, model, liquid_block, drag: np.ndarray, drag_torque: np.ndarray, side: str) -> float:
+    """The liquid's drag moment on the leg ``side`` (thigh, shank, foot, toes) about its hip, on the
+    thigh's long axis (world) [N m]: each body's drag torque about its parent joint plus the lever of
+    that joint from the hip times the body's drag force."""
+    hip = plant.GetJointByName(f"{side}_hip", model.instance).frame_on_child().CalcPoseInWorld(pc).translation()
+    thigh = model.bodies[f"{side}_upper_leg"]
+    axis = plant.EvalBodyPoseInWorld(pc, thigh).rotation().matrix()[:, 2]
+    rows = [int(i) for i in liquid_block.body_indices]
+    total = np.zeros(3)
+    for spec in model.spec.joints:
+        if not spec.child.startswith(f"{side}_") or spec.child.endswith("_arm"):
+            continue
+        row = rows.index(int(model.bodies[spec.child].index()))
+        origin = plant.GetJointByName(spec.name, model.instance).frame_on_child().CalcPoseInWorld(pc).translation()
+        total += drag_torque[row] + np.cross(origin - hip, drag[row])
+    return float(total @ axis)
 
 
 def sample_run(rng_seed: int, index: int, start: float, duration: float, period: float, overlays: list[str], command: dict | None = None):
@@ -240,6 +261,13 @@ def sample_run(rng_seed: int, index: int, start: float, duration: float, period:
                 "com_v": [round(float(x), 4) for x in v],
                 "swing_target_hip": [round(float(x), 3) for x in out("swing_ik", "swing_leg_targets")[:5]],
                 "swing_hip_q": [round(float(x), 3) for x in plant.GetPositions(pc)[model.position_slice(f"{side[swing]}_hip")]],
+                "swing_twist_drag": round(
+                    _leg_drag_twist(
+                        plant, pc, model, blocks["liquid"], out("liquid", "drag_force").reshape(-1, 3),
+                        out("liquid", "drag_torque_about_parent").reshape(-1, 3), side[swing],
+                    ),
+                    1,
+                ),
             }
         )
     return condition, cell, rows, ended, pushes
@@ -283,7 +311,8 @@ def per_step_balance(rows: list[dict]) -> list[dict]:
     value just before the strike) and the share of samples in which the stance hip's yaw excess
     handed to the swing hip changes that hip's torque on the thigh's axis by more than
     ``HANDED_OVER``; the share in which the twist bound changes it by as much (against no bound),
-    the range of the weight share w and the share of samples under the shallow twist bound."""
+    the range of the weight share w, the share of samples under the shallow twist bound and the
+    range of the drag's moment on the swing leg about the thigh's axis."""
     steps = []
     numbers = sorted({r["step"] for r in rows})
     for n, step in enumerate(numbers):
@@ -304,6 +333,7 @@ def per_step_balance(rows: list[dict]) -> list[dict]:
         blocked = [abs(r["swing_twist_pd"] - r["swing_twist_unbounded_pd"]) > HANDED_OVER for r in rs if "swing_twist_unbounded_pd" in r]
         shares = [r["weight_share"] for r in rs if "weight_share" in r]
         shallow = [r["shallow_bound"] for r in rs if "shallow_bound" in r]
+        drag = [r["swing_twist_drag"] for r in rs if "swing_twist_drag" in r]
         steps.append(
             {
                 "step": step,
@@ -333,6 +363,7 @@ def per_step_balance(rows: list[dict]) -> list[dict]:
                 "blocked_share": round(sum(blocked) / len(blocked), 2) if blocked else None,
                 "weight_share_range": [min(shares), max(shares)] if shares else None,
                 "shallow_bound_share": round(sum(shallow) / len(shallow), 2) if shallow else None,
+                "drag_twist_range": [min(drag), max(drag)] if drag else None,
             }
         )
     return steps
