@@ -516,7 +516,7 @@ def test_port_names_are_spelled_as_documented(bip, reference):
         (PoseTargetsSystem(plant, model, PoseTargets(), reference), ["sensors", "gait_phase", "reference_angles"], ["joint_targets"]),
         (
             PdTrackingSystem(plant, model, PdTracking(), reference.ref.gains),
-            ["sensors", "gait_phase", "joint_targets", "swing_leg_targets", "buoyancy_force", "liquid_state"],
+            ["sensors", "gait_phase", "joint_targets", "swing_leg_targets", "buoyancy_force"],
             ["pd_torque"],
         ),
         (

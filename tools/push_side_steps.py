@@ -18,7 +18,7 @@ heading frame (y to the left):
   (``yaw_excess_to_swing_hip``), the stance hip's yaw make-up before the sole's grip bound, and the
   thigh's twist rate relative to the pelvis; the weight share w = 1 - B / (M g) that ``!PdTracking``
   reads, whether the shallow twist bound is in force at it, the liquid drag's moment on the swing
-  leg about its hip on the thigh's axis, and the swing hip's torque on the thigh's axis
+  leg about its hip on the thigh's axis and the compensator's torque there, and the swing hip's torque on the thigh's axis
   without any twist bound (so that a sample where the bound stops the hand-over shows);
 - the ground's vertical load on each foot, the pelvis's roll, and the stance and swing hips' and
   the stance ankle's roll torques as applied [N m] (positive rolls the child to the left about the
@@ -106,8 +106,6 @@ def _twist_parts(pd, root) -> dict:
     sensors, phase = inputs[0], inputs[1]
     port = pd.GetInputPort("buoyancy_force")
     buoyancy = port.Eval(context) if pd.has_input(port, context) else None
-    port = pd.GetInputPort("liquid_state")
-    liquid_state = port.Eval(context) if pd.has_input(port, context) else None
     cfg, sk = pd._cfg, pd.skeleton
     stance = round(float(phase[0]))
     swing_hip, stance_hip = pd._hips[1 - stance], pd._hips[stance]
@@ -118,14 +116,14 @@ def _twist_parts(pd, root) -> dict:
     unbounded = {"swing_twist_excess_bound": math.inf, "shallow_swing_twist_excess_bound": math.inf}
     for name, change in (("with", {}), ("unbounded", unbounded), ("own", {"yaw_excess_to_swing_hip": False}), ("plain", {"yaw_grip": 0.0, "yaw_grip_flat": 0.0, "stance_foot_yaw_damping": 0.0})):
         pd._cfg = dataclasses.replace(cfg, **change)
-        parts[name] = pd.joint_torques(*inputs, buoyancy, liquid_state)
+        parts[name] = pd.joint_torques(*inputs, buoyancy)
     pd._cfg = cfg
     return {
         "swing_twist_pd": round(float(parts["with"][swing_hip] @ axis), 1),
         "swing_twist_own_pd": round(float(parts["own"][swing_hip] @ axis), 1),
         "swing_twist_unbounded_pd": round(float(parts["unbounded"][swing_hip] @ axis), 1),
         "weight_share": round(pd.weight_share(buoyancy), 5),
-        "shallow_bound": int(math.isfinite(cfg.shallow_swing_twist_excess_bound) and pd.twist_bound(buoyancy, liquid_state) == cfg.shallow_swing_twist_excess_bound),
+        "shallow_bound": int(math.isfinite(cfg.shallow_swing_twist_excess_bound) and pd.twist_bound(buoyancy) == cfg.shallow_swing_twist_excess_bound),
         "stance_yaw_makeup": round(float(parts["plain"][stance_hip][2]), 1),
         "swing_twist_rate": round(float((sv.w[thigh] - sv.w[sk.root_body]) @ axis), 2),
     }
@@ -147,6 +145,12 @@ def _leg_drag_twist(plant, pc, model, liquid_block, drag: np.ndarray, drag_torqu
         origin = plant.GetJointByName(spec.name, model.instance).frame_on_child().CalcPoseInWorld(pc).translation()
         total += drag_torque[row] + np.cross(origin - hip, drag[row])
     return float(total @ axis)
+
+
+def _thigh_axis_torque(plant, pc, model, side: str, tau: np.ndarray) -> float:
+    """The hip ``side``'s torque (generalized forces ``tau``) on its thigh's long axis (world) [N m]."""
+    axis = plant.EvalBodyPoseInWorld(pc, model.bodies[f"{side}_upper_leg"]).rotation().matrix()[:, 2]
+    return _axis_torque(plant, pc, model, f"{side}_hip", tau, axis)
 
 
 def sample_run(rng_seed: int, index: int, start: float, duration: float, period: float, overlays: list[str], command: dict | None = None):
@@ -268,6 +272,7 @@ def sample_run(rng_seed: int, index: int, start: float, duration: float, period:
                     ),
                     1,
                 ),
+                "swing_twist_compensator": round(_thigh_axis_torque(plant, pc, model, side[swing], sources["compensator"]), 1),
             }
         )
     return condition, cell, rows, ended, pushes
@@ -312,7 +317,7 @@ def per_step_balance(rows: list[dict]) -> list[dict]:
     handed to the swing hip changes that hip's torque on the thigh's axis by more than
     ``HANDED_OVER``; the share in which the twist bound changes it by as much (against no bound),
     the range of the weight share w, the share of samples under the shallow twist bound and the
-    range of the drag's moment on the swing leg about the thigh's axis."""
+    ranges of the drag's moment on the swing leg and of the compensator's swing hip torque about the thigh's axis."""
     steps = []
     numbers = sorted({r["step"] for r in rows})
     for n, step in enumerate(numbers):
@@ -334,6 +339,7 @@ def per_step_balance(rows: list[dict]) -> list[dict]:
         shares = [r["weight_share"] for r in rs if "weight_share" in r]
         shallow = [r["shallow_bound"] for r in rs if "shallow_bound" in r]
         drag = [r["swing_twist_drag"] for r in rs if "swing_twist_drag" in r]
+        fed = [r["swing_twist_compensator"] for r in rs if "swing_twist_compensator" in r]
         steps.append(
             {
                 "step": step,
@@ -364,6 +370,7 @@ def per_step_balance(rows: list[dict]) -> list[dict]:
                 "weight_share_range": [min(shares), max(shares)] if shares else None,
                 "shallow_bound_share": round(sum(shallow) / len(shallow), 2) if shallow else None,
                 "drag_twist_range": [min(drag), max(drag)] if drag else None,
+                "compensator_twist_range": [min(fed), max(fed)] if fed else None,
             }
         )
     return steps

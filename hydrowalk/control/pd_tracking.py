@@ -31,11 +31,7 @@ leaves the stance foot in mid-stance (docs/ROBUSTNESS.md#why-the-stance-load-swi
 With ``yaw_excess_to_swing_hip`` the swing hip applies what the sole's grip bound takes from the
 stance hip's yaw make-up; ``swing_twist_excess_bound`` stops that once the swing hip's twist
 coordinate is past it and the excess would twist it further, and ``shallow_swing_twist_excess_bound``
-replaces that bound while w >= ``shallow_weight_share`` (w = 1 without the input) and, with
-``shallow_drag_baseline`` > 0, only while the liquid's density x viscosity factor (optional
-``liquid_state`` input) is above that baseline: the bound is for a thigh twisted by a thick
-liquid's drag, and in water the twist past it is the swing PD's own, which the hand-over lets the
-pelvis hold (docs/ROBUSTNESS.md#a-shallow-bound-only-in-a-liquid-thicker-than-water).
+replaces that bound while w >= ``shallow_weight_share`` (w = 1 without the input).
 
 An optional ``swing_leg_targets`` input (from ``!SwingIk``) = [valid, 4 positions,
 4 velocities] of the swing hip (ball, 3) and knee (1) replaces their targets with
@@ -98,10 +94,6 @@ class PdTracking:
     shallow_weight_share: float = 0.85
     """Weight share w = 1 - B / (M g) at and above which ``shallow_swing_twist_excess_bound``
     applies [-]. Default 0.85."""
-    shallow_drag_baseline: float = 0.0
-    """``shallow_swing_twist_excess_bound`` applies only while the liquid's density times its
-    viscosity factor (``liquid_state``; 0 without it) is above this [kg/m^3] (water: 1000);
-    0 = at any liquid (docs/ROBUSTNESS.md). Default 0."""
     stance_foot_yaw_damping: float = 0.0
     """Added to the stance hip's yaw torque: minus this times the stance foot's vertical angular
     velocity [N m s/rad]; 0 = off (docs/PARAMETERS.md). Default 0."""
@@ -129,12 +121,11 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
         - joint_targets
         - swing_leg_targets (optional)
         - buoyancy_force (optional)
-        - liquid_state (optional)
         output_ports:
         - pd_torque
     """
 
-    optional_inputs = frozenset({"swing_leg_targets", "buoyancy_force", "liquid_state"})
+    optional_inputs = frozenset({"swing_leg_targets", "buoyancy_force"})
 
     def __init__(self, plant, model, config: PdTracking, gains: dict[str, Gains], skeleton: Skeleton | None = None) -> None:
         super().__init__()
@@ -159,7 +150,6 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
         self._targets = self.DeclareVectorInputPort("joint_targets", self._tl.size)
         self._swing = self.DeclareVectorInputPort("swing_leg_targets", SWING_LEG_TARGET_SIZE)
         self._buoyancy = self.DeclareVectorInputPort("buoyancy_force", 3 * sk.n_bodies)
-        self._liquid_state = self.DeclareVectorInputPort("liquid_state", 3)
         self._weight = sk.total_mass * GRAVITY
         self._knee_v = np.array([model.velocity_slice(name).start for name in ("l_knee", "r_knee")], dtype=int)
         self._uses_weight = config.stance_knee_weight_exponent != 0.0 or math.isfinite(config.shallow_swing_twist_excess_bound)
@@ -173,9 +163,6 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
             ],
             dtype=float,
         )  # fmt: skip
-        # The same without the shallow bound, for a liquid no thicker than ``shallow_drag_baseline``.
-        self._thin_weight_params = self._weight_params.copy()
-        self._thin_weight_params[3] = math.inf
         self._tau = np.empty((sk.n_joints, 3))
         self._nv = sk.nv
         # What ``pd_generalized_forces`` takes after the inputs, but for ``out``: fixed at construction.
@@ -188,29 +175,19 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
             c.min_contact_force, c.yaw_grip, c.yaw_grip_flat, c.grip_share, self._feet, c.grip_spin_rate,
             c.yaw_excess_to_swing_hip, c.stance_foot_yaw_damping, self._tau,
         )  # fmt: skip
-        self._thin_kernel_constants = (self._thin_weight_params, *self._kernel_constants[1:])
         self.DeclareVectorOutputPort(
             "pd_torque",
             sk.nv,
             self._calc,
-            prerequisites_of_calc={
-                self._sensors.ticket(), self._phase.ticket(), self._targets.ticket(), self._swing.ticket(), self._buoyancy.ticket(),
-                self._liquid_state.ticket(),
-            },
+            prerequisites_of_calc={self._sensors.ticket(), self._phase.ticket(), self._targets.ticket(), self._swing.ticket(), self._buoyancy.ticket()},
         )
 
     def joint_torques(
-        self,
-        sensors: np.ndarray,
-        gait_phase: np.ndarray,
-        targets: np.ndarray,
-        swing: np.ndarray | None,
-        buoyancy: np.ndarray | None = None,
-        liquid_state: np.ndarray | None = None,
+        self, sensors: np.ndarray, gait_phase: np.ndarray, targets: np.ndarray, swing: np.ndarray | None, buoyancy: np.ndarray | None = None
     ) -> np.ndarray:
         """World-frame joint torques (14, 3) including the root make-up at the hips."""
         return self._joint_torques(
-            self._sl.unpack(sensors), round(float(gait_phase[0])), targets, swing, *self._weight_settings(buoyancy, liquid_state)
+            self._sl.unpack(sensors), round(float(gait_phase[0])), targets, swing, *self._weight_settings(buoyancy)
         )
 
     def stance_knee_gain(self, buoyancy: np.ndarray | None) -> float:
@@ -231,28 +208,20 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
         lift = float(np.sum(np.asarray(buoyancy).reshape(-1, 3)[:, 2]))
         return min(max(1.0 - lift / self._weight, 0.0), 1.0)
 
-    def thick(self, liquid_state: np.ndarray | None) -> bool:
-        """Whether the liquid's density x viscosity factor is above ``shallow_drag_baseline`` (always with 0)."""
-        baseline = self._cfg.shallow_drag_baseline
-        if baseline <= 0.0:
-            return True
-        return liquid_state is not None and float(liquid_state[1]) * float(liquid_state[2]) > baseline
+    def twist_bound(self, buoyancy: np.ndarray | None) -> float:
+        """The swing hip's twist bound for the hand-over: the shallow one where w >= ``shallow_weight_share``."""
+        return self._twist_bound_at(self.weight_share(buoyancy))
 
-    def twist_bound(self, buoyancy: np.ndarray | None, liquid_state: np.ndarray | None = None) -> float:
-        """The swing hip's twist bound for the hand-over: the shallow one where w >= ``shallow_weight_share``
-        in a liquid thicker than ``shallow_drag_baseline``."""
-        return self._twist_bound_at(self.weight_share(buoyancy), self.thick(liquid_state))
-
-    def _twist_bound_at(self, share: float, thick: bool = True) -> float:
+    def _twist_bound_at(self, share: float) -> float:
         cfg = self._cfg
-        if thick and math.isfinite(cfg.shallow_swing_twist_excess_bound) and share >= cfg.shallow_weight_share:
+        if math.isfinite(cfg.shallow_swing_twist_excess_bound) and share >= cfg.shallow_weight_share:
             return cfg.shallow_swing_twist_excess_bound
         return cfg.swing_twist_excess_bound
 
-    def _weight_settings(self, buoyancy: np.ndarray | None, liquid_state: np.ndarray | None = None) -> tuple[float, float]:
+    def _weight_settings(self, buoyancy: np.ndarray | None) -> tuple[float, float]:
         """(stance knee gain, swing twist bound) from one sum of the buoyancy (dry: w = 1)."""
         share = self.weight_share(buoyancy)
-        return self._knee_gain_at(share), self._twist_bound_at(share, self.thick(liquid_state))
+        return self._knee_gain_at(share), self._twist_bound_at(share)
 
     def _joint_torques(
         self, sv, stance: int, targets: np.ndarray, swing: np.ndarray | None, knee_gain: float = 1.0, twist_bound: float | None = None
@@ -274,15 +243,11 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
         swing = self._swing.Eval(context) if self.has_input(self._swing, context) else self._no_swing
         weighed = self._uses_weight and self.has_input(self._buoyancy, context)
         buoyancy = self._buoyancy.Eval(context) if weighed else self._no_buoyancy  # no pull on the liquid block when off
-        constants = self._kernel_constants
-        if self._cfg.shallow_drag_baseline > 0.0:
-            liquid = self._liquid_state.Eval(context) if self.has_input(self._liquid_state, context) else None
-            constants = self._kernel_constants if self.thick(liquid) else self._thin_kernel_constants
         out = output.get_mutable_value()
         out.fill(0.0)
         pd_generalized_forces(
             self._sensors.Eval(context), self._sl.n, self._phase.Eval(context), self._targets.Eval(context), swing, buoyancy, weighed,
-            *constants, out,
+            *self._kernel_constants, out,
         )  # fmt: skip
 
 
@@ -546,7 +511,6 @@ PD_TRACKING_RANGES = {
     "stance_knee_weight_exponent": (0.0, 10.0),
     "stance_knee_full_weight_share": (0.05, 1.0),
     "shallow_weight_share": (0.0, 1.0),
-    "shallow_drag_baseline": (0.0, 1e5),
     "stance_knee_rise_damping": (0.0, 1e4),
 }
 """Allowed range of each numeric field (units as documented on the field)."""

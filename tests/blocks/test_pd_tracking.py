@@ -1,5 +1,5 @@
 """!PdTracking alone: the PD law by hand on a hinge, no torque at the targets, swing-leg targets
-taking over the swing hip and knee, and the stance knee weakened by the buoyancy it is fed and bent by the COM's rise; the shallow twist bound only in a liquid thicker than its drag baseline."""
+taking over the swing hip and knee, and the stance knee weakened by the buoyancy it is fed and bent by the COM's rise."""
 
 import numpy as np
 import pytest
@@ -8,7 +8,6 @@ from hydrowalk.control.pd_tracking import PdTracking
 from hydrowalk.control.pose_targets import JointTargetLayout
 from hydrowalk.control.reference import load_reference
 from hydrowalk.control.skeleton import GRAVITY
-from hydrowalk.errors import ConfigError
 from tests.blocks.harness import REFERENCE, build_alone, pose_plant, sensors_of
 
 
@@ -132,58 +131,3 @@ def test_the_stance_knee_bends_by_c_times_the_com_rise_while_its_foot_is_loaded(
         assert difference[knee] == pytest.approx(added, rel=1e-12)
         difference[knee] = 0.0
         np.testing.assert_allclose(difference, 0.0, atol=1e-9)
-
-
-def test_the_shallow_twist_bound_holds_only_in_a_liquid_thicker_than_the_drag_baseline():
-    """shallow_drag_baseline D: with w = 1 (a zero buoyancy_force) the shallow bound b is in force
-    exactly where the liquid_state's density x viscosity is above D, so pd_torque is the one of
-    swing_twist_excess_bound = b there and the one of no bound at D, below it and without liquid_state.
-    The swing (right) thigh is twisted past b both ways and the root's target turned 0.5 rad, so
-    the stance sole's grip leaves an excess to hand over that twists one of them further."""
-    b, D = 0.8, 1000.0
-    configs = {
-        "unbounded": PdTracking(yaw_excess_to_swing_hip=True),
-        "bounded": PdTracking(yaw_excess_to_swing_hip=True, swing_twist_excess_bound=b),
-        "thick": PdTracking(yaw_excess_to_swing_hip=True, shallow_swing_twist_excess_bound=b, shallow_drag_baseline=D),
-    }
-    blocks = {name: build_alone(cfg) for name, cfg in configs.items()}
-    first = blocks["unbounded"]
-    plant, model = first.plant, first.model
-    sk = first.system.skeleton
-    L = JointTargetLayout(sk.n_dofs, sk.n_joints)
-    twist_q = model.position_slice("r_hip").start + 2
-    cases = [
-        ((1000.0, 1.0), False),  # water: density x viscosity = D
-        ((1000.0, 1.001), True),
-        ((900.0, 1.2), True),  # 1080
-        ((1100.0, 0.9), False),  # 990
-        ((1250.0, 0.8), False),  # 1000
-        (None, False),
-    ]
-    differs = []
-    for twist in (-b - 0.3, b + 0.3):
-        q_extra = np.zeros(plant.num_positions() - 7)
-        q_extra[twist_q - 7] = twist
-        outs = {}
-        for name, alone in blocks.items():
-            pose_plant(alone, q_extra=q_extra)
-            targets = targets_at_current_pose(alone)
-            yaw = np.array([[np.cos(0.5), -np.sin(0.5), 0.0], [np.sin(0.5), np.cos(0.5), 0.0], [0.0, 0.0, 1.0]])
-            targets[L.root] = (yaw @ targets[L.root].reshape(3, 3)).ravel()
-            sensors = sensors_of(alone, sk, foot_force=(400.0, 0.0), heel_toe_force=(400.0, 0.0, 0.0, 0.0))
-            for liquid, _ in cases:
-                ctx = alone.context()
-                alone.fix(ctx, sensors=sensors, gait_phase=[0, 0.3, 0, 0], joint_targets=targets, buoyancy_force=np.zeros(3 * sk.n_bodies))
-                if liquid is not None:
-                    alone.fix(ctx, liquid_state=[0.3, *liquid])
-                outs[name, liquid] = alone.eval(ctx, "pd_torque")
-        for liquid, thick in cases:
-            expected = outs["bounded" if thick else "unbounded", liquid]
-            np.testing.assert_allclose(outs["thick", liquid], expected, atol=1e-9)
-            differs.append(not np.allclose(outs["bounded", liquid], outs["unbounded", liquid], atol=1e-9))
-    assert any(differs)  # one of the twists is past b the way the excess turns it
-
-
-def test_a_negative_shallow_drag_baseline_is_refused():
-    with pytest.raises(ConfigError, match=r"shallow_drag_baseline: -1\.0; allowed: 0 to 100000"):
-        build_alone(PdTracking(shallow_drag_baseline=-1.0))
