@@ -17,7 +17,8 @@ heading frame (y to the left):
 - the swing hip's PD torque on the thigh's long axis with and without the stance hip's yaw excess
   (``yaw_excess_to_swing_hip``), the stance hip's yaw make-up before the sole's grip bound, and the
   thigh's twist rate relative to the pelvis; the weight share w = 1 - B / (M g) that ``!PdTracking``
-  reads, whether the shallow twist bound is in force at it, and the swing hip's torque on the thigh's axis
+  reads, whether the shallow twist bound is in force at it, the liquid drag's moment on the swing
+  leg about its hip on the thigh's axis and the compensator's torque there, and the swing hip's torque on the thigh's axis
   without any twist bound (so that a sample where the bound stops the hand-over shows);
 - the ground's vertical load on each foot, the pelvis's roll, and the stance and swing hips' and
   the stance ankle's roll torques as applied [N m] (positive rolls the child to the left about the
@@ -126,6 +127,30 @@ def _twist_parts(pd, root) -> dict:
         "stance_yaw_makeup": round(float(parts["plain"][stance_hip][2]), 1),
         "swing_twist_rate": round(float((sv.w[thigh] - sv.w[sk.root_body]) @ axis), 2),
     }
+
+
+def _leg_drag_twist(plant, pc, model, liquid_block, drag: np.ndarray, drag_torque: np.ndarray, side: str) -> float:
+    """The liquid's drag moment on the leg ``side`` (thigh, shank, foot, toes) about its hip, on the
+    thigh's long axis (world) [N m]: each body's drag torque about its parent joint plus the lever of
+    that joint from the hip times the body's drag force."""
+    hip = plant.GetJointByName(f"{side}_hip", model.instance).frame_on_child().CalcPoseInWorld(pc).translation()
+    thigh = model.bodies[f"{side}_upper_leg"]
+    axis = plant.EvalBodyPoseInWorld(pc, thigh).rotation().matrix()[:, 2]
+    rows = [int(i) for i in liquid_block.body_indices]
+    total = np.zeros(3)
+    for spec in model.spec.joints:
+        if not spec.child.startswith(f"{side}_") or spec.child.endswith("_arm"):
+            continue
+        row = rows.index(int(model.bodies[spec.child].index()))
+        origin = plant.GetJointByName(spec.name, model.instance).frame_on_child().CalcPoseInWorld(pc).translation()
+        total += drag_torque[row] + np.cross(origin - hip, drag[row])
+    return float(total @ axis)
+
+
+def _thigh_axis_torque(plant, pc, model, side: str, tau: np.ndarray) -> float:
+    """The hip ``side``'s torque (generalized forces ``tau``) on its thigh's long axis (world) [N m]."""
+    axis = plant.EvalBodyPoseInWorld(pc, model.bodies[f"{side}_upper_leg"]).rotation().matrix()[:, 2]
+    return _axis_torque(plant, pc, model, f"{side}_hip", tau, axis)
 
 
 def sample_run(rng_seed: int, index: int, start: float, duration: float, period: float, overlays: list[str], command: dict | None = None):
@@ -240,6 +265,14 @@ def sample_run(rng_seed: int, index: int, start: float, duration: float, period:
                 "com_v": [round(float(x), 4) for x in v],
                 "swing_target_hip": [round(float(x), 3) for x in out("swing_ik", "swing_leg_targets")[:5]],
                 "swing_hip_q": [round(float(x), 3) for x in plant.GetPositions(pc)[model.position_slice(f"{side[swing]}_hip")]],
+                "swing_twist_drag": round(
+                    _leg_drag_twist(
+                        plant, pc, model, blocks["liquid"], out("liquid", "drag_force").reshape(-1, 3),
+                        out("liquid", "drag_torque_about_parent").reshape(-1, 3), side[swing],
+                    ),
+                    1,
+                ),
+                "swing_twist_compensator": round(_thigh_axis_torque(plant, pc, model, side[swing], sources["compensator"]), 1),
             }
         )
     return condition, cell, rows, ended, pushes
@@ -283,7 +316,8 @@ def per_step_balance(rows: list[dict]) -> list[dict]:
     value just before the strike) and the share of samples in which the stance hip's yaw excess
     handed to the swing hip changes that hip's torque on the thigh's axis by more than
     ``HANDED_OVER``; the share in which the twist bound changes it by as much (against no bound),
-    the range of the weight share w and the share of samples under the shallow twist bound."""
+    the range of the weight share w, the share of samples under the shallow twist bound and the
+    ranges of the drag's moment on the swing leg and of the compensator's swing hip torque about the thigh's axis."""
     steps = []
     numbers = sorted({r["step"] for r in rows})
     for n, step in enumerate(numbers):
@@ -304,6 +338,8 @@ def per_step_balance(rows: list[dict]) -> list[dict]:
         blocked = [abs(r["swing_twist_pd"] - r["swing_twist_unbounded_pd"]) > HANDED_OVER for r in rs if "swing_twist_unbounded_pd" in r]
         shares = [r["weight_share"] for r in rs if "weight_share" in r]
         shallow = [r["shallow_bound"] for r in rs if "shallow_bound" in r]
+        drag = [r["swing_twist_drag"] for r in rs if "swing_twist_drag" in r]
+        fed = [r["swing_twist_compensator"] for r in rs if "swing_twist_compensator" in r]
         steps.append(
             {
                 "step": step,
@@ -333,6 +369,8 @@ def per_step_balance(rows: list[dict]) -> list[dict]:
                 "blocked_share": round(sum(blocked) / len(blocked), 2) if blocked else None,
                 "weight_share_range": [min(shares), max(shares)] if shares else None,
                 "shallow_bound_share": round(sum(shallow) / len(shallow), 2) if shallow else None,
+                "drag_twist_range": [min(drag), max(drag)] if drag else None,
+                "compensator_twist_range": [min(fed), max(fed)] if fed else None,
             }
         )
     return steps
