@@ -175,6 +175,8 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
             c.min_contact_force, c.yaw_grip, c.yaw_grip_flat, c.grip_share, self._feet, c.grip_spin_rate,
             c.yaw_excess_to_swing_hip, c.stance_foot_yaw_damping, self._tau,
         )  # fmt: skip
+        # ``pd_joint_torques``'s ``fixed``: the same values from the tree to the foot's yaw damping.
+        self._fixed = self._kernel_constants[2:-1]
         self.DeclareVectorOutputPort(
             "pd_torque",
             sk.nv,
@@ -226,16 +228,10 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
     def _joint_torques(
         self, sv, stance: int, targets: np.ndarray, swing: np.ndarray | None, knee_gain: float = 1.0, twist_bound: float | None = None
     ) -> np.ndarray:
-        sk, cfg = self.skeleton, self._cfg
-        tau = np.empty((sk.n_joints, 3))
+        tau = np.empty((self.skeleton.n_joints, 3))
         pd_joint_torques(
-            sv.R, sv.w, sv.foot_force, sv.heel_toe_force, targets, self._no_swing if swing is None else swing, stance,
-            sk.parent, sk.child, sk.joint_code, sk.dof_offset, sk.R_PF, sk.joint_axis, sk.dof_joint, sk.dof_body, sk.dof_axis,
-            self._kp, self._kd, self._scale, self._root_kp, self._root_kd, self._root_scale, sk.root_body, sk.root_children,
-            self._hips, self._hip_dofs, self._knees, self._knee_dofs,
-            cfg.min_contact_force, cfg.yaw_grip, cfg.yaw_grip_flat, cfg.grip_share, self._feet, cfg.grip_spin_rate,
-            cfg.yaw_excess_to_swing_hip, cfg.stance_foot_yaw_damping, knee_gain,
-            cfg.swing_twist_excess_bound if twist_bound is None else twist_bound, tau,
+            sv.R, sv.w, sv.foot_force, sv.heel_toe_force, targets, self._no_swing if swing is None else swing, stance, self._fixed,
+            knee_gain, self._cfg.swing_twist_excess_bound if twist_bound is None else twist_bound, tau,
         )  # fmt: skip
         return tau
 
@@ -340,12 +336,12 @@ def pd_generalized_forces(
         knee_gain = (1.0 if 1.0 < ratio else ratio) ** p
     shallow = math.isfinite(weight_params[3]) and share >= weight_params[4]
     twist_bound = weight_params[3] if shallow else weight_params[5]
-    pd_joint_torques(
-        R, w, foot_force, heel_toe_force, targets, swing, stance, parent, child, code, offset, R_PF, joint_axis, dof_joint, dof_body,
-        dof_axis, kp, kd, scale, root_kp, root_kd, root_scale, pelvis, root_children, hips, hip_dofs, knees, knee_dofs,
-        min_contact_force, yaw_grip, yaw_grip_flat, grip_share, feet, grip_spin_rate, excess_to_swing, foot_yaw_damping,
-        knee_gain, twist_bound, tau,
+    fixed = (
+        parent, child, code, offset, R_PF, joint_axis, dof_joint, dof_body, dof_axis, kp, kd, scale, root_kp, root_kd, root_scale,
+        pelvis, root_children, hips, hip_dofs, knees, knee_dofs, min_contact_force, yaw_grip, yaw_grip_flat, grip_share, feet,
+        grip_spin_rate, excess_to_swing, foot_yaw_damping,
     )  # fmt: skip
+    pd_joint_torques(R, w, foot_force, heel_toe_force, targets, swing, stance, fixed, knee_gain, twist_bound, tau)
     torque_to_generalized_kernel(R, tau, dof_body, dof_axis, dof_joint, out[6:])
     c = weight_params[6]
     if c > 0 and foot_force[stance] > min_contact_force:
@@ -362,40 +358,18 @@ def pd_joint_torques(
     targets: np.ndarray,
     swing: np.ndarray,
     stance: int,
-    parent: np.ndarray,
-    child: np.ndarray,
-    code: np.ndarray,
-    offset: np.ndarray,
-    R_PF: np.ndarray,
-    joint_axis: np.ndarray,
-    dof_joint: np.ndarray,
-    dof_body: np.ndarray,
-    dof_axis: np.ndarray,
-    kp: np.ndarray,
-    kd: np.ndarray,
-    scale: np.ndarray,
-    root_kp: float,
-    root_kd: float,
-    root_scale: np.ndarray,
-    pelvis: int,
-    root_children: np.ndarray,
-    hips: np.ndarray,
-    hip_dofs: np.ndarray,
-    knees: np.ndarray,
-    knee_dofs: np.ndarray,
-    min_contact_force: float,
-    yaw_grip: float,
-    yaw_grip_flat: float,
-    grip_share: float,
-    feet: np.ndarray,
-    grip_spin_rate: float,
-    excess_to_swing: bool,
-    foot_yaw_damping: float,
+    fixed: tuple,
     stance_knee_gain: float,
     twist_bound: float,
     tau: np.ndarray,
 ) -> None:
-    """``tau`` (n_joints, 3): the PD torques of ``PdTrackingSystem`` (module docstring) in world."""
+    """``tau`` (n_joints, 3): the PD torques of ``PdTrackingSystem`` (module docstring) in world; ``fixed``
+    holds the block's tree, gains and grip settings (``PdTrackingSystem._fixed``)."""
+    (
+        parent, child, code, offset, R_PF, joint_axis, dof_joint, dof_body, dof_axis,
+        kp, kd, scale, root_kp, root_kd, root_scale, pelvis, root_children, hips, hip_dofs, knees, knee_dofs,
+        min_contact_force, yaw_grip, yaw_grip_flat, grip_share, feet, grip_spin_rate, excess_to_swing, foot_yaw_damping,
+    ) = fixed
     n_joints, n_dofs = parent.shape[0], dof_joint.shape[0]
     o_char, o_strength, o_active, o_root = 2 * n_dofs, 2 * n_dofs + n_joints, 2 * n_dofs + 2 * n_joints, 2 * n_dofs + 3 * n_joints
     q_d = targets[:n_dofs].copy()
