@@ -165,18 +165,17 @@ class PdTrackingSystem(ConnectedInputs, LeafSystem):
         )  # fmt: skip
         self._tau = np.empty((sk.n_joints, 3))
         self._nv = sk.nv
-        # What ``pd_generalized_forces`` takes after the inputs, but for ``out``: fixed at construction.
+        # ``pd_joint_torques``'s ``fixed``: the tree, gains and grip settings.
         c = config
-        self._kernel_constants = (
-            self._weight_params, self._knee_v,
+        self._fixed = (
             sk.parent, sk.child, sk.joint_code, sk.dof_offset, sk.R_PF, sk.joint_axis, sk.dof_joint, sk.dof_body, sk.dof_axis,
             self._kp, self._kd, self._scale, self._root_kp, self._root_kd, self._root_scale, sk.root_body, sk.root_children,
             self._hips, self._hip_dofs, self._knees, self._knee_dofs,
             c.min_contact_force, c.yaw_grip, c.yaw_grip_flat, c.grip_share, self._feet, c.grip_spin_rate,
-            c.yaw_excess_to_swing_hip, c.stance_foot_yaw_damping, self._tau,
+            c.yaw_excess_to_swing_hip, c.stance_foot_yaw_damping,
         )  # fmt: skip
-        # ``pd_joint_torques``'s ``fixed``: the same values from the tree to the foot's yaw damping.
-        self._fixed = self._kernel_constants[2:-1]
+        # What ``pd_generalized_forces`` takes after the inputs, but for ``out``: fixed at construction.
+        self._kernel_constants = (self._weight_params, self._knee_v, *self._fixed, self._tau)
         self.DeclareVectorOutputPort(
             "pd_torque",
             sk.nv,
