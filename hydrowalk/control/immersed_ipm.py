@@ -39,6 +39,7 @@ import numpy as np
 from pydrake.systems.framework import BasicVector, Context, DiscreteValues
 
 from hydrowalk._jit import njit
+from hydrowalk.buffers import writable
 from hydrowalk.build_context import BuildContext
 from hydrowalk.control.linear_ipm import SWING_FOOT_TARGET_SIZE, IpmPlacement, IpmPlacementSystem
 from hydrowalk.control.reference import CompiledReference, ReferenceStack, scenario_reference
@@ -219,8 +220,7 @@ class ImmersedIpmSystem(IpmPlacementSystem):
         blend = 1.0 if recovery or cfg.handover <= 0 else clamp((phase - onset) / cfg.handover, 0.0, 1.0)
         if profile is None:
             profile = self.swing_profile(clamp(phase, 0.0, 1.0))
-        if out is None:
-            out = np.empty(SWING_FOOT_TARGET_SIZE)
+        out = writable(out, SWING_FOOT_TARGET_SIZE)
         ipm_swing_target(
             sensors, self._sl.n, self.skeleton.root_body, self._feet[stance], stance, target, lift_off, planned, x[_DELTA], use_ipm,
             blend, profile, self._params, self._rest_height, out,

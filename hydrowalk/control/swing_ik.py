@@ -24,6 +24,7 @@ import numpy as np
 from pydrake.systems.framework import BasicVector, Context, LeafSystem
 
 from hydrowalk._jit import njit
+from hydrowalk.buffers import zeroed
 from hydrowalk.build_context import BuildContext
 from hydrowalk.control.gait_phase import GAIT_PHASE_SIZE
 from hydrowalk.control.linear_ipm import SWING_FOOT_TARGET_SIZE
@@ -225,10 +226,7 @@ class SwingIkSystem(LeafSystem):
     def evaluate(self, sensors: np.ndarray, gait_phase: np.ndarray, foot_target: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
         """The swing leg's targets (``SWING_LEG_TARGET_SIZE``), into ``out`` when given (zeroed here)."""
         cfg = self._cfg
-        if out is None:
-            out = np.zeros(SWING_LEG_TARGET_SIZE)
-        else:
-            out.fill(0.0)
+        out = zeroed(out, SWING_LEG_TARGET_SIZE)
         if gait_phase[1] < cfg.start_phase:
             return out
         swing = 1 - round(float(gait_phase[0]))

@@ -21,6 +21,7 @@ import numpy as np
 from pydrake.systems.framework import BasicVector, Context, LeafSystem
 
 from hydrowalk._jit import njit
+from hydrowalk.buffers import zeroed
 from hydrowalk.build_context import BuildContext
 from hydrowalk.errors import ConfigError
 from hydrowalk.model.plant import CharacterModel
@@ -134,10 +135,7 @@ class JointLimitsSystem(LeafSystem):
 
     def forces(self, q: np.ndarray, v: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
         """The generalized forces (size nv) at positions ``q`` and velocities ``v``, into ``out`` when given (zeroed here)."""
-        if out is None:
-            out = np.zeros(self._nv)
-        else:
-            out.fill(0.0)
+        out = zeroed(out, self._nv)
         limit_forces(
             q, v, self._ball_q, self._ball_v, self._ball_lower, self._ball_upper,
             self._flat_q, self._flat_v, self._flat_lower, self._flat_upper,

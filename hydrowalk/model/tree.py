@@ -27,6 +27,7 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import BodyIndex
 
 from hydrowalk._jit import njit
+from hydrowalk.buffers import writable
 from hydrowalk.errors import ConfigError
 
 WELD, REVOLUTE, PRISMATIC, UNIVERSAL, BALL_RPY, QUATERNION_FLOATING = 0, 1, 2, 3, 4, 5
@@ -105,8 +106,7 @@ class PlantTree:
     def kinematics(self, state: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
         """Every body's pose and spatial velocity (``KINEMATICS_SIZE`` per body, BodyIndex order) from
         the plant's state [q; v]."""
-        if out is None:
-            out = np.empty(KINEMATICS_SIZE * self.num_bodies)
+        out = writable(out, KINEMATICS_SIZE * self.num_bodies)
         tree_kinematics(state, self.nq, self.topology, self.X_PF, self.X_MB, self.axis, out)
         return out
 
@@ -114,8 +114,7 @@ class PlantTree:
         """J^T F (nv) of the spatial forces ``forces`` (one row [torque, force] per body, BodyIndex order,
         world frame, about the body origin) at the bodies' poses in ``kinematics``. ``forces`` is used
         as the kernel's work array: its rows are overwritten."""
-        if out is None:
-            out = np.empty(self.nv)
+        out = writable(out, self.nv)
         tree_generalized_force(kinematics, forces, self.topology, self.X_PF, self.X_MB, self.axis, out)
         return out
 
