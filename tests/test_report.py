@@ -126,3 +126,34 @@ def test_the_random_map_puts_each_run_at_its_drawn_condition_and_judges_it_again
         assert p["height"] == pytest.approx(drawn["height"]) and p["speed"] == pytest.approx(drawn["sagittal"])
         assert p["drag_factor"] == pytest.approx(drawn["density"] / 1000.0 * drawn["viscosity"])
         assert 1.0 <= p["drag_factor"] <= 3.0 + 1e-9
+
+
+def test_a_newer_partial_sweep_replaces_the_full_sweeps_cells_of_its_sweeps(tmp_path):
+    from hydrowalk.bench.envelope import code_fingerprint
+
+    cells = make_cells("paper", "coros2010", (0, 1, 2), 30.0)
+    results_dir = tmp_path / "results"
+    results_dir.mkdir()
+    full = [{"cell": dataclasses.asdict(c), "metrics": _metrics(c), "series": {}} for c in cells]
+    envelope = {"diagram": "paper", "cells": len(cells), "duration": 30.0, "seeds": [0, 1, 2], "wall_time": 60.0, "quick": False, "rows": [],
+                "results": full, "code_fingerprint": "older", "commit": None}
+    (results_dir / "envelope.json").write_text(json.dumps(envelope))
+    # The partial sweep (of the code as it is) walks every sagittal cell at 0.2-0.5 m/s and falls above.
+    sagittal = [c for c in cells if c.sweep == "sagittal"]
+    partial_runs = []
+    for c in sagittal:
+        m = _metrics(c)
+        m["status"] = "ok" if 0.2 <= dict(c.labels)["speed"] <= 0.5 else "fell"
+        partial_runs.append({"cell": dataclasses.asdict(c), "metrics": m, "series": {}})
+    partial = {"diagram": "paper", "cells": len(sagittal), "duration": 30.0, "seeds": [0, 1, 2], "wall_time": 30.0, "results": partial_runs,
+               "code_fingerprint": code_fingerprint(), "commit": None}
+    (results_dir / "envelope_partial.json").write_text(json.dumps(partial))
+    text = write_report(results_dir, tmp_path / "docs").read_text()
+    assert "| Sagittal speed range, any water height | 0.2–0.8 m/s | 0.2 to 0.5 m/s |" in text
+    assert f"The sagittal sweep comes from a newer sweep of it alone (`envelope_partial.json`: diagram `paper`, {len(sagittal)} runs of 30 s" in text
+    # The coronal claim still reads the full sweep's cells.
+    assert "| Coronal speed range, any water height (at 0.6 m/s) | −0.1 to 0.1 m/s | -0.2 to 0.2 m/s |" in text
+    # Of other code than the full sweep's and at no later commit, the partial sweep is left out.
+    partial["code_fingerprint"] = "other"
+    (results_dir / "envelope_partial.json").write_text(json.dumps(partial))
+    assert "| Sagittal speed range, any water height | 0.2–0.8 m/s | 0.3 to 0.8 m/s |" in write_report(results_dir, tmp_path / "docs").read_text()

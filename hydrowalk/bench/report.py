@@ -2,7 +2,8 @@
 
 Every number in the report comes from ``bench/results/performance.json`` and
 ``bench/results/envelope.json`` (the full sweep; ``envelope_quick.json`` when there is no
-full sweep); cells that failed stay in as failures.
+full sweep), whose cells of a sweep give way to those of a newer ``envelope_partial.json``
+(``hydrowalk envelope --sweeps ...``); cells that failed stay in as failures.
 """
 
 import json
@@ -205,6 +206,13 @@ def write_report(results_dir: Path, docs_dir: Path) -> Path:
         rows = summarize(env["results"])["rows"]
     else:
         rows = env["rows"] if env else []
+    partial = newer_partial_sweep(results_dir, env)
+    if partial is not None:
+        from hydrowalk.bench.envelope import summarize
+
+        partial_rows = summarize(partial["results"])["rows"]
+        replaced = {r["sweep"] for r in partial_rows}
+        rows = [r for r in rows if r["sweep"] not in replaced] + partial_rows
     sag = [r for r in rows if r["sweep"] == "sagittal"]
     cor = [{**r, "speed": r["coronal"]} for r in rows if r["sweep"] == "coronal"]
     liquid = [r for r in rows if r["sweep"] == "liquid"]
@@ -231,6 +239,15 @@ def write_report(results_dir: Path, docs_dir: Path) -> Path:
         code = f", code at commit {env['commit']} (fingerprint {env.get('code_fingerprint')})" if env.get("commit") else ""
         lines.append(f"Envelope: diagram `{env['diagram']}`, {env['cells']} runs of {env['duration']:g} s, seeds {env['seeds']}, wall time {env['wall_time'] / 60:.1f} min{quick}{code}.")
         lines += list(env.get("notes", []))
+        lines.append("")
+    if partial is not None:
+        sweeps = sorted(replaced)
+        lines.append(
+            f"The {' and '.join(sweeps)} {'sweep comes' if len(sweeps) == 1 else 'sweeps come'} from a newer sweep of {'it' if len(sweeps) == 1 else 'those'} alone"
+            f" (`envelope_partial.json`: diagram `{partial['diagram']}`, {len(partial['results'])} runs of {partial['duration']:g} s,"
+            f" wall time {partial['wall_time'] / 60:.1f} min, code at commit {partial.get('commit')} (fingerprint {partial.get('code_fingerprint')}));"
+            " they replace the full sweep's cells of the same sweeps, in the claims above too."
+        )
         lines.append("")
     if sag:
         heatmap(sag, "fall_rate", fig_dir / "fall_rate.png", "fall rate (sagittal sweep)", ".2f", 1.0)
@@ -272,6 +289,26 @@ def write_report(results_dir: Path, docs_dir: Path) -> Path:
     out = docs_dir / "RESULTS.md"
     out.write_text("\n".join(lines) + "\n")
     return out
+
+
+def newer_partial_sweep(results_dir: Path, full: dict | None) -> dict | None:
+    """``envelope_partial.json`` (a sweep of some of the grid's sweeps) when it holds runs and is
+    newer than the full sweep ``full``: made by the code as it is while the full sweep was not, or
+    at a later commit. None otherwise."""
+    from hydrowalk.bench.envelope import code_fingerprint
+
+    path = results_dir / "envelope_partial.json"
+    if not path.exists():
+        return None
+    partial = json.loads(path.read_text())
+    if not partial.get("results"):
+        return None
+    if full is None or not full.get("results"):
+        return partial
+    current = code_fingerprint()
+    if partial.get("code_fingerprint") == current != full.get("code_fingerprint"):
+        return partial
+    return partial if _commit_time(partial.get("commit")) > _commit_time(full.get("commit")) else None
 
 
 def _commit_time(commit: str | None) -> int:
