@@ -37,3 +37,39 @@ def test_the_committed_record_is_the_tools_output(path):
     # Every gait names its diagram; one optimized in another diagram than paper.yaml says how that differs.
     assert record["optimized_in"]["diagram"] == record["diagram"]
     assert "blocks.combiner: !SingleReference {} (paper.yaml: !ReferenceCombiner {drag_height_exponent: 1.0})" in record["optimized_in"]["differs_from_paper_yaml"]
+
+
+def test_verdict_names_the_better_candidate_with_both_scores():
+    assert tool.short(1169415.4378) == "1.17e6"
+    assert tool.verdict(5.72e5, 5.72e5, True) == "no candidate of one generation of continuation in paper.yaml beats this gait on eq. (2)"
+    assert tool.verdict(5.72e5, 4.9e5, False) == (
+        "a candidate scores 4.90e5 against this gait's 5.72e5; not shipped until it passes the 60 s acceptance"
+    )
+    assert tool.verdict(5.72e5, None, None) == "scored in paper.yaml, not continued there"
+
+
+def test_settings_are_the_config_file_with_the_commands_overlays():
+    command = (
+        "hydrowalk optimize paper --start controllers/walk_v0.3_h0.50.yaml --speed 0.3 --water-height 0.50 "
+        "--config bench/results/reoptimize/continue_v0.3.yaml --set 'blend: {partner: walk_v0.7_h0.50}' "
+        "--set 'cma: {seed: 1, sigma0: 0.02, stop_after: 1}'"
+    )
+    assert tool.settings("bench/results/reoptimize/continue_v0.3.yaml", command) == {
+        "post_window_time": 0.5,
+        "max_settle_time": 8.0,
+        "blend": {"speeds": [0.45], "partner": "walk_v0.7_h0.50"},
+        "cma": {"seed": 1, "sigma0": 0.02, "stop_after": 1},
+    }
+
+
+@pytest.mark.parametrize("path", RECORDS, ids=[p.stem for p in RECORDS])
+def test_the_reoptimization_entry_agrees_with_the_scores_and_never_ranks_a_worse_candidate_first(path):
+    entry = json.loads(path.read_text())[tool.REOPTIMIZED]
+    scores = json.loads((ROOT / "bench" / "results" / "gait_scores.json").read_text())["scores"]
+    [score] = [s for s in scores if s["reference"] == json.loads(path.read_text())["gait"]]
+    # --score and the continuation's first candidate are two runs of the same gait with the same settings.
+    assert entry["shipped_score"] == score["fitness"]
+    if entry["best_score"] is not None:
+        # The shipped gait is one of the candidates, so the best is never worse than it.
+        assert entry["best_score"] <= entry["shipped_score"]
+        assert entry["best_is_shipped"] == (entry["best_score"] == entry["shipped_score"])

@@ -1,4 +1,4 @@
-"""Write into each controllers/provenance/<gait>.json the diagram the gait was optimized in and how it differs from paper.yaml.
+"""Write into each controllers/provenance/<gait>.json the diagram the gait was optimized in, how it differs from paper.yaml, and its re-optimization in paper.yaml.
 
 The record's ``diagram``, as the file stood at the record's ``commit`` (``git show``), is compared
 key by key and block setting by block setting with diagrams/paper.yaml as it is now (its base
@@ -6,19 +6,30 @@ chain merged). A key one file sets and the other leaves out is listed as "not se
 or the scenario's default of the code at that time applies there. The optimizer sets the run's
 duration, target speed and water height itself, so those keys say nothing about the gait.
 
+``reoptimized_in_paper_yaml`` comes from bench/results/reoptimize/summary.json
+(tools/reoptimize.sh, tools/reoptimize_summary.py): the gait's eq. (2) score in paper.yaml, the
+best candidate of one generation of continuation from it there, and a one-line verdict. Adopting a
+better candidate is not this tool's business: it must pass the 60 s acceptance first.
+
 Run after shipping or re-optimizing a gait (``python tools/gait_provenance.py``);
 tests/test_gait_provenance.py checks that the committed records are this tool's output.
 """
 
+import itertools
 import json
+import shlex
 import subprocess
 from pathlib import Path
 
 from hydrowalk.scenario import NOT_INHERITED, read_diagram
-from hydrowalk.yaml_io import Tagged, parse_yaml
+from hydrowalk.yaml_io import Tagged, merge, parse_yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 PROVENANCE = ROOT / "controllers" / "provenance"
+REOPTIMIZATION = ROOT / "bench" / "results" / "reoptimize" / "summary.json"
+REOPTIMIZED = "reoptimized_in_paper_yaml"
+SUPERSEDED = ("eq2_score_in_paper_optimize_shipped",)
+"""Keys the re-optimization entry replaces (the score in paper_optimize_shipped, whose results file now holds paper.yaml's)."""
 SET_BY_THE_OPTIMIZER = ("duration", "target", "environment")
 """Keys every optimizer run replaces (duration from the evaluation window, target speed, water height)."""
 
@@ -77,9 +88,69 @@ def optimized_in(record: dict) -> dict:
     }
 
 
+def short(x: float) -> str:
+    """Three significant digits, as the docs write scores: 1.17e6."""
+    mantissa, exponent = f"{x:.2e}".split("e")
+    return f"{mantissa}e{int(exponent)}"
+
+
+def verdict(shipped: float, best: float | None, best_is_shipped: bool | None) -> str:
+    """The re-optimization's result in one line (None: no continuation was run)."""
+    if best is None:
+        return "scored in paper.yaml, not continued there"
+    if best_is_shipped:
+        return "no candidate of one generation of continuation in paper.yaml beats this gait on eq. (2)"
+    return f"a candidate scores {short(best)} against this gait's {short(shipped)}; not shipped until it passes the 60 s acceptance"
+
+
+def settings(config_file: str, command: str) -> dict:
+    """The optimization settings a continuation ran with: the config file and the command's ``--set`` overlays."""
+    data = parse_yaml((ROOT / config_file).read_text(), config_file) or {}
+    words = shlex.split(command)
+    for flag, overlay in itertools.pairwise(words):
+        if flag == "--set":
+            data = merge(data, parse_yaml(overlay, "--set") or {})
+    return data
+
+
+def reoptimized_in(record: dict, summary: dict) -> dict:
+    """The ``reoptimized_in_paper_yaml`` entry of one provenance record, from the summary's row for its gait."""
+    [row] = [r for r in summary["gaits"] if r["gait"] == record["gait"]]
+    config = summary["configs"][str(row["speed"])]
+    shipped, run = row["shipped"], row["continuation"]
+    entry = {
+        "diagram": "diagrams/paper.yaml",
+        "score_command": row["score_command"],
+        "command": run["command"] if run else None,
+        "config": config,
+        "settings": settings(config, run["command"] if run else row["score_command"]),
+        "commit": summary["commit"],
+        "generations": run["generations"] if run else 0,
+        "evaluations": run["evaluations"] if run else 0,
+        "shipped_score": shipped["fitness"],
+        "shipped_eq2_alone": shipped["alone"],
+        "shipped_speed_error": shipped["speed_error"],
+        "best_score": run["best"]["fitness"] if run else None,
+        "best_eq2_alone": run["best"]["alone"] if run else None,
+        "best_speed_error": run["best"]["speed_error"] if run else None,
+        "best_is_shipped": run["best_is_shipped"] if run else None,
+        "verdict": verdict(shipped["fitness"], run["best"]["fitness"] if run else None, run["best_is_shipped"] if run else None),
+        "results_file": str(REOPTIMIZATION.relative_to(ROOT)),
+        "about": (
+            "This gait scored on eq. (2) in diagrams/paper.yaml as it ships (score_command; score: eq. (2) at its speed plus the "
+            "settings' extra speeds and blends; eq2_alone: at its speed only) and, when command is set, continued there for one "
+            "CMA-ES generation from itself, the gait itself one of the candidates (best_*). 'diagram' above is where the gait was made."
+        ),
+    }
+    return entry
+
+
 def updated(path: Path) -> str:
     record = json.loads(path.read_text())
     record["optimized_in"] = optimized_in(record)
+    for key in SUPERSEDED:
+        record.pop(key, None)
+    record[REOPTIMIZED] = reoptimized_in(record, json.loads(REOPTIMIZATION.read_text()))
     return json.dumps(record, indent=1) + "\n"
 
 
