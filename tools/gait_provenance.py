@@ -29,7 +29,7 @@ PROVENANCE = ROOT / "controllers" / "provenance"
 REOPTIMIZATION = ROOT / "bench" / "results" / "reoptimize" / "summary.json"
 REOPTIMIZED = "reoptimized_in_paper_yaml"
 SUPERSEDED = ("eq2_score_in_paper_optimize_shipped",)
-"""Keys the re-optimization entry replaces (the score in paper_optimize_shipped, whose results file now holds paper.yaml's)."""
+"""Keys the re-optimization entry replaces: a score in paper_optimize_shipped, where bench/results/gait_scores.json holds the scores in paper.yaml."""
 SET_BY_THE_OPTIMIZER = ("duration", "target", "environment")
 """Keys every optimizer run replaces (duration from the evaluation window, target speed, water height)."""
 

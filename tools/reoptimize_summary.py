@@ -101,16 +101,16 @@ def short(x: float) -> str:
 def markdown(summary: dict) -> str:
     """The table of docs/OPTIMIZATION.md: per gait the checks, the shipped gait's score and the continuation's best."""
     lines = [
-        "| gait | checks beside eq. (2) | score in `paper.yaml` | eq. (2) alone | speed error [m/s] | best of one generation | its speed error [m/s] | best is the shipped gait |",
+        "| gait | checks beside eq. (2) | score in `paper.yaml` | eq. (2) alone | speed error [m/s] | best of one generation | its speed error [m/s] | verdict |",
         "|---|---|---:|---:|---:|---:|---:|---|",
     ]
     for row in summary["gaits"]:
         shipped, run = row["shipped"], row["continuation"]
         checked = ", ".join(f"{'alone' if c['check'] == 'extra' else 'blend'} at {c['speed']}" for c in shipped["checks"]) or "—"
         best = (
-            f"{short(run['best']['fitness'])} | {run['best']['speed_error']:.4f} | {'yes' if run['best_is_shipped'] else 'no'}"
+            f"{short(run['best']['fitness'])} | {run['best']['speed_error']:.4f} | {'no candidate beats it' if run['best_is_shipped'] else 'a candidate beats it'}"
             if run
-            else "not run | | "
+            else "not run | | not continued"
         )
         lines.append(
             f"| `{Path(row['gait']).stem}` | {checked} | {short(shipped['fitness'])} | {short(shipped['alone'])} | {shipped['speed_error']:.4f} | {best} |"
