@@ -28,8 +28,6 @@ ROOT = Path(__file__).resolve().parents[1]
 PROVENANCE = ROOT / "controllers" / "provenance"
 REOPTIMIZATION = ROOT / "bench" / "results" / "reoptimize" / "summary.json"
 REOPTIMIZED = "reoptimized_in_paper_yaml"
-SUPERSEDED = ("eq2_score_in_paper_optimize_shipped",)
-"""Keys the re-optimization entry replaces: a score in paper_optimize_shipped, where bench/results/gait_scores.json holds the scores in paper.yaml."""
 SET_BY_THE_OPTIMIZER = ("duration", "target", "environment")
 """Keys every optimizer run replaces (duration from the evaluation window, target speed, water height)."""
 
@@ -117,24 +115,25 @@ def reoptimized_in(record: dict, summary: dict) -> dict:
     """The ``reoptimized_in_paper_yaml`` entry of one provenance record, from the summary's row for its gait."""
     [row] = [r for r in summary["gaits"] if r["gait"] == record["gait"]]
     config = summary["configs"][str(row["speed"])]
-    shipped, run = row["shipped"], row["continuation"]
-    entry = {
+    shipped, run = row["shipped"], row["continuation"] or {}
+    best = run.get("best", {})
+    return {
         "diagram": "diagrams/paper.yaml",
         "score_command": row["score_command"],
-        "command": run["command"] if run else None,
+        "command": run.get("command"),
         "config": config,
-        "settings": settings(config, run["command"] if run else row["score_command"]),
+        "settings": settings(config, run.get("command", row["score_command"])),
         "commit": summary["commit"],
-        "generations": run["generations"] if run else 0,
-        "evaluations": run["evaluations"] if run else 0,
+        "generations": run.get("generations", 0),
+        "evaluations": run.get("evaluations", 0),
         "shipped_score": shipped["fitness"],
         "shipped_eq2_alone": shipped["alone"],
         "shipped_speed_error": shipped["speed_error"],
-        "best_score": run["best"]["fitness"] if run else None,
-        "best_eq2_alone": run["best"]["alone"] if run else None,
-        "best_speed_error": run["best"]["speed_error"] if run else None,
-        "best_is_shipped": run["best_is_shipped"] if run else None,
-        "verdict": verdict(shipped["fitness"], run["best"]["fitness"] if run else None, run["best_is_shipped"] if run else None),
+        "best_score": best.get("fitness"),
+        "best_eq2_alone": best.get("alone"),
+        "best_speed_error": best.get("speed_error"),
+        "best_is_shipped": run.get("best_is_shipped"),
+        "verdict": verdict(shipped["fitness"], best.get("fitness"), run.get("best_is_shipped")),
         "results_file": str(REOPTIMIZATION.relative_to(ROOT)),
         "about": (
             "This gait scored on eq. (2) in diagrams/paper.yaml as it ships (score_command; score: eq. (2) at its speed plus the "
@@ -142,14 +141,11 @@ def reoptimized_in(record: dict, summary: dict) -> dict:
             "CMA-ES generation from itself, the gait itself one of the candidates (best_*). 'diagram' above is where the gait was made."
         ),
     }
-    return entry
 
 
 def updated(path: Path) -> str:
     record = json.loads(path.read_text())
     record["optimized_in"] = optimized_in(record)
-    for key in SUPERSEDED:
-        record.pop(key, None)
     record[REOPTIMIZED] = reoptimized_in(record, json.loads(REOPTIMIZATION.read_text()))
     return json.dumps(record, indent=1) + "\n"
 

@@ -200,16 +200,11 @@ def write_report(results_dir: Path, docs_dir: Path) -> Path:
         " speed errors are means over the second half of each run."
     )
     lines.append("")
-    if env and env.get("results"):
-        from hydrowalk.bench.envelope import summarize
+    from hydrowalk.bench.envelope import summarize
 
-        rows = summarize(env["results"])["rows"]
-    else:
-        rows = env["rows"] if env else []
+    rows = summarize(env["results"])["rows"] if env and env.get("results") else (env["rows"] if env else [])
     partial = newer_partial_sweep(results_dir, env)
     if partial is not None:
-        from hydrowalk.bench.envelope import summarize
-
         partial_rows = summarize(partial["results"])["rows"]
         replaced = {r["sweep"] for r in partial_rows}
         rows = [r for r in rows if r["sweep"] not in replaced] + partial_rows
