@@ -40,12 +40,12 @@ from FROM to TO seconds (the tables still cover every step).
 """
 
 import argparse
-import dataclasses
 import json
 import logging
 import math
 
 import numpy as np
+from joint_axes import axis_torque, dof_names, leg_drag_twist, thigh_axis_torque, twist_parts
 from random_run import add_run_arguments, command_run, random_run, run_record, started_simulation
 
 from hydrowalk.control.sensors import SensorLayout
@@ -64,100 +64,13 @@ HANDED_OVER = 20.0
 """Change of the swing hip's torque on the thigh's axis above which a sample counts as one where the yaw excess is handed over [N m]."""
 
 
-def _roll_axis_torque(plant, pc, model, joint: str, tau: np.ndarray, heading_x: np.ndarray) -> float:
-    """The joint's torque (generalized forces ``tau`` of its DOFs) as a world vector, on the heading's x axis."""
-    return _axis_torque(plant, pc, model, joint, tau, heading_x)
-
-
-def _axis_torque(plant, pc, model, joint: str, tau: np.ndarray, axis: np.ndarray) -> float:
-    """The joint's torque (generalized forces ``tau`` of its DOFs) as a world vector, on the world ``axis``."""
-    j = plant.GetJointByName(joint, model.instance)
-    vs = model.velocity_slice(joint)
-    X_WF = j.frame_on_parent().CalcPoseInWorld(pc)
-    t = tau[vs]
-    spec = model.spec.joint(joint)
-    if spec.type == "ball":
-        world = X_WF.rotation().matrix() @ t
-    else:
-        # universal: the first axis fixed in the parent, the second in the child
-        axes = np.asarray(spec.axes, float)
-        R_P = j.parent_body().EvalPoseInWorld(pc).rotation().matrix()
-        R_C = j.child_body().EvalPoseInWorld(pc).rotation().matrix()
-        world = t[0] * (R_P @ axes[0]) + t[1] * (R_C @ axes[1])
-    return float(world @ axis)
-
-
-def _dof_names(plant, model) -> list[str]:
-    """A name per generalized velocity: the joint's, with the DOF's index for a joint of more than one."""
-    names = [""] * plant.num_velocities()
-    for spec in model.spec.joints:
-        vs = model.velocity_slice(spec.name)
-        for k, i in enumerate(range(vs.start, vs.stop)):
-            names[i] = spec.name if vs.stop - vs.start == 1 else f"{spec.name}[{k}]"
-    return names
-
-
-def _twist_parts(pd, root) -> dict:
-    """The swing hip's PD torque on the thigh's long axis with and without the stance hip's yaw excess,
-    the stance hip's yaw make-up before the sole's grip bound (world z) [N m], and the thigh's twist
-    rate relative to the pelvis [rad/s]."""
-    context = pd.GetMyContextFromRoot(root)
-    inputs = [pd.GetInputPort(n).Eval(context) for n in ("sensors", "gait_phase", "joint_targets", "swing_leg_targets")]
-    sensors, phase = inputs[0], inputs[1]
-    port = pd.GetInputPort("buoyancy_force")
-    buoyancy = port.Eval(context) if pd.has_input(port, context) else None
-    cfg, sk = pd._cfg, pd.skeleton
-    stance = round(float(phase[0]))
-    swing_hip, stance_hip = pd._hips[1 - stance], pd._hips[stance]
-    sv = pd._sl.unpack(sensors)
-    thigh = sk.child[swing_hip]
-    axis = sv.R[thigh][:, 2]
-    parts = {}
-    unbounded = {"swing_twist_excess_bound": math.inf, "shallow_swing_twist_excess_bound": math.inf}
-    for name, change in (("with", {}), ("unbounded", unbounded), ("own", {"yaw_excess_to_swing_hip": False}), ("plain", {"yaw_grip": 0.0, "yaw_grip_flat": 0.0, "stance_foot_yaw_damping": 0.0})):
-        pd._cfg = dataclasses.replace(cfg, **change)
-        parts[name] = pd.joint_torques(*inputs, buoyancy)
-    pd._cfg = cfg
-    return {
-        "swing_twist_pd": round(float(parts["with"][swing_hip] @ axis), 1),
-        "swing_twist_own_pd": round(float(parts["own"][swing_hip] @ axis), 1),
-        "swing_twist_unbounded_pd": round(float(parts["unbounded"][swing_hip] @ axis), 1),
-        "weight_share": round(pd.weight_share(buoyancy), 5),
-        "shallow_bound": int(math.isfinite(cfg.shallow_swing_twist_excess_bound) and pd.twist_bound(buoyancy) == cfg.shallow_swing_twist_excess_bound),
-        "stance_yaw_makeup": round(float(parts["plain"][stance_hip][2]), 1),
-        "swing_twist_rate": round(float((sv.w[thigh] - sv.w[sk.root_body]) @ axis), 2),
-    }
-
-
-def _leg_drag_twist(plant, pc, model, liquid_block, drag: np.ndarray, drag_torque: np.ndarray, side: str) -> float:
-    """The liquid's drag moment on the leg ``side`` (thigh, shank, foot, toes) about its hip, on the
-    thigh's long axis (world) [N m]: each body's drag torque about its parent joint plus the lever of
-    that joint from the hip times the body's drag force."""
-    hip = plant.GetJointByName(f"{side}_hip", model.instance).frame_on_child().CalcPoseInWorld(pc).translation()
-    thigh = model.bodies[f"{side}_upper_leg"]
-    axis = plant.EvalBodyPoseInWorld(pc, thigh).rotation().matrix()[:, 2]
-    rows = [int(i) for i in liquid_block.body_indices]
-    total = np.zeros(3)
-    for spec in model.spec.joints:
-        if not spec.child.startswith(f"{side}_") or spec.child.endswith("_arm"):
-            continue
-        row = rows.index(int(model.bodies[spec.child].index()))
-        origin = plant.GetJointByName(spec.name, model.instance).frame_on_child().CalcPoseInWorld(pc).translation()
-        total += drag_torque[row] + np.cross(origin - hip, drag[row])
-    return float(total @ axis)
-
-
-def _thigh_axis_torque(plant, pc, model, side: str, tau: np.ndarray) -> float:
-    """The hip ``side``'s torque (generalized forces ``tau``) on its thigh's long axis (world) [N m]."""
-    axis = plant.EvalBodyPoseInWorld(pc, model.bodies[f"{side}_upper_leg"]).rotation().matrix()[:, 2]
-    return _axis_torque(plant, pc, model, f"{side}_hip", tau, axis)
-
-
 def sample_run(rng_seed: int, index: int, start: float, duration: float, period: float, overlays: list[str], command: dict | None = None):
     if command is None:
         condition, cell, scenario, environment = random_run(rng_seed, index, duration, overlays)
     else:
-        condition, cell, scenario, environment = command_run(command["diagram"], command["speed"], command["water_height"], command["seed"], duration, overlays)
+        condition, cell, scenario, environment = command_run(
+            command["diagram"], command["speed"], command["water_height"], command["seed"], duration, overlays
+        )
     built, simulator = started_simulation(scenario, environment)
     plant, model, blocks = built.plant, built.model, built.blocks
     root = simulator.get_mutable_context()
@@ -169,7 +82,7 @@ def sample_run(rng_seed: int, index: int, start: float, duration: float, period:
         system = blocks[slot]
         return np.asarray(system.GetOutputPort(port).Eval(system.GetMyContextFromRoot(root)))
 
-    dof_names = _dof_names(plant, model)
+    names = dof_names(plant, model)
     ankles = ("l_ankle", "r_ankle")
     feet = [model.bodies[n] for n in ("l_foot", "r_foot")]
     rows, ended = [], "ok"
@@ -190,7 +103,7 @@ def sample_run(rng_seed: int, index: int, start: float, duration: float, period:
             pushes.append(launch(plant, pc, ball, model.bodies[ball.push.target], heading))
         if t < start - 1e-9:
             continue
-        twist_parts = _twist_parts(blocks["pd"], root)
+        twists = twist_parts(blocks["pd"], root)
         phase = out("gait_phase", "gait_phase")
         stance = round(float(phase[0]))
         heading = _heading(plant.EvalBodyPoseInWorld(pc, model.root))
@@ -237,42 +150,54 @@ def sample_run(rng_seed: int, index: int, start: float, duration: float, period:
                 "target_x": round(float((target[:3] - com) @ hx), 4),
                 "load": [round(float(x), 1) for x in load],
                 "pelvis_roll": round(math.atan2(R_pelvis[2, 1], R_pelvis[2, 2]), 4),
-                "stance_hip_roll": round(_roll_axis_torque(plant, pc, model, f"{side[stance]}_hip", tau, hx), 1),
-                "swing_hip_roll": round(_roll_axis_torque(plant, pc, model, f"{side[swing]}_hip", tau, hx), 1),
-                "stance_ankle_roll": round(_roll_axis_torque(plant, pc, model, f"{side[stance]}_ankle", tau, hx), 1),
+                "stance_hip_roll": round(axis_torque(plant, pc, model, f"{side[stance]}_hip", tau, hx), 1),
+                "swing_hip_roll": round(axis_torque(plant, pc, model, f"{side[swing]}_hip", tau, hx), 1),
+                "stance_ankle_roll": round(axis_torque(plant, pc, model, f"{side[stance]}_ankle", tau, hx), 1),
                 "force_y": round(float(force @ hy), 1),
                 **{
-                    f"{leg}_hip_roll_{k}": round(_roll_axis_torque(plant, pc, model, f"{side[i]}_hip", src, hx), 1)
+                    f"{leg}_hip_roll_{k}": round(axis_torque(plant, pc, model, f"{side[i]}_hip", src, hx), 1)
                     for k, src in sources.items()
                     for leg, i in (("stance", stance), ("swing", swing))
                 },
-                "swing_hip_yaw_pd": round(_axis_torque(plant, pc, model, f"{side[swing]}_hip", sources["pd"], np.array([0.0, 0.0, 1.0])), 1),
-                "stance_hip_yaw_pd": round(_axis_torque(plant, pc, model, f"{side[stance]}_hip", sources["pd"], np.array([0.0, 0.0, 1.0])), 1),
-                "swing_hip_yaw": round(_axis_torque(plant, pc, model, f"{side[swing]}_hip", tau, np.array([0.0, 0.0, 1.0])), 1),
-                "yaw_rates": [round(float(plant.EvalBodySpatialVelocityInWorld(pc, model.bodies[b]).rotational()[2]), 2) for b in ("pelvis", f"{side[swing]}_upper_leg", f"{side[stance]}_foot")],
+                "swing_hip_yaw_pd": round(axis_torque(plant, pc, model, f"{side[swing]}_hip", sources["pd"], np.array([0.0, 0.0, 1.0])), 1),
+                "stance_hip_yaw_pd": round(
+                    axis_torque(plant, pc, model, f"{side[stance]}_hip", sources["pd"], np.array([0.0, 0.0, 1.0])), 1
+                ),
+                "swing_hip_yaw": round(axis_torque(plant, pc, model, f"{side[swing]}_hip", tau, np.array([0.0, 0.0, 1.0])), 1),
+                "yaw_rates": [
+                    round(float(plant.EvalBodySpatialVelocityInWorld(pc, model.bodies[b]).rotational()[2]), 2)
+                    for b in ("pelvis", f"{side[swing]}_upper_leg", f"{side[stance]}_foot")
+                ],
                 "heading": round(heading, 3),
-                **twist_parts,
+                **twists,
                 "force_x": round(float(force @ hx), 1),
                 "capture_x": round(float(v @ hx) * math.sqrt(h / GRAVITY), 4),
-                "saturated": [dof_names[i] for i in np.flatnonzero(saturation > 0.5)],
+                "saturated": [names[i] for i in np.flatnonzero(saturation > 0.5)],
                 "knee": [round(float(q[model.position_slice(f"{side[i]}_knee")][0]), 3) for i in (stance, swing)],
                 "pelvis_z": round(float(pelvis_z), 4),
                 "pelvis_pitch": round(math.asin(max(-1.0, min(1.0, -float(R_pelvis[2, 0])))), 4),
                 "stance_foot_speed": round(float(np.hypot(stance_foot_v[0], stance_foot_v[1])), 3),
                 "k_off": [round(float(x), 4) for x in curves[-4:-2]],
                 "delta_avg": [round(float(x), 4) for x in curves[-2:]],
-                "ball_v": [round(float(x), 3) for x in plant.EvalBodySpatialVelocityInWorld(pc, built.balls[0].body).translational()] if built.balls else None,
+                "ball_v": [round(float(x), 3) for x in plant.EvalBodySpatialVelocityInWorld(pc, built.balls[0].body).translational()]
+                if built.balls
+                else None,
                 "com_v": [round(float(x), 4) for x in v],
                 "swing_target_hip": [round(float(x), 3) for x in out("swing_ik", "swing_leg_targets")[:5]],
                 "swing_hip_q": [round(float(x), 3) for x in plant.GetPositions(pc)[model.position_slice(f"{side[swing]}_hip")]],
                 "swing_twist_drag": round(
-                    _leg_drag_twist(
-                        plant, pc, model, blocks["liquid"], out("liquid", "drag_force").reshape(-1, 3),
-                        out("liquid", "drag_torque_about_parent").reshape(-1, 3), side[swing],
+                    leg_drag_twist(
+                        plant,
+                        pc,
+                        model,
+                        blocks["liquid"],
+                        out("liquid", "drag_force").reshape(-1, 3),
+                        out("liquid", "drag_torque_about_parent").reshape(-1, 3),
+                        side[swing],
                     ),
                     1,
                 ),
-                "swing_twist_compensator": round(_thigh_axis_torque(plant, pc, model, side[swing], sources["compensator"]), 1),
+                "swing_twist_compensator": round(thigh_axis_torque(plant, pc, model, side[swing], sources["compensator"]), 1),
             }
         )
     return condition, cell, rows, ended, pushes
@@ -297,7 +222,9 @@ def per_step(rows: list[dict]) -> list[dict]:
                 "end_swing_y": last["swing_y"],
                 "end_target_y": last["target_y"],
                 "end_capture_y": last["capture_y"],
-                "min_load": min(r["load"][r["stance"]] for r in rs if 0.25 < r["phase"] < 0.75) if any(0.25 < r["phase"] < 0.75 for r in rs) else None,
+                "min_load": min(r["load"][r["stance"]] for r in rs if 0.25 < r["phase"] < 0.75)
+                if any(0.25 < r["phase"] < 0.75 for r in rs)
+                else None,
                 "st_hip": max((r["stance_hip_roll"] for r in rs), key=abs),
                 "sw_hip": max((r["swing_hip_roll"] for r in rs), key=abs),
                 "st_ankle": max((r["stance_ankle_roll"] for r in rs), key=abs),
@@ -391,7 +318,11 @@ def main() -> int:
     logging.getLogger("drake").setLevel(logging.ERROR)
     if args.diagram is None and (args.rng_seed is None or args.index is None):
         parser.error("give --rng-seed and --index, or --diagram")
-    command = None if args.diagram is None else {"diagram": args.diagram, "speed": args.speed, "water_height": args.water_height, "seed": args.seed}
+    command = (
+        None
+        if args.diagram is None
+        else {"diagram": args.diagram, "speed": args.speed, "water_height": args.water_height, "seed": args.seed}
+    )
     _condition, cell, rows, ended, pushes = sample_run(args.rng_seed, args.index, args.start, args.duration, args.period, args.set, command)
     steps = per_step(rows)
     columns = list(steps[0]) if steps else []
@@ -406,13 +337,17 @@ def main() -> int:
         if command is None:
             which = f"--rng-seed {args.rng_seed} --index {args.index}"
         else:
-            which = f"--diagram {args.diagram}" + "".join(f" --{k.replace('_', '-')} {v:g}" for k, v in command.items() if k != "diagram" and v is not None)
+            which = f"--diagram {args.diagram}" + "".join(
+                f" --{k.replace('_', '-')} {v:g}" for k, v in command.items() if k != "diagram" and v is not None
+            )
         line = f"python tools/push_side_steps.py {which} --from {args.start:g} --duration {args.duration:g} --period {args.period:g}"
         if args.keep_samples:
             line += f" --keep-samples {args.keep_samples[0]:g} {args.keep_samples[1]:g}"
             rows = kept_samples(rows, *args.keep_samples)
         record = run_record(line, cell, args.set, {"status": ended.split(" ")[0], "fall_time": None, "reason": ended})
-        write_atomic(args.out, json.dumps({**record, "pushes": pushes, "steps": steps, "balance_steps": balance, "samples": rows}, indent=1) + "\n")
+        write_atomic(
+            args.out, json.dumps({**record, "pushes": pushes, "steps": steps, "balance_steps": balance, "samples": rows}, indent=1) + "\n"
+        )
     return 0
 
 
