@@ -7,7 +7,7 @@ or the scenario's default of the code at that time applies there. The optimizer 
 duration, target speed and water height itself, so those keys say nothing about the gait.
 
 ``reoptimized_in_paper_yaml`` comes from bench/results/reoptimize/summary.json
-(tools/reoptimize.sh, tools/reoptimize_summary.py): the gait's eq. (2) score in paper.yaml, the
+(tools/reoptimize.py, tools/reoptimize_summary.py): the gait's eq. (2) score in paper.yaml, the
 best candidate of one generation of continuation from it there, and a one-line verdict. Adopting a
 better candidate is not this tool's business: it must pass the 60 s acceptance first.
 

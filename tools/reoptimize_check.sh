@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The 60 s walk of paper.yaml at a re-optimized gait's speed and height (tools/reoptimize.sh), once
+# The 60 s walk of paper.yaml at a re-optimized gait's speed and height (tools/reoptimize.py), once
 # with the shipped grid and once with a copy of the grid, controllers/logs/reoptimize/grid_GAIT/
 # (ignored by git), that holds the continuation's best candidate bench/results/reoptimize/GAIT.yaml
 # in the shipped gait's place. Metrics go to bench/results/reoptimize/check/GAIT_{shipped,candidate}_seedS.json;

@@ -1,4 +1,4 @@
-"""Summarize tools/reoptimize.sh: each shipped gait's eq. (2) score in diagrams/paper.yaml and the best of one generation of continuation there.
+"""Summarize tools/reoptimize.py: each shipped gait's eq. (2) score in diagrams/paper.yaml and the best of one generation of continuation there.
 
 Reads ``bench/results/reoptimize/scores/<gait>.json`` (``hydrowalk optimize paper ... --score``) and
 ``controllers/logs/reoptimize/<gait>/result.json`` and ``log.json`` (the continuation, its start
@@ -30,18 +30,18 @@ WORK = ROOT / "controllers" / "logs" / "reoptimize"
 SPEEDS = ("0.7", "0.3")
 HEIGHTS = ("1.00", "0.75", "0.50", "0.25", "0.00")
 CMA = "cma: {seed: 1, sigma0: 0.02, stop_after: 1}"
-"""The continuation's CMA-ES settings (tools/reoptimize.sh)."""
+"""The continuation's CMA-ES settings (tools/reoptimize.py)."""
 INPUTS = ("hydrowalk", "diagrams", "environments", "controllers", ":(exclude)controllers/provenance")
 """What the runs read: a commit that changes none of these runs them identically."""
 
 
 def gaits() -> list[tuple[str, float, float]]:
-    """(name, speed, height) in the order tools/reoptimize.sh runs them."""
+    """(name, speed, height) in the order tools/reoptimize.py runs them."""
     return [(f"walk_v{v}_h{h}", float(v), float(h)) for v in SPEEDS for h in HEIGHTS]
 
 
 def arguments(name: str) -> str:
-    """The optimize arguments the score and the continuation share, as tools/reoptimize.sh gives them."""
+    """The optimize arguments the score and the continuation share, as tools/reoptimize.py runs them."""
     v, h = name.split("_")[1][1:], name.split("_")[2][1:]
     partner = f" --set 'blend: {{partner: walk_v0.7_h{h}}}'" if v == "0.3" else ""
     return (
@@ -147,7 +147,7 @@ def main() -> None:
     gait_scores = {
         "command": "hydrowalk optimize paper --start controllers/NAME.yaml --speed V --water-height H "
         "--config bench/results/reoptimize/continue_vV.yaml [--set 'blend: {partner: walk_v0.7_hH}' for V = 0.3] --workers 1 --score, "
-        "once per controllers/walk_v*_h*.yaml with its V and H (tools/reoptimize.sh score); fitness is eq. (2) with the config's checks "
+        "once per controllers/walk_v*_h*.yaml with its V and H (tools/reoptimize.py score); fitness is eq. (2) with the config's checks "
         "(summary: bench/results/reoptimize/summary.json)",
         "commit": commit,
         "scores": scores,
@@ -156,7 +156,7 @@ def main() -> None:
         "about": (
             "Each shipped gait scored on eq. (2) in diagrams/paper.yaml (shipped.fitness: eq. (2) at its speed, 'alone', plus its "
             "checks) and continued there for one CMA-ES generation from itself, the shipped gait scored as a candidate "
-            "(continuation.best, best_is_shipped). Written by tools/reoptimize_summary.py from tools/reoptimize.sh's results."
+            "(continuation.best, best_is_shipped). Written by tools/reoptimize_summary.py from tools/reoptimize.py's results."
         ),
         "commit": commit,
         "configs": {v: f"bench/results/reoptimize/continue_v{v}.yaml" for v in SPEEDS},
