@@ -9,7 +9,11 @@ duration, target speed and water height itself, so those keys say nothing about 
 ``reoptimized_in_paper_yaml`` comes from bench/results/reoptimize/summary.json
 (tools/reoptimize.py, tools/reoptimize_summary.py): the gait's eq. (2) score in paper.yaml, the
 best candidate of one generation of continuation from it there, and a one-line verdict. Adopting a
-better candidate is not this tool's business: it must pass the 60 s acceptance first.
+better candidate is not this tool's business: it must pass the 60 s acceptance first. Once a
+candidate is shipped (its file copied over the gait, its header and ``source`` line kept apart),
+the gait's record becomes that continuation's: made in diagrams/paper.yaml by the continuation's
+command, from the gait it replaced, whose record (as of the summary's commit) is kept whole under
+``continued_from``.
 
 Run after shipping or re-optimizing a gait (``python tools/gait_provenance.py``);
 tests/test_gait_provenance.py checks that the committed records are this tool's output.
@@ -64,20 +68,20 @@ def differences(diagram: object, paper: object, path: str = "") -> list[str]:
 
 
 def optimized_in(record: dict) -> dict:
-    """The ``optimized_in`` entry of one provenance record."""
-    text = subprocess.run(
-        ["git", "show", f"{record['commit']}:{record['diagram']}"], cwd=ROOT, capture_output=True, text=True, check=True
-    ).stdout
-    diagram = parse_yaml(text, f"{record['diagram']} at {record['commit']}")
+    """The ``optimized_in`` entry of one provenance record: its diagram as of the commit it ran on
+    (``start_gait.commit`` for a continuation in paper.yaml, else the commit that shipped it)."""
+    commit = record["start_gait"]["commit"] if record["diagram"] == "diagrams/paper.yaml" else record["commit"]
+    text = subprocess.run(["git", "show", f"{commit}:{record['diagram']}"], cwd=ROOT, capture_output=True, text=True, check=True).stdout
+    diagram = parse_yaml(text, f"{record['diagram']} at {commit}")
     if "base" in diagram:
-        raise SystemExit(f"{record['gait']}: {record['diagram']} at {record['commit']} names a base; resolve it before comparing")
+        raise SystemExit(f"{record['gait']}: {record['diagram']} at {commit} names a base; resolve it before comparing")
     paper = read_diagram(ROOT / "diagrams" / "paper.yaml")
     return {
         "diagram": record["diagram"],
-        "as_of_commit": record["commit"],
+        "as_of_commit": commit,
         "differs_from_paper_yaml": differences(diagram, paper),
         "about": (
-            "The diagram file the gait was optimized in, as it stood at the commit that shipped the gait, against "
+            "The diagram file the gait was optimized in, as it stood at the commit it ran on, against "
             "diagrams/paper.yaml now; 'not set' means the default of the code of that time. Duration, target and "
             "environment are left out: the optimizer sets them for every run. 'hydrowalk optimize paper' "
             "optimizes paper.yaml itself, with the candidate in place of the combiner and no walk-in "
@@ -143,10 +147,82 @@ def reoptimized_in(record: dict, summary: dict) -> dict:
     }
 
 
+def gait_settings(path: Path) -> dict:
+    """A gait file's settings without its ``source`` line (where it came from, not what it is)."""
+    data = parse_yaml(path.read_text(), str(path)) or {}
+    data.pop("source", None)
+    return data
+
+
+def is_adopted(record: dict, summary: dict) -> bool:
+    """Whether the gait file now holds its continuation's best candidate."""
+    [row] = [r for r in summary["gaits"] if r["gait"] == record["gait"]]
+    candidate = (row["continuation"] or {}).get("candidate_file")
+    return bool(candidate) and gait_settings(ROOT / record["gait"]) == gait_settings(ROOT / candidate)
+
+
+def shipping_commit(gait: str) -> str:
+    """The last commit that changed the gait file."""
+    return subprocess.run(
+        ["git", "log", "-1", "--format=%h", "--", gait], cwd=ROOT, capture_output=True, text=True, check=True
+    ).stdout.strip()
+
+
+def adopted_record(gait: str, summary: dict) -> dict:
+    """The record of a gait that is its continuation's best candidate, the replaced gait's record under ``continued_from``."""
+    [row] = [r for r in summary["gaits"] if r["gait"] == gait]
+    run = row["continuation"]
+    previous = json.loads(
+        subprocess.run(
+            ["git", "show", f"{summary['commit']}:controllers/provenance/{Path(gait).stem}.json"],
+            cwd=ROOT,
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout
+    )
+    previous.pop(REOPTIMIZED, None)
+    for key in ("optimized_in", "eq2_score_in_paper_optimize_shipped"):  # derived entries, kept in the replaced gait's summary row
+        previous.pop(key, None)
+    config = summary["configs"][str(row["speed"])]
+    return {
+        "about": (
+            "How this gait was made: one CMA-ES generation of continuation in diagrams/paper.yaml from the gait it replaced "
+            "(start_gait, a file in git at that commit; its own record is continued_from), the replaced gait one of the candidates. "
+            "optimizer_settings is the config file, settings what it and the command's overlays set; eq2_score is the best "
+            "candidate's objective (eq. (2) plus the settings' extra speeds and blends); commit is the commit that shipped the gait."
+        ),
+        "gait": gait,
+        "speed": row["speed"],
+        "water_height": row["water_height"],
+        "diagram": "diagrams/paper.yaml",
+        "command": run["command"],
+        "start_gait": {"commit": summary["commit"], "path": gait},
+        "optimizer_settings": config,
+        "settings": settings(config, run["command"]),
+        "seed": settings(config, run["command"])["cma"]["seed"],
+        "generations": run["generations"],
+        "evaluations": run["evaluations"],
+        "popsize": run["popsize"],
+        "wall_time_s": run["wall_time_s"],
+        "eq2_score": run["best"]["fitness"],
+        "eq2_score_details": run["best"],
+        "replaced_gait_score": row["shipped"]["fitness"],
+        "results_file": str(REOPTIMIZATION.relative_to(ROOT)),
+        "commit": shipping_commit(gait),
+        "continued_from": previous,
+    }
+
+
 def updated(path: Path) -> str:
     record = json.loads(path.read_text())
-    record["optimized_in"] = optimized_in(record)
-    record[REOPTIMIZED] = reoptimized_in(record, json.loads(REOPTIMIZATION.read_text()))
+    summary = json.loads(REOPTIMIZATION.read_text())
+    if is_adopted(record, summary):
+        record = adopted_record(record["gait"], summary)
+        record["optimized_in"] = optimized_in(record)
+    else:
+        record["optimized_in"] = optimized_in(record)
+        record[REOPTIMIZED] = reoptimized_in(record, summary)
     return json.dumps(record, indent=1) + "\n"
 
 

@@ -16,20 +16,12 @@ functions.
 
 import argparse
 import datetime
-import shlex
 import subprocess
 import sys
 
-from reoptimize_summary import REOPT, ROOT, WORK, arguments, continue_command, gaits
+from reoptimize_summary import REOPT, ROOT, WORK, arguments, continue_command, gaits, hydrowalk_argv
 
 from hydrowalk.outputs import write_atomic
-
-
-def _hydrowalk(command: str) -> list[str]:
-    """A recorded ``hydrowalk ...`` command as an argument list for this interpreter."""
-    words = shlex.split(command)
-    assert words[0] == "hydrowalk", command
-    return [sys.executable, "-m", "hydrowalk.cli", *words[1:]]
 
 
 def _say(what: str, name: str) -> None:
@@ -47,7 +39,7 @@ def main() -> int:
             if score.exists() and score.stat().st_size:
                 continue
             _say("score", name)
-            done = subprocess.run(_hydrowalk(arguments(name) + " --workers 1 --score"), cwd=ROOT, capture_output=True, text=True)
+            done = subprocess.run(hydrowalk_argv(arguments(name) + " --workers 1 --score"), cwd=ROOT, capture_output=True, text=True)
             if done.returncode:
                 sys.stderr.write(done.stderr)
                 return done.returncode
@@ -57,7 +49,7 @@ def main() -> int:
             work = WORK / name
             if (work / "result.json").exists():
                 continue
-            command = _hydrowalk(continue_command(name)) + (["--resume"] if (work / "checkpoint.pkl").exists() else [])
+            command = hydrowalk_argv(continue_command(name)) + (["--resume"] if (work / "checkpoint.pkl").exists() else [])
             _say("continue", name)
             if subprocess.run(command, cwd=ROOT).returncode:
                 return 1

@@ -2,11 +2,9 @@
 
 Reads ``bench/results/reoptimize/scores/<gait>.json`` (``hydrowalk optimize paper ... --score``) and
 ``controllers/logs/reoptimize/<gait>/result.json`` and ``log.json`` (the continuation, its start
-scored as a candidate), and writes
-
-- ``bench/results/gait_scores.json``: the scores, with the command and the commit they ran on;
-- ``bench/results/reoptimize/summary.json``: per gait the shipped gait's score, the best
-  candidate's score and speed error, and whether the best is the shipped gait itself.
+scored as a candidate), and writes ``bench/results/reoptimize/summary.json``: per gait the score of
+the gait shipped at ``commit``, the best candidate's score and speed error, and whether the best is
+that gait itself. The scores of the gaits shipped now are ``tools/gait_scores.py``'s.
 
 A score is the optimizer's objective with the config's checks: eq. (2) at the gait's own speed
 (``alone``) plus eq. (2) of each extra speed and blend. The continuation's first candidate is the
@@ -20,7 +18,9 @@ changed the code, diagrams, environments or gaits the runs read).
 
 import argparse
 import json
+import shlex
 import subprocess
+import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -48,6 +48,14 @@ def arguments(name: str) -> str:
         f"hydrowalk optimize paper --start controllers/{name}.yaml --speed {v} --water-height {h} "
         f"--config bench/results/reoptimize/continue_v{v}.yaml{partner}"
     )
+
+
+def hydrowalk_argv(command: str) -> list[str]:
+    """A ``hydrowalk ...`` command line as an argument list for this interpreter."""
+    words = shlex.split(command)
+    if words[0] != "hydrowalk":
+        raise ValueError(f"not a hydrowalk command: {command}")
+    return [sys.executable, "-m", "hydrowalk.cli", *words[1:]]
 
 
 def continue_command(name: str) -> str:
@@ -130,10 +138,9 @@ def main() -> None:
     parser.add_argument("--markdown", action="store_true", help="also print docs/OPTIMIZATION.md's table")
     args = parser.parse_args()
     commit = args.commit or default_commit()
-    scores, rows = [], []
+    rows = []
     for name, speed, height in gaits():
         score = json.loads((REOPT / "scores" / f"{name}.json").read_text())
-        scores.append(score)
         rows.append(
             {
                 "gait": f"controllers/{name}.yaml",
@@ -144,17 +151,9 @@ def main() -> None:
                 "continuation": continuation(name, score["fitness"]),
             }
         )
-    gait_scores = {
-        "command": "hydrowalk optimize paper --start controllers/NAME.yaml --speed V --water-height H "
-        "--config bench/results/reoptimize/continue_vV.yaml [--set 'blend: {partner: walk_v0.7_hH}' for V = 0.3] --workers 1 --score, "
-        "once per controllers/walk_v*_h*.yaml with its V and H (tools/reoptimize.py score); fitness is eq. (2) with the config's checks "
-        "(summary: bench/results/reoptimize/summary.json)",
-        "commit": commit,
-        "scores": scores,
-    }
     summary = {
         "about": (
-            "Each shipped gait scored on eq. (2) in diagrams/paper.yaml (shipped.fitness: eq. (2) at its speed, 'alone', plus its "
+            "Each gait shipped at commit scored on eq. (2) in diagrams/paper.yaml (shipped.fitness: eq. (2) at its speed, 'alone', plus its "
             "checks) and continued there for one CMA-ES generation from itself, the shipped gait scored as a candidate "
             "(continuation.best, best_is_shipped). Written by tools/reoptimize_summary.py from tools/reoptimize.py's results."
         ),
@@ -163,9 +162,8 @@ def main() -> None:
         "cma": CMA,
         "gaits": rows,
     }
-    (RESULTS / "gait_scores.json").write_text(json.dumps(gait_scores, indent=1) + "\n")
     (REOPT / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
-    print(RESULTS / "gait_scores.json", REOPT / "summary.json")
+    print(REOPT / "summary.json")
     if args.markdown:
         print(markdown(summary))
 
