@@ -101,6 +101,14 @@ def continuation(name: str, shipped: float) -> dict | None:
     }
 
 
+def shipped_now(row: dict) -> bool:
+    """Whether the gait file now holds the continuation's best candidate (its ``source`` line aside)."""
+    from gait_provenance import gait_settings
+
+    candidate = (row["continuation"] or {}).get("candidate_file")
+    return bool(candidate) and gait_settings(ROOT / row["gait"]) == gait_settings(ROOT / candidate)
+
+
 def short(x: float) -> str:
     mantissa, exponent = f"{x:.2e}".split("e")
     return f"{mantissa}e{int(exponent)}"
@@ -115,11 +123,11 @@ def markdown(summary: dict) -> str:
     for row in summary["gaits"]:
         shipped, run = row["shipped"], row["continuation"]
         checked = ", ".join(f"{'alone' if c['check'] == 'extra' else 'blend'} at {c['speed']}" for c in shipped["checks"]) or "—"
-        best = (
-            f"{short(run['best']['fitness'])} | {run['best']['speed_error']:.4f} | {'no candidate beats it' if run['best_is_shipped'] else 'a candidate beats it'}"
-            if run
-            else "not run | | not continued"
-        )
+        if not run:
+            best = "not run | | not continued"
+        else:
+            verdict = "no candidate beats it" if run["best_is_shipped"] else "shipped" if shipped_now(row) else "a candidate beats it"
+            best = f"{short(run['best']['fitness'])} | {run['best']['speed_error']:.4f} | {verdict}"
         lines.append(
             f"| `{Path(row['gait']).stem}` | {checked} | {short(shipped['fitness'])} | {short(shipped['alone'])} | {shipped['speed_error']:.4f} | {best} |"
         )
