@@ -89,8 +89,12 @@ def test_the_reoptimization_entry_agrees_with_the_scores_and_never_ranks_a_worse
     [score] = [s for s in scores if s["reference"] == record["gait"]]
     if tool.REOPTIMIZED not in record:
         # A shipped continuation: --score of the committed file reruns what the continuation scored
-        # for its best candidate, so the two agree bit for bit.
-        assert record["eq2_score"] == score["fitness"]
+        # for its best candidate, so eq. (2) at its own speed agrees bit for bit; so does the whole
+        # score unless a blend check's partner gait has changed since.
+        checks = sum(d["fitness"] for kind in ("extra", "blend") for d in score["details"].get(kind, []))
+        assert record["eq2_score_details"]["alone"] == pytest.approx(score["fitness"] - checks, rel=1e-12, abs=0.0)
+        if "blend_partner" not in record:
+            assert record["eq2_score"] == score["fitness"]
         return
     entry = record[tool.REOPTIMIZED]
     # --score and the continuation's first candidate are two runs of the same gait with the same settings.

@@ -105,14 +105,18 @@ def verdict(shipped: float, best: float | None, best_is_shipped: bool | None) ->
     return f"a candidate scores {short(best)} against this gait's {short(shipped)}; not shipped until it passes the 60 s acceptance"
 
 
-def settings(config_file: str, command: str) -> dict:
-    """The optimization settings a continuation ran with: the config file and the command's ``--set`` overlays."""
-    data = parse_yaml((ROOT / config_file).read_text(), config_file) or {}
-    words = shlex.split(command)
-    for flag, overlay in itertools.pairwise(words):
+def settings_overlays(command: str, data: dict | None = None) -> dict:
+    """``data`` (default empty) with the command's ``--set`` overlays merged in, in order."""
+    data = data or {}
+    for flag, overlay in itertools.pairwise(shlex.split(command)):
         if flag == "--set":
             data = merge(data, parse_yaml(overlay, "--set") or {})
     return data
+
+
+def settings(config_file: str, command: str) -> dict:
+    """The optimization settings a continuation ran with: the config file and the command's ``--set`` overlays."""
+    return settings_overlays(command, parse_yaml((ROOT / config_file).read_text(), config_file) or {})
 
 
 def reoptimized_in(record: dict, summary: dict) -> dict:
@@ -168,6 +172,12 @@ def shipping_commit(gait: str) -> str:
     ).stdout.strip()
 
 
+def blend_partner(command: str, commit: str) -> dict:
+    """For a continuation blended with a partner gait (``--set 'blend: {partner: NAME}'``), that gait as it stood then."""
+    partner = settings_overlays(command).get("blend", {}).get("partner")
+    return {"blend_partner": {"gait": f"controllers/{partner}.yaml", "commit": commit}} if partner else {}
+
+
 def adopted_record(gait: str, summary: dict) -> dict:
     """The record of a gait that is its continuation's best candidate, the replaced gait's record under ``continued_from``."""
     [row] = [r for r in summary["gaits"] if r["gait"] == gait]
@@ -208,6 +218,7 @@ def adopted_record(gait: str, summary: dict) -> dict:
         "eq2_score": run["best"]["fitness"],
         "eq2_score_details": run["best"],
         "replaced_gait_score": row["shipped"]["fitness"],
+        **blend_partner(run["command"], summary["commit"]),
         "results_file": str(REOPTIMIZATION.relative_to(ROOT)),
         "commit": shipping_commit(gait),
         "continued_from": previous,
