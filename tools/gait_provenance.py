@@ -119,9 +119,15 @@ def settings(config_file: str, command: str) -> dict:
     return settings_overlays(command, parse_yaml((ROOT / config_file).read_text(), config_file) or {})
 
 
+def summary_row(summary: dict, gait: str) -> dict:
+    """The summary's row of ``gait`` (a path such as controllers/walk_v0.7_h0.50.yaml)."""
+    [row] = [r for r in summary["gaits"] if r["gait"] == gait]
+    return row
+
+
 def reoptimized_in(record: dict, summary: dict) -> dict:
     """The ``reoptimized_in_paper_yaml`` entry of one provenance record, from the summary's row for its gait."""
-    [row] = [r for r in summary["gaits"] if r["gait"] == record["gait"]]
+    row = summary_row(summary, record["gait"])
     config = summary["configs"][str(row["speed"])]
     shipped, run = row["shipped"], row["continuation"] or {}
     best = run.get("best", {})
@@ -158,11 +164,10 @@ def gait_settings(path: Path) -> dict:
     return data
 
 
-def is_adopted(record: dict, summary: dict) -> bool:
-    """Whether the gait file now holds its continuation's best candidate."""
-    [row] = [r for r in summary["gaits"] if r["gait"] == record["gait"]]
+def holds_candidate(row: dict) -> bool:
+    """Whether the gait file of a summary row now holds its continuation's best candidate."""
     candidate = (row["continuation"] or {}).get("candidate_file")
-    return bool(candidate) and gait_settings(ROOT / record["gait"]) == gait_settings(ROOT / candidate)
+    return bool(candidate) and gait_settings(ROOT / row["gait"]) == gait_settings(ROOT / candidate)
 
 
 def shipping_commit(gait: str) -> str:
@@ -180,7 +185,7 @@ def blend_partner(command: str, commit: str) -> dict:
 
 def adopted_record(gait: str, summary: dict) -> dict:
     """The record of a gait that is its continuation's best candidate, the replaced gait's record under ``continued_from``."""
-    [row] = [r for r in summary["gaits"] if r["gait"] == gait]
+    row = summary_row(summary, gait)
     run = row["continuation"]
     previous = json.loads(
         subprocess.run(
@@ -195,6 +200,7 @@ def adopted_record(gait: str, summary: dict) -> dict:
     for key in ("optimized_in", "eq2_score_in_paper_optimize_shipped"):  # derived entries, kept in the replaced gait's summary row
         previous.pop(key, None)
     config = summary["configs"][str(row["speed"])]
+    ran_with = settings(config, run["command"])
     return {
         "about": (
             "How this gait was made: one CMA-ES generation of continuation in diagrams/paper.yaml from the gait it replaced "
@@ -209,8 +215,8 @@ def adopted_record(gait: str, summary: dict) -> dict:
         "command": run["command"],
         "start_gait": {"commit": summary["commit"], "path": gait},
         "optimizer_settings": config,
-        "settings": settings(config, run["command"]),
-        "seed": settings(config, run["command"])["cma"]["seed"],
+        "settings": ran_with,
+        "seed": ran_with["cma"]["seed"],
         "generations": run["generations"],
         "evaluations": run["evaluations"],
         "popsize": run["popsize"],
@@ -228,7 +234,7 @@ def adopted_record(gait: str, summary: dict) -> dict:
 def updated(path: Path) -> str:
     record = json.loads(path.read_text())
     summary = json.loads(REOPTIMIZATION.read_text())
-    if is_adopted(record, summary):
+    if holds_candidate(summary_row(summary, record["gait"])):
         record = adopted_record(record["gait"], summary)
         record["optimized_in"] = optimized_in(record)
     else:

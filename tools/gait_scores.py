@@ -10,12 +10,11 @@ only the gaits that changed (and those whose partner changed), and the results f
 score of another file than the one shipped.
 """
 
+import argparse
 import hashlib
 import json
-import subprocess
-import sys
 
-from reoptimize_summary import RESULTS, ROOT, arguments, default_commit, gaits, hydrowalk_argv
+from reoptimize_summary import RESULTS, ROOT, default_commit, gaits, score_output
 
 from hydrowalk.outputs import write_atomic
 
@@ -43,9 +42,10 @@ def _write(scores: list[dict]) -> None:
 
 
 def main() -> int:
+    argparse.ArgumentParser(description=__doc__.splitlines()[0]).parse_args()
     old = json.loads(OUT.read_text()).get("scores", []) if OUT.exists() else []
     kept = {s["reference"]: s for s in old if "files" in s}
-    scores = []
+    scores, commit = [], default_commit()
     for name, _speed, _height in gaits():
         reference = f"controllers/{name}.yaml"
         files = read_files(name)
@@ -53,12 +53,7 @@ def main() -> int:
             scores.append(kept[reference])
             continue
         print(f"score {name}", flush=True)
-        done = subprocess.run(hydrowalk_argv(arguments(name) + " --workers 1 --score"), cwd=ROOT, capture_output=True, text=True)
-        if done.returncode:
-            sys.stderr.write(done.stderr)
-            return done.returncode
-        score = json.loads(done.stdout)
-        scores.append({**score, "files": files, "commit": default_commit()})
+        scores.append({**json.loads(score_output(name)), "files": files, "commit": commit})
         done_refs = {s["reference"] for s in scores}
         _write(scores + [s for s in old if s["reference"] not in done_refs])  # the rest unchanged until scored
     _write(scores)

@@ -17,9 +17,8 @@ functions.
 import argparse
 import datetime
 import subprocess
-import sys
 
-from reoptimize_summary import REOPT, ROOT, WORK, arguments, continue_command, gaits, hydrowalk_argv
+from reoptimize_summary import REOPT, ROOT, WORK, continue_command, gaits, hydrowalk_argv, score_output
 
 from hydrowalk.outputs import write_atomic
 
@@ -39,11 +38,7 @@ def main() -> int:
             if score.exists() and score.stat().st_size:
                 continue
             _say("score", name)
-            done = subprocess.run(hydrowalk_argv(arguments(name) + " --workers 1 --score"), cwd=ROOT, capture_output=True, text=True)
-            if done.returncode:
-                sys.stderr.write(done.stderr)
-                return done.returncode
-            write_atomic(score, done.stdout)
+            write_atomic(score, score_output(name))
     if what != "score":
         for name, _v, _h in gaits():
             work = WORK / name

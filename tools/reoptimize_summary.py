@@ -58,6 +58,15 @@ def hydrowalk_argv(command: str) -> list[str]:
     return [sys.executable, "-m", "hydrowalk.cli", *words[1:]]
 
 
+def score_output(name: str) -> str:
+    """The JSON ``hydrowalk optimize ... --score`` prints for gait ``name`` (``arguments``); stops on a failed run."""
+    done = subprocess.run(hydrowalk_argv(arguments(name) + " --workers 1 --score"), cwd=ROOT, capture_output=True, text=True)
+    if done.returncode:
+        sys.stderr.write(done.stderr)
+        raise SystemExit(f"{name}: --score exited with {done.returncode}")
+    return done.stdout
+
+
 def continue_command(name: str) -> str:
     return (
         arguments(name)
@@ -101,21 +110,9 @@ def continuation(name: str, shipped: float) -> dict | None:
     }
 
 
-def shipped_now(row: dict) -> bool:
-    """Whether the gait file now holds the continuation's best candidate (its ``source`` line aside)."""
-    from gait_provenance import gait_settings
-
-    candidate = (row["continuation"] or {}).get("candidate_file")
-    return bool(candidate) and gait_settings(ROOT / row["gait"]) == gait_settings(ROOT / candidate)
-
-
-def short(x: float) -> str:
-    mantissa, exponent = f"{x:.2e}".split("e")
-    return f"{mantissa}e{int(exponent)}"
-
-
 def markdown(summary: dict) -> str:
     """The table of docs/OPTIMIZATION.md: per gait the checks, the shipped gait's score and the continuation's best."""
+    from gait_provenance import holds_candidate, short
     lines = [
         "| gait | checks beside eq. (2) | score in `paper.yaml` | eq. (2) alone | speed error [m/s] | best of one generation | its speed error [m/s] | verdict |",
         "|---|---|---:|---:|---:|---:|---:|---|",
@@ -126,7 +123,7 @@ def markdown(summary: dict) -> str:
         if not run:
             best = "not run | | not continued"
         else:
-            verdict = "no candidate beats it" if run["best_is_shipped"] else "shipped" if shipped_now(row) else "a candidate beats it"
+            verdict = "no candidate beats it" if run["best_is_shipped"] else "shipped" if holds_candidate(row) else "a candidate beats it"
             best = f"{short(run['best']['fitness'])} | {run['best']['speed_error']:.4f} | {verdict}"
         lines.append(
             f"| `{Path(row['gait']).stem}` | {checked} | {short(shipped['fitness'])} | {short(shipped['alone'])} | {shipped['speed_error']:.4f} | {best} |"
